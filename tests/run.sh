@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it: set-up, cargo tests, then the DDS interop suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tests/setup.sh
+export TWINLOOP_PYTHON="$PWD/.venv/bin/python"
+cargo build --release --workspace --bins
+cargo test --release --workspace
+export TWINLOOP_BIN="$PWD/target/release/twinloop"
+.venv/bin/python -m pytest -q tests/ "$@"
