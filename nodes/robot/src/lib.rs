@@ -1,1 +1,7 @@
-//! twinloop-robot
+//! twinloop-robot: the Panda model, forward/inverse kinematics, collision checking, the safety
+//! filter every outgoing joint command passes through, and the controller core. Plain library
+//! code: time and state are inputs, failures are typed values.
+
+pub mod model;
+
+pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
