@@ -1,1 +1,26 @@
-//! twinloop-bag
+//! twinloop-bag: the MCAP bag core behind `twinloop bag record | play | info`.
+//!
+//! Plain library code with no DDS: [`BagWriter`] stores raw CDR payloads in rosbag2-compatible
+//! MCAP, [`BagReader`] reads any ROS 2 MCAP (falling back to a linear scan for crashed files),
+//! [`recover`] rewrites such a file complete, and [`Scheduler`]/[`ClockTicker`] time playback.
+
+mod error;
+pub mod info;
+pub mod playback;
+pub mod qos;
+pub mod reader;
+pub mod recover;
+pub mod writer;
+
+pub use error::BagError;
+pub use info::{BagInfo, TopicCount};
+pub use playback::{ClockTicker, PlaybackClock, PlaybackSettings, Scheduler, Step};
+pub use qos::{
+    qos_profiles_from_yaml, qos_profiles_to_yaml, Durability, History, Liveliness, QosDuration,
+    QosProfile, Reliability,
+};
+pub use reader::{BagMessage, BagReader, Messages, ReadFilter, ScanReport, TopicInfo};
+pub use recover::{recover, RecoverReport};
+pub use writer::{
+    BagWriter, ChannelHandle, Compression, WriterOptions, WrittenBag, DEFAULT_CHUNK_SIZE_BYTES,
+};

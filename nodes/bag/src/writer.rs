@@ -1,0 +1,450 @@
+//! Writes rosbag2-compatible MCAP: profile `ros2`, `ros2msg` schemas, `cdr` channels with
+//! `offered_qos_profiles`, raw CDR payloads, full summary and indexes, optional size/duration split.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{self, BufWriter, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use serde::Deserialize;
+
+use crate::qos::{qos_profiles_to_yaml, QosProfile};
+use crate::BagError;
+
+/// rosbag2's default chunk size for MCAP.
+pub const DEFAULT_CHUNK_SIZE_BYTES: u64 = 768 * 1024;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Compression {
+    #[default]
+    None,
+    Zstd,
+    Lz4,
+}
+
+impl Compression {
+    fn to_mcap(self) -> Option<mcap::Compression> {
+        match self {
+            Compression::None => None,
+            Compression::Zstd => Some(mcap::Compression::Zstd),
+            Compression::Lz4 => Some(mcap::Compression::Lz4),
+        }
+    }
+}
+
+/// How to write a bag. Splitting writes `NAME_0.mcap`, `NAME_1.mcap`, ... beside `NAME.mcap`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WriterOptions {
+    pub compression: Compression,
+    /// Uncompressed bytes after which a chunk is closed.
+    pub chunk_size_bytes: u64,
+    /// Start a new file once the current one reaches this size.
+    pub split_max_bytes: Option<u64>,
+    /// Start a new file once a message's log time is this far past the file's first message.
+    pub split_max_duration_ns: Option<u64>,
+    /// If set, a `rosbag2` metadata record with only `ROS_DISTRO` (what Humble writes). The
+    /// Jazzy `serialized_metadata` is never written: it needs type hashes we do not have, and
+    /// rosbag2 requires it complete if present.
+    pub ros_distro: Option<String>,
+}
+
+impl Default for WriterOptions {
+    fn default() -> Self {
+        WriterOptions {
+            compression: Compression::None,
+            chunk_size_bytes: DEFAULT_CHUNK_SIZE_BYTES,
+            split_max_bytes: None,
+            split_max_duration_ns: None,
+            ros_distro: None,
+        }
+    }
+}
+
+impl WriterOptions {
+    pub fn validate(&self) -> Result<(), BagError> {
+        let bad = |m: &str| Err(BagError::Options(m.to_string()));
+        if self.chunk_size_bytes == 0 {
+            return bad("chunk_size_bytes must be > 0");
+        }
+        if self.split_max_bytes == Some(0) {
+            return bad("split_max_bytes must be > 0 (or absent for no size split)");
+        }
+        if self.split_max_duration_ns == Some(0) {
+            return bad("split_max_duration_ns must be > 0 (or absent for no duration split)");
+        }
+        if self
+            .ros_distro
+            .as_deref()
+            .is_some_and(|d| d.is_empty() || !d.chars().all(|c| c.is_ascii_alphanumeric()))
+        {
+            return bad("ros_distro must be a plain name such as `kilted`");
+        }
+        Ok(())
+    }
+
+    fn splits(&self) -> bool {
+        self.split_max_bytes.is_some() || self.split_max_duration_ns.is_some()
+    }
+}
+
+/// A handle returned by [`BagWriter::add_topic`], valid across split files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ChannelHandle(usize);
+
+struct TopicDef {
+    topic: String,
+    type_name: String,
+    schema_text: String,
+    qos_yaml: String,
+    sequence: u32,
+}
+
+/// A `Write + Seek` file that reports its size without a syscall (for size-based splitting).
+struct SizedFile {
+    inner: BufWriter<File>,
+    pos: u64,
+    size: Arc<AtomicU64>,
+}
+
+impl Write for SizedFile {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.pos += n as u64;
+        self.size.fetch_max(self.pos, Ordering::Relaxed);
+        Ok(n)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+impl Seek for SizedFile {
+    fn seek(&mut self, to: SeekFrom) -> io::Result<u64> {
+        self.pos = self.inner.seek(to)?;
+        Ok(self.pos)
+    }
+    fn stream_position(&mut self) -> io::Result<u64> {
+        Ok(self.pos)
+    }
+}
+
+struct OpenFile {
+    path: PathBuf,
+    mcap: mcap::Writer<SizedFile>,
+    size: Arc<AtomicU64>,
+    /// mcap channel id of each topic in this file, indexed like `BagWriter::topics`.
+    channel_ids: Vec<u16>,
+    first_log_time_ns: Option<u64>,
+    message_count: u64,
+}
+
+/// What a finished bag consists of.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct WrittenBag {
+    pub files: Vec<PathBuf>,
+    pub message_count: u64,
+}
+
+/// Streaming MCAP writer. Call [`BagWriter::finish`] to write the summary; dropping without it
+/// finishes on a best-effort basis and ignores errors.
+pub struct BagWriter {
+    base: PathBuf,
+    options: WriterOptions,
+    topics: Vec<TopicDef>,
+    current: Option<OpenFile>,
+    files: Vec<PathBuf>,
+    message_count: u64,
+    failure: Option<String>,
+}
+
+fn split_path(base: &Path, index: usize) -> PathBuf {
+    let stem = base
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "bag".into());
+    base.with_file_name(format!("{stem}_{index}.mcap"))
+}
+
+impl BagWriter {
+    /// Creates `path` (or `NAME_0.mcap` beside it when splitting) and writes the MCAP header.
+    pub fn create(path: impl AsRef<Path>, options: WriterOptions) -> Result<Self, BagError> {
+        options.validate()?;
+        let mut w = BagWriter {
+            base: path.as_ref().to_path_buf(),
+            options,
+            topics: Vec::new(),
+            current: None,
+            files: Vec::new(),
+            message_count: 0,
+            failure: None,
+        };
+        w.open_next()?;
+        Ok(w)
+    }
+
+    fn open_next(&mut self) -> Result<(), BagError> {
+        let path = if self.options.splits() {
+            split_path(&self.base, self.files.len())
+        } else {
+            self.base.clone()
+        };
+        let file = File::create(&path).map_err(|source| BagError::Create {
+            path: path.clone(),
+            source,
+        })?;
+        let size = Arc::new(AtomicU64::new(0));
+        // Large buffer so camera frames go out in few syscalls; big writes bypass it anyway.
+        let sink = SizedFile {
+            inner: BufWriter::with_capacity(1 << 20, file),
+            pos: 0,
+            size: size.clone(),
+        };
+        let opts = mcap::WriteOptions::new()
+            .profile("ros2")
+            .library(concat!(
+                "twinloop-bag/",
+                env!("CARGO_PKG_VERSION"),
+                " mcap-rust/0.26"
+            ))
+            .compression(self.options.compression.to_mcap())
+            .chunk_size(Some(self.options.chunk_size_bytes));
+        let mut mcap =
+            mcap::Writer::with_options(sink, opts).map_err(|e| BagError::write_mcap(&path, e))?;
+        let mut channel_ids = Vec::with_capacity(self.topics.len());
+        for t in &self.topics {
+            channel_ids
+                .push(add_channel(&mut mcap, t).map_err(|e| BagError::write_mcap(&path, e))?);
+        }
+        self.files.push(path.clone());
+        self.current = Some(OpenFile {
+            path,
+            mcap,
+            size,
+            channel_ids,
+            first_log_time_ns: None,
+            message_count: 0,
+        });
+        Ok(())
+    }
+
+    fn fail(&mut self, e: BagError) -> BagError {
+        self.failure = Some(e.to_string());
+        e
+    }
+
+    fn check_usable(&self) -> Result<(), BagError> {
+        match &self.failure {
+            Some(f) => Err(BagError::WriterFailed(f.clone())),
+            None => Ok(()),
+        }
+    }
+
+    /// Declares a topic. `schema_text` is the full `ros2msg` text with every dependency appended
+    /// (rosbag2's layout); the caller must supply it, since no bag is useful without it.
+    pub fn add_topic(
+        &mut self,
+        topic: &str,
+        type_name: &str,
+        schema_text: &str,
+        qos: &[QosProfile],
+    ) -> Result<ChannelHandle, BagError> {
+        self.add_topic_with_qos_yaml(topic, type_name, schema_text, qos_profiles_to_yaml(qos))
+    }
+
+    /// Like [`Self::add_topic`] with `offered_qos_profiles` already serialized (copied from another bag).
+    pub fn add_topic_with_qos_yaml(
+        &mut self,
+        topic: &str,
+        type_name: &str,
+        schema_text: &str,
+        qos_yaml: String,
+    ) -> Result<ChannelHandle, BagError> {
+        self.check_usable()?;
+        let reject = |reason: &str| {
+            Err(BagError::Topic {
+                topic: topic.to_string(),
+                reason: reason.to_string(),
+            })
+        };
+        if topic.is_empty() {
+            return reject("topic name is empty");
+        }
+        if type_name.split('/').count() != 3 || type_name.split('/').any(str::is_empty) {
+            return reject("type must be fully qualified, like `sensor_msgs/msg/JointState`");
+        }
+        if schema_text.trim().is_empty() {
+            return reject(
+                "schema text is empty: supply the .msg definition with its dependencies",
+            );
+        }
+        if let Some(i) = self.topics.iter().position(|t| t.topic == topic) {
+            if self.topics.get(i).is_some_and(|t| t.type_name == type_name) {
+                return Ok(ChannelHandle(i));
+            }
+            return reject("already recorded with a different type");
+        }
+        let def = TopicDef {
+            topic: topic.to_string(),
+            type_name: type_name.to_string(),
+            schema_text: schema_text.to_string(),
+            qos_yaml,
+            sequence: 0,
+        };
+        if let Some(cur) = self.current.as_mut() {
+            match add_channel(&mut cur.mcap, &def) {
+                Ok(id) => cur.channel_ids.push(id),
+                Err(e) => {
+                    let e = BagError::write_mcap(&cur.path, e);
+                    return Err(self.fail(e));
+                }
+            }
+        }
+        self.topics.push(def);
+        Ok(ChannelHandle(self.topics.len() - 1))
+    }
+
+    /// Writes one raw CDR payload as received (no decoding). Times are nanoseconds since the epoch.
+    pub fn write(
+        &mut self,
+        channel: ChannelHandle,
+        log_time_ns: u64,
+        publish_time_ns: u64,
+        cdr: &[u8],
+    ) -> Result<(), BagError> {
+        self.check_usable()?;
+        if channel.0 >= self.topics.len() {
+            return Err(BagError::UnknownChannel(channel.0));
+        }
+        if self.should_split(log_time_ns) {
+            if let Err(e) = self.rotate() {
+                return Err(self.fail(e));
+            }
+        }
+        let Some(def) = self.topics.get_mut(channel.0) else {
+            return Err(BagError::UnknownChannel(channel.0));
+        };
+        let sequence = def.sequence;
+        def.sequence = def.sequence.wrapping_add(1);
+        let Some(cur) = self.current.as_mut() else {
+            return Err(BagError::WriterFailed("no open file".into()));
+        };
+        let Some(&channel_id) = cur.channel_ids.get(channel.0) else {
+            return Err(BagError::UnknownChannel(channel.0));
+        };
+        let header = mcap::records::MessageHeader {
+            channel_id,
+            sequence,
+            log_time: log_time_ns,
+            publish_time: publish_time_ns,
+        };
+        if let Err(e) = cur.mcap.write_to_known_channel(&header, cdr) {
+            let e = BagError::write_mcap(&cur.path, e);
+            return Err(self.fail(e));
+        }
+        cur.first_log_time_ns.get_or_insert(log_time_ns);
+        cur.message_count += 1;
+        self.message_count += 1;
+        Ok(())
+    }
+
+    fn should_split(&self, log_time_ns: u64) -> bool {
+        let Some(cur) = &self.current else {
+            return false;
+        };
+        if cur.message_count == 0 {
+            return false;
+        }
+        let too_big = self
+            .options
+            .split_max_bytes
+            .is_some_and(|max| cur.size.load(Ordering::Relaxed) >= max);
+        let too_long = match (self.options.split_max_duration_ns, cur.first_log_time_ns) {
+            (Some(max), Some(first)) => log_time_ns.saturating_sub(first) >= max,
+            _ => false,
+        };
+        too_big || too_long
+    }
+
+    fn rotate(&mut self) -> Result<(), BagError> {
+        if let Some(cur) = self.current.take() {
+            finish_file(cur, self.options.ros_distro.as_deref())?;
+        }
+        self.open_next()
+    }
+
+    /// Files written so far (the last one still open).
+    pub fn files(&self) -> &[PathBuf] {
+        &self.files
+    }
+
+    /// Flushes the current chunk to disk, so a crash after this loses nothing before it.
+    pub fn flush(&mut self) -> Result<(), BagError> {
+        self.check_usable()?;
+        let Some(cur) = self.current.as_mut() else {
+            return Ok(());
+        };
+        let r = cur
+            .mcap
+            .flush()
+            .map_err(|e| BagError::write_mcap(&cur.path, e));
+        r.map_err(|e| self.fail(e))
+    }
+
+    /// Closes the last chunk and writes the summary section and footer.
+    pub fn finish(mut self) -> Result<WrittenBag, BagError> {
+        self.check_usable()?;
+        if let Some(cur) = self.current.take() {
+            finish_file(cur, self.options.ros_distro.as_deref())?;
+        }
+        Ok(WrittenBag {
+            files: std::mem::take(&mut self.files),
+            message_count: self.message_count,
+        })
+    }
+}
+
+impl Drop for BagWriter {
+    fn drop(&mut self) {
+        if let Some(cur) = self.current.take() {
+            if self.failure.is_none() {
+                let _ = finish_file(cur, self.options.ros_distro.as_deref());
+            }
+        }
+    }
+}
+
+fn add_channel(mcap: &mut mcap::Writer<SizedFile>, t: &TopicDef) -> mcap::McapResult<u16> {
+    let schema_id = mcap.add_schema(&t.type_name, "ros2msg", t.schema_text.as_bytes())?;
+    let mut metadata = BTreeMap::new();
+    metadata.insert("offered_qos_profiles".to_string(), t.qos_yaml.clone());
+    mcap.add_channel(schema_id, &t.topic, "cdr", &metadata)
+}
+
+fn finish_file(mut f: OpenFile, ros_distro: Option<&str>) -> Result<(), BagError> {
+    let path = f.path.clone();
+    if let Some(distro) = ros_distro {
+        let metadata = mcap::records::Metadata {
+            name: "rosbag2".into(),
+            metadata: BTreeMap::from([("ROS_DISTRO".to_string(), distro.to_string())]),
+        };
+        f.mcap
+            .write_metadata(&metadata)
+            .map_err(|e| BagError::write_mcap(&path, e))?;
+    }
+    f.mcap
+        .finish()
+        .map_err(|e| BagError::write_mcap(&path, e))?;
+    let mut sink = f.mcap.into_inner();
+    sink.inner
+        .flush()
+        .map_err(|e| BagError::write_io(&path, e))?;
+    sink.inner
+        .get_ref()
+        .sync_all()
+        .map_err(|e| BagError::write_io(&path, e))?;
+    Ok(())
+}

@@ -1,0 +1,233 @@
+//! Interop against independent Python peers: rclpy CDR, mcap + mcap-ros2-support, rosbags.
+mod common;
+
+use common::{peer, scratch};
+use serde_json::Value;
+use twinloop_bag::{
+    BagReader, BagWriter, Compression, Durability, QosProfile, ReadFilter, WriterOptions,
+};
+
+fn hex(s: &str) -> Vec<u8> {
+    (0..s.len())
+        .step_by(2)
+        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap())
+        .collect()
+}
+
+fn to_hex(b: &[u8]) -> String {
+    b.iter().map(|x| format!("{x:02x}")).collect()
+}
+
+/// Writes rclpy-serialized messages with our writer, returns the peer's description of them.
+fn write_rclpy_bag(path: &std::path::Path, compression: Compression) -> Value {
+    let p = peer(&["payloads", "3"]);
+    let mut w = BagWriter::create(
+        path,
+        WriterOptions {
+            compression,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let mut handles = std::collections::HashMap::new();
+    for m in p["messages"].as_array().unwrap() {
+        let topic = m["topic"].as_str().unwrap();
+        let ty = m["type"].as_str().unwrap();
+        let h = *handles.entry(topic.to_string()).or_insert_with(|| {
+            let qos = if topic == "/chatter" {
+                QosProfile::latched()
+            } else {
+                QosProfile::sensor_data(5)
+            };
+            w.add_topic(topic, ty, p["schemas"][ty].as_str().unwrap(), &[qos])
+                .unwrap()
+        });
+        w.write(
+            h,
+            m["log_time"].as_u64().unwrap(),
+            m["publish_time"].as_u64().unwrap(),
+            &hex(m["cdr"].as_str().unwrap()),
+        )
+        .unwrap();
+    }
+    w.finish().unwrap();
+    p
+}
+
+#[test]
+fn our_files_decode_to_published_values_in_mcap_ros2_and_rosbags() {
+    let dir = scratch("decode");
+    for compression in [Compression::None, Compression::Zstd, Compression::Lz4] {
+        let path = dir.join(format!("{compression:?}.mcap"));
+        let sent = write_rclpy_bag(&path, compression);
+        let sent = sent["messages"].as_array().unwrap();
+        let got = peer(&["decode", path.to_str().unwrap()]);
+        assert_eq!(got["profile"], "ros2");
+        for reader in ["mcap_ros2", "rosbags"] {
+            let decoded = got[reader].as_array().unwrap();
+            assert_eq!(
+                decoded.len(),
+                sent.len(),
+                "{reader} {compression:?}: message count"
+            );
+            for (d, s) in decoded.iter().zip(sent) {
+                assert_eq!(d["topic"], s["topic"], "{reader} {compression:?}");
+                assert_eq!(d["type"], s["type"], "{reader} {compression:?}");
+                assert_eq!(d["log_time"], s["log_time"], "{reader} {compression:?}");
+                assert_eq!(
+                    d["values"], s["values"],
+                    "{reader} {compression:?}: {}",
+                    s["topic"]
+                );
+                if reader == "mcap_ros2" {
+                    assert_eq!(d["publish_time"], s["publish_time"]);
+                }
+            }
+        }
+        // rosbags parsed our integer-enum QoS: /chatter is transient-local (1), the rest volatile (2).
+        assert_eq!(
+            got["rosbags_durability"]["/chatter"],
+            serde_json::json!([1])
+        );
+        assert_eq!(
+            got["rosbags_durability"]["/joint_states"],
+            serde_json::json!([2])
+        );
+        let qos = got["mcap_ros2"][0]["qos"].as_str().unwrap();
+        assert!(
+            qos.contains("reliability: ") && qos.contains("avoid_ros_namespace_conventions: false"),
+            "{qos}"
+        );
+    }
+}
+
+fn read_all(path: &std::path::Path, filter: &ReadFilter) -> Vec<twinloop_bag::BagMessage> {
+    let bag = BagReader::open(path).unwrap();
+    bag.messages(filter).unwrap().map(|m| m.unwrap()).collect()
+}
+
+fn assert_same_messages(ours: &[twinloop_bag::BagMessage], theirs: &[Value], what: &str) {
+    assert_eq!(ours.len(), theirs.len(), "{what}: message count");
+    for (i, (o, t)) in ours.iter().zip(theirs).enumerate() {
+        assert_eq!(&*o.topic, t["topic"].as_str().unwrap(), "{what} #{i}");
+        assert_eq!(
+            o.log_time_ns,
+            t["log_time"].as_u64().unwrap(),
+            "{what} #{i}"
+        );
+        assert_eq!(
+            o.publish_time_ns,
+            t["publish_time"].as_u64().unwrap(),
+            "{what} #{i}"
+        );
+        assert_eq!(to_hex(&o.data), t["data"].as_str().unwrap(), "{what} #{i}");
+    }
+    assert!(
+        ours.windows(2)
+            .all(|w| w[0].log_time_ns <= w[1].log_time_ns),
+        "{what}: not in log-time order"
+    );
+}
+
+#[test]
+fn reads_mcap_ros2_writer_files_in_log_time_order() {
+    let dir = scratch("mcap_ros2");
+    for comp in ["none", "zstd", "lz4"] {
+        let path = dir.join(format!("{comp}.mcap"));
+        let listing = peer(&["write-mcap-ros2", path.to_str().unwrap(), comp]);
+        let theirs = listing.as_array().unwrap();
+        let ours = read_all(&path, &ReadFilter::default());
+        assert_same_messages(&ours, theirs, &format!("mcap_ros2 {comp}"));
+
+        let bag = BagReader::open(&path).unwrap();
+        assert!(
+            bag.scan_report().is_none(),
+            "indexed file should not need a scan"
+        );
+        let js = bag.topics().find(|t| t.topic == "/joint_states").unwrap();
+        assert_eq!(js.type_name, "sensor_msgs/msg/JointState");
+        assert_eq!(js.schema_encoding, "ros2msg");
+        assert!(js.schema_text.contains("MSG: std_msgs/Header"));
+
+        // Topic filter and start offset.
+        let chatter: Vec<_> = theirs
+            .iter()
+            .filter(|t| t["topic"] == "/chatter")
+            .cloned()
+            .collect();
+        let only = read_all(
+            &path,
+            &ReadFilter {
+                topics: Some(vec!["/chatter".into()]),
+                start_offset_ns: 0,
+            },
+        );
+        assert_same_messages(&only, &chatter, "filtered");
+        let start = theirs[0]["log_time"].as_u64().unwrap();
+        let late: Vec<_> = theirs
+            .iter()
+            .filter(|t| t["log_time"].as_u64().unwrap() >= start + 1_000_000_000)
+            .cloned()
+            .collect();
+        let offset = read_all(
+            &path,
+            &ReadFilter {
+                topics: None,
+                start_offset_ns: 1_000_000_000,
+            },
+        );
+        assert_same_messages(&offset, &late, "offset");
+    }
+}
+
+#[test]
+fn reads_rosbags_writer_files_with_qos() {
+    let dir = scratch("rosbags");
+    let out = peer(&["write-rosbags", dir.join("bag").to_str().unwrap(), "none"]);
+    let file = out["files"][0].as_str().unwrap();
+    let ours = read_all(std::path::Path::new(file), &ReadFilter::default());
+    assert_same_messages(&ours, out["messages"].as_array().unwrap(), "rosbags");
+    let bag = BagReader::open(file).unwrap();
+    let chatter = bag.topics().find(|t| t.topic == "/chatter").unwrap();
+    assert_eq!(chatter.qos_error, None);
+    assert_eq!(chatter.qos.len(), 1, "qos yaml: {}", chatter.qos_yaml);
+    assert_eq!(chatter.qos[0].durability, Durability::TransientLocal);
+    assert_eq!(chatter.qos[0].depth, 1);
+}
+
+#[test]
+fn info_counts_agree_with_python_readers() {
+    let dir = scratch("info");
+    let ours_path = dir.join("ours.mcap");
+    write_rclpy_bag(&ours_path, Compression::Zstd);
+    let theirs_path = dir.join("theirs.mcap");
+    peer(&["write-mcap-ros2", theirs_path.to_str().unwrap(), "lz4"]);
+    for path in [ours_path, theirs_path] {
+        let info = BagReader::open(&path).unwrap().info();
+        let counts = peer(&["count", path.to_str().unwrap()]);
+        for reader in ["mcap", "rosbags"] {
+            let theirs = counts[reader].as_object().unwrap();
+            assert_eq!(theirs.len(), info.topics.len(), "{reader}: topic count");
+            for t in &info.topics {
+                assert_eq!(
+                    theirs[&t.topic].as_u64(),
+                    Some(t.count),
+                    "{reader} {}",
+                    t.topic
+                );
+            }
+        }
+        let total: u64 = info.topics.iter().map(|t| t.count).sum();
+        assert_eq!(info.message_count, total);
+        assert_eq!(counts["rosbags_start"].as_u64(), Some(info.start_ns));
+        // rosbags reports an exclusive end (last log time + 1).
+        assert_eq!(counts["rosbags_end"].as_u64(), Some(info.end_ns + 1));
+        let text = info.to_string();
+        assert!(text.contains("Storage id:        mcap"), "{text}");
+        assert!(
+            text.contains(&format!("Messages:          {total}")),
+            "{text}"
+        );
+        assert!(text.contains("| Serialization Format: cdr"), "{text}");
+    }
+}
