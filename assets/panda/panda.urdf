@@ -86,11 +86,11 @@
       <inertia ixx="0.037242" ixy="-0.004761" ixz="-0.011396" iyy="0.036155" iyz="-0.012805" izz="0.01083"/>
     </inertial>
     <collision>
-      <origin xyz="0 0 -0.135" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 -0.11" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.08"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 -0.2" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
       <geometry><sphere radius="0.06"/></geometry>
     </collision>
     <collision>

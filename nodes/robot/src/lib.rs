@@ -2,9 +2,11 @@
 //! filter every outgoing joint command passes through, and the controller core. Plain library
 //! code: time and state are inputs, failures are typed values.
 
+pub mod collision;
 pub mod ik;
 pub mod model;
 pub mod panda;
 
+pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
