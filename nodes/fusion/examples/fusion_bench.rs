@@ -1,0 +1,135 @@
+//! Renders the bench scene (three 640x480 views), writes the frames for the Python peers, and
+//! times the Rust pipeline on them. Usage: fusion_bench [--out DIR] [--iters N] [--exact]
+//! `--exact` also runs textbook FPS to compare coverage (slow).
+
+use std::time::Instant;
+
+use twinloop_fusion::synthetic::{bench_config, bench_views, ViewMessages};
+use twinloop_fusion::{coverage_radius, fps_exact, FusionPipeline};
+
+/// CPU time of this thread in ms: unlike wall time, it does not count time spent descheduled.
+fn thread_cpu_ms() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime only writes the timespec we pass.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 * 1e3 + ts.tv_nsec as f64 * 1e-6
+}
+
+fn median_ms(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut out = std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../target/fusion_bench"
+    ));
+    let mut iters = 200usize;
+    let mut exact = false;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--out" => out = args.next().ok_or("--out needs a directory")?.into(),
+            "--iters" => iters = args.next().ok_or("--iters needs a number")?.parse()?,
+            "--exact" => exact = true,
+            other => return Err(format!("unknown argument {other}").into()),
+        }
+    }
+    std::fs::create_dir_all(&out)?;
+    let config = bench_config();
+    let views: Vec<ViewMessages> = bench_views().into_iter().map(ViewMessages::new).collect();
+    let mut cams = Vec::new();
+    for (i, v) in views.iter().enumerate() {
+        let (d, c) = (
+            format!("cam{i}_depth_16uc1.bin"),
+            format!("cam{i}_rgb8.bin"),
+        );
+        std::fs::write(out.join(&d), &v.depth)?;
+        std::fs::write(out.join(&c), &v.color)?;
+        let k = &v.view.intrinsics;
+        let m = v.view.base_t_optical.to_homogeneous();
+        let rows: Vec<Vec<f64>> = (0..4)
+            .map(|r| (0..4).map(|c| m[(r, c)]).collect())
+            .collect();
+        cams.push(serde_json::json!({
+            "width": k.width, "height": k.height, "fx": k.fx, "fy": k.fy, "cx": k.cx, "cy": k.cy,
+            "base_T_optical": rows, "depth": d, "color": c, "depth_scale": 1000.0,
+        }));
+    }
+    let meta = serde_json::json!({ "cameras": cams, "config": config, "iters": iters });
+    std::fs::write(
+        out.join("frames.json"),
+        serde_json::to_string_pretty(&meta)?,
+    )?;
+
+    let ids: Vec<String> = (0..views.len())
+        .map(|i| format!("cam{i}_color_optical_frame"))
+        .collect();
+    let frames = views
+        .iter()
+        .zip(&ids)
+        .map(|(v, id)| v.frame(id, 0))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut pipe = FusionPipeline::new(config)?;
+    let mut total = Vec::new();
+    let mut cpu = Vec::new();
+    let mut stages = [Vec::new(), Vec::new(), Vec::new()];
+    let mut packed = Vec::new();
+    for _ in 0..iters.max(1) {
+        let (t, c) = (Instant::now(), thread_cpu_ms());
+        let cloud = pipe.run(&frames, &[])?;
+        cloud.pack_pointcloud2(&mut packed);
+        cpu.push(thread_cpu_ms() - c);
+        total.push(t.elapsed().as_secs_f64() * 1e3);
+        let s = pipe.timings();
+        for (v, d) in stages
+            .iter_mut()
+            .zip([s.project_voxelize, s.voxel_finish, s.fps])
+        {
+            v.push(d.as_secs_f64() * 1e3);
+        }
+    }
+    let cloud = pipe.run(&frames, &[])?.clone();
+    println!(
+        "frames: 3 x 640x480 16UC1 + rgb8, voxel {} m, {} voxels -> {} points",
+        pipe.config().voxel_size_m,
+        cloud.distinct_points,
+        cloud.points.len()
+    );
+    let mins = stages
+        .clone()
+        .map(|v| v.into_iter().fold(f64::INFINITY, f64::min));
+    let [p, f, s] = stages.map(median_ms);
+    println!(
+        "rust stages median ms: project+crop+voxelize {p:.3}, voxel centroids {f:.3}, fps {s:.3}"
+    );
+    println!(
+        "rust stages min ms: project+crop+voxelize {:.3}, voxel centroids {:.3}, fps {:.3}",
+        mins[0], mins[1], mins[2]
+    );
+    println!(
+        "rust_min_wall_ms={:.3}",
+        total.iter().copied().fold(f64::INFINITY, f64::min)
+    );
+    println!("rust_median_wall_ms={:.3}", median_ms(total));
+    println!("rust_median_cpu_ms={:.3}", median_ms(cpu));
+    println!("rust_coverage_m={:.5}", cloud.coverage_radius_m);
+    if exact {
+        let pts = pipe.voxel_points().to_vec();
+        let t = Instant::now();
+        let idx = fps_exact(&pts, cloud.points.len());
+        let exact_ms = t.elapsed().as_secs_f64() * 1e3;
+        let samples: Vec<[f32; 3]> = idx.iter().map(|&i| pts[i as usize]).collect();
+        println!(
+            "textbook fps: {exact_ms:.1} ms, coverage {:.5} m, same samples as ours: {}",
+            coverage_radius(&pts, &samples),
+            samples == cloud.points
+        );
+    }
+    println!("frames written to {}", out.display());
+    Ok(())
+}
