@@ -88,6 +88,9 @@ pub struct BagReader {
     scan: Option<ScanReport>,
 }
 
+/// No sane bag has a chunk this big; a larger size field is damage, not data.
+const MAX_CHUNK_BYTES: u64 = 1 << 30;
+
 fn mcap_err(path: &Path, source: mcap::McapError) -> BagError {
     BagError::Mcap {
         path: path.to_path_buf(),
@@ -125,8 +128,10 @@ fn read_header(file: &mut File, path: &Path) -> Result<(String, String), BagErro
 }
 
 fn read_summary(file: &mut File, file_bytes: u64) -> Option<mcap::Summary> {
-    let opts =
-        mcap::sans_io::summary_reader::SummaryReaderOptions::default().with_file_size(file_bytes);
+    let limit = usize::try_from(file_bytes).unwrap_or(usize::MAX);
+    let opts = mcap::sans_io::summary_reader::SummaryReaderOptions::default()
+        .with_file_size(file_bytes)
+        .with_record_length_limit(limit);
     let mut reader = SummaryReader::new_with_options(opts);
     while let Some(event) = reader.next_event() {
         match event.ok()? {
@@ -217,6 +222,13 @@ impl Scan {
         start: u64,
         length: u64,
     ) -> Result<(), String> {
+        if header.uncompressed_size > MAX_CHUNK_BYTES || header.compressed_size > data.len() as u64
+        {
+            return Err(format!(
+                "implausible chunk sizes {} / {}",
+                header.compressed_size, header.uncompressed_size
+            ));
+        }
         let mut inner = Vec::new();
         for record in
             mcap::read::ChunkReader::new(header.clone(), data).map_err(|e| e.to_string())?
@@ -257,8 +269,12 @@ fn linear_scan(
     file_bytes: u64,
 ) -> Result<(Scan, ScanReport), BagError> {
     file.seek(SeekFrom::Start(0)).map_err(|e| io_err(path, e))?;
-    let mut reader =
-        LinearReader::new_with_options(LinearReaderOptions::default().with_emit_chunks(true));
+    let limit = usize::try_from(file_bytes).unwrap_or(usize::MAX);
+    let options = LinearReaderOptions::default()
+        .with_emit_chunks(true)
+        .with_record_length_limit(limit);
+    let mut reader = LinearReader::new_with_options(options);
+    let mut read_pos = 0u64;
     let mut scan = Scan::default();
     // Records start after the 8-byte magic; each is opcode (1) + length (8) + body.
     let mut pos = mcap::MAGIC.len() as u64;
@@ -268,8 +284,12 @@ fn linear_scan(
     while let Some(event) = reader.next_event() {
         match event {
             Ok(LinearReadEvent::ReadRequest(need)) => {
-                let buf = reader.insert(need.max(1 << 16));
+                // A damaged length can ask for anything; never buffer more than the file holds.
+                let left =
+                    usize::try_from(file_bytes.saturating_sub(read_pos)).unwrap_or(usize::MAX);
+                let buf = reader.insert(need.max(1 << 16).min(left));
                 let n = file.read(buf).map_err(|e| io_err(path, e))?;
+                read_pos += n as u64;
                 reader.notify_read(n);
             }
             Ok(LinearReadEvent::Record { data, opcode }) => {
@@ -330,9 +350,15 @@ impl BagReader {
         // The index is trusted only if it is complete enough to answer every question.
         let summary = read_summary(&mut file, file_bytes).filter(|s| {
             let messages = s.stats.as_ref().map(|st| st.message_count);
-            !s.channels.is_empty()
-                && messages.is_some()
-                && (messages == Some(0) || !s.chunk_indexes.is_empty())
+            let chunks_fit = s.chunk_indexes.iter().all(|c| {
+                c.uncompressed_size <= MAX_CHUNK_BYTES
+                    && c.compressed_data_offset()
+                        .ok()
+                        .and_then(|o| o.checked_add(c.compressed_size))
+                        .is_some_and(|end| end <= file_bytes)
+            });
+            let has_data = !s.channels.is_empty() && !s.chunk_indexes.is_empty();
+            chunks_fit && (messages == Some(0) || (messages.is_some() && has_data))
         });
         let (index, loose, counts, bounds, ros_distro, scan_report) = match summary {
             Some(s) => {
@@ -478,7 +504,9 @@ impl BagReader {
             source,
         })?;
         let start = self.start_ns.saturating_add(filter.start_offset_ns);
-        let mut opts = IndexedReaderOptions::new().starting_at(start);
+        let mut opts = IndexedReaderOptions::new()
+            .starting_at(start)
+            .with_record_length_limit(MAX_CHUNK_BYTES as usize);
         let allowed = match &filter.topics {
             Some(names) => {
                 opts = opts.include_topics(names.clone());
