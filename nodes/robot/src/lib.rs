@@ -6,7 +6,9 @@ pub mod collision;
 pub mod ik;
 pub mod model;
 pub mod panda;
+pub mod safety;
 
 pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
+pub use safety::{Command, SafetyConfig, SafetyError, SafetyLimits, SafetyState};

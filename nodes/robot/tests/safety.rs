@@ -1,0 +1,212 @@
+//! The safety filter under random and adversarial input: no emitted command breaks a limit.
+use proptest::prelude::*;
+use twinloop_robot::panda::{self, JointDynLimits};
+use twinloop_robot::{SafetyConfig, SafetyError, SafetyLimits, SafetyState};
+
+fn panda_config(margin: f64, step: f64) -> SafetyConfig {
+    let (_, chain) = panda::load_chain(panda::urdf_path()).unwrap();
+    let dynl = JointDynLimits::from_file(panda::limits_path()).unwrap();
+    assert_eq!(dynl.joint_names, chain.joint_names());
+    SafetyConfig {
+        lower_rad: chain.joints.iter().map(|j| j.limits.lower).collect(),
+        upper_rad: chain.joints.iter().map(|j| j.limits.upper).collect(),
+        position_margin_rad: margin,
+        max_vel_rad_s: chain.joints.iter().map(|j| j.limits.velocity).collect(),
+        max_acc_rad_s2: dynl.max_acc_rad_s2,
+        max_jerk_rad_s3: dynl.max_jerk_rad_s3,
+        max_step_rad: step,
+    }
+}
+
+/// Checks one emitted position against the configured limits, from the finite differences a
+/// receiver would compute (previous two states known).
+fn assert_within(cfg: &SafetyConfig, prev: &SafetyState, q: &[f64], dt: f64) {
+    let tol = 1e-9;
+    for i in 0..q.len() {
+        let lo = cfg.lower_rad[i] + cfg.position_margin_rad;
+        let hi = cfg.upper_rad[i] - cfg.position_margin_rad;
+        assert!(
+            q[i] >= lo - tol && q[i] <= hi + tol,
+            "joint {i} position {} outside [{lo}, {hi}]",
+            q[i]
+        );
+        let dq = q[i] - prev.q[i];
+        assert!(
+            dq.abs() <= cfg.max_step_rad * (1.0 + tol),
+            "joint {i} step {dq}"
+        );
+        let v = dq / dt;
+        let a = (v - prev.qd[i]) / dt;
+        let j = (a - prev.qdd[i]) / dt;
+        assert!(
+            v.abs() <= cfg.max_vel_rad_s[i] * (1.0 + 1e-6),
+            "joint {i} velocity {v}"
+        );
+        assert!(
+            a.abs() <= cfg.max_acc_rad_s2[i] * (1.0 + 1e-6),
+            "joint {i} acceleration {a}"
+        );
+        // Jerk from three differences amplifies rounding by 1/dt^3: allow that, not more.
+        let jtol = 1e-6 * cfg.max_jerk_rad_s3[i] + 8.0 * f64::EPSILON * 4.0 / (dt * dt * dt);
+        assert!(
+            j.abs() <= cfg.max_jerk_rad_s3[i] + jtol,
+            "joint {i} jerk {j}"
+        );
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Req {
+    Near(Vec<f64>),     // small offsets from the current command
+    Anywhere(Vec<f64>), // anywhere, also far outside the limits
+    Special(usize, u8), // a NaN / inf / -inf / huge value in one joint
+    WrongLen(usize),
+}
+
+fn req() -> impl Strategy<Value = Req> {
+    prop_oneof![
+        4 => prop::collection::vec(-0.3f64..0.3, 7).prop_map(Req::Near),
+        3 => prop::collection::vec(-10.0f64..10.0, 7).prop_map(Req::Anywhere),
+        1 => (0usize..7, 0u8..4).prop_map(|(j, k)| Req::Special(j, k)),
+        1 => (0usize..12).prop_filter("not 7", |n| *n != 7).prop_map(Req::WrongLen),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn no_emitted_command_breaks_a_limit(
+        dt in prop::sample::select(vec![0.001, 0.004, 0.01, 1.0 / 30.0]),
+        margin in 0.0f64..0.1,
+        step in 0.005f64..0.5,
+        start in prop::collection::vec(0.0f64..1.0, 7),
+        reqs in prop::collection::vec(req(), 1..300),
+    ) {
+        let cfg = panda_config(margin, step);
+        let lim = SafetyLimits::new(cfg.clone()).unwrap();
+        let mut q0: Vec<f64> = (0..7).map(|i| {
+            let lo = cfg.lower_rad[i] + margin;
+            let hi = cfg.upper_rad[i] - margin;
+            lo + start[i] * (hi - lo)
+        }).collect();
+        lim.clamp_position(&mut q0);
+        let mut state = SafetyState::at_rest(&q0);
+        for r in reqs {
+            let requested: Vec<f64> = match &r {
+                Req::Near(d) => state.q.iter().zip(d).map(|(q, d)| q + d).collect(),
+                Req::Anywhere(v) => v.clone(),
+                Req::Special(j, k) => {
+                    let mut v = state.q.clone();
+                    v[*j] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300][*k as usize];
+                    v
+                }
+                Req::WrongLen(n) => vec![0.0; *n],
+            };
+            match lim.filter(&state, &requested, dt) {
+                Ok(cmd) => {
+                    assert_within(&cfg, &state, &cmd.q, dt);
+                    state = cmd.state();
+                }
+                Err(e) => {
+                    // Only bad input is refused; a valid request always gets a safe command.
+                    let bad_input = matches!(r, Req::WrongLen(_))
+                        || matches!(r, Req::Special(_, k) if k < 3);
+                    prop_assert!(bad_input, "refused valid input {:?}: {}", r, e);
+                    match r {
+                        Req::WrongLen(_) => prop_assert!(matches!(e, SafetyError::WrongLength { .. }), "{}", e),
+                        _ => prop_assert!(matches!(e, SafetyError::NonFinite { .. }), "{}", e),
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reaches_a_reachable_target(
+        dt in prop::sample::select(vec![0.001, 0.01]),
+        target in prop::collection::vec(0.05f64..0.95, 7),
+    ) {
+        let cfg = panda_config(0.02, 0.2);
+        let lim = SafetyLimits::new(cfg.clone()).unwrap();
+        let goal: Vec<f64> = (0..7).map(|i| {
+            let lo = cfg.lower_rad[i] + 0.02;
+            let hi = cfg.upper_rad[i] - 0.02;
+            lo + target[i] * (hi - lo)
+        }).collect();
+        let mut q0 = vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+        lim.clamp_position(&mut q0);
+        let mut state = SafetyState::at_rest(&q0);
+        // Worst case ~6.7 rad at >= 2.175 rad/s plus ramps: 6 s is plenty.
+        for _ in 0..(6.0 / dt) as usize {
+            let cmd = lim.filter(&state, &goal, dt).unwrap();
+            assert_within(&cfg, &state, &cmd.q, dt);
+            state = cmd.state();
+        }
+        for i in 0..7 {
+            prop_assert!((state.q[i] - goal[i]).abs() < 1e-6, "joint {} at {} want {}", i, state.q[i], goal[i]);
+            prop_assert!(state.qd[i].abs() < 1e-6);
+        }
+    }
+}
+
+#[test]
+fn bad_state_dt_and_config_are_errors() {
+    let cfg = panda_config(0.01, 0.1);
+    let lim = SafetyLimits::new(cfg.clone()).unwrap();
+    let ok = SafetyState::at_rest(&[0.0, 0.0, 0.0, -1.5, 0.0, 1.5, 0.0]);
+    let q = ok.q.clone();
+    for dt in [0.0, -0.01, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            lim.filter(&ok, &q, dt),
+            Err(SafetyError::BadDt(_))
+        ));
+    }
+    let mut s = ok.clone();
+    s.q[3] = 0.5; // outside joint 4's range
+    assert!(matches!(
+        lim.filter(&s, &q, 0.01),
+        Err(SafetyError::StateOutsideLimits { joint: 3, .. })
+    ));
+    let mut s = ok.clone();
+    s.qd[0] = f64::NAN;
+    assert!(matches!(
+        lim.filter(&s, &q, 0.01),
+        Err(SafetyError::StateOutsideLimits { joint: 0, .. })
+    ));
+    let mut s = ok.clone();
+    s.qd.pop();
+    assert!(matches!(
+        lim.filter(&s, &q, 0.01),
+        Err(SafetyError::WrongLength { .. })
+    ));
+    let mut c = cfg.clone();
+    c.max_vel_rad_s[2] = f64::NAN;
+    assert!(SafetyLimits::new(c).is_err());
+    let mut c = cfg.clone();
+    c.position_margin_rad = 10.0;
+    assert!(SafetyLimits::new(c).is_err());
+    let mut c = cfg;
+    c.upper_rad.pop();
+    assert!(SafetyLimits::new(c).is_err());
+}
+
+#[test]
+fn limits_toml_rejects_bad_files() {
+    assert!(JointDynLimits::from_toml_str(
+        "joint_names = [\"a\"]\nmax_acc_rad_s2 = [1.0]\nmax_jerk_rad_s3 = [1.0]\n"
+    )
+    .is_ok());
+    assert!(JointDynLimits::from_toml_str(
+        "joint_names = [\"a\"]\nmax_acc_rad_s2 = [1.0, 2.0]\nmax_jerk_rad_s3 = [1.0]\n"
+    )
+    .is_err());
+    assert!(JointDynLimits::from_toml_str(
+        "joint_names = [\"a\"]\nmax_acc_rad_s2 = [-1.0]\nmax_jerk_rad_s3 = [1.0]\n"
+    )
+    .is_err());
+    assert!(JointDynLimits::from_toml_str(
+        "joint_names = [\"a\"]\nmax_acc_rad_s2 = [1.0]\nmax_jerk_rad_s3 = [1.0]\nextra = 1\n"
+    )
+    .is_err());
+}
