@@ -253,3 +253,10 @@ pub fn shape_contains(shape: &RobotShape, padding_m: f64, p: Point3<f64>) -> boo
         }
     }
 }
+
+/// The pipeline's fast test (f32, binned) for one point, over a workspace covering the shapes.
+#[doc(hidden)]
+pub fn filter_contains_for_test(shapes: &[RobotShape], padding_m: f64, p: [f32; 3]) -> bool {
+    let mut f = SelfFilter::default();
+    f.rebuild(shapes, padding_m, [-2.0; 3], [2.0; 3]).is_ok() && f.contains(p)
+}
