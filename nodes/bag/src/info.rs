@@ -31,6 +31,37 @@ impl BagInfo {
     pub fn duration_ns(&self) -> u64 {
         self.end_ns.saturating_sub(self.start_ns)
     }
+
+    /// One report for the files of a split bag (`NAME_0.mcap`, `NAME_1.mcap`, ...).
+    pub fn combine(parts: &[BagInfo]) -> BagInfo {
+        let with_messages: Vec<&BagInfo> = parts.iter().filter(|p| p.message_count > 0).collect();
+        let mut topics: Vec<TopicCount> = Vec::new();
+        for t in parts.iter().flat_map(|p| &p.topics) {
+            match topics
+                .iter_mut()
+                .find(|x| x.topic == t.topic && x.type_name == t.type_name)
+            {
+                Some(x) => x.count += t.count,
+                None => topics.push(t.clone()),
+            }
+        }
+        topics.sort_by(|a, b| a.topic.cmp(&b.topic));
+        let mut compression: Vec<String> =
+            parts.iter().flat_map(|p| p.compression.clone()).collect();
+        compression.sort();
+        compression.dedup();
+        BagInfo {
+            files: parts.iter().flat_map(|p| p.files.clone()).collect(),
+            size_bytes: parts.iter().map(|p| p.size_bytes).sum(),
+            ros_distro: parts.iter().find_map(|p| p.ros_distro.clone()),
+            start_ns: with_messages.iter().map(|p| p.start_ns).min().unwrap_or(0),
+            end_ns: with_messages.iter().map(|p| p.end_ns).max().unwrap_or(0),
+            message_count: parts.iter().map(|p| p.message_count).sum(),
+            compression,
+            topics,
+            recovered: parts.iter().any(|p| p.recovered),
+        }
+    }
 }
 
 /// rosbag2's size format: binary units, one decimal above bytes.

@@ -24,3 +24,16 @@ pub use recover::{recover, RecoverReport};
 pub use writer::{
     BagWriter, ChannelHandle, Compression, WriterOptions, WrittenBag, DEFAULT_CHUNK_SIZE_BYTES,
 };
+
+#[cfg(test)]
+mod tests {
+    /// The recorder writes from its own thread and the player reads from another.
+    #[test]
+    fn core_types_are_send() {
+        fn send<T: Send>() {}
+        send::<crate::BagWriter>();
+        send::<crate::BagReader>();
+        send::<crate::Messages<'static>>();
+        send::<crate::Scheduler>();
+    }
+}

@@ -278,6 +278,21 @@ fn splits_by_size_and_duration_with_all_topics_in_each_file() {
         }
     }
     assert_eq!(next, 100);
+    let parts: Vec<_> = bag
+        .files
+        .iter()
+        .map(|f| BagReader::open(f).unwrap().info())
+        .collect();
+    let all = twinloop_bag::BagInfo::combine(&parts);
+    assert_eq!(
+        (all.message_count, all.files.len(), all.topics.len()),
+        (100, bag.files.len(), 2)
+    );
+    assert_eq!((all.start_ns, all.end_ns), (T0, T0 + 99_000_000));
+    assert_eq!(
+        all.topics.iter().find(|t| t.topic == "/a").map(|t| t.count),
+        Some(99)
+    );
 
     let by_time = WriterOptions {
         split_max_duration_ns: Some(1_000_000_000),

@@ -1,0 +1,62 @@
+//! Playback timing error of the Scheduler driving a real sleep loop on the twin's recording
+//! schedule (1 kHz joint states + 6 camera streams at 30 Hz).
+//! Usage: playback_timing SECONDS RATE   (prints one JSON line per wait strategy)
+#[path = "../benches/workload.rs"]
+mod workload;
+
+use std::time::{Duration, Instant};
+use twinloop_bag::{PlaybackSettings, Scheduler, Step};
+
+/// Sleeps until `wait_ns` from now; `spin_ns` > 0 sleeps short and spins the rest.
+fn wait(clock: &Instant, wait_ns: u64, spin_ns: u64) {
+    let target = clock.elapsed().as_nanos() as u64 + wait_ns;
+    if wait_ns > spin_ns {
+        std::thread::sleep(Duration::from_nanos(wait_ns - spin_ns));
+    }
+    while (clock.elapsed().as_nanos() as u64) < target {
+        std::hint::spin_loop();
+    }
+}
+
+fn percentile(sorted: &[u64], p: f64) -> f64 {
+    let i = ((sorted.len() as f64 - 1.0) * p).round() as usize;
+    sorted.get(i).copied().unwrap_or(0) as f64 / 1000.0
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let seconds: u64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(3);
+    let rate: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(1.0);
+    let log_times: Vec<u64> = workload::schedule(seconds)
+        .into_iter()
+        .map(|(_, t)| t)
+        .collect();
+    for (name, spin_ns) in [("sleep", 0u64), ("sleep+spin 200us", 200_000)] {
+        let clock = Instant::now();
+        let now = || clock.elapsed().as_nanos() as u64;
+        let settings = PlaybackSettings {
+            rate,
+            ..Default::default()
+        };
+        let mut s = Scheduler::new(log_times.clone(), &settings, now())?;
+        let mut late_ns = Vec::with_capacity(log_times.len());
+        loop {
+            match s.next(now()) {
+                Step::Publish { due_wall_ns, .. } => {
+                    late_ns.push(now().saturating_sub(due_wall_ns))
+                }
+                Step::Wait { ns } => wait(&clock, ns, spin_ns),
+                Step::Paused | Step::Finished => break,
+            }
+        }
+        late_ns.sort_unstable();
+        println!(
+            "{{\"strategy\": \"{name}\", \"rate\": {rate}, \"messages\": {}, \"p50_us\": {:.1}, \"p99_us\": {:.1}, \"max_us\": {:.1}}}",
+            late_ns.len(),
+            percentile(&late_ns, 0.5),
+            percentile(&late_ns, 0.99),
+            percentile(&late_ns, 1.0)
+        );
+    }
+    Ok(())
+}
