@@ -1,10 +1,10 @@
 //! Farthest point sampling.
 //!
 //! [`FpsSampler`] gives exactly the samples of the textbook O(N·K) algorithm ([`fps_exact`]),
-//! at a fraction of the cost: points are binned into grid buckets, the buckets are arranged in a
-//! k-d tree, and every node keeps the largest "distance to the nearest sample so far" below it.
-//! A new sample only visits nodes whose bounds are closer to it than that largest distance, since
-//! no other point can get nearer. Late samples touch only a few buckets around themselves.
+//! at a fraction of the cost: points are binned into grid buckets, and every bucket keeps the
+//! largest "distance to the nearest sample so far" among its points. A new sample only updates
+//! the buckets whose bounds are closer to it than that largest distance, since no other point
+//! can get nearer. Late samples touch only the few buckets around themselves.
 //!
 //! Both start from point 0 and break ties toward the lowest index, with the same f32 arithmetic,
 //! so their outputs are identical (the tests check this).
@@ -53,10 +53,16 @@ pub fn coverage_radius(points: &[[f32; 3]], samples: &[[f32; 3]]) -> f32 {
     worst.sqrt()
 }
 
-/// Folds sample `s` into a leaf's nearest distances; returns the leaf's largest one and its
+/// Folds sample `s` into a bucket's nearest distances; returns the bucket's largest one and its
 /// first position. Buckets hold points in ascending original index, so "first" is the lowest.
 #[inline(always)]
-fn leaf_update(xs: &[f32], ys: &[f32], zs: &[f32], mind: &mut [f32], s: [f32; 3]) -> (f32, usize) {
+fn bucket_update(
+    xs: &[f32],
+    ys: &[f32],
+    zs: &[f32],
+    mind: &mut [f32],
+    s: [f32; 3],
+) -> (f32, usize) {
     for (((x, y), z), m) in xs.iter().zip(ys).zip(zs).zip(mind.iter_mut()) {
         let d = d2([*x, *y, *z], s);
         if d < *m {
@@ -70,60 +76,31 @@ fn leaf_update(xs: &[f32], ys: &[f32], zs: &[f32], mind: &mut [f32], s: [f32; 3]
     (f32::from_bits(best), i)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn leaf_update_avx2(
-    xs: &[f32],
-    ys: &[f32],
-    zs: &[f32],
-    mind: &mut [f32],
-    s: [f32; 3],
-) -> (f32, usize) {
-    leaf_update(xs, ys, zs, mind, s)
-}
-
-#[derive(Debug, Clone, Copy)]
-struct Node {
-    lo: [f32; 3],
-    hi: [f32; 3],
-    start: u32,
-    end: u32,
-    /// Children; `left == u32::MAX` marks a leaf (one bucket).
-    left: u32,
-    right: u32,
-    max_d: f32,
-    /// Position (in the bucket-sorted arrays) of the point holding `max_d`.
-    arg: u32,
-}
-
-#[derive(Debug, Clone, Copy)]
-struct Bucket {
-    start: u32,
-    end: u32,
-    center: [f32; 3],
-}
-
 /// Reusable exact FPS with spatial pruning.
 #[derive(Debug, Default)]
 pub struct FpsSampler {
-    /// Points in tree order, one array per axis so the leaf loop vectorizes.
+    /// Points grouped by bucket, one array per axis so the bucket loop vectorizes.
     xs: Vec<f32>,
     ys: Vec<f32>,
     zs: Vec<f32>,
     orig: Vec<u32>,
     mind: Vec<f32>,
-    nodes: Vec<Node>,
-    buckets: Vec<Bucket>,
+    /// Per bucket: bounds, point range, largest nearest-sample distance and where it is.
+    lo: [Vec<f32>; 3],
+    hi: [Vec<f32>; 3],
+    start: Vec<u32>,
+    end: Vec<u32>,
+    best: Vec<f32>,
+    arg: Vec<u32>,
+    gap2: Vec<f32>,
     keys: Vec<u32>,
     counts: Vec<u32>,
-    sorted_pos: Vec<[f32; 3]>,
-    sorted_orig: Vec<u32>,
     radius2: f32,
-    avx2: bool,
 }
 
-/// Bucket edge relative to the mean spacing between points; keeps buckets at a few dozen points.
-const BUCKET_CELLS: f32 = 6.0;
+/// Bucket edge in units of the point spacing. Buckets are scanned linearly for every sample,
+/// so fewer, larger buckets win until the point updates inside them dominate (measured).
+const BUCKET_CELLS: f32 = 16.0;
 const MAX_GRID_CELLS: f32 = (1 << 18) as f32;
 
 impl FpsSampler {
@@ -141,25 +118,78 @@ impl FpsSampler {
         if k == 0 {
             return;
         }
-        #[cfg(target_arch = "x86_64")]
-        {
-            self.avx2 = std::arch::is_x86_feature_detected!("avx2");
-        }
         self.build(points, spacing_m);
-        let root = self.nodes.len() - 1;
-        let mut cur = self.orig.iter().position(|&o| o == 0).unwrap_or(0);
-        for _ in 0..k {
-            out.push(self.orig[cur]);
-            let s = [self.xs[cur], self.ys[cur], self.zs[cur]];
-            self.update(root, s);
-            cur = self.nodes[root].arg as usize;
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, the only feature `run_avx2` is compiled for.
+            unsafe { self.run_avx2(k, out) };
+            return;
         }
-        self.radius2 = self.nodes[root].max_d;
+        self.run(k, out);
     }
 
     /// Coverage of the last `sample` call: the largest distance from a point to its nearest sample.
     pub fn coverage_radius(&self) -> f32 {
         self.radius2.sqrt()
+    }
+
+    /// The same code compiled for AVX2 (no FMA, so results are bit-identical).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn run_avx2(&mut self, k: usize, out: &mut Vec<u32>) {
+        self.run(k, out);
+    }
+
+    #[inline(always)]
+    fn run(&mut self, k: usize, out: &mut Vec<u32>) {
+        let mut cur = self.orig.iter().position(|&o| o == 0).unwrap_or(0);
+        for _ in 0..k {
+            out.push(self.orig[cur]);
+            let s = [self.xs[cur], self.ys[cur], self.zs[cur]];
+            // Squared distance from s to each bucket's bounds (a vectorized pass).
+            let bounds = self.lo[0]
+                .iter()
+                .zip(&self.hi[0])
+                .zip(self.lo[1].iter().zip(&self.hi[1]));
+            let bounds = bounds.zip(self.lo[2].iter().zip(&self.hi[2]));
+            for ((((lx, hx), (ly, hy)), (lz, hz)), g) in bounds.zip(self.gap2.iter_mut()) {
+                let gap = |lo: f32, hi: f32, v: f32| (lo - v).max(v - hi).max(0.0);
+                let (gx, gy, gz) = (
+                    gap(*lx, *hx, s[0]),
+                    gap(*ly, *hy, s[1]),
+                    gap(*lz, *hz, s[2]),
+                );
+                *g = gx * gx + gy * gy + gz * gz;
+            }
+            for j in 0..self.best.len() {
+                // Every point of the bucket is at least gap away from s (f32 subtraction and
+                // squaring are monotonic), so if that is no less than the bucket's largest
+                // distance, none of its points would get nearer: skip it.
+                if self.gap2[j] >= self.best[j] {
+                    continue;
+                }
+                let r = self.start[j] as usize..self.end[j] as usize;
+                let (b, i) = bucket_update(
+                    &self.xs[r.clone()],
+                    &self.ys[r.clone()],
+                    &self.zs[r.clone()],
+                    &mut self.mind[r.clone()],
+                    s,
+                );
+                self.best[j] = b;
+                self.arg[j] = (r.start + i) as u32;
+            }
+            // The next sample: the largest distance overall, the lowest original index on ties.
+            let top = self.best.iter().map(|b| b.to_bits()).max().unwrap_or(0);
+            let mut pick = u32::MAX;
+            for (b, &a) in self.best.iter().zip(&self.arg) {
+                if b.to_bits() == top && self.orig[a as usize] < pick {
+                    pick = self.orig[a as usize];
+                    cur = a as usize;
+                }
+            }
+            self.radius2 = f32::from_bits(top);
+        }
     }
 
     fn build(&mut self, points: &[[f32; 3]], spacing_m: f32) {
@@ -178,7 +208,7 @@ impl FpsSampler {
         }
         let dims = ext.map(|e| (e / cell) as u32 + 1);
         let inv = 1.0 / cell;
-        // Counting sort of the points by bucket cell.
+        // Counting sort of the points by bucket cell (stable: ascending index inside a bucket).
         self.keys.clear();
         self.keys.extend(points.iter().map(|p| {
             let c = |a: usize| (((p[a] - lo[a]) * inv) as u32).min(dims[a] - 1);
@@ -186,159 +216,55 @@ impl FpsSampler {
         }));
         self.counts.clear();
         self.counts
-            .resize((dims[0] * dims[1] * dims[2]) as usize + 1, 0);
+            .resize((dims[0] * dims[1] * dims[2]) as usize, 0);
         for &k in &self.keys {
-            self.counts[k as usize + 1] += 1;
+            self.counts[k as usize] += 1;
         }
-        self.buckets.clear();
+        self.start.clear();
+        self.end.clear();
         let mut acc = 0u32;
-        for (key, c) in self.counts.iter_mut().enumerate().skip(1) {
-            if *c > 0 {
-                let k = key as u32 - 1;
-                let (x, y, z) = (
-                    k % dims[0],
-                    (k / dims[0]) % dims[1],
-                    k / (dims[0] * dims[1]),
-                );
-                self.buckets.push(Bucket {
-                    start: acc,
-                    end: acc + *c,
-                    center: [x as f32, y as f32, z as f32],
-                });
-            }
+        for c in self.counts.iter_mut() {
             let n = *c;
-            *c = acc; // now: first slot of the cell
+            if n > 0 {
+                self.start.push(acc);
+                self.end.push(acc + n);
+            }
+            *c = acc; // now: the cell's next free slot
             acc += n;
         }
-        self.sorted_pos.resize(points.len(), [0.0; 3]);
-        self.sorted_orig.resize(points.len(), 0);
-        for (i, (&k, p)) in self.keys.iter().zip(points).enumerate() {
-            let slot = &mut self.counts[k as usize + 1];
-            self.sorted_pos[*slot as usize] = *p;
-            self.sorted_orig[*slot as usize] = i as u32;
-            *slot += 1;
-        }
-        // Arrange buckets as a k-d tree, then lay points out in tree order so every node is a range.
-        self.nodes.clear();
-        let mut buckets = std::mem::take(&mut self.buckets);
+        let n = points.len();
         for v in [&mut self.xs, &mut self.ys, &mut self.zs] {
             v.clear();
+            v.resize(n, 0.0);
         }
         self.orig.clear();
-        self.build_node(&mut buckets);
-        self.buckets = buckets;
+        self.orig.resize(n, 0);
+        for (i, (&k, p)) in self.keys.iter().zip(points).enumerate() {
+            let slot = &mut self.counts[k as usize];
+            let j = *slot as usize;
+            *slot += 1;
+            (self.xs[j], self.ys[j], self.zs[j]) = (p[0], p[1], p[2]);
+            self.orig[j] = i as u32;
+        }
+        let nb = self.start.len();
+        for a in 0..3 {
+            let coord = [&self.xs, &self.ys, &self.zs][a];
+            self.lo[a].clear();
+            self.hi[a].clear();
+            for (&s, &e) in self.start.iter().zip(&self.end) {
+                let r = &coord[s as usize..e as usize];
+                self.lo[a].push(r.iter().copied().fold(f32::INFINITY, f32::min));
+                self.hi[a].push(r.iter().copied().fold(f32::NEG_INFINITY, f32::max));
+            }
+        }
+        self.best.clear();
+        self.best.resize(nb, f32::INFINITY);
+        self.arg.clear();
+        self.arg.extend(self.start.iter().copied());
+        self.gap2.clear();
+        self.gap2.resize(nb, 0.0);
         self.mind.clear();
-        self.mind.resize(points.len(), f32::INFINITY);
-    }
-
-    /// Builds the subtree over `buckets` (post-order, so the root is pushed last); returns its index.
-    fn build_node(&mut self, buckets: &mut [Bucket]) -> u32 {
-        if let [b] = buckets {
-            let start = self.xs.len() as u32;
-            let (s, e) = (b.start as usize, b.end as usize);
-            for p in &self.sorted_pos[s..e] {
-                self.xs.push(p[0]);
-                self.ys.push(p[1]);
-                self.zs.push(p[2]);
-            }
-            self.orig.extend_from_slice(&self.sorted_orig[s..e]);
-            let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-            for p in &self.sorted_pos[s..e] {
-                for a in 0..3 {
-                    lo[a] = lo[a].min(p[a]);
-                    hi[a] = hi[a].max(p[a]);
-                }
-            }
-            self.nodes.push(Node {
-                lo,
-                hi,
-                start,
-                end: self.xs.len() as u32,
-                left: u32::MAX,
-                right: u32::MAX,
-                max_d: f32::INFINITY,
-                arg: start,
-            });
-            return self.nodes.len() as u32 - 1;
-        }
-        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for b in buckets.iter() {
-            for a in 0..3 {
-                lo[a] = lo[a].min(b.center[a]);
-                hi[a] = hi[a].max(b.center[a]);
-            }
-        }
-        let axis = (0..3)
-            .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
-            .unwrap_or(0);
-        let mid = buckets.len() / 2;
-        // Ties resolved by the bucket's grid order, which keeps the build deterministic.
-        buckets.select_nth_unstable_by(mid, |x, y| {
-            x.center[axis]
-                .total_cmp(&y.center[axis])
-                .then(x.start.cmp(&y.start))
-        });
-        let (l, r) = buckets.split_at_mut(mid);
-        let left = self.build_node(l);
-        let right = self.build_node(r);
-        let (ln, rn) = (self.nodes[left as usize], self.nodes[right as usize]);
-        self.nodes.push(Node {
-            lo: [0, 1, 2].map(|a| ln.lo[a].min(rn.lo[a])),
-            hi: [0, 1, 2].map(|a| ln.hi[a].max(rn.hi[a])),
-            start: ln.start,
-            end: rn.end,
-            left,
-            right,
-            max_d: f32::INFINITY,
-            arg: ln.arg,
-        });
-        self.nodes.len() as u32 - 1
-    }
-
-    /// Folds the new sample `s` into every point it may be nearest to, under `node`.
-    fn update(&mut self, node: usize, s: [f32; 3]) {
-        let n = self.nodes[node];
-        let gap = |a: usize| (n.lo[a] - s[a]).max(s[a] - n.hi[a]).max(0.0);
-        let (gx, gy, gz) = (gap(0), gap(1), gap(2));
-        // Every point inside is at least this far from s, so none would get nearer: skip.
-        if gx * gx + gy * gy + gz * gz >= n.max_d {
-            return;
-        }
-        if n.left == u32::MAX {
-            let r = n.start as usize..n.end as usize;
-            let (xs, ys, zs) = (
-                &self.xs[r.clone()],
-                &self.ys[r.clone()],
-                &self.zs[r.clone()],
-            );
-            let mind = &mut self.mind[r];
-            #[cfg(target_arch = "x86_64")]
-            let (best, i) = if self.avx2 {
-                // SAFETY: AVX2 was detected at run time.
-                unsafe { leaf_update_avx2(xs, ys, zs, mind, s) }
-            } else {
-                leaf_update(xs, ys, zs, mind, s)
-            };
-            #[cfg(not(target_arch = "x86_64"))]
-            let (best, i) = leaf_update(xs, ys, zs, mind, s);
-            let node = &mut self.nodes[node];
-            node.max_d = best;
-            node.arg = n.start + i as u32;
-            return;
-        }
-        self.update(n.left as usize, s);
-        self.update(n.right as usize, s);
-        let (l, r) = (self.nodes[n.left as usize], self.nodes[n.right as usize]);
-        let take_right = r.max_d > l.max_d
-            || (r.max_d == l.max_d && self.orig[r.arg as usize] < self.orig[l.arg as usize]);
-        let (max_d, arg) = if take_right {
-            (r.max_d, r.arg)
-        } else {
-            (l.max_d, l.arg)
-        };
-        let node = &mut self.nodes[node];
-        node.max_d = max_d;
-        node.arg = arg;
+        self.mind.resize(n, f32::INFINITY);
     }
 }
 

@@ -63,7 +63,8 @@ struct Grid {
     hi: [f32; 3],
     inv_voxel: f32,
     dims: [u32; 3],
-    dims_i32: [i32; 3],
+    /// `dims - 1` as f32, for clamping cell coordinates before conversion.
+    dims_max_f32: [f32; 3],
     min_depth: f32,
     max_depth: f32,
 }
@@ -126,7 +127,7 @@ impl FusionPipeline {
             hi: c.workspace_max_m.map(|v| v as f32),
             inv_voxel: (1.0 / c.voxel_size_m) as f32,
             dims,
-            dims_i32: dims.map(|d| d as i32),
+            dims_max_f32: dims.map(|d| (d - 1) as f32),
             min_depth: c.min_depth_m as f32,
             max_depth: c.max_depth_m as f32,
         };
@@ -279,11 +280,17 @@ impl FusionPipeline {
                 for a in 0..3 {
                     keep &= p[a] >= grid.lo[a] && p[a] < grid.hi[a];
                 }
-                // i32 conversion and clamp vectorize (unsigned ones do not); only kept pixels'
-                // keys are used, and those lie inside the grid.
+                // Only kept pixels' keys are used, and those lie inside the grid; the clamp just
+                // keeps the others' conversion defined. A plain `as` conversion would check each
+                // lane for NaN and overflow and stop the loop from vectorizing.
                 let cell = |a: usize| {
-                    (((p[a] - grid.lo[a]) * grid.inv_voxel) as i32).clamp(0, grid.dims_i32[a] - 1)
-                        as u32
+                    let c = ((p[a] - grid.lo[a]) * grid.inv_voxel)
+                        .max(0.0)
+                        .min(grid.dims_max_f32[a]);
+                    // SAFETY: `c` is finite and within [0, dims - 1] (max() maps NaN to 0), so it
+                    // fits an i32.
+                    let c = unsafe { c.to_int_unchecked::<i32>() } as u32;
+                    c.min(grid.dims[a] - 1)
                 };
                 let key =
                     cell(0)
@@ -303,8 +310,8 @@ impl FusionPipeline {
                 .zip(&self.row_y)
                 .zip(&self.row_z)
                 .zip(self.row_cache.iter_mut())
-                .enumerate();
-            for (u, ((((&key, &x), &y), &z), up)) in pass2 {
+                .zip(crow.chunks_exact(cbpp));
+            for (((((&key, &x), &y), &z), up), c) in pass2 {
                 if key == NO_VOXEL {
                     continue;
                 }
@@ -322,12 +329,8 @@ impl FusionPipeline {
                     run = Run::start(key, idx);
                 }
                 *up = (key, run.idx);
-                let o = u * cbpp;
-                let rgb = match crow.get(o..o + 3) {
-                    Some(c) => [c[ri], c[1], c[bi]],
-                    None => [0, 0, 0],
-                };
-                run.add(p, rgb);
+                let ch = |i: usize| c.get(i).copied().unwrap_or(0);
+                run.add(p, [ch(ri), ch(1), ch(bi)]);
             }
             run.flush(&mut self.voxels);
         }
