@@ -3,12 +3,17 @@
 //! code: time and state are inputs, failures are typed values.
 
 pub mod collision;
+pub mod controller;
 pub mod ik;
 pub mod model;
 pub mod panda;
 pub mod safety;
 
 pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
+pub use controller::{
+    ArmTick, ControllerConfig, ControllerCore, ControllerError, IkMode, InputError, LogLimiter,
+    Reason, Tick, TrajectoryPoint,
+};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
 pub use safety::{Command, SafetyConfig, SafetyError, SafetyLimits, SafetyState};

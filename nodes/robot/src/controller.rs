@@ -1,0 +1,496 @@
+//! The position controller's core, without DDS: joint states, target poses (already in the base
+//! frame) and gripper targets go in with their stamps; `tick(now)` returns the next arm
+//! trajectory point, a hold, or nothing, each with a typed reason. The node adapter subscribes,
+//! converts, calls this, and publishes `trajectory_msgs/JointTrajectory`.
+
+use crate::collision::{CollisionConfig, CollisionModel};
+use crate::ik::{IkConfig, IkError, IkSolver};
+use crate::model::UrdfModel;
+use crate::panda::{JointDynLimits, BASE_LINK, DOF, TCP_LINK};
+use crate::safety::{SafetyConfig, SafetyError, SafetyLimits, SafetyState};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use thiserror::Error;
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
+pub enum IkMode {
+    /// Full IK to the target every tick, then the safety filter.
+    Full,
+    /// One damped-least-squares step per tick (PartManip's controller).
+    DlsStep { lambda: f64 },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerConfig {
+    /// Path of the robot URDF (default: the repository's Panda).
+    pub urdf_path: PathBuf,
+    /// Acceleration and jerk limits (default: `limits.toml` beside the repository's URDF).
+    pub limits_path: PathBuf,
+    /// `panda_` or `fr3_`: joint names are `{prefix}joint1..7`, `{prefix}finger_joint1/2`.
+    pub joint_prefix: String,
+    pub rate_hz: f64,
+    /// A target older than this is stale: hold the current position, once.
+    pub command_timeout_s: f64,
+    /// Joint states older than this: command nothing.
+    pub joint_state_timeout_s: f64,
+    /// `time_from_start` of each published point.
+    pub time_from_start_s: f64,
+    pub position_margin_rad: f64,
+    pub max_step_rad: f64,
+    pub ik_mode: IkMode,
+    pub ik: IkConfig,
+    /// Reject IK solutions that collide (self or `collision.boxes`).
+    pub reject_colliding: bool,
+    pub collision: CollisionConfig,
+    /// Widest gripper opening (both fingers together).
+    pub max_gripper_width_m: f64,
+    pub start_enabled: bool,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self {
+            urdf_path: crate::panda::urdf_path(),
+            limits_path: crate::panda::limits_path(),
+            joint_prefix: "panda_".into(),
+            rate_hz: 100.0,
+            command_timeout_s: 0.2,
+            joint_state_timeout_s: 0.25,
+            time_from_start_s: 0.02,
+            position_margin_rad: 0.02,
+            max_step_rad: 0.05,
+            ik_mode: IkMode::Full,
+            ik: IkConfig::default(),
+            reject_colliding: true,
+            collision: CollisionConfig::default(),
+            max_gripper_width_m: 0.08,
+            start_enabled: true,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ControllerError {
+    #[error("controller config: {0}")]
+    Config(String),
+}
+
+/// Why an input was refused (the previous value stays in use).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InputError {
+    #[error("{what} contains NaN or infinity")]
+    NonFinite { what: &'static str },
+    #[error("target frame `{frame}` is not `{base}`: transform it first (unknown frame)")]
+    UnknownFrame { frame: String, base: String },
+    #[error("target orientation quaternion has norm {norm}, not 1")]
+    BadQuaternion { norm: f64 },
+    #[error("joint_states lacks joints {0:?}")]
+    MissingJoints(Vec<String>),
+    #[error("joint_states has {names} names but {positions} positions")]
+    Mismatched { names: usize, positions: usize },
+    #[error("gripper width {0} m is outside 0 ..= max_gripper_width_m")]
+    GripperRange(f64),
+}
+
+/// Why a tick held or commanded nothing.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Reason {
+    #[error("commanding is disabled")]
+    Disabled,
+    #[error("no joint_states received yet")]
+    NoJointState,
+    #[error("joint_states are stale ({age_s:.3} s old)")]
+    StaleJointState { age_s: f64 },
+    #[error("joint_states lack joints {0:?}")]
+    MissingJoints(Vec<String>),
+    #[error("no target received yet")]
+    NoTarget,
+    #[error("target is {age_s:.3} s old (command_timeout_s): holding position")]
+    TargetTimeout { age_s: f64 },
+    #[error("target stale, already holding")]
+    AlreadyHeld,
+    #[error("IK failed, keeping the last safe command: {0}")]
+    Ik(IkError),
+    #[error("safety filter refused, keeping the last safe command: {0}")]
+    Safety(SafetyError),
+}
+
+/// One `trajectory_msgs/JointTrajectoryPoint` for the arm.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrajectoryPoint {
+    pub positions: [f64; DOF],
+    pub velocities: [f64; DOF],
+    pub time_from_start_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArmTick {
+    Command(TrajectoryPoint),
+    Hold(TrajectoryPoint, Reason),
+    Nothing(Reason),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tick {
+    pub arm: ArmTick,
+    /// Finger position (each finger, m) when a new gripper target is to be sent.
+    pub gripper_finger_m: Option<f64>,
+}
+
+#[derive(Debug, Clone)]
+struct Target {
+    stamp_s: f64,
+    pose: Isometry3<f64>,
+}
+
+pub struct ControllerCore {
+    cfg: ControllerConfig,
+    solver: IkSolver<DOF>,
+    safety: SafetyLimits,
+    collision: Option<CollisionModel>,
+    arm_joints: [String; DOF],
+    dt: f64,
+    enabled: bool,
+    joints: Result<(f64, [f64; DOF]), Vec<String>>,
+    have_joints: bool,
+    target: Option<Target>,
+    held_stale: bool,
+    /// The last command that passed the safety filter (the filter's state).
+    last: Option<SafetyState>,
+    gripper_pending: Option<f64>,
+    ik_calls: u64,
+}
+
+fn cfg_err(m: impl std::fmt::Display) -> ControllerError {
+    ControllerError::Config(m.to_string())
+}
+
+impl ControllerCore {
+    pub fn new(cfg: ControllerConfig) -> Result<Self, ControllerError> {
+        let pos = |v: f64, n: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(cfg_err(format!("{n} must be finite and > 0, got {v}")))
+            }
+        };
+        pos(cfg.rate_hz, "rate_hz")?;
+        pos(cfg.command_timeout_s, "command_timeout_s")?;
+        pos(cfg.joint_state_timeout_s, "joint_state_timeout_s")?;
+        pos(cfg.time_from_start_s, "time_from_start_s")?;
+        pos(cfg.max_gripper_width_m, "max_gripper_width_m")?;
+        if let IkMode::DlsStep { lambda } = cfg.ik_mode {
+            pos(lambda, "ik_mode.lambda")?;
+        }
+        if cfg.joint_prefix.is_empty() || cfg.joint_prefix.contains(char::is_whitespace) {
+            return Err(cfg_err(
+                "joint_prefix must be a non-empty name such as `panda_`",
+            ));
+        }
+        let model = UrdfModel::from_file(&cfg.urdf_path, &[]).map_err(cfg_err)?;
+        let chain = model.chain(BASE_LINK, TCP_LINK).map_err(cfg_err)?;
+        let dynl = JointDynLimits::from_file(&cfg.limits_path).map_err(cfg_err)?;
+        if dynl.joint_names != chain.joint_names() {
+            return Err(cfg_err(format!(
+                "{} lists joints {:?}, the URDF chain has {:?}",
+                cfg.limits_path.display(),
+                dynl.joint_names,
+                chain.joint_names()
+            )));
+        }
+        let safety = SafetyLimits::new(SafetyConfig {
+            lower_rad: chain.joints.iter().map(|j| j.limits.lower).collect(),
+            upper_rad: chain.joints.iter().map(|j| j.limits.upper).collect(),
+            position_margin_rad: cfg.position_margin_rad,
+            max_vel_rad_s: chain.joints.iter().map(|j| j.limits.velocity).collect(),
+            max_acc_rad_s2: dynl.max_acc_rad_s2.clone(),
+            max_jerk_rad_s3: dynl.max_jerk_rad_s3.clone(),
+            max_step_rad: cfg.max_step_rad,
+        })
+        .map_err(cfg_err)?;
+        let mut ik_cfg = cfg.ik.clone();
+        // IK answers must pass the filter's position limits.
+        ik_cfg.limit_margin_rad = ik_cfg.limit_margin_rad.max(cfg.position_margin_rad);
+        let solver =
+            IkSolver::new(chain.to_arm::<DOF>().map_err(cfg_err)?, ik_cfg).map_err(cfg_err)?;
+        let collision = if cfg.reject_colliding {
+            Some(
+                CollisionModel::new(&model, &chain, &cfg.collision, &crate::panda::READY)
+                    .map_err(cfg_err)?,
+            )
+        } else {
+            None
+        };
+        let p = &cfg.joint_prefix;
+        let arm_joints = std::array::from_fn(|i| format!("{p}joint{}", i + 1));
+        Ok(Self {
+            dt: 1.0 / cfg.rate_hz,
+            enabled: cfg.start_enabled,
+            solver,
+            safety,
+            collision,
+            arm_joints,
+            joints: Err(Vec::new()),
+            have_joints: false,
+            target: None,
+            held_stale: false,
+            last: None,
+            gripper_pending: None,
+            ik_calls: 0,
+            cfg,
+        })
+    }
+
+    /// Arm joint names in command order (`{prefix}joint1..7`).
+    pub fn joint_names(&self) -> &[String; DOF] {
+        &self.arm_joints
+    }
+
+    /// Finger joint names (`{prefix}finger_joint1/2`).
+    pub fn finger_joint_names(&self) -> [String; 2] {
+        let p = &self.cfg.joint_prefix;
+        [format!("{p}finger_joint1"), format!("{p}finger_joint2")]
+    }
+
+    pub fn config(&self) -> &ControllerConfig {
+        &self.cfg
+    }
+
+    pub fn enabled(&self) -> bool {
+        self.enabled
+    }
+
+    /// The enable/disable service. Re-enabling starts again from the measured position.
+    pub fn set_enabled(&mut self, on: bool) {
+        if on && !self.enabled {
+            self.last = None;
+            self.held_stale = false;
+        }
+        self.enabled = on;
+    }
+
+    /// A `sensor_msgs/JointState`: names and positions (other joints, such as the fingers, are
+    /// ignored). Missing arm joints make the controller command nothing until a full one comes.
+    pub fn on_joint_state(
+        &mut self,
+        stamp_s: f64,
+        names: &[String],
+        positions: &[f64],
+    ) -> Result<(), InputError> {
+        if names.len() != positions.len() {
+            return Err(InputError::Mismatched {
+                names: names.len(),
+                positions: positions.len(),
+            });
+        }
+        if !stamp_s.is_finite() {
+            return Err(InputError::NonFinite {
+                what: "joint_states stamp",
+            });
+        }
+        let mut q = [0.0; DOF];
+        let mut missing = Vec::new();
+        for (i, want) in self.arm_joints.iter().enumerate() {
+            match names.iter().position(|n| n == want) {
+                Some(k) if positions[k].is_finite() => q[i] = positions[k],
+                Some(_) => {
+                    return Err(InputError::NonFinite {
+                        what: "joint_states position",
+                    })
+                }
+                None => missing.push(want.clone()),
+            }
+        }
+        self.have_joints = true;
+        if missing.is_empty() {
+            self.joints = Ok((stamp_s, q));
+            Ok(())
+        } else {
+            self.joints = Err(missing.clone());
+            Err(InputError::MissingJoints(missing))
+        }
+    }
+
+    /// A target TCP pose (`geometry_msgs/PoseStamped`) already expressed in `frame`; only the
+    /// base frame is accepted (the adapter transforms others with TF first).
+    pub fn on_target(
+        &mut self,
+        stamp_s: f64,
+        frame: &str,
+        position: [f64; 3],
+        quat_xyzw: [f64; 4],
+    ) -> Result<(), InputError> {
+        if !(stamp_s.is_finite()
+            && position.iter().all(|v| v.is_finite())
+            && quat_xyzw.iter().all(|v| v.is_finite()))
+        {
+            return Err(InputError::NonFinite {
+                what: "target pose",
+            });
+        }
+        if frame != BASE_LINK {
+            return Err(InputError::UnknownFrame {
+                frame: frame.to_string(),
+                base: BASE_LINK.to_string(),
+            });
+        }
+        let [x, y, z, w] = quat_xyzw;
+        let norm = (x * x + y * y + z * z + w * w).sqrt();
+        if (norm - 1.0).abs() > 1e-3 {
+            return Err(InputError::BadQuaternion { norm });
+        }
+        let rot = UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
+        self.target = Some(Target {
+            stamp_s,
+            pose: Isometry3::from_parts(Translation3::from(position), rot),
+        });
+        self.held_stale = false;
+        Ok(())
+    }
+
+    /// Gripper opening (both fingers together, m); sent once on the next tick.
+    pub fn on_gripper(&mut self, width_m: f64) -> Result<(), InputError> {
+        if !width_m.is_finite() {
+            return Err(InputError::NonFinite {
+                what: "gripper width",
+            });
+        }
+        if !(0.0..=self.cfg.max_gripper_width_m).contains(&width_m) {
+            return Err(InputError::GripperRange(width_m));
+        }
+        self.gripper_pending = Some(width_m / 2.0);
+        Ok(())
+    }
+
+    fn point(&self, positions: [f64; DOF], velocities: [f64; DOF]) -> TrajectoryPoint {
+        TrajectoryPoint {
+            positions,
+            velocities,
+            time_from_start_s: self.cfg.time_from_start_s,
+        }
+    }
+
+    fn keep_last(&self, reason: Reason) -> ArmTick {
+        match &self.last {
+            Some(s) => {
+                let q = std::array::from_fn(|i| s.q[i]);
+                ArmTick::Hold(self.point(q, [0.0; DOF]), reason)
+            }
+            None => ArmTick::Nothing(reason),
+        }
+    }
+
+    /// One control period at time `now_s` (same clock as the stamps).
+    pub fn tick(&mut self, now_s: f64) -> Tick {
+        let arm = self.arm_tick(now_s);
+        let gripper_finger_m = if self.enabled {
+            self.gripper_pending.take()
+        } else {
+            None
+        };
+        Tick {
+            arm,
+            gripper_finger_m,
+        }
+    }
+
+    fn arm_tick(&mut self, now_s: f64) -> ArmTick {
+        if !self.enabled {
+            return ArmTick::Nothing(Reason::Disabled);
+        }
+        let (stamp, measured) = match &self.joints {
+            Ok(j) => *j,
+            Err(_) if !self.have_joints => return ArmTick::Nothing(Reason::NoJointState),
+            Err(missing) => return ArmTick::Nothing(Reason::MissingJoints(missing.clone())),
+        };
+        let age_s = now_s - stamp;
+        if !(age_s <= self.cfg.joint_state_timeout_s) {
+            // Commanding from an old state could jump; the filter restarts from a fresh one.
+            self.last = None;
+            return ArmTick::Nothing(Reason::StaleJointState { age_s });
+        }
+        let Some(target) = self.target.clone() else {
+            return ArmTick::Nothing(Reason::NoTarget);
+        };
+        let t_age = now_s - target.stamp_s;
+        if !(t_age <= self.cfg.command_timeout_s) {
+            if self.held_stale {
+                return ArmTick::Nothing(Reason::AlreadyHeld);
+            }
+            self.held_stale = true;
+            self.last = Some(SafetyState::at_rest(&measured));
+            return ArmTick::Hold(
+                self.point(measured, [0.0; DOF]),
+                Reason::TargetTimeout { age_s: t_age },
+            );
+        }
+        let state = match &self.last {
+            Some(s) => s.clone(),
+            None => {
+                let mut q = measured;
+                self.safety.clamp_position(&mut q);
+                SafetyState::at_rest(&q)
+            }
+        };
+        let from: [f64; DOF] = std::array::from_fn(|i| state.q[i]);
+        let goal = match self.cfg.ik_mode {
+            IkMode::Full => {
+                self.ik_calls += 1;
+                let accept = |q: &[f64; DOF]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
+                self.solver
+                    .solve_checked(&target.pose, &from, self.ik_calls, &accept)
+                    .map(|s| s.q)
+            }
+            IkMode::DlsStep { lambda } => self
+                .solver
+                .dls_step(&target.pose, &measured, lambda)
+                .and_then(|q| match &self.collision {
+                    Some(c) if !c.is_free(&q) => Err(IkError::Collision),
+                    _ => Ok(q),
+                }),
+        };
+        let goal = match goal {
+            Ok(q) => q,
+            Err(e) => return self.keep_last(Reason::Ik(e)),
+        };
+        match self.safety.filter(&state, &goal, self.dt) {
+            Ok(cmd) => {
+                let q = std::array::from_fn(|i| cmd.q[i]);
+                let v = std::array::from_fn(|i| cmd.qd[i]);
+                self.last = Some(cmd.state());
+                ArmTick::Command(self.point(q, v))
+            }
+            Err(e) => self.keep_last(Reason::Safety(e)),
+        }
+    }
+}
+
+/// Rate limiter for repeated log lines: at most one per `interval_s` per key.
+#[derive(Debug, Clone, Default)]
+pub struct LogLimiter {
+    interval_s: f64,
+    last: std::collections::HashMap<String, f64>,
+}
+
+impl LogLimiter {
+    pub fn new(interval_s: f64) -> Self {
+        Self {
+            interval_s,
+            last: Default::default(),
+        }
+    }
+
+    /// True when a line with `key` may be logged at `now_s`.
+    pub fn allow(&mut self, key: &str, now_s: f64) -> bool {
+        match self.last.get(key) {
+            Some(t) if now_s - t < self.interval_s => false,
+            _ => {
+                self.last.insert(key.to_string(), now_s);
+                true
+            }
+        }
+    }
+}

@@ -1,0 +1,270 @@
+//! The controller core's user-facing behaviour: tracking, watchdogs, bad input, enable/disable.
+use twinloop_robot::panda::{self, DOF, READY};
+use twinloop_robot::{
+    ArmTick, ControllerConfig, ControllerCore, IkError, IkMode, InputError, Reason,
+};
+
+fn names(prefix: &str) -> Vec<String> {
+    let mut v: Vec<String> = (1..=7).map(|i| format!("{prefix}joint{i}")).collect();
+    v.push(format!("{prefix}finger_joint1"));
+    v
+}
+
+fn js(c: &mut ControllerCore, t: f64, q: &[f64; DOF]) {
+    let mut p = q.to_vec();
+    p.push(0.02);
+    c.on_joint_state(t, &names("panda_"), &p).unwrap();
+}
+
+fn target_of(q: &[f64; DOF]) -> ([f64; 3], [f64; 4]) {
+    let s = panda::default_solver().unwrap();
+    let t = s.arm().fk(q);
+    let r = t.rotation.coords;
+    (
+        [t.translation.x, t.translation.y, t.translation.z],
+        [r.x, r.y, r.z, r.w],
+    )
+}
+
+fn core() -> ControllerCore {
+    ControllerCore::new(ControllerConfig::default()).unwrap()
+}
+
+#[test]
+fn tracks_a_target_within_limits() {
+    for mode in [IkMode::Full, IkMode::DlsStep { lambda: 0.05 }] {
+        let mut c = ControllerCore::new(ControllerConfig {
+            ik_mode: mode,
+            ..Default::default()
+        })
+        .unwrap();
+        let goal_q = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5];
+        let (p, r) = target_of(&goal_q);
+        let mut q = READY;
+        let vmax = [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61];
+        let mut last = q;
+        for k in 0..300 {
+            let now = k as f64 * 0.01;
+            js(&mut c, now, &q);
+            c.on_target(now, "panda_link0", p, r).unwrap();
+            match c.tick(now).arm {
+                ArmTick::Command(pt) => {
+                    for i in 0..DOF {
+                        let v = (pt.positions[i] - last[i]) / 0.01;
+                        assert!(
+                            v.abs() <= vmax[i] * (1.0 + 1e-6),
+                            "{mode:?} joint {i} at {v} rad/s"
+                        );
+                        assert!(pt.positions[i] - q[i] <= 0.05 + 1e-9);
+                    }
+                    last = pt.positions;
+                    q = pt.positions; // a perfect follower
+                }
+                other => panic!("{mode:?} tick {k}: {other:?}"),
+            }
+        }
+        let s = panda::default_solver().unwrap();
+        let e = twinloop_robot::pose_error(&s.arm().fk(&q), &s.arm().fk(&goal_q));
+        assert!(
+            e.fixed_rows::<3>(0).norm() < 1e-4 && e.fixed_rows::<3>(3).norm() < 1e-3,
+            "{mode:?}: {e:?}"
+        );
+    }
+}
+
+#[test]
+fn stale_target_holds_once_then_resumes() {
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    js(&mut c, 0.0, &READY);
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
+    js(&mut c, 0.3, &READY);
+    match c.tick(0.3).arm {
+        ArmTick::Hold(pt, Reason::TargetTimeout { age_s }) => {
+            assert!((age_s - 0.3).abs() < 1e-12);
+            assert_eq!(pt.positions, READY);
+            assert_eq!(pt.velocities, [0.0; DOF]);
+        }
+        other => panic!("{other:?}"),
+    }
+    js(&mut c, 0.31, &READY);
+    assert_eq!(c.tick(0.31).arm, ArmTick::Nothing(Reason::AlreadyHeld));
+    c.on_target(0.32, "panda_link0", p, r).unwrap();
+    js(&mut c, 0.32, &READY);
+    assert!(matches!(c.tick(0.32).arm, ArmTick::Command(_)));
+}
+
+#[test]
+fn stale_or_incomplete_joint_states_command_nothing() {
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    assert_eq!(c.tick(0.0).arm, ArmTick::Nothing(Reason::NoJointState));
+    js(&mut c, 0.0, &READY);
+    c.on_target(1.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(
+        c.tick(1.0).arm,
+        ArmTick::Nothing(Reason::StaleJointState { .. })
+    ));
+    let partial: Vec<String> = names("panda_")
+        .into_iter()
+        .filter(|n| n != "panda_joint3")
+        .collect();
+    let err = c.on_joint_state(1.0, &partial, &[0.0; 7]).unwrap_err();
+    assert_eq!(err, InputError::MissingJoints(vec!["panda_joint3".into()]));
+    assert_eq!(
+        c.tick(1.0).arm,
+        ArmTick::Nothing(Reason::MissingJoints(vec!["panda_joint3".into()]))
+    );
+    assert!(matches!(
+        c.on_joint_state(1.0, &names("panda_"), &[0.0; 3]),
+        Err(InputError::Mismatched { .. })
+    ));
+    let mut bad = READY.to_vec();
+    bad.push(0.0);
+    bad[2] = f64::NAN;
+    assert!(matches!(
+        c.on_joint_state(1.0, &names("panda_"), &bad),
+        Err(InputError::NonFinite { .. })
+    ));
+}
+
+#[test]
+fn ik_failure_keeps_the_last_safe_command() {
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    js(&mut c, 0.0, &READY);
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    let ArmTick::Command(first) = c.tick(0.0).arm else {
+        panic!()
+    };
+    c.on_target(0.01, "panda_link0", [3.0, 0.0, 0.5], r)
+        .unwrap();
+    js(&mut c, 0.01, &READY);
+    match c.tick(0.01).arm {
+        ArmTick::Hold(pt, Reason::Ik(IkError::Unreachable { .. })) => {
+            assert_eq!(pt.positions, first.positions)
+        }
+        other => panic!("{other:?}"),
+    }
+    // A target inside the table (from config) collides: also kept.
+    let mut cfg = ControllerConfig::default();
+    cfg.collision.boxes.push(twinloop_robot::EnvBox {
+        name: "table".into(),
+        center_m: [0.5, 0.0, -0.06],
+        size_m: [1.6, 1.6, 0.1],
+        rpy_rad: [0.0; 3],
+    });
+    let mut c = ControllerCore::new(cfg).unwrap();
+    js(&mut c, 0.0, &READY);
+    let (p2, r2) = target_of(&[0.0, 1.7628, 0.0, -0.0698, 0.0, 1.5, 0.0]);
+    c.on_target(0.0, "panda_link0", p2, r2).unwrap();
+    assert_eq!(
+        c.tick(0.0).arm,
+        ArmTick::Nothing(Reason::Ik(IkError::Collision))
+    );
+}
+
+#[test]
+fn bad_targets_are_rejected_with_reasons() {
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    assert_eq!(
+        c.on_target(0.0, "panda_link0", [f64::NAN, 0.0, 0.0], r),
+        Err(InputError::NonFinite {
+            what: "target pose"
+        })
+    );
+    assert!(matches!(
+        c.on_target(0.0, "panda_link0", p, [0.0, 0.0, f64::INFINITY, 1.0]),
+        Err(InputError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        c.on_target(0.0, "camera", p, r),
+        Err(InputError::UnknownFrame { .. })
+    ));
+    assert!(matches!(
+        c.on_target(0.0, "panda_link0", p, [0.0; 4]),
+        Err(InputError::BadQuaternion { .. })
+    ));
+    // Nothing was accepted.
+    js(&mut c, 0.0, &READY);
+    assert_eq!(c.tick(0.0).arm, ArmTick::Nothing(Reason::NoTarget));
+}
+
+#[test]
+fn enable_disable_gripper_and_prefix() {
+    let mut c = ControllerCore::new(ControllerConfig {
+        joint_prefix: "fr3_".into(),
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(c.joint_names()[6], "fr3_joint7");
+    assert_eq!(c.finger_joint_names()[1], "fr3_finger_joint2");
+    let (p, r) = target_of(&READY);
+    let mut pos = READY.to_vec();
+    pos.push(0.0);
+    c.on_joint_state(0.0, &names("fr3_"), &pos).unwrap();
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    c.on_gripper(0.06).unwrap();
+    assert!(matches!(
+        c.on_gripper(0.2),
+        Err(InputError::GripperRange(_))
+    ));
+    assert!(c.on_gripper(f64::NAN).is_err());
+    c.set_enabled(false);
+    let t = c.tick(0.0);
+    assert_eq!(t.arm, ArmTick::Nothing(Reason::Disabled));
+    assert_eq!(t.gripper_finger_m, None);
+    c.set_enabled(true);
+    let t = c.tick(0.0);
+    assert!(matches!(t.arm, ArmTick::Command(_)));
+    assert_eq!(t.gripper_finger_m, Some(0.03));
+    assert_eq!(c.tick(0.0).gripper_finger_m, None, "sent once");
+    // panda_ names are missing for an fr3_ controller.
+    assert!(c.on_joint_state(0.0, &names("panda_"), &pos).is_err());
+}
+
+#[test]
+fn config_is_validated() {
+    let e = serde_json::from_str::<ControllerConfig>(r#"{"rate_hz": 100, "bogus": 1}"#);
+    assert!(e.is_err());
+    let cfg: ControllerConfig = serde_json::from_str(
+        r#"{"rate_hz": 250, "ik_mode": {"kind": "dls_step", "lambda": 0.05}}"#,
+    )
+    .unwrap();
+    assert_eq!(cfg.ik_mode, IkMode::DlsStep { lambda: 0.05 });
+    for bad in [
+        ControllerConfig {
+            rate_hz: 0.0,
+            ..Default::default()
+        },
+        ControllerConfig {
+            command_timeout_s: f64::NAN,
+            ..Default::default()
+        },
+        ControllerConfig {
+            joint_prefix: String::new(),
+            ..Default::default()
+        },
+        ControllerConfig {
+            urdf_path: "/nonexistent.urdf".into(),
+            ..Default::default()
+        },
+        ControllerConfig {
+            ik_mode: IkMode::DlsStep { lambda: -1.0 },
+            ..Default::default()
+        },
+    ] {
+        assert!(ControllerCore::new(bad).is_err());
+    }
+}
+
+#[test]
+fn log_limiter_rate_limits() {
+    let mut l = twinloop_robot::LogLimiter::new(1.0);
+    assert!(l.allow("ik", 0.0));
+    assert!(!l.allow("ik", 0.5));
+    assert!(l.allow("stale", 0.5));
+    assert!(l.allow("ik", 1.0));
+}
