@@ -177,6 +177,29 @@ mod tests {
     use super::*;
 
     #[test]
+    fn prints_ros2_bag_info_layout() {
+        let tc = |topic: &str, count| TopicCount {
+            topic: topic.into(),
+            type_name: "std_msgs/msg/String".into(),
+            count,
+            serialization_format: "cdr".into(),
+        };
+        let info = BagInfo {
+            files: vec!["run.mcap".into()],
+            size_bytes: 3 << 20,
+            ros_distro: Some("kilted".into()),
+            start_ns: 1_704_067_200_000_000_000,
+            end_ns: 1_704_067_201_500_000_000,
+            message_count: 5,
+            compression: vec!["zstd".into()],
+            topics: vec![tc("/a", 2), tc("/b", 3)],
+            recovered: false,
+        };
+        let want = "\nFiles:             run.mcap\nBag size:          3.0 MiB\nStorage id:        mcap\nROS Distro:        kilted\nCompression:       zstd\nDuration:          1.500000000s\nStart:             Jan  1 2024 00:00:00.000000000 (1704067200.000000000)\nEnd:               Jan  1 2024 00:00:01.500000000 (1704067201.500000000)\nMessages:          5\nTopic information: Topic: /a | Type: std_msgs/msg/String | Count: 2 | Serialization Format: cdr\n                   Topic: /b | Type: std_msgs/msg/String | Count: 3 | Serialization Format: cdr\n";
+        assert_eq!(info.to_string(), want);
+    }
+
+    #[test]
     fn dates_and_sizes() {
         assert_eq!(
             format_time_ns(0),

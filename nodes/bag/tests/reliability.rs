@@ -384,3 +384,30 @@ fn hostile_input_never_panics() {
         }
     }
 }
+
+#[test]
+fn ros_distro_metadata_round_trips() {
+    let dir = scratch("distro");
+    let path = dir.join("d.mcap");
+    write_synthetic(
+        &path,
+        WriterOptions {
+            ros_distro: Some("kilted".into()),
+            ..Default::default()
+        },
+        10,
+        10,
+    );
+    let info = BagReader::open(&path).unwrap().info();
+    assert_eq!(info.ros_distro.as_deref(), Some("kilted"));
+    assert!(info.to_string().contains("ROS Distro:        kilted"));
+    let without = dir.join("n.mcap");
+    write_synthetic(&without, WriterOptions::default(), 10, 10);
+    assert_eq!(BagReader::open(&without).unwrap().info().ros_distro, None);
+    assert!(WriterOptions {
+        ros_distro: Some("kil ted".into()),
+        ..Default::default()
+    }
+    .validate()
+    .is_err());
+}
