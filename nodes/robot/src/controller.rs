@@ -407,7 +407,7 @@ impl ControllerCore {
             Err(missing) => return ArmTick::Nothing(Reason::MissingJoints(missing.clone())),
         };
         let age_s = now_s - stamp;
-        if !(age_s <= self.cfg.joint_state_timeout_s) {
+        if age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s {
             // Commanding from an old state could jump; the filter restarts from a fresh one.
             self.last = None;
             return ArmTick::Nothing(Reason::StaleJointState { age_s });
@@ -416,7 +416,7 @@ impl ControllerCore {
             return ArmTick::Nothing(Reason::NoTarget);
         };
         let t_age = now_s - target.stamp_s;
-        if !(t_age <= self.cfg.command_timeout_s) {
+        if t_age.is_nan() || t_age > self.cfg.command_timeout_s {
             if self.held_stale {
                 return ArmTick::Nothing(Reason::AlreadyHeld);
             }

@@ -2,6 +2,9 @@
 //! filter every outgoing joint command passes through, and the controller core. Plain library
 //! code: time and state are inputs, failures are typed values.
 
+// Fixed-size joint loops index several arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 pub mod collision;
 pub mod controller;
 pub mod ik;

@@ -197,7 +197,7 @@ fn own_panda_urdf_matches_dh_table() {
         assert_close(&got[0], &t, "panda_link0");
         for i in 0..7 {
             t *= mdh(dh[i].0, dh[i].1, dh[i].2, q[i]);
-            assert_close(&got[i + 1], &t, &names[i + 1].to_string());
+            assert_close(&got[i + 1], &t, names[i + 1]);
         }
         t *= mdh(0.0, 0.107, 0.0, 0.0);
         assert_close(&got[8], &t, "flange");

@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! IK behaviour: FK -> IK round trips, limits, determinism, typed failures, the DLS step.
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};

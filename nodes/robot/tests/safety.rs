@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! The safety filter under random and adversarial input: no emitted command breaks a limit.
 use proptest::prelude::*;
 use twinloop_robot::panda::{self, JointDynLimits};
