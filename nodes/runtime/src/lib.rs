@@ -1,1 +1,14 @@
+//! The node runtime every twinloop node shares: ROS 2 command-line conventions, typed
+//! parameters, QoS presets by role, sim time, logging and clean shutdown, on ros2-client.
+//! Node logic lives in the cores; this crate is only the adapter side.
 
+pub mod args;
+pub mod names;
+pub mod node;
+pub mod params;
+pub mod qos;
+
+pub use args::{LogLevel, RosArgs};
+pub use node::{domain_id_from_env, request_shutdown, shared_context, Logger, RosNode, RuntimeError};
+pub use params::{NodeConfig, ParamBinding, ParamValue};
+pub use ros2_client::{Publisher, Subscription};
