@@ -61,6 +61,14 @@ fn our_files_decode_to_published_values_in_mcap_ros2_and_rosbags() {
         let path = dir.join(format!("{compression:?}.mcap"));
         let sent = write_rclpy_bag(&path, compression);
         let sent = sent["messages"].as_array().unwrap();
+        // For manual checks with other readers (tests/bag/foxglove_check.mjs).
+        if let Some(keep) = std::env::var_os("TWINLOOP_BAG_KEEP") {
+            std::fs::copy(
+                &path,
+                std::path::Path::new(&keep).join(path.file_name().unwrap()),
+            )
+            .unwrap();
+        }
         let got = peer(&["decode", path.to_str().unwrap()]);
         assert_eq!(got["profile"], "ros2");
         for reader in ["mcap_ros2", "rosbags"] {
