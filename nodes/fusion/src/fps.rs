@@ -76,6 +76,13 @@ fn bucket_update(
     (f32::from_bits(best), i)
 }
 
+/// Orders candidates by distance (non-negative, so its bits order like the value), then by the
+/// lower original index.
+#[inline(always)]
+fn rank(d: f32, orig: u32) -> u64 {
+    (u64::from(d.to_bits()) << 32) | u64::from(u32::MAX - orig)
+}
+
 /// Reusable exact FPS with spatial pruning.
 #[derive(Debug, Default)]
 pub struct FpsSampler {
@@ -92,6 +99,10 @@ pub struct FpsSampler {
     end: Vec<u32>,
     best: Vec<f32>,
     arg: Vec<u32>,
+    /// `rank(best, original index of arg)`: larger is the better next sample.
+    rank: Vec<u64>,
+    /// Position of each original index in the bucket-sorted arrays.
+    pos_of: Vec<u32>,
     gap2: Vec<f32>,
     keys: Vec<u32>,
     counts: Vec<u32>,
@@ -142,7 +153,7 @@ impl FpsSampler {
 
     #[inline(always)]
     fn run(&mut self, k: usize, out: &mut Vec<u32>) {
-        let mut cur = self.orig.iter().position(|&o| o == 0).unwrap_or(0);
+        let mut cur = self.orig_pos(0);
         for _ in 0..k {
             out.push(self.orig[cur]);
             let s = [self.xs[cur], self.ys[cur], self.zs[cur]];
@@ -177,19 +188,20 @@ impl FpsSampler {
                     s,
                 );
                 self.best[j] = b;
-                self.arg[j] = (r.start + i) as u32;
+                let at = r.start + i;
+                self.arg[j] = at as u32;
+                self.rank[j] = rank(b, self.orig[at]);
             }
-            // The next sample: the largest distance overall, the lowest original index on ties.
-            let top = self.best.iter().map(|b| b.to_bits()).max().unwrap_or(0);
-            let mut pick = u32::MAX;
-            for (b, &a) in self.best.iter().zip(&self.arg) {
-                if b.to_bits() == top && self.orig[a as usize] < pick {
-                    pick = self.orig[a as usize];
-                    cur = a as usize;
-                }
-            }
-            self.radius2 = f32::from_bits(top);
+            // The next sample: the largest distance overall, the lowest original index on ties,
+            // as one vectorized integer max over the bucket ranks.
+            let top = self.rank.iter().copied().max().unwrap_or(0);
+            cur = self.orig_pos(u32::MAX - top as u32);
+            self.radius2 = f32::from_bits((top >> 32) as u32);
         }
+    }
+
+    fn orig_pos(&self, orig: u32) -> usize {
+        self.pos_of.get(orig as usize).map_or(0, |&p| p as usize)
     }
 
     fn build(&mut self, points: &[[f32; 3]], spacing_m: f32) {
@@ -261,6 +273,17 @@ impl FpsSampler {
         self.best.resize(nb, f32::INFINITY);
         self.arg.clear();
         self.arg.extend(self.start.iter().copied());
+        self.rank.clear();
+        self.rank.extend(
+            self.arg
+                .iter()
+                .map(|&a| rank(f32::INFINITY, self.orig[a as usize])),
+        );
+        self.pos_of.clear();
+        self.pos_of.resize(n, 0);
+        for (j, &o) in self.orig.iter().enumerate() {
+            self.pos_of[o as usize] = j as u32;
+        }
         self.gap2.clear();
         self.gap2.resize(nb, 0.0);
         self.mind.clear();

@@ -10,6 +10,7 @@ pub mod config;
 pub mod fps;
 pub mod input;
 pub mod pipeline;
+pub mod ratelimit;
 pub mod shapes;
 pub mod sync;
 pub mod synthetic;
@@ -23,6 +24,7 @@ pub use input::{
     DepthEncoding, DepthImage, InputError, Intrinsics, RawImage,
 };
 pub use pipeline::{FusionError, FusionPipeline, StageTimings};
+pub use ratelimit::LogLimiter;
 pub use shapes::{shape_contains, RobotShape, ShapeError, ShapeKind, MAX_SHAPES};
 pub use sync::{ApproxSync, SyncConfig, SyncConfigError, SyncError, SyncEvent, SyncedSet};
 
