@@ -578,6 +578,12 @@ impl BagReader {
     }
 }
 
+fn wanted(bag: &BagReader, allowed: Option<&BTreeSet<u16>>, start: u64, h: &MessageHeader) -> bool {
+    h.log_time >= start
+        && allowed.is_none_or(|a| a.contains(&h.channel_id))
+        && bag.topic_names.contains_key(&h.channel_id)
+}
+
 /// Iterator over a bag's messages; yields an error at most once, then ends.
 pub struct Messages<'a> {
     bag: &'a BagReader,
@@ -594,12 +600,7 @@ pub struct Messages<'a> {
 
 impl Messages<'_> {
     fn wanted(&self, h: &MessageHeader) -> bool {
-        h.log_time >= self.start
-            && self
-                .allowed
-                .as_ref()
-                .is_none_or(|a| a.contains(&h.channel_id))
-            && self.bag.topic_names.contains_key(&h.channel_id)
+        wanted(self.bag, self.allowed.as_ref(), self.start, h)
     }
 
     fn message(&self, h: &MessageHeader, data: Vec<u8>) -> BagMessage {
@@ -639,8 +640,10 @@ impl Messages<'_> {
                         .map_err(|e| mcap_err(path, e))?;
                 }
                 IndexedReadEvent::Message { header, data } => {
-                    // Unknown channels cannot be published or decoded; skip them.
-                    if self.bag.topic_names.contains_key(&header.channel_id) {
+                    // Unknown channels cannot be published or decoded; skip them. The topic
+                    // filter is applied here too: mcap's own filter passes everything when no
+                    // channel matches the requested topics.
+                    if wanted(self.bag, self.allowed.as_ref(), self.start, &header) {
                         let data = data.to_vec();
                         return Ok(Some(self.message(&header, data)));
                     }

@@ -171,6 +171,14 @@ fn reads_mcap_ros2_writer_files_in_log_time_order() {
             },
         );
         assert_same_messages(&only, &chatter, "filtered");
+        assert!(read_all(
+            &path,
+            &ReadFilter {
+                topics: Some(vec!["/nope".into()]),
+                start_offset_ns: 0
+            }
+        )
+        .is_empty());
         let start = theirs[0]["log_time"].as_u64().unwrap();
         let late: Vec<_> = theirs
             .iter()

@@ -82,6 +82,21 @@ fn truncated_files_keep_every_complete_chunk_and_recover() {
                 assert_eq!(bag.topics().count(), 2, "channels precede the first chunk");
             }
             assert_prefix(&path, expected, 100);
+            let only_tf = ReadFilter {
+                topics: Some(vec!["/tf_static".into()]),
+                start_offset_ns: 0,
+            };
+            let tf: Vec<_> = bag
+                .messages(&only_tf)
+                .unwrap()
+                .map(|m| m.unwrap())
+                .collect();
+            assert_eq!(
+                tf.len() as u64,
+                expected / 10,
+                "every 10th message is on /tf_static"
+            );
+            assert!(tf.iter().all(|m| &*m.topic == "/tf_static"));
             let fixed = dir.join("fixed.mcap");
             let r = recover(&path, &fixed, WriterOptions::default()).unwrap();
             assert_eq!(r.messages, expected);
