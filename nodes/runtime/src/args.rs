@@ -76,14 +76,19 @@ impl RosArgs {
             }
             // Inside a --ros-args section until `--` or the next --ros-args.
             while let Some(flag) = it.next() {
-                let mut value = |flag: &str| it.next().ok_or(ArgsError::MissingValue { flag: flag.into() });
+                let mut value = |flag: &str| {
+                    it.next()
+                        .ok_or(ArgsError::MissingValue { flag: flag.into() })
+                };
                 match flag.as_str() {
                     "--" => break,
                     "--ros-args" => continue,
                     "-r" | "--remap" => ros.remaps.push(parse_remap(&value(&flag)?)?),
                     "-p" | "--param" => {
                         let v = value(&flag)?;
-                        let (name, raw) = v.split_once(":=").ok_or_else(|| ArgsError::BadParam(v.clone()))?;
+                        let (name, raw) = v
+                            .split_once(":=")
+                            .ok_or_else(|| ArgsError::BadParam(v.clone()))?;
                         if name.is_empty() {
                             return Err(ArgsError::BadParam(v.clone()));
                         }
@@ -99,8 +104,12 @@ impl RosArgs {
                     "-e" | "--enclave" | "--log-config-file" => {
                         value(&flag)?;
                     }
-                    "--enable-rosout-logs" | "--disable-rosout-logs" | "--enable-stdout-logs"
-                    | "--disable-stdout-logs" | "--enable-external-lib-logs" | "--disable-external-lib-logs" => {}
+                    "--enable-rosout-logs"
+                    | "--disable-rosout-logs"
+                    | "--enable-stdout-logs"
+                    | "--disable-stdout-logs"
+                    | "--enable-external-lib-logs"
+                    | "--disable-external-lib-logs" => {}
                     other => return Err(ArgsError::Unknown(other.into())),
                 }
             }
@@ -124,14 +133,16 @@ impl RosArgs {
 
     /// Topic/service remap rules that apply to `node` (excluding `__node`/`__ns`).
     pub fn name_remaps<'a>(&'a self, node: &'a str) -> impl Iterator<Item = &'a Remap> + 'a {
-        self.remaps
-            .iter()
-            .filter(move |r| !r.from.starts_with("__") && r.node.as_deref().is_none_or(|n| n == node))
+        self.remaps.iter().filter(move |r| {
+            !r.from.starts_with("__") && r.node.as_deref().is_none_or(|n| n == node)
+        })
     }
 }
 
 fn parse_remap(s: &str) -> Result<Remap, ArgsError> {
-    let (lhs, to) = s.split_once(":=").ok_or_else(|| ArgsError::BadRemap(s.into()))?;
+    let (lhs, to) = s
+        .split_once(":=")
+        .ok_or_else(|| ArgsError::BadRemap(s.into()))?;
     // `node:from` — but not `~/x` or a bare `from`; node names hold no `/`.
     let (node, from) = match lhs.split_once(':') {
         Some((n, f)) if !n.contains('/') && !n.is_empty() => (Some(n.to_string()), f),
@@ -140,7 +151,11 @@ fn parse_remap(s: &str) -> Result<Remap, ArgsError> {
     if from.is_empty() || to.is_empty() {
         return Err(ArgsError::BadRemap(s.into()));
     }
-    Ok(Remap { node, from: from.into(), to: to.into() })
+    Ok(Remap {
+        node,
+        from: from.into(),
+        to: to.into(),
+    })
 }
 
 #[cfg(test)]
@@ -150,9 +165,27 @@ mod tests {
     #[test]
     fn parses_ros_args_and_keeps_the_rest() {
         let argv = [
-            "--rate", "30", "--ros-args", "-r", "__ns:=/robot", "-r", "__node:=ctl", "-r", "chatter:=/talk",
-            "-r", "other:a:=b", "-p", "rate_hz:=250.0", "-p", "names:=[a, b]", "--params-file", "p.yaml",
-            "--log-level", "debug", "--", "extra",
+            "--rate",
+            "30",
+            "--ros-args",
+            "-r",
+            "__ns:=/robot",
+            "-r",
+            "__node:=ctl",
+            "-r",
+            "chatter:=/talk",
+            "-r",
+            "other:a:=b",
+            "-p",
+            "rate_hz:=250.0",
+            "-p",
+            "names:=[a, b]",
+            "--params-file",
+            "p.yaml",
+            "--log-level",
+            "debug",
+            "--",
+            "extra",
         ];
         let (ros, rest) = RosArgs::parse(argv).unwrap();
         assert_eq!(rest, ["--rate", "30", "extra"]);
@@ -163,17 +196,35 @@ mod tests {
         assert_eq!(remaps[0].to, "/talk");
         assert_eq!(ros.name_remaps("other").count(), 2);
         assert_eq!(ros.params[0], ("rate_hz".into(), ParamValue::Double(250.0)));
-        assert_eq!(ros.params[1].1, ParamValue::StringArray(vec!["a".into(), "b".into()]));
+        assert_eq!(
+            ros.params[1].1,
+            ParamValue::StringArray(vec!["a".into(), "b".into()])
+        );
         assert_eq!(ros.params_files, ["p.yaml"]);
         assert_eq!(ros.log_level, Some(LogLevel::Debug));
     }
 
     #[test]
     fn rejects_malformed() {
-        assert_eq!(RosArgs::parse(["--ros-args", "-r"]).unwrap_err(), ArgsError::MissingValue { flag: "-r".into() });
-        assert_eq!(RosArgs::parse(["--ros-args", "-r", "nope"]).unwrap_err(), ArgsError::BadRemap("nope".into()));
-        assert_eq!(RosArgs::parse(["--ros-args", "-p", "x=1"]).unwrap_err(), ArgsError::BadParam("x=1".into()));
-        assert!(matches!(RosArgs::parse(["--ros-args", "--log-level", "loud"]), Err(ArgsError::BadLogLevel(_))));
-        assert!(matches!(RosArgs::parse(["--ros-args", "--frobnicate"]), Err(ArgsError::Unknown(_))));
+        assert_eq!(
+            RosArgs::parse(["--ros-args", "-r"]).unwrap_err(),
+            ArgsError::MissingValue { flag: "-r".into() }
+        );
+        assert_eq!(
+            RosArgs::parse(["--ros-args", "-r", "nope"]).unwrap_err(),
+            ArgsError::BadRemap("nope".into())
+        );
+        assert_eq!(
+            RosArgs::parse(["--ros-args", "-p", "x=1"]).unwrap_err(),
+            ArgsError::BadParam("x=1".into())
+        );
+        assert!(matches!(
+            RosArgs::parse(["--ros-args", "--log-level", "loud"]),
+            Err(ArgsError::BadLogLevel(_))
+        ));
+        assert!(matches!(
+            RosArgs::parse(["--ros-args", "--frobnicate"]),
+            Err(ArgsError::Unknown(_))
+        ));
     }
 }

@@ -3,12 +3,16 @@
 //! Node logic lives in the cores; this crate is only the adapter side.
 
 pub mod args;
+pub mod graph;
 pub mod names;
 pub mod node;
 pub mod params;
 pub mod qos;
+pub mod raw;
 
 pub use args::{LogLevel, RosArgs};
-pub use node::{domain_id_from_env, request_shutdown, shared_context, Logger, RosNode, RuntimeError};
+pub use node::{
+    domain_id_from_env, request_shutdown, shared_context, Logger, RosNode, RuntimeError,
+};
 pub use params::{NodeConfig, ParamBinding, ParamValue};
 pub use ros2_client::{Publisher, Subscription};

@@ -52,7 +52,14 @@ mod tests {
 
     #[test]
     fn remaps_match_expanded_names() {
-        let (args, _) = RosArgs::parse(["--ros-args", "-r", "points:=/fused", "-r", "/joint_states:=js"]).unwrap();
+        let (args, _) = RosArgs::parse([
+            "--ros-args",
+            "-r",
+            "points:=/fused",
+            "-r",
+            "/joint_states:=js",
+        ])
+        .unwrap();
         assert_eq!(resolve(&args, "points", "/r", "n"), "/fused");
         assert_eq!(resolve(&args, "/r/points", "/r", "n"), "/fused");
         assert_eq!(resolve(&args, "/joint_states", "/r", "n"), "/r/js");

@@ -6,8 +6,8 @@ use crate::args::{ArgsError, LogLevel, RosArgs};
 use crate::names;
 use crate::params::{params_file_overrides, NodeConfig, ParamBinding, ParamError, ParamValue};
 use ros2_client::{
-    Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher, QosProfile, RosoutRaw,
-    Server, Client, ServiceMapping, ServiceTypeName, Subscription,
+    Client, Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher,
+    QosProfile, RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
 };
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -55,7 +55,12 @@ pub fn request_shutdown() {
 pub fn domain_id_from_env() -> Result<u16, RuntimeError> {
     match std::env::var("ROS_DOMAIN_ID") {
         Ok(s) if s.trim().is_empty() => Ok(0),
-        Ok(s) => s.trim().parse::<u16>().ok().filter(|d| *d <= 232).ok_or(RuntimeError::DomainId(s)),
+        Ok(s) => s
+            .trim()
+            .parse::<u16>()
+            .ok()
+            .filter(|d| *d <= 232)
+            .ok_or(RuntimeError::DomainId(s)),
         Err(_) => Ok(0),
     }
 }
@@ -68,7 +73,8 @@ pub fn shared_context() -> Result<Context, RuntimeError> {
     if let Some(ctx) = guard.as_ref() {
         return Ok(ctx.clone());
     }
-    let ctx = Context::with_options(ContextOptions::new().domain_id(domain_id_from_env()?)).map_err(dds)?;
+    let ctx = Context::with_options(ContextOptions::new().domain_id(domain_id_from_env()?))
+        .map_err(dds)?;
     *guard = Some(ctx.clone());
     Ok(ctx)
 }
@@ -95,7 +101,12 @@ impl Logger {
             LogLevel::Error => "ERROR",
             LogLevel::Fatal => "FATAL",
         };
-        eprintln!("[{tag}] [{}.{:09}] [{}]: {msg}", now / 1_000_000_000, now % 1_000_000_000, self.name);
+        eprintln!(
+            "[{tag}] [{}.{:09}] [{}]: {msg}",
+            now / 1_000_000_000,
+            now % 1_000_000_000,
+            self.name
+        );
         let ros_level = match level {
             LogLevel::Debug => ros2_client::log::LogLevel::Debug,
             LogLevel::Info => ros2_client::log::LogLevel::Info,
@@ -104,14 +115,18 @@ impl Logger {
             LogLevel::Fatal => ros2_client::log::LogLevel::Fatal,
         };
         let stamp = ros2_client::ROSTime::from_nanos(now).into();
-        self.rosout.rosout_raw(stamp, ros_level, &self.name, msg, "", "", 0);
+        self.rosout
+            .rosout_raw(stamp, ros_level, &self.name, msg, "", "", 0);
     }
 
     /// Logs at most once per `period` for each `key` (a rate-limited warning).
     pub fn throttled(&self, key: &str, period: Duration, level: LogLevel, msg: &str) {
         let mut last = self.throttle.lock().unwrap_or_else(|e| e.into_inner());
         let now = Instant::now();
-        if last.get(key).is_some_and(|t| now.duration_since(*t) < period) {
+        if last
+            .get(key)
+            .is_some_and(|t| now.duration_since(*t) < period)
+        {
             return;
         }
         last.insert(key.to_string(), now);
@@ -178,22 +193,33 @@ pub struct RosNode<C: NodeConfig> {
 impl<C: NodeConfig> RosNode<C> {
     /// Creates a node named `default_name` (overridable by `__node`) from the process's
     /// command line; returns it and the arguments outside `--ros-args`.
-    pub fn from_args(default_name: &str, argv: Vec<String>) -> Result<(Self, Vec<String>), RuntimeError> {
+    pub fn from_args(
+        default_name: &str,
+        argv: Vec<String>,
+    ) -> Result<(Self, Vec<String>), RuntimeError> {
         let (args, rest) = RosArgs::parse(argv)?;
         Ok((Self::new(default_name, args, C::default())?, rest))
     }
 
     pub fn new(default_name: &str, args: RosArgs, defaults: C) -> Result<Self, RuntimeError> {
         let _ = shutdown_flag();
-        let name = args.node_name_override(default_name).unwrap_or(default_name).to_string();
-        let namespace = names::normalize_namespace(args.namespace_override(default_name).unwrap_or("/"));
+        let name = args
+            .node_name_override(default_name)
+            .unwrap_or(default_name)
+            .to_string();
+        let namespace =
+            names::normalize_namespace(args.namespace_override(default_name).unwrap_or("/"));
         let fq = names::expand("~", &namespace, &name);
 
         let mut overrides = Vec::new();
         for file in &args.params_files {
             overrides.extend(params_file_overrides(file, &fq)?);
         }
-        overrides.extend(args.params.iter().map(|(n, v)| (n.clone(), v.clone(), false)));
+        overrides.extend(
+            args.params
+                .iter()
+                .map(|(n, v)| (n.clone(), v.clone(), false)),
+        );
         let use_sim_time = overrides
             .iter()
             .rev()
@@ -206,15 +232,21 @@ impl<C: NodeConfig> RosNode<C> {
         let mut options = NodeOptions::new()
             .enable_rosout(true)
             .declare_parameter("use_sim_time", ParamValue::Boolean(use_sim_time))
-            .parameter_validator(Box::new(move |name, value| validate.try_set(name, value, false)))
-            .parameter_set_action(Box::new(move |name, value| commit.try_set(name, value, true)));
+            .parameter_validator(Box::new(move |name, value| {
+                validate.try_set(name, value, false)
+            }))
+            .parameter_set_action(Box::new(move |name, value| {
+                commit.try_set(name, value, true)
+            }));
         for (pname, value) in params.parameters() {
             options = options.declare_parameter(&pname, value);
         }
 
         let context = shared_context()?;
-        let node_name = NodeName::new(&namespace, &name)
-            .map_err(|e| RuntimeError::Name { name: fq.clone(), reason: format!("{e:?}") })?;
+        let node_name = NodeName::new(&namespace, &name).map_err(|e| RuntimeError::Name {
+            name: fq.clone(),
+            reason: format!("{e:?}"),
+        })?;
         let mut node = context.new_node(node_name, options).map_err(dds)?;
         let spinner = node.spinner().map_err(dds)?;
         let spin_thread = std::thread::Builder::new()
@@ -225,7 +257,15 @@ impl<C: NodeConfig> RosNode<C> {
             .map_err(dds)?;
 
         let log = Logger {
-            name: if namespace == "/" { name.clone() } else { format!("{}.{}", namespace.trim_start_matches('/').replace('/', "."), name) },
+            name: if namespace == "/" {
+                name.clone()
+            } else {
+                format!(
+                    "{}.{}",
+                    namespace.trim_start_matches('/').replace('/', "."),
+                    name
+                )
+            },
             level: args.log_level.unwrap_or(LogLevel::Info),
             rosout: Arc::new(node.logging_handle()),
             throttle: Arc::default(),
@@ -234,7 +274,10 @@ impl<C: NodeConfig> RosNode<C> {
             node,
             spinner: Some(spin_thread),
             params,
-            clock: RosClock { sim: None, last_sim_ns: Mutex::new(0) },
+            clock: RosClock {
+                sim: None,
+                last_sim_ns: Mutex::new(0),
+            },
             log,
             args,
             name,
@@ -278,40 +321,73 @@ impl<C: NodeConfig> RosNode<C> {
         &mut self.node
     }
 
-    fn topic<M: RosMessage>(&mut self, topic: &str, qos: &QosProfile) -> Result<rustdds::Topic, RuntimeError> {
+    fn topic<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: &QosProfile,
+    ) -> Result<rustdds::Topic, RuntimeError> {
         let full = self.resolve(topic);
-        let name = Name::parse(&full).map_err(|e| RuntimeError::Name { name: full.clone(), reason: format!("{e:?}") })?;
+        let name = Name::parse(&full).map_err(|e| RuntimeError::Name {
+            name: full.clone(),
+            reason: format!("{e:?}"),
+        })?;
         let (pkg, ty) = M::package_and_name();
-        self.node.create_topic(&name, MessageTypeName::new(pkg, ty), qos).map_err(dds)
+        self.node
+            .create_topic(&name, MessageTypeName::new(pkg, ty), qos)
+            .map_err(dds)
     }
 
-    pub fn publisher<M: RosMessage>(&mut self, topic: &str, qos: QosProfile) -> Result<Publisher<M>, RuntimeError> {
+    pub fn publisher<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Publisher<M>, RuntimeError> {
         let t = self.topic::<M>(topic, &qos)?;
         self.node.create_publisher(&t, Some(qos)).map_err(dds)
     }
 
-    pub fn subscription<M: RosMessage>(&mut self, topic: &str, qos: QosProfile) -> Result<Subscription<M>, RuntimeError> {
+    pub fn subscription<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Subscription<M>, RuntimeError> {
         let t = self.topic::<M>(topic, &qos)?;
         self.node.create_subscription(&t, Some(qos)).map_err(dds)
     }
 
-    fn service_name<S: RosService>(&self, name: &str) -> Result<(Name, ServiceTypeName), RuntimeError> {
+    fn service_name<S: RosService>(
+        &self,
+        name: &str,
+    ) -> Result<(Name, ServiceTypeName), RuntimeError> {
         let full = self.resolve(name);
-        let n = Name::parse(&full).map_err(|e| RuntimeError::Name { name: full.clone(), reason: format!("{e:?}") })?;
+        let n = Name::parse(&full).map_err(|e| RuntimeError::Name {
+            name: full.clone(),
+            reason: format!("{e:?}"),
+        })?;
         let (pkg, ty) = twinloop_msgs::split_type_name(S::TYPE_NAME).unwrap_or(("", S::TYPE_NAME));
         Ok((n, ServiceTypeName::new(pkg, ty)))
     }
 
-    pub fn server<S: RosService>(&mut self, name: &str) -> Result<Server<S::Request, S::Response>, RuntimeError> {
+    pub fn server<S: RosService>(
+        &mut self,
+        name: &str,
+    ) -> Result<Server<S::Request, S::Response>, RuntimeError> {
         let (n, t) = self.service_name::<S>(name)?;
         let q = crate::qos::services();
-        self.node.create_server(ServiceMapping::Enhanced, &n, &t, q.clone(), q).map_err(dds)
+        self.node
+            .create_server(ServiceMapping::Enhanced, &n, &t, q.clone(), q)
+            .map_err(dds)
     }
 
-    pub fn client<S: RosService>(&mut self, name: &str) -> Result<Client<S::Request, S::Response>, RuntimeError> {
+    pub fn client<S: RosService>(
+        &mut self,
+        name: &str,
+    ) -> Result<Client<S::Request, S::Response>, RuntimeError> {
         let (n, t) = self.service_name::<S>(name)?;
         let q = crate::qos::services();
-        self.node.create_client(ServiceMapping::Enhanced, &n, &t, q.clone(), q).map_err(dds)
+        self.node
+            .create_client(ServiceMapping::Enhanced, &n, &t, q.clone(), q)
+            .map_err(dds)
     }
 
     /// Sleeps until `deadline`, waking early on shutdown. Returns false if shutting down.

@@ -19,18 +19,27 @@ pub enum ParamError {
     #[error("params file {path}: {reason}")]
     FileFormat { path: String, reason: String },
     #[error("node {node} has no parameter `{name}` (it has: {known})")]
-    Unknown { node: String, name: String, known: String },
+    Unknown {
+        node: String,
+        name: String,
+        known: String,
+    },
     #[error("parameter `{name}`: {reason}")]
     Invalid { name: String, reason: String },
 }
 
 /// A node's configuration: serde struct with defaults, plus semantic checks.
-pub trait NodeConfig: Serialize + DeserializeOwned + Default + Clone + Send + Sync + 'static {
+pub trait NodeConfig:
+    Serialize + DeserializeOwned + Default + Clone + Send + Sync + 'static
+{
     /// Checks beyond types (ranges, consistency). The message is shown to whoever set it.
     fn validate(&self) -> Result<(), String> {
         Ok(())
     }
 }
+
+/// Tools without parameters.
+impl NodeConfig for () {}
 
 /// Parses a `-p name:=value` value with YAML scalar/list rules, as rcl does.
 pub fn parse_cli_value(raw: &str) -> ParamValue {
@@ -56,7 +65,12 @@ fn yaml_to_param(v: &serde_yaml::Value) -> Option<ParamValue> {
             } else if items.iter().all(|i| i.is_number()) {
                 ParamValue::DoubleArray(items.iter().filter_map(|i| i.as_f64()).collect())
             } else if items.iter().all(|i| i.is_string()) {
-                ParamValue::StringArray(items.iter().filter_map(|i| i.as_str().map(String::from)).collect())
+                ParamValue::StringArray(
+                    items
+                        .iter()
+                        .filter_map(|i| i.as_str().map(String::from))
+                        .collect(),
+                )
             } else {
                 return None;
             }
@@ -73,11 +87,17 @@ fn param_to_json(v: &ParamValue) -> Json {
         ParamValue::Integer(i) => Json::Number((*i).into()),
         ParamValue::Double(d) => f(*d),
         ParamValue::String(s) => Json::String(s.clone()),
-        ParamValue::ByteArray(b) => Json::Array(b.iter().map(|x| Json::Number((*x).into())).collect()),
+        ParamValue::ByteArray(b) => {
+            Json::Array(b.iter().map(|x| Json::Number((*x).into())).collect())
+        }
         ParamValue::BooleanArray(b) => Json::Array(b.iter().map(|x| Json::Bool(*x)).collect()),
-        ParamValue::IntegerArray(a) => Json::Array(a.iter().map(|x| Json::Number((*x).into())).collect()),
+        ParamValue::IntegerArray(a) => {
+            Json::Array(a.iter().map(|x| Json::Number((*x).into())).collect())
+        }
         ParamValue::DoubleArray(a) => Json::Array(a.iter().map(|x| f(*x)).collect()),
-        ParamValue::StringArray(a) => Json::Array(a.iter().map(|x| Json::String(x.clone())).collect()),
+        ParamValue::StringArray(a) => {
+            Json::Array(a.iter().map(|x| Json::String(x.clone())).collect())
+        }
     }
 }
 
@@ -95,7 +115,12 @@ fn json_to_param(v: &Json) -> Option<ParamValue> {
             } else if items.iter().all(Json::is_number) && !items.is_empty() {
                 ParamValue::DoubleArray(items.iter().filter_map(Json::as_f64).collect())
             } else if items.iter().all(Json::is_string) {
-                ParamValue::StringArray(items.iter().filter_map(|s| s.as_str().map(String::from)).collect())
+                ParamValue::StringArray(
+                    items
+                        .iter()
+                        .filter_map(|s| s.as_str().map(String::from))
+                        .collect(),
+                )
             } else {
                 return None;
             }
@@ -109,7 +134,11 @@ fn flatten(prefix: &str, v: &Json, out: &mut Vec<(String, ParamValue)>) {
     match v {
         Json::Object(map) => {
             for (k, child) in map {
-                let name = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let name = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 flatten(&name, child, out);
             }
         }
@@ -125,7 +154,9 @@ fn set_path(tree: &mut Json, name: &str, value: Json) -> bool {
     let mut node = tree;
     let parts: Vec<&str> = name.split('.').collect();
     for (i, part) in parts.iter().enumerate() {
-        let Json::Object(map) = node else { return false };
+        let Json::Object(map) = node else {
+            return false;
+        };
         if i + 1 == parts.len() {
             if !map.contains_key(*part) {
                 return false;
@@ -144,19 +175,40 @@ fn set_path(tree: &mut Json, name: &str, value: Json) -> bool {
 /// Overrides for one node from a standard ROS 2 params YAML file: sections keyed by node name
 /// patterns (`/**`, `/*`, `name`, `/ns/name`), each with `ros__parameters` (nested maps become
 /// dotted names). Returns `(name, value, from_wildcard)` in file order.
-pub fn params_file_overrides(path: &str, fq_node: &str) -> Result<Vec<(String, ParamValue, bool)>, ParamError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ParamError::File { path: path.into(), reason: e.to_string() })?;
+pub fn params_file_overrides(
+    path: &str,
+    fq_node: &str,
+) -> Result<Vec<(String, ParamValue, bool)>, ParamError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ParamError::File {
+        path: path.into(),
+        reason: e.to_string(),
+    })?;
     parse_params_yaml(path, &text, fq_node)
 }
 
-pub fn parse_params_yaml(path: &str, text: &str, fq_node: &str) -> Result<Vec<(String, ParamValue, bool)>, ParamError> {
-    let fmt = |reason: String| ParamError::FileFormat { path: path.into(), reason };
+pub fn parse_params_yaml(
+    path: &str,
+    text: &str,
+    fq_node: &str,
+) -> Result<Vec<(String, ParamValue, bool)>, ParamError> {
+    let fmt = |reason: String| ParamError::FileFormat {
+        path: path.into(),
+        reason,
+    };
     let doc: serde_yaml::Value = serde_yaml::from_str(text).map_err(|e| fmt(e.to_string()))?;
-    let top = doc.as_mapping().ok_or_else(|| fmt("top level is not a map of node names".into()))?;
+    let top = doc
+        .as_mapping()
+        .ok_or_else(|| fmt("top level is not a map of node names".into()))?;
     let mut out = Vec::new();
     for (key, section) in top {
-        let pattern = key.as_str().ok_or_else(|| fmt("node keys must be strings".into()))?;
-        let pattern = if pattern.starts_with('/') { pattern.to_string() } else { format!("/{pattern}") };
+        let pattern = key
+            .as_str()
+            .ok_or_else(|| fmt("node keys must be strings".into()))?;
+        let pattern = if pattern.starts_with('/') {
+            pattern.to_string()
+        } else {
+            format!("/{pattern}")
+        };
         if !name_matches(&pattern, fq_node) && !basename_matches(&pattern, fq_node) {
             continue;
         }
@@ -185,7 +237,9 @@ fn name_matches(pattern: &str, name: &str) -> bool {
         match p {
             [] => n.is_empty(),
             [b'*', b'*', rest @ ..] => (0..=n.len()).any(|i| go(rest, &n[i..])),
-            [b'*', rest @ ..] => (0..=n.len()).take_while(|&i| i == 0 || n[i - 1] != b'/').any(|i| go(rest, &n[i..])),
+            [b'*', rest @ ..] => (0..=n.len())
+                .take_while(|&i| i == 0 || n[i - 1] != b'/')
+                .any(|i| go(rest, &n[i..])),
             [c, rest @ ..] => n.first() == Some(c) && go(rest, &n[1..]),
         }
     }
@@ -207,7 +261,10 @@ impl<T: NodeConfig> ParamBinding<T> {
         initial: T,
         overrides: impl IntoIterator<Item = (String, ParamValue, bool)>,
     ) -> Result<Self, ParamError> {
-        let mut tree = serde_json::to_value(&initial).map_err(|e| ParamError::Invalid { name: "<config>".into(), reason: e.to_string() })?;
+        let mut tree = serde_json::to_value(&initial).map_err(|e| ParamError::Invalid {
+            name: "<config>".into(),
+            reason: e.to_string(),
+        })?;
         for (name, value, wildcard) in overrides {
             if name == "use_sim_time" {
                 continue; // owned by the runtime's clock, not the node config
@@ -219,13 +276,27 @@ impl<T: NodeConfig> ParamBinding<T> {
                 let mut known = Vec::new();
                 flatten("", &tree, &mut known);
                 let known: Vec<String> = known.into_iter().map(|(n, _)| n).collect();
-                return Err(ParamError::Unknown { node: node.into(), name, known: known.join(", ") });
+                return Err(ParamError::Unknown {
+                    node: node.into(),
+                    name,
+                    known: known.join(", "),
+                });
             }
             // Check each override on its own so the error names the culprit.
-            Self::check(&tree).map_err(|reason| ParamError::Invalid { name: name.clone(), reason })?;
+            Self::check(&tree).map_err(|reason| ParamError::Invalid {
+                name: name.clone(),
+                reason,
+            })?;
         }
-        let config = Self::check(&tree).map_err(|reason| ParamError::Invalid { name: "<config>".into(), reason })?;
-        Ok(ParamBinding { tree: Mutex::new(tree), current: RwLock::new(Arc::new(config)), version: AtomicU64::new(0) })
+        let config = Self::check(&tree).map_err(|reason| ParamError::Invalid {
+            name: "<config>".into(),
+            reason,
+        })?;
+        Ok(ParamBinding {
+            tree: Mutex::new(tree),
+            current: RwLock::new(Arc::new(config)),
+            version: AtomicU64::new(0),
+        })
     }
 
     fn check(tree: &Json) -> Result<T, String> {
@@ -237,7 +308,11 @@ impl<T: NodeConfig> ParamBinding<T> {
     /// The parameters to declare, with their current values.
     pub fn parameters(&self) -> Vec<(String, ParamValue)> {
         let mut out = Vec::new();
-        flatten("", &self.tree.lock().unwrap_or_else(|e| e.into_inner()), &mut out);
+        flatten(
+            "",
+            &self.tree.lock().unwrap_or_else(|e| e.into_inner()),
+            &mut out,
+        );
         out
     }
 
@@ -262,7 +337,10 @@ impl<T: NodeConfig> ParamBinding<T> {
 
     /// The current config (cheap: an `Arc` clone).
     pub fn get(&self) -> Arc<T> {
-        self.current.read().unwrap_or_else(|e| e.into_inner()).clone()
+        self.current
+            .read()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
     }
 
     /// Increments on every accepted change, so loops can notice updates cheaply.
@@ -292,18 +370,29 @@ mod tests {
     }
     impl Default for Cam {
         fn default() -> Self {
-            Cam { slop_s: 0.01, names: vec!["top".into()] }
+            Cam {
+                slop_s: 0.01,
+                names: vec!["top".into()],
+            }
         }
     }
     impl Default for Cfg {
         fn default() -> Self {
-            Cfg { rate_hz: 30.0, num_points: 4096, enabled: true, camera: Cam::default() }
+            Cfg {
+                rate_hz: 30.0,
+                num_points: 4096,
+                enabled: true,
+                camera: Cam::default(),
+            }
         }
     }
     impl NodeConfig for Cfg {
         fn validate(&self) -> Result<(), String> {
             if !(self.rate_hz > 0.0 && self.rate_hz <= 1000.0) {
-                return Err(format!("rate_hz must be in (0, 1000], got {}", self.rate_hz));
+                return Err(format!(
+                    "rate_hz must be in (0, 1000], got {}",
+                    self.rate_hz
+                ));
             }
             Ok(())
         }
@@ -315,7 +404,10 @@ mod tests {
         assert_eq!(parse_cli_value("3.5"), ParamValue::Double(3.5));
         assert_eq!(parse_cli_value("true"), ParamValue::Boolean(true));
         assert_eq!(parse_cli_value("hello"), ParamValue::String("hello".into()));
-        assert_eq!(parse_cli_value("[1.0, 2]"), ParamValue::DoubleArray(vec![1.0, 2.0]));
+        assert_eq!(
+            parse_cli_value("[1.0, 2]"),
+            ParamValue::DoubleArray(vec![1.0, 2.0])
+        );
     }
 
     #[test]
@@ -334,19 +426,36 @@ mod tests {
         assert_eq!(cfg.camera.slop_s, 0.02);
         assert_eq!(cfg.rate_hz, 60.0);
         let names: Vec<String> = b.parameters().into_iter().map(|(n, _)| n).collect();
-        assert!(names.contains(&"camera.names".to_string()) && names.contains(&"num_points".to_string()));
+        assert!(
+            names.contains(&"camera.names".to_string())
+                && names.contains(&"num_points".to_string())
+        );
 
-        assert!(b.try_set("rate_hz", &ParamValue::Double(-1.0), true).unwrap_err().contains("rate_hz must be"));
-        assert!(b.try_set("num_points", &ParamValue::String("many".into()), true).is_err());
+        assert!(b
+            .try_set("rate_hz", &ParamValue::Double(-1.0), true)
+            .unwrap_err()
+            .contains("rate_hz must be"));
+        assert!(b
+            .try_set("num_points", &ParamValue::String("many".into()), true)
+            .is_err());
         assert!(b.try_set("nope", &ParamValue::Integer(1), true).is_err());
         assert_eq!(b.version(), 0);
-        b.try_set("enabled", &ParamValue::Boolean(false), true).unwrap();
+        b.try_set("enabled", &ParamValue::Boolean(false), true)
+            .unwrap();
         assert!(!b.get().enabled);
         assert_eq!(b.version(), 1);
 
-        let err = ParamBinding::new("fusion", Cfg::default(), vec![("nope".into(), ParamValue::Integer(1), false)]);
+        let err = ParamBinding::new(
+            "fusion",
+            Cfg::default(),
+            vec![("nope".into(), ParamValue::Integer(1), false)],
+        );
         assert!(matches!(err, Err(ParamError::Unknown { .. })));
-        let err = ParamBinding::new("fusion", Cfg::default(), vec![("rate_hz".into(), ParamValue::Double(0.0), false)]);
+        let err = ParamBinding::new(
+            "fusion",
+            Cfg::default(),
+            vec![("rate_hz".into(), ParamValue::Double(0.0), false)],
+        );
         assert!(matches!(err, Err(ParamError::Invalid { .. })));
     }
 
@@ -358,7 +467,10 @@ fusion:\n  ros__parameters:\n    camera:\n      slop_s: 0.05\n\
 other:\n  ros__parameters:\n    num_points: 1\n";
         let o = parse_params_yaml("p.yaml", yaml, "/robot/fusion").unwrap();
         let names: Vec<&str> = o.iter().map(|(n, _, _)| n.as_str()).collect();
-        assert_eq!(names, ["use_sim_time", "rate_hz", "camera.slop_s", "num_points"]);
+        assert_eq!(
+            names,
+            ["use_sim_time", "rate_hz", "camera.slop_s", "num_points"]
+        );
         assert!(o[0].2 && !o[2].2);
         assert!(parse_params_yaml("p.yaml", "- 1", "/x").is_err());
         assert!(parse_params_yaml("p.yaml", "x:\n  y: 1\n", "/x").is_err());

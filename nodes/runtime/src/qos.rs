@@ -20,7 +20,9 @@ pub fn reliable() -> QosProfile {
 /// Commands to the robot: reliable, but a publisher never blocks the control loop for long
 /// waiting on a slow reader (a late command is worse than a dropped one).
 pub fn command() -> QosProfile {
-    reliable().reliability(Reliability::Reliable { when_full: WhenFull::Wait(Duration::from_millis(2)) })
+    reliable().reliability(Reliability::Reliable {
+        when_full: WhenFull::Wait(Duration::from_millis(2)),
+    })
 }
 
 /// Large reliable streams (images at 30 Hz): a deeper history gives retransmissions room.
@@ -30,7 +32,9 @@ pub fn reliable_stream() -> QosProfile {
 
 /// Latched data (`/tf_static`, robot description, the part indicator): late joiners get it.
 pub fn latched() -> QosProfile {
-    QosProfile::publisher_default().durability(Durability::TransientLocal).history(History::KeepLast { depth: 1 })
+    QosProfile::publisher_default()
+        .durability(Durability::TransientLocal)
+        .history(History::KeepLast { depth: 1 })
 }
 
 /// `/clock`: rclcpp's ClockQoS (best effort, keep last 1).

@@ -1,1 +1,53 @@
-fn main(){}
+//! `twinloop`: one binary, one subcommand per node or tool. ROS arguments (`--ros-args ...`)
+//! are split off before the subcommand's own flags are parsed, as ros2 run does.
+
+mod probe;
+mod topic;
+
+use clap::{Parser, Subcommand};
+use twinloop_runtime::RosArgs;
+
+#[derive(Parser)]
+#[command(
+    name = "twinloop",
+    version,
+    about = "ROS 2 nodes for deploying manipulation policies to a Franka Panda through a digital twin"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Inspect topics in the ROS 2 graph (like `ros2 topic`).
+    #[command(subcommand)]
+    Topic(topic::TopicCommand),
+    /// Inspect nodes in the ROS 2 graph (like `ros2 node`).
+    #[command(subcommand)]
+    Node(topic::NodeCommand),
+    /// A diagnostic node: relays every twinloop message type, serves and calls std_srvs
+    /// services, and exposes typed parameters (the interop tests drive it from rclpy).
+    Probe(probe::ProbeArgs),
+}
+
+fn main() {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let (ros_args, rest) = match RosArgs::parse(argv) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
+    let cli = Cli::parse_from(std::iter::once("twinloop".to_string()).chain(rest));
+    let result = match cli.command {
+        Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
+        Command::Node(cmd) => topic::run_node(cmd, ros_args),
+        Command::Probe(args) => probe::run(args, ros_args),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}

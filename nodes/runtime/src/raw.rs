@@ -1,0 +1,224 @@
+//! Untyped topics: subscribe to or publish any type as its raw CDR payload, for tools that do
+//! not know the type at compile time (`topic echo`, `bag record`, `bag play`). Payloads carry
+//! their 4-byte encapsulation header, exactly as rosbag2 stores them.
+
+use crate::node::RuntimeError;
+use ros2_client::QosProfile;
+use rustdds::no_key::{DataWriter, SimpleDataReader};
+use rustdds::{QosPolicies, RepresentationIdentifier, TopicKind};
+use std::convert::Infallible;
+
+/// A serialized message: encapsulation header + CDR body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawMessage {
+    pub payload: Vec<u8>,
+    /// When the writer stamped it (DDS source timestamp), if it did.
+    pub source_time_ns: Option<i64>,
+}
+
+pub struct RawAdapter;
+
+#[derive(Clone)]
+pub struct RawDecoder;
+
+impl rustdds::no_key::DeserializerAdapter<Vec<u8>> for RawAdapter {
+    type Error = Infallible;
+    type Decoded = Vec<u8>;
+    fn supported_encodings() -> &'static [RepresentationIdentifier] {
+        &[
+            RepresentationIdentifier::CDR_LE,
+            RepresentationIdentifier::CDR_BE,
+        ]
+    }
+    fn transform_decoded(decoded: Vec<u8>) -> Vec<u8> {
+        decoded
+    }
+}
+
+impl rustdds::no_key::DefaultDecoder<Vec<u8>> for RawAdapter {
+    type Decoder = RawDecoder;
+    const DECODER: RawDecoder = RawDecoder;
+}
+
+impl<'de> rustdds::no_key::Decode<'de, Vec<u8>> for RawDecoder {
+    type Error = Infallible;
+    fn decode_bytes(
+        self,
+        input: &'de [u8],
+        encoding: RepresentationIdentifier,
+    ) -> Result<Vec<u8>, Infallible> {
+        let mut payload = Vec::with_capacity(input.len() + 4);
+        payload.extend_from_slice(&encoding.to_bytes());
+        payload.extend_from_slice(&[0, 0]);
+        payload.extend_from_slice(input);
+        Ok(payload)
+    }
+}
+
+impl rustdds::no_key::SerializerAdapter<Vec<u8>> for RawAdapter {
+    type Error = Infallible;
+    fn output_encoding() -> RepresentationIdentifier {
+        RepresentationIdentifier::CDR_LE
+    }
+    /// The caller strips the header (see [`RawPublisher::publish`]).
+    fn to_bytes(value: &Vec<u8>) -> Result<bytes::Bytes, Infallible> {
+        Ok(bytes::Bytes::copy_from_slice(value))
+    }
+}
+
+/// `pkg/msg/Name` -> the DDS type name ROS 2 uses (`pkg::msg::dds_::Name_`).
+pub fn dds_type_name(ros_type: &str) -> Option<String> {
+    let (pkg, name) = twinloop_msgs::split_type_name(ros_type)?;
+    let kind = if ros_type.contains("/srv/") {
+        "srv"
+    } else {
+        "msg"
+    };
+    Some(format!("{pkg}::{kind}::dds_::{name}_"))
+}
+
+/// The reverse of [`dds_type_name`].
+pub fn ros_type_name(dds_type: &str) -> Option<String> {
+    let parts: Vec<&str> = dds_type.split("::").collect();
+    match parts.as_slice() {
+        [pkg, kind, "dds_", name] => Some(format!(
+            "{pkg}/{kind}/{}",
+            name.strip_suffix('_').unwrap_or(name)
+        )),
+        _ => None,
+    }
+}
+
+/// ROS topic `/a/b` -> DDS topic `rt/a/b`.
+pub fn dds_topic_name(ros_topic: &str) -> String {
+    format!("rt{ros_topic}")
+}
+
+pub fn ros_topic_name(dds_topic: &str) -> Option<&str> {
+    dds_topic.strip_prefix("rt").filter(|t| t.starts_with('/'))
+}
+
+fn dds_qos(q: &QosProfile) -> QosPolicies {
+    q.into()
+}
+
+fn topic(
+    ctx: &ros2_client::Context,
+    ros_topic: &str,
+    ros_type: &str,
+    qos: &QosPolicies,
+) -> Result<rustdds::Topic, RuntimeError> {
+    let ty = dds_type_name(ros_type).ok_or_else(|| RuntimeError::Name {
+        name: ros_type.into(),
+        reason: "not a pkg/msg/Type name".into(),
+    })?;
+    ctx.domain_participant()
+        .create_topic(dds_topic_name(ros_topic), ty, qos, TopicKind::NoKey)
+        .map_err(|e| RuntimeError::Dds(format!("{e:?}")))
+}
+
+pub struct RawSubscription {
+    reader: SimpleDataReader<Vec<u8>, RawAdapter>,
+    _subscriber: rustdds::Subscriber,
+}
+
+impl RawSubscription {
+    /// Subscribes to an absolute topic name with the given type and QoS.
+    pub fn new(
+        ctx: &ros2_client::Context,
+        ros_topic: &str,
+        ros_type: &str,
+        qos: &QosProfile,
+    ) -> Result<Self, RuntimeError> {
+        let q = dds_qos(qos);
+        let t = topic(ctx, ros_topic, ros_type, &q)?;
+        let dds = |e: rustdds::dds::CreateError| RuntimeError::Dds(format!("{e:?}"));
+        let subscriber = ctx
+            .domain_participant()
+            .create_subscriber(&q)
+            .map_err(dds)?;
+        let reader = subscriber
+            .create_simple_datareader_no_key::<Vec<u8>, RawAdapter>(&t, Some(q))
+            .map_err(dds)?;
+        Ok(RawSubscription {
+            reader,
+            _subscriber: subscriber,
+        })
+    }
+
+    /// The next message, if one has arrived.
+    pub fn take(&self) -> Result<Option<RawMessage>, RuntimeError> {
+        match self.reader.try_take_one() {
+            Ok(Some(change)) => Ok(Some(RawMessage {
+                source_time_ns: change.write_options.source_timestamp().map(timestamp_ns),
+                payload: change.sample,
+            })),
+            Ok(None) => Ok(None),
+            Err(e) => Err(RuntimeError::Dds(format!("{e:?}"))),
+        }
+    }
+}
+
+fn timestamp_ns(t: rustdds::Timestamp) -> i64 {
+    let d = t.duration_since(rustdds::Timestamp::ZERO);
+    d.to_nanoseconds()
+}
+
+pub struct RawPublisher {
+    writer: DataWriter<Vec<u8>, RawAdapter>,
+    _publisher: rustdds::Publisher,
+}
+
+impl RawPublisher {
+    pub fn new(
+        ctx: &ros2_client::Context,
+        ros_topic: &str,
+        ros_type: &str,
+        qos: &QosProfile,
+    ) -> Result<Self, RuntimeError> {
+        let q = dds_qos(qos);
+        let t = topic(ctx, ros_topic, ros_type, &q)?;
+        let dds = |e: rustdds::dds::CreateError| RuntimeError::Dds(format!("{e:?}"));
+        let publisher = ctx.domain_participant().create_publisher(&q).map_err(dds)?;
+        let writer = publisher
+            .create_datawriter_no_key::<Vec<u8>, RawAdapter>(&t, Some(q))
+            .map_err(dds)?;
+        Ok(RawPublisher {
+            writer,
+            _publisher: publisher,
+        })
+    }
+
+    /// Publishes a payload with its encapsulation header (little-endian CDR only).
+    pub fn publish(&self, payload: &[u8]) -> Result<(), RuntimeError> {
+        if payload.len() < 4 || payload[..2] != [0x00, 0x01] {
+            return Err(RuntimeError::Dds(
+                "only little-endian CDR payloads can be republished".into(),
+            ));
+        }
+        self.writer
+            .write(payload[4..].to_vec(), None)
+            .map_err(|e| RuntimeError::Dds(format!("{e:?}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn type_and_topic_names() {
+        assert_eq!(
+            dds_type_name("sensor_msgs/msg/Image").unwrap(),
+            "sensor_msgs::msg::dds_::Image_"
+        );
+        assert_eq!(
+            ros_type_name("sensor_msgs::msg::dds_::Image_").unwrap(),
+            "sensor_msgs/msg/Image"
+        );
+        assert_eq!(ros_type_name("weird"), None);
+        assert_eq!(dds_topic_name("/a/b"), "rt/a/b");
+        assert_eq!(ros_topic_name("rt/a/b"), Some("/a/b"));
+        assert_eq!(ros_topic_name("rq/a/bRequest"), None);
+    }
+}
