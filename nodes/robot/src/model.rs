@@ -3,7 +3,8 @@
 //! precomputed transform and one joint motion per movable joint.
 
 use nalgebra::{
-    Isometry3, Matrix6xX, Rotation3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6,
+    Isometry3, Matrix3, Matrix6xX, Rotation3, SMatrix, Translation3, UnitQuaternion, Vector3,
+    Vector6,
 };
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -395,13 +396,19 @@ impl Chain {
                 got: self.dof(),
             });
         }
+        let tip = self.tip_offset();
         let mut arm = Arm {
             origins: [Isometry3::identity(); N],
             axes: [Vector3::z(); N],
             prismatic: [false; N],
             lower: [0.0; N],
             upper: [0.0; N],
-            tip: self.tip_offset(),
+            tip,
+            rot: [Matrix3::identity(); N],
+            trans: [Vector3::zeros(); N],
+            z_axis: [true; N],
+            tip_rot: tip.rotation.to_rotation_matrix().into_inner(),
+            tip_trans: tip.translation.vector,
         };
         for (i, j) in self.joints.iter().enumerate() {
             arm.origins[i] = j.origin;
@@ -409,6 +416,9 @@ impl Chain {
             arm.prismatic[i] = j.kind == JointKind::Prismatic;
             arm.lower[i] = j.limits.lower;
             arm.upper[i] = j.limits.upper;
+            arm.rot[i] = j.origin.rotation.to_rotation_matrix().into_inner();
+            arm.trans[i] = j.origin.translation.vector;
+            arm.z_axis[i] = j.axis == Vector3::z();
         }
         Ok(arm)
     }
@@ -439,44 +449,93 @@ pub struct Arm<const N: usize> {
     pub lower: [f64; N],
     pub upper: [f64; N],
     pub tip: Isometry3<f64>,
+    // The same transforms as rotation matrices: composing 3x3 matrices, with joint motions
+    // about z applied as two column updates, is about twice as fast as unit quaternions.
+    rot: [Matrix3<f64>; N],
+    trans: [Vector3<f64>; N],
+    z_axis: [bool; N],
+    tip_rot: Matrix3<f64>,
+    tip_trans: Vector3<f64>,
+}
+
+/// `r * rotation(axis, q)`, with the common +z axis as a column update.
+#[inline(always)]
+fn rotate_by(r: &mut Matrix3<f64>, axis: &Vector3<f64>, z: bool, q: f64) {
+    if z {
+        let (s, c) = q.sin_cos();
+        let c0 = r.column(0).into_owned();
+        let c1 = r.column(1).into_owned();
+        r.set_column(0, &(c0 * c + c1 * s));
+        r.set_column(1, &(c1 * c - c0 * s));
+    } else {
+        *r *= Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(*axis), q).into_inner();
+    }
+}
+
+fn to_isometry(r: &Matrix3<f64>, p: &Vector3<f64>) -> Isometry3<f64> {
+    let rot = Rotation3::from_matrix_unchecked(*r);
+    Isometry3::from_parts(
+        Translation3::from(*p),
+        UnitQuaternion::from_rotation_matrix(&rot),
+    )
 }
 
 impl<const N: usize> Arm<N> {
-    #[inline]
-    fn kind(&self, i: usize) -> JointKind {
-        if self.prismatic[i] {
-            JointKind::Prismatic
-        } else {
-            JointKind::Revolute
-        }
-    }
-
     /// Tip pose; `q` is assumed finite (the IK checks its inputs).
     #[inline]
     pub fn fk(&self, q: &[f64; N]) -> Isometry3<f64> {
-        let mut frame = Isometry3::identity();
+        let (r, p) = self.fk_matrix(q, |_, _, _| ());
+        to_isometry(&r, &p)
+    }
+
+    /// Walks the chain; `visit(i, rotation, position)` sees joint i's frame before its motion.
+    #[inline(always)]
+    fn fk_matrix(
+        &self,
+        q: &[f64; N],
+        mut visit: impl FnMut(usize, &Matrix3<f64>, &Vector3<f64>),
+    ) -> (Matrix3<f64>, Vector3<f64>) {
+        let mut r = Matrix3::identity();
+        let mut p = Vector3::zeros();
         for i in 0..N {
-            frame = frame * self.origins[i] * motion(self.kind(i), &self.axes[i], q[i]);
+            p += r * self.trans[i];
+            r *= self.rot[i];
+            visit(i, &r, &p);
+            if self.prismatic[i] {
+                p += r * (self.axes[i] * q[i]);
+            } else {
+                rotate_by(&mut r, &self.axes[i], self.z_axis[i], q[i]);
+            }
         }
-        frame * self.tip
+        p += r * self.tip_trans;
+        r *= self.tip_rot;
+        (r, p)
     }
 
     /// Tip pose and geometric Jacobian (base frame) in one pass.
     #[inline]
     pub fn fk_jacobian(&self, q: &[f64; N]) -> (Isometry3<f64>, SMatrix<f64, 6, N>) {
-        let mut frames = [Isometry3::identity(); N];
-        let mut frame = Isometry3::identity();
-        for i in 0..N {
-            frame *= self.origins[i];
-            frames[i] = frame;
-            frame *= motion(self.kind(i), &self.axes[i], q[i]);
-        }
-        let tip = frame * self.tip;
-        let p = tip.translation.vector;
+        let mut axes = [Vector3::zeros(); N];
+        let mut origins = [Vector3::zeros(); N];
+        let (r, p) = self.fk_matrix(q, |i, r, p| {
+            axes[i] = r * self.axes[i];
+            origins[i] = *p;
+        });
         let mut jac = SMatrix::<f64, 6, N>::zeros();
         for i in 0..N {
-            jac.set_column(i, &column(&frames[i], self.kind(i), &self.axes[i], &p));
+            let z = axes[i];
+            let v = if self.prismatic[i] {
+                z
+            } else {
+                z.cross(&(p - origins[i]))
+            };
+            let w = if self.prismatic[i] {
+                Vector3::zeros()
+            } else {
+                z
+            };
+            jac.set_column(i, &Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z));
         }
-        (tip, jac)
+        (to_isometry(&r, &p), jac)
     }
 }

@@ -257,3 +257,34 @@ fn jacobian_matches_finite_differences() {
         }
     }
 }
+
+#[test]
+fn fixed_size_arm_matches_chain_for_any_axis_and_prismatic_joints() {
+    let urdf = r#"<robot name="t">
+      <link name="a"/><link name="b"/><link name="c"/><link name="d"/><link name="e"/>
+      <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>
+        <origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.1"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="continuous"><parent link="b"/><child link="c"/>
+        <origin xyz="0 0.4 0" rpy="0 0 0"/><axis xyz="0 1 1"/></joint>
+      <joint name="j3" type="prismatic"><parent link="c"/><child link="d"/>
+        <origin xyz="0.2 0 0" rpy="1 0 0"/><axis xyz="0 -1 0"/><limit lower="0" upper="0.5" effort="1" velocity="1"/></joint>
+      <joint name="j4" type="fixed"><parent link="d"/><child link="e"/><origin xyz="0 0 0.1" rpy="0 1 0"/></joint>
+    </robot>"#;
+    let model = UrdfModel::from_str(urdf, &[]).unwrap();
+    let chain = model.chain("a", "e").unwrap();
+    assert_eq!(chain.joints[1].limits.lower, f64::NEG_INFINITY);
+    let arm = chain.to_arm::<3>().unwrap();
+    assert!(chain.to_arm::<7>().is_err());
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for _ in 0..200 {
+        let q = [
+            rng.random_range(-3.0..3.0),
+            rng.random_range(-6.0..6.0),
+            rng.random_range(0.0..0.5),
+        ];
+        let (tip, jac) = arm.fk_jacobian(&q);
+        assert_close(&tip, &chain.fk(&q).unwrap(), "tip");
+        assert_close(&arm.fk(&q), &tip, "fk");
+        assert!((chain.jacobian(&q).unwrap() - jac).norm() < 1e-12);
+    }
+}
