@@ -1,6 +1,7 @@
 //! `twinloop`: one binary, one subcommand per node or tool. ROS arguments (`--ros-args ...`)
 //! are split off before the subcommand's own flags are parsed, as ros2 run does.
 
+mod ddsbench;
 mod probe;
 mod topic;
 
@@ -29,6 +30,9 @@ enum Command {
     /// A diagnostic node: relays every twinloop message type, serves and calls std_srvs
     /// services, and exposes typed parameters (the interop tests drive it from rclpy).
     Probe(probe::ProbeArgs),
+    /// Large-message DDS benchmark peer: publishes or receives Images/PointCloud2 with
+    /// checksums and reports delivery and latency (see tests/interop/large/).
+    DdsBench(ddsbench::DdsBenchArgs),
 }
 
 fn main() {
@@ -45,6 +49,7 @@ fn main() {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
+        Command::DdsBench(args) => ddsbench::run(args, ros_args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");
