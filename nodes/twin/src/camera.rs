@@ -1,0 +1,549 @@
+//! Ray-cast RGB-D cameras. Poses are optical frames (REP-103: z forward, x right, y down)
+//! in the base frame `panda_link0`. Depth is z-depth in millimetres (u16, 0 = no return),
+//! aligned to the colour image (one ray per pixel gives both).
+
+use crate::shapes::{ray_hit, RayShape, Shape};
+use crate::TwinError;
+use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Intrinsics {
+    pub width_px: u32,
+    pub height_px: u32,
+    pub fx_px: f64,
+    pub fy_px: f64,
+    pub cx_px: f64,
+    pub cy_px: f64,
+}
+
+impl Intrinsics {
+    /// RealSense D435-like colour intrinsics scaled to `width x height` (69 deg horizontal FOV).
+    pub fn realsense(width_px: u32, height_px: u32) -> Intrinsics {
+        let f = width_px as f64 * 615.0 / 640.0;
+        Intrinsics {
+            width_px,
+            height_px,
+            fx_px: f,
+            fy_px: f,
+            cx_px: width_px as f64 / 2.0,
+            cy_px: height_px as f64 / 2.0,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthNoise {
+    /// Depth noise standard deviation at 1 m; grows with z^2 as on stereo depth cameras.
+    pub sigma_at_1m_m: f64,
+    /// Probability that a pixel returns no depth (0).
+    pub dropout_prob: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraConfig {
+    pub name: String,
+    pub intrinsics: Intrinsics,
+    /// Optical frame position in `panda_link0`, metres.
+    pub position_m: [f64; 3],
+    /// Optical frame orientation in `panda_link0`, quaternion x, y, z, w.
+    pub orientation_xyzw: [f64; 4],
+    pub min_range_m: f64,
+    pub max_range_m: f64,
+    #[serde(default)]
+    pub noise: Option<DepthNoise>,
+}
+
+impl CameraConfig {
+    pub fn validate(&self) -> Result<(), TwinError> {
+        let i = &self.intrinsics;
+        let bad = |m: &str| Err(TwinError::Config(format!("camera {}: {m}", self.name)));
+        if i.width_px == 0 || i.height_px == 0 || i.width_px > 1920 || i.height_px > 1080 {
+            return bad("resolution must be 1..1920 x 1..1080");
+        }
+        if ![i.fx_px, i.fy_px, i.cx_px, i.cy_px]
+            .iter()
+            .all(|x| x.is_finite())
+            || i.fx_px <= 0.0
+            || i.fy_px <= 0.0
+        {
+            return bad("intrinsics must be finite with fx, fy > 0");
+        }
+        if !self
+            .position_m
+            .iter()
+            .chain(&self.orientation_xyzw)
+            .all(|x| x.is_finite())
+        {
+            return bad("pose must be finite");
+        }
+        let qn: f64 = self
+            .orientation_xyzw
+            .iter()
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt();
+        if (qn - 1.0).abs() > 1e-3 {
+            return bad("orientation_xyzw must be a unit quaternion");
+        }
+        if !(self.min_range_m >= 0.0
+            && self.max_range_m > self.min_range_m
+            && self.max_range_m <= 65.0)
+        {
+            return bad("need 0 <= min_range_m < max_range_m <= 65");
+        }
+        if let Some(n) = &self.noise {
+            if !(n.sigma_at_1m_m >= 0.0
+                && n.sigma_at_1m_m < 1.0
+                && (0.0..=1.0).contains(&n.dropout_prob))
+            {
+                return bad("noise: sigma_at_1m_m in [0, 1), dropout_prob in [0, 1]");
+            }
+        }
+        Ok(())
+    }
+
+    /// Optical frame pose in the base frame.
+    pub fn pose(&self) -> Isometry3<f64> {
+        let [x, y, z, w] = self.orientation_xyzw;
+        Isometry3::from_parts(
+            Translation3::new(self.position_m[0], self.position_m[1], self.position_m[2]),
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w, x, y, z)),
+        )
+    }
+
+    /// A camera at `eye` looking at `target` (optical frame, image "up" towards `up`).
+    pub fn looking_at(
+        name: &str,
+        intrinsics: Intrinsics,
+        eye: [f64; 3],
+        target: [f64; 3],
+        up: [f64; 3],
+    ) -> CameraConfig {
+        let q = optical_look_at(
+            &Point3::from(eye),
+            &Point3::from(target),
+            &Vector3::from(up),
+        );
+        let c = q.coords;
+        CameraConfig {
+            name: name.into(),
+            intrinsics,
+            position_m: eye,
+            orientation_xyzw: [c.x, c.y, c.z, c.w],
+            min_range_m: 0.1,
+            max_range_m: 10.0,
+            noise: None,
+        }
+    }
+}
+
+/// Rotation of an optical frame at `eye` with z towards `target` and -y towards `up`.
+pub fn optical_look_at(
+    eye: &Point3<f64>,
+    target: &Point3<f64>,
+    up: &Vector3<f64>,
+) -> UnitQuaternion<f64> {
+    let z = (target - eye).try_normalize(1e-12).unwrap_or(Vector3::x());
+    let mut x = z.cross(up);
+    if x.norm() < 1e-9 {
+        // Looking along `up`: pick any perpendicular image x axis.
+        x = z.cross(&Vector3::x());
+    }
+    let x = x.normalize();
+    let y = z.cross(&x);
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(
+        &[x, y, z],
+    )))
+}
+
+/// PartManip-style rig around an object centred at `target` (base frame): one camera above
+/// looking down, two at either side of the object looking at it.
+pub fn default_rig(target: [f64; 3], intrinsics: Intrinsics) -> Vec<CameraConfig> {
+    let [x, y, z] = target;
+    vec![
+        // Image up = base +x: the top of the image points away from the robot.
+        CameraConfig::looking_at(
+            "top",
+            intrinsics,
+            [x - 0.05, y, z + 1.3],
+            target,
+            [1.0, 0.0, 0.0],
+        ),
+        CameraConfig::looking_at(
+            "left",
+            intrinsics,
+            [x - 0.55, y + 0.75, z + 0.55],
+            target,
+            [0.0, 0.0, 1.0],
+        ),
+        CameraConfig::looking_at(
+            "right",
+            intrinsics,
+            [x - 0.55, y - 0.75, z + 0.55],
+            target,
+            [0.0, 0.0, 1.0],
+        ),
+    ]
+}
+
+/// One primitive to render, posed in the base frame.
+#[derive(Clone, Copy, Debug)]
+pub struct RenderPrimitive {
+    pub pose: Isometry3<f64>,
+    pub shape: Shape,
+    pub color: [u8; 3],
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RgbdFrame {
+    pub width: u32,
+    pub height: u32,
+    /// Row-major rgb8.
+    pub rgb: Vec<u8>,
+    /// Row-major z-depth in millimetres, 0 = no return; aligned to `rgb`.
+    pub depth_mm: Vec<u16>,
+}
+
+const TILE: usize = 16;
+const BACKGROUND: [u8; 3] = [40, 44, 52];
+
+struct Prepared {
+    shape: RayShape,
+    /// Camera -> shape rotation (row-major) and camera origin in the shape frame.
+    rot: [[f32; 3]; 3],
+    origin: [f32; 3],
+    color: [f32; 3],
+    z_min: f32,
+}
+
+/// Render one camera. `threads` >= 1 splits tile rows across scoped threads.
+pub fn render(
+    cam: &CameraConfig,
+    scene: &[RenderPrimitive],
+    threads: usize,
+    noise_seed: u64,
+) -> Result<RgbdFrame, TwinError> {
+    cam.validate()?;
+    let k = cam.intrinsics;
+    let (w, h) = (k.width_px as usize, k.height_px as usize);
+    let cam_inv = cam.pose().inverse();
+    let near = cam.min_range_m.max(1e-3);
+    let tiles_x = w.div_ceil(TILE);
+    let tiles_y = h.div_ceil(TILE);
+    let mut prepared = Vec::with_capacity(scene.len());
+    let mut tile_lists: Vec<Vec<u32>> = vec![vec![]; tiles_x * tiles_y];
+    for prim in scene {
+        if !prim.shape.is_valid() {
+            continue;
+        }
+        let in_cam = cam_inv * prim.pose;
+        if !in_cam.translation.vector.iter().all(|x| x.is_finite()) {
+            continue;
+        }
+        let he = prim.shape.half_extents();
+        let (mut u0, mut v0, mut u1, mut v1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        let mut z_min = f64::MAX;
+        let mut z_max = f64::MIN;
+        let mut crosses_near = false;
+        for c in 0..8 {
+            let s = |b: usize| if c >> b & 1 == 1 { 1.0 } else { -1.0 };
+            let p = in_cam * Point3::new(s(0) * he.x, s(1) * he.y, s(2) * he.z);
+            z_min = z_min.min(p.z);
+            z_max = z_max.max(p.z);
+            if p.z <= near {
+                crosses_near = true;
+                continue;
+            }
+            let u = k.fx_px * p.x / p.z + k.cx_px;
+            let v = k.fy_px * p.y / p.z + k.cy_px;
+            u0 = u0.min(u);
+            v0 = v0.min(v);
+            u1 = u1.max(u);
+            v1 = v1.max(v);
+        }
+        if z_max <= near || z_min > cam.max_range_m {
+            continue;
+        }
+        let (tx0, ty0, tx1, ty1) = if crosses_near {
+            (0, 0, tiles_x - 1, tiles_y - 1)
+        } else {
+            if u1 < 0.0 || v1 < 0.0 || u0 >= w as f64 || v0 >= h as f64 {
+                continue;
+            }
+            let t = |x: f64, n: usize| ((x.max(0.0) as usize) / TILE).min(n - 1);
+            (
+                t(u0, tiles_x),
+                t(v0, tiles_y),
+                t(u1, tiles_x),
+                t(v1, tiles_y),
+            )
+        };
+        let shape_from_cam = in_cam.inverse();
+        let r = shape_from_cam.rotation.to_rotation_matrix();
+        let m = r.matrix();
+        let o = shape_from_cam.translation.vector;
+        let idx = prepared.len() as u32;
+        prepared.push(Prepared {
+            shape: RayShape::from(&prim.shape),
+            rot: [0, 1, 2].map(|i| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32]),
+            origin: [o.x as f32, o.y as f32, o.z as f32],
+            color: prim.color.map(|c| c as f32),
+            z_min: z_min.max(0.0) as f32,
+        });
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                if let Some(l) = tile_lists.get_mut(ty * tiles_x + tx) {
+                    l.push(idx);
+                }
+            }
+        }
+    }
+    for l in &mut tile_lists {
+        l.sort_by(|a, b| {
+            prepared[*a as usize]
+                .z_min
+                .total_cmp(&prepared[*b as usize].z_min)
+        });
+    }
+
+    let mut rgb = vec![0u8; w * h * 3];
+    let mut depth = vec![0u16; w * h];
+    let band_rows = TILE;
+    let mut bands: Vec<Vec<(usize, &mut [u8], &mut [u16])>> =
+        (0..threads.max(1)).map(|_| vec![]).collect();
+    let nthreads = bands.len();
+    for (i, (c, d)) in rgb
+        .chunks_mut(band_rows * w * 3)
+        .zip(depth.chunks_mut(band_rows * w))
+        .enumerate()
+    {
+        bands[i % nthreads].push((i, c, d));
+    }
+    let ctx = Ctx {
+        k,
+        w,
+        tiles_x,
+        prepared: &prepared,
+        tiles: &tile_lists,
+        near: near as f32,
+        far: cam.max_range_m as f32,
+    };
+    std::thread::scope(|s| {
+        let mut it = bands.into_iter();
+        let first = it.next();
+        for work in it {
+            let ctx = &ctx;
+            s.spawn(move || {
+                for (ty, c, d) in work {
+                    ctx.band(ty, c, d);
+                }
+            });
+        }
+        for (ty, c, d) in first.into_iter().flatten() {
+            ctx.band(ty, c, d);
+        }
+    });
+    if let Some(n) = cam.noise {
+        apply_noise(&mut depth, &n, noise_seed);
+    }
+    Ok(RgbdFrame {
+        width: k.width_px,
+        height: k.height_px,
+        rgb,
+        depth_mm: depth,
+    })
+}
+
+struct Ctx<'a> {
+    k: Intrinsics,
+    w: usize,
+    tiles_x: usize,
+    prepared: &'a [Prepared],
+    tiles: &'a [Vec<u32>],
+    near: f32,
+    far: f32,
+}
+
+impl Ctx<'_> {
+    fn band(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
+        let (fx, fy, cx, cy) = (
+            self.k.fx_px as f32,
+            self.k.fy_px as f32,
+            self.k.cx_px as f32,
+            self.k.cy_px as f32,
+        );
+        let rows = depth.len() / self.w;
+        for tx in 0..self.tiles_x {
+            let list = self
+                .tiles
+                .get(ty * self.tiles_x + tx)
+                .map(|l| l.as_slice())
+                .unwrap_or(&[]);
+            for r in 0..rows {
+                let v = (ty * TILE + r) as f32;
+                let b = (v + 0.5 - cy) / fy;
+                let x_end = ((tx + 1) * TILE).min(self.w);
+                for x in tx * TILE..x_end {
+                    let a = (x as f32 + 0.5 - cx) / fx;
+                    let i = r * self.w + x;
+                    let (z, color) = self.trace(list, a, b);
+                    let (d, c) = match z {
+                        Some(z) if z >= self.near && z <= self.far => {
+                            ((z * 1000.0).round().min(65535.0) as u16, color)
+                        }
+                        Some(_) => (0, color),
+                        None => (0, BACKGROUND),
+                    };
+                    if let (Some(dp), Some(px)) = (depth.get_mut(i), rgb.get_mut(3 * i..3 * i + 3))
+                    {
+                        *dp = d;
+                        px.copy_from_slice(&c);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Nearest hit along camera ray (a, b, 1): returns z-depth and shaded colour.
+    #[inline]
+    fn trace(&self, list: &[u32], a: f32, b: f32) -> (Option<f32>, [u8; 3]) {
+        let mut best = f32::INFINITY;
+        let mut hit: Option<(usize, [f32; 3], [f32; 3])> = None;
+        for &pi in list {
+            let Some(p) = self.prepared.get(pi as usize) else {
+                continue;
+            };
+            if p.z_min >= best {
+                break;
+            }
+            let m = &p.rot;
+            let d = [
+                m[0][0] * a + m[0][1] * b + m[0][2],
+                m[1][0] * a + m[1][1] * b + m[1][2],
+                m[2][0] * a + m[2][1] * b + m[2][2],
+            ];
+            if let Some((t, n)) = ray_hit(&p.shape, p.origin, d) {
+                if t < best {
+                    best = t;
+                    hit = Some((pi as usize, n, d));
+                }
+            }
+        }
+        match hit {
+            Some((pi, n, d)) => {
+                let p = &self.prepared[pi];
+                // Headlight shading: brightness from the angle between normal and view ray.
+                let nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
+                let dn = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
+                let cos = ((n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / (nn * dn)).abs();
+                let s = 0.45 + 0.55 * cos;
+                (Some(best), p.color.map(|c| (c * s).min(255.0) as u8))
+            }
+            None => (None, BACKGROUND),
+        }
+    }
+}
+
+fn apply_noise(depth: &mut [u16], n: &DepthNoise, seed: u64) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for d in depth.iter_mut() {
+        if *d == 0 {
+            continue;
+        }
+        if rng.random::<f64>() < n.dropout_prob {
+            *d = 0;
+            continue;
+        }
+        let z = *d as f64 / 1000.0;
+        // Box-Muller normal sample.
+        let u1: f64 = rng.random::<f64>().max(1e-12);
+        let u2: f64 = rng.random();
+        let g = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+        let zn = z + g * n.sigma_at_1m_m * z * z;
+        *d = (zn * 1000.0).round().clamp(1.0, 65535.0) as u16;
+    }
+}
+
+/// Back-project a depth pixel to a point in the optical frame (metres); None for no return.
+pub fn deproject(k: &Intrinsics, u: u32, v: u32, depth_mm: u16) -> Option<Point3<f64>> {
+    if depth_mm == 0 {
+        return None;
+    }
+    let z = depth_mm as f64 / 1000.0;
+    Some(Point3::new(
+        (u as f64 + 0.5 - k.cx_px) / k.fx_px * z,
+        (v as f64 + 0.5 - k.cy_px) / k.fy_px * z,
+        z,
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plane_depth_is_exact_and_projection_matches() {
+        // Camera 1 m above a large box top (z = 0), looking straight down.
+        let k = Intrinsics::realsense(64, 48);
+        let cam =
+            CameraConfig::looking_at("t", k, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+        let plane = RenderPrimitive {
+            pose: Isometry3::translation(0.0, 0.0, -0.05),
+            shape: Shape::Box {
+                half_m: Vector3::new(5.0, 5.0, 0.05),
+            },
+            color: [200, 10, 10],
+        };
+        let cube = RenderPrimitive {
+            pose: Isometry3::translation(0.1, 0.0, 0.1),
+            shape: Shape::Box {
+                half_m: Vector3::new(0.05, 0.05, 0.1),
+            },
+            color: [10, 200, 10],
+        };
+        let f = render(&cam, &[plane, cube], 2, 0).unwrap();
+        let single = render(&cam, &[plane, cube], 1, 0).unwrap();
+        assert_eq!(f, single, "thread count must not change the image");
+        let pose = cam.pose();
+        for v in 0..48 {
+            for u in 0..64 {
+                let d = f.depth_mm[v * 64 + u];
+                let p = pose * deproject(&k, u as u32, v as u32, d).unwrap();
+                // On the cube surface: inside the box grown by the depth quantisation, on a face.
+                let tol = 1.5e-3;
+                let rel = [p.x - 0.1, p.y, p.z - 0.1];
+                let half = [0.05, 0.05, 0.1];
+                let inside = (0..3).all(|i| rel[i].abs() <= half[i] + tol);
+                let on_face = (0..3).any(|i| (rel[i].abs() - half[i]).abs() <= tol);
+                let on_plane = p.z.abs() < tol;
+                assert!((inside && on_face) || on_plane, "pixel {u},{v} -> {p:?}");
+            }
+        }
+        // Image centre sees the plane at exactly 1 m (half-pixel offset: still within 1 mm).
+        assert_eq!(f.depth_mm[24 * 64 + 31], 1000);
+        // The cube top (x = 0.1) appears above the image centre: image up is base +x.
+        let cube_px = 24 * 64 + 32;
+        let v_cube = (k.cy_px - k.fy_px * 0.1 / 0.8) as usize;
+        assert_eq!(f.depth_mm[v_cube * 64 + 32], 800);
+        assert!(f.depth_mm[cube_px] == 1000 || f.depth_mm[cube_px] == 800);
+    }
+
+    #[test]
+    fn rejects_bad_config() {
+        let mut cam = CameraConfig::looking_at(
+            "t",
+            Intrinsics::realsense(64, 48),
+            [0.0; 3],
+            [1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0],
+        );
+        cam.intrinsics.fx_px = f64::NAN;
+        assert!(render(&cam, &[], 1, 0).is_err());
+    }
+}
