@@ -14,6 +14,8 @@ fn pipeline(c: &mut Criterion) {
         .map(|(v, id)| v.frame(id, 0).expect("valid bench frame"))
         .collect();
     let mut pipe = FusionPipeline::new(bench_config()).expect("bench config");
+    pipe.run(&frames, &[]).expect("fusion");
+    let voxels = pipe.voxel_points().to_vec();
     let mut data = Vec::new();
     c.bench_function("fusion 3x640x480 -> 4096 (pack included)", |b| {
         b.iter(|| {
@@ -21,7 +23,6 @@ fn pipeline(c: &mut Criterion) {
             cloud.pack_pointcloud2(&mut data);
         })
     });
-    let voxels = pipe.voxel_points().to_vec();
     let mut fps = FpsSampler::new();
     let mut out = Vec::new();
     c.bench_function(&format!("fps {} voxels -> 4096", voxels.len()), |b| {

@@ -277,8 +277,8 @@ impl FusionPipeline {
                 let p = [0, 1, 2].map(|a| z * (xu * rx[a] + row[a]) + t[a]);
                 // Also rejects NaN (comparisons are false) and 0 = no return.
                 let mut keep = z >= grid.min_depth && z <= grid.max_depth;
-                for a in 0..3 {
-                    keep &= p[a] >= grid.lo[a] && p[a] < grid.hi[a];
+                for ((v, lo), hi) in p.iter().zip(&grid.lo).zip(&grid.hi) {
+                    keep &= v >= lo && v < hi;
                 }
                 // Only kept pixels' keys are used, and those lie inside the grid; the clamp just
                 // keeps the others' conversion defined. A plain `as` conversion would check each

@@ -26,7 +26,7 @@ fn raw<'a>(encoding: &'a str, width: u32, height: u32, step: u32, data: &'a [u8]
 
 #[test]
 fn image_errors() {
-    let d = vec![0u8; 4 * 3 * 2];
+    let d = [0u8; 4 * 3 * 2];
     let ok = validate_depth(&raw("16UC1", 4, 3, 8, &d[..24])).unwrap();
     assert_eq!((ok.width(), ok.height(), ok.step()), (4, 3, 8));
     assert!(validate_depth(&raw("mono16", 4, 3, 8, &d[..24])).is_ok());
@@ -75,7 +75,7 @@ fn image_errors() {
         );
         assert!(err.to_string().starts_with("depth"), "{err}");
     }
-    let c = vec![0u8; 4 * 3 * 4];
+    let c = [0u8; 4 * 3 * 4];
     assert!(validate_color(&raw("rgb8", 4, 3, 12, &c[..36])).is_ok());
     assert!(validate_color(&raw("bgra8", 4, 3, 16, &c[..48])).is_ok());
     let err = validate_color(&raw("mono8", 4, 3, 4, &c[..12])).unwrap_err();
