@@ -156,9 +156,22 @@ fn read_ros_distro(file: &mut File, index: &mcap::records::MetadataIndex) -> Opt
     let mut buf = vec![0u8; index.length as usize];
     file.read_exact(&mut buf).ok()?;
     match mcap::parse_record(*buf.first()?, buf.get(9..)?) {
-        Ok(Record::Metadata(m)) => m.metadata.get("ROS_DISTRO").cloned(),
+        Ok(Record::Metadata(m)) => ros_distro_of(&m.metadata),
         _ => None,
     }
+}
+
+/// The distro from a `rosbag2` metadata record: Humble's `ROS_DISTRO` key, else the
+/// `ros_distro` field of the `serialized_metadata` YAML (Jazzy and later, rosbags).
+fn ros_distro_of(metadata: &BTreeMap<String, String>) -> Option<String> {
+    if let Some(d) = metadata.get("ROS_DISTRO") {
+        return Some(d.clone());
+    }
+    let yaml: serde_yaml::Value =
+        serde_yaml::from_str(metadata.get("serialized_metadata")?).ok()?;
+    // The record holds the bare bag metadata; metadata.yaml wraps it in a top-level key.
+    let info = yaml.get("rosbag2_bagfile_information").unwrap_or(&yaml);
+    info.get("ros_distro")?.as_str().map(str::to_string)
 }
 
 /// Accumulates what a linear scan finds.
@@ -202,11 +215,7 @@ impl Scan {
                 self.loose.push((header, data.into_owned()));
             }
             Record::Metadata(m) if m.name == "rosbag2" => {
-                self.ros_distro = m
-                    .metadata
-                    .get("ROS_DISTRO")
-                    .cloned()
-                    .or(self.ros_distro.take());
+                self.ros_distro = ros_distro_of(&m.metadata).or(self.ros_distro.take());
             }
             Record::DataEnd(_) | Record::Footer(_) => return false,
             _ => {}
@@ -693,5 +702,24 @@ impl Iterator for Messages<'_> {
         let (h, data) = self.bag.loose.get(loose?)?;
         self.loose_pos += 1;
         Some(Ok(self.message(h, data.clone())))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ros_distro_from_either_metadata_form() {
+        let humble = BTreeMap::from([("ROS_DISTRO".to_string(), "humble".to_string())]);
+        assert_eq!(ros_distro_of(&humble).as_deref(), Some("humble"));
+        let jazzy_yaml = "rosbag2_bagfile_information:\n  version: 9\n  storage_identifier: mcap\n  ros_distro: jazzy\n";
+        let jazzy = BTreeMap::from([("serialized_metadata".to_string(), jazzy_yaml.to_string())]);
+        assert_eq!(ros_distro_of(&jazzy).as_deref(), Some("jazzy"));
+        let bare_yaml = "version: 9\nros_distro: kilted\n".to_string();
+        let bare = BTreeMap::from([("serialized_metadata".to_string(), bare_yaml)]);
+        assert_eq!(ros_distro_of(&bare).as_deref(), Some("kilted"));
+        let junk = BTreeMap::from([("serialized_metadata".to_string(), "{[".to_string())]);
+        assert_eq!(ros_distro_of(&junk), None);
     }
 }

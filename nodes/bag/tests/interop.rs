@@ -209,6 +209,8 @@ fn reads_rosbags_writer_files_with_qos() {
     assert_eq!(chatter.qos.len(), 1, "qos yaml: {}", chatter.qos_yaml);
     assert_eq!(chatter.qos[0].durability, Durability::TransientLocal);
     assert_eq!(chatter.qos[0].depth, 1);
+    // rosbags writes Jazzy's `serialized_metadata`, naming itself as the distro.
+    assert_eq!(bag.info().ros_distro.as_deref(), Some("rosbags"));
 }
 
 #[test]
