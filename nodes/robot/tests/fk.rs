@@ -288,3 +288,42 @@ fn fixed_size_arm_matches_chain_for_any_axis_and_prismatic_joints() {
         assert!((chain.jacobian(&q).unwrap() - jac).norm() < 1e-12);
     }
 }
+
+#[test]
+fn mesh_paths_resolve_relative_file_and_package_forms() {
+    let dir = std::env::temp_dir().join(format!("twinloop_mesh_{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("pkg/meshes")).unwrap();
+    std::fs::create_dir_all(dir.join("robot")).unwrap();
+    std::fs::write(dir.join("pkg/meshes/a.stl"), b"solid").unwrap();
+    std::fs::write(dir.join("robot/b.stl"), b"solid").unwrap();
+    let abs = dir.join("robot/b.stl");
+    let urdf = format!(
+        r#"<robot name="t"><link name="a">
+          <visual><geometry><mesh filename="package://pkg/meshes/a.stl"/></geometry></visual>
+          <collision><geometry><mesh filename="b.stl"/></geometry></collision>
+          <collision><geometry><mesh filename="file://{}"/></geometry></collision>
+          <collision><geometry><mesh filename="package://nope/x.stl"/></geometry></collision>
+        </link></robot>"#,
+        abs.display()
+    );
+    let path = dir.join("robot/t.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let model = UrdfModel::from_file(&path, &[dir.clone()]).unwrap();
+    let got: Vec<_> = model.mesh_paths().into_iter().map(|(_, p)| p).collect();
+    assert_eq!(
+        got,
+        vec![
+            Some(dir.join("pkg/meshes/a.stl")),
+            Some(dir.join("robot/b.stl")),
+            Some(abs),
+            None
+        ]
+    );
+    // A search-path entry that is the package directory itself also works.
+    let m2 = UrdfModel::from_file(&path, &[dir.join("pkg")]).unwrap();
+    assert_eq!(
+        m2.resolve_mesh("package://pkg/meshes/a.stl"),
+        Some(dir.join("pkg/meshes/a.stl"))
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
