@@ -4,6 +4,9 @@
 
 use std::time::Instant;
 
+#[path = "support/frames.rs"]
+mod frames;
+
 use twinloop_fusion::synthetic::{bench_config, bench_views, ViewMessages};
 use twinloop_fusion::{coverage_radius, fps_exact, FusionPipeline};
 
@@ -39,32 +42,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             other => return Err(format!("unknown argument {other}").into()),
         }
     }
-    std::fs::create_dir_all(&out)?;
     let config = bench_config();
     let views: Vec<ViewMessages> = bench_views().into_iter().map(ViewMessages::new).collect();
-    let mut cams = Vec::new();
-    for (i, v) in views.iter().enumerate() {
-        let (d, c) = (
-            format!("cam{i}_depth_16uc1.bin"),
-            format!("cam{i}_rgb8.bin"),
-        );
-        std::fs::write(out.join(&d), &v.depth)?;
-        std::fs::write(out.join(&c), &v.color)?;
-        let k = &v.view.intrinsics;
-        let m = v.view.base_t_optical.to_homogeneous();
-        let rows: Vec<Vec<f64>> = (0..4)
-            .map(|r| (0..4).map(|c| m[(r, c)]).collect())
-            .collect();
-        cams.push(serde_json::json!({
-            "width": k.width, "height": k.height, "fx": k.fx, "fy": k.fy, "cx": k.cx, "cy": k.cy,
-            "base_T_optical": rows, "depth": d, "color": c, "depth_scale": 1000.0,
-        }));
-    }
-    let meta = serde_json::json!({ "cameras": cams, "config": config, "iters": iters });
-    std::fs::write(
-        out.join("frames.json"),
-        serde_json::to_string_pretty(&meta)?,
-    )?;
+    frames::write_frames(&out, &views, &config)?;
 
     let ids: Vec<String> = (0..views.len())
         .map(|i| format!("cam{i}_color_optical_frame"))

@@ -60,6 +60,8 @@ pub struct Cloud {
     pub colors: Vec<[u8; 3]>,
     /// Newest stamp among the fused frames.
     pub stamp_ns: i64,
+    /// Depth points that passed the range, crop and self-filter (before voxelization).
+    pub kept_points: usize,
     /// Distinct points (voxels) before sampling; below `points.len()` when padded by repetition.
     pub distinct_points: usize,
     /// Largest distance from any voxel point to its nearest output point (metres).

@@ -136,7 +136,7 @@ impl FusionPipeline {
             self.project(f, &grid);
         }
         let t2 = Instant::now();
-        self.voxels.finish(&mut self.voxel_xyz, &mut self.voxel_rgb);
+        let kept = self.voxels.finish(&mut self.voxel_xyz, &mut self.voxel_rgb);
         let t3 = Instant::now();
         let n = self.voxel_xyz.len();
         if n == 0 {
@@ -168,6 +168,7 @@ impl FusionPipeline {
         }
         cloud.stamp_ns = frames.iter().map(|f| f.stamp_ns()).max().unwrap_or(0);
         cloud.distinct_points = n;
+        cloud.kept_points = kept;
         cloud.coverage_radius_m = self.fps.coverage_radius();
         let t4 = Instant::now();
         self.timings = StageTimings {
@@ -183,6 +184,11 @@ impl FusionPipeline {
     /// The voxel centroids of the last run, before sampling (for coverage measurements).
     pub fn voxel_points(&self) -> &[[f32; 3]] {
         &self.voxel_xyz
+    }
+
+    /// The voxels' mean colors, parallel to [`FusionPipeline::voxel_points`].
+    pub fn voxel_colors(&self) -> &[[u8; 3]] {
+        &self.voxel_rgb
     }
 
     fn project(&mut self, f: &CameraFrame<'_>, grid: &Grid) {

@@ -92,16 +92,19 @@ impl VoxelAccum {
         }
     }
 
-    /// Writes each voxel's centroid and rounded mean color.
-    pub(crate) fn finish(&self, xyz: &mut Vec<[f32; 3]>, rgb: &mut Vec<[u8; 3]>) {
+    /// Writes each voxel's centroid and rounded mean color; returns how many points they hold.
+    pub(crate) fn finish(&self, xyz: &mut Vec<[f32; 3]>, rgb: &mut Vec<[u8; 3]>) -> usize {
         xyz.clear();
         rgb.clear();
+        let mut total = 0usize;
         for a in &self.acc {
             let n = a.n.max(1);
             let inv = 1.0 / n as f32;
             xyz.push([a.sum[0] * inv, a.sum[1] * inv, a.sum[2] * inv]);
             rgb.push(a.rgb.map(|s| ((s + n / 2) / n).min(255) as u8));
+            total += a.n as usize;
         }
+        total
     }
 }
 
@@ -122,7 +125,7 @@ mod tests {
         }
         assert_eq!(v.len(), 200_000);
         let (mut xyz, mut rgb) = (Vec::new(), Vec::new());
-        v.finish(&mut xyz, &mut rgb);
+        assert_eq!(v.finish(&mut xyz, &mut rgb), 400_000);
         assert_eq!(xyz[5], [5.5, 1.0, 0.0]);
         assert_eq!(rgb[5], [11, 20, 31]); // (10 + 11 + 1) / 2 rounds half up
         v.reset();
