@@ -8,7 +8,7 @@ use std::time::Instant;
 mod frames;
 
 use twinloop_fusion::synthetic::{bench_config, bench_views, ViewMessages};
-use twinloop_fusion::{coverage_radius, fps_exact, FusionPipeline};
+use twinloop_fusion::{coverage_radius, fps_exact, FpsSampler, FusionConfig, FusionPipeline};
 
 /// CPU time of this thread in ms: unlike wall time, it does not count time spent descheduled.
 fn thread_cpu_ms() -> f64 {
@@ -109,6 +109,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             coverage_radius(&pts, &samples),
             samples == cloud.points
         );
+        // FPS alone over other voxel counts (coarser and finer voxels of the same frames).
+        for voxel in [0.008, 0.006, 0.004] {
+            let mut p = FusionPipeline::new(FusionConfig {
+                voxel_size_m: voxel,
+                ..pipe.config().clone()
+            })?;
+            let pts = p.run(&frames, &[])?.clone();
+            let pts_all = p.voxel_points().to_vec();
+            let mut sampler = FpsSampler::new();
+            let mut out = Vec::new();
+            let ours: Vec<f64> = (0..20)
+                .map(|_| {
+                    let t = Instant::now();
+                    sampler.sample(&pts_all, 4096, voxel as f32, &mut out);
+                    t.elapsed().as_secs_f64() * 1e3
+                })
+                .collect();
+            let t = Instant::now();
+            let idx = fps_exact(&pts_all, 4096);
+            let exact_ms = t.elapsed().as_secs_f64() * 1e3;
+            let exact: Vec<[f32; 3]> = idx.iter().map(|&i| pts_all[i as usize]).collect();
+            println!(
+                "fps over {} voxels ({voxel} m): ours {:.2} ms, textbook {exact_ms:.1} ms; coverage ours {:.5} m, textbook {:.5} m",
+                pts_all.len(),
+                median_ms(ours),
+                pts.coverage_radius_m,
+                coverage_radius(&pts_all, &exact)
+            );
+        }
     }
     println!("frames written to {}", out.display());
     Ok(())
