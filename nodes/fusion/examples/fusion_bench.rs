@@ -7,8 +7,11 @@ use std::time::Instant;
 #[path = "support/frames.rs"]
 mod frames;
 
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use twinloop_fusion::synthetic::{bench_config, bench_views, ViewMessages};
-use twinloop_fusion::{coverage_radius, fps_exact, FpsSampler, FusionConfig, FusionPipeline};
+use twinloop_fusion::{
+    coverage_radius, fps_exact, FpsSampler, FusionConfig, FusionPipeline, RobotShape, ShapeKind,
+};
 
 /// CPU time of this thread in ms: unlike wall time, it does not count time spent descheduled.
 fn thread_cpu_ms() -> f64 {
@@ -19,6 +22,45 @@ fn thread_cpu_ms() -> f64 {
     // SAFETY: clock_gettime only writes the timespec we pass.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 * 1e3 + ts.tv_nsec as f64 * 1e-6
+}
+
+/// A Panda-like arm: capsules from the base up and over the cabinet, ending in a box hand.
+fn arm_shapes() -> Vec<RobotShape> {
+    let joints = [
+        [0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.33],
+        [0.1, 0.0, 0.6],
+        [0.3, 0.05, 0.85],
+        [0.5, 0.05, 0.9],
+        [0.65, 0.0, 0.85],
+        [0.72, 0.0, 0.72],
+    ];
+    let mut shapes: Vec<RobotShape> = joints
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (Vector3::from(w[0]), Vector3::from(w[1]));
+            let axis = b - a;
+            let rot = UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap_or_default();
+            RobotShape {
+                base_t_shape: Isometry3::from_parts(Translation3::from((a + b) / 2.0), rot),
+                kind: ShapeKind::Capsule {
+                    half_length_m: axis.norm() / 2.0,
+                    radius_m: 0.06,
+                },
+            }
+        })
+        .collect();
+    shapes.extend(joints.iter().map(|j| RobotShape {
+        base_t_shape: Isometry3::translation(j[0], j[1], j[2]),
+        kind: ShapeKind::Sphere { radius_m: 0.07 },
+    }));
+    shapes.push(RobotShape {
+        base_t_shape: Isometry3::translation(0.72, 0.0, 0.63),
+        kind: ShapeKind::Box {
+            half_extents_m: [0.03, 0.1, 0.04],
+        },
+    });
+    shapes
 }
 
 fn median_ms(mut v: Vec<f64>) -> f64 {
@@ -98,6 +140,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("rust_median_wall_ms={:.3}", median_ms(total));
     println!("rust_median_cpu_ms={:.3}", median_ms(cpu));
     println!("rust_coverage_m={:.5}", cloud.coverage_radius_m);
+    // With a robot self-filter: an arm of capsules reaching over the cabinet, its box hand
+    // touching the top.
+    let shapes = arm_shapes();
+    let with_filter: Vec<f64> = (0..iters.max(1))
+        .map(|_| {
+            let c = thread_cpu_ms();
+            let _ = pipe.run(&frames, &shapes);
+            thread_cpu_ms() - c
+        })
+        .collect();
+    let removed = cloud.kept_points - pipe.run(&frames, &shapes)?.kept_points;
+    println!(
+        "with self-filter ({} shapes, {removed} points removed): median cpu ms {:.3}",
+        shapes.len(),
+        median_ms(with_filter)
+    );
     if exact {
         let pts = pipe.voxel_points().to_vec();
         let t = Instant::now();

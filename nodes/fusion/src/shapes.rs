@@ -83,9 +83,12 @@ pub(crate) struct SelfFilter {
     origin: [f32; 3],
     inv_cell: f32,
     dims: [usize; 3],
+    /// `dims - 1` as f32.
+    max_cell: [f32; 3],
 }
 
 const CELL_M: f64 = 0.04;
+const MAX_CELLS: f64 = (1 << 18) as f64;
 
 impl SelfFilter {
     pub(crate) fn is_empty(&self) -> bool {
@@ -109,11 +112,22 @@ impl SelfFilter {
                 count: shapes.len(),
             });
         }
-        for a in 0..3 {
-            self.dims[a] = (((ws_max[a] - ws_min[a]) / CELL_M).ceil() as usize).max(1);
-            self.origin[a] = ws_min[a] as f32;
+        // 4 cm cells, coarser for huge workspaces so the grid stays small.
+        let mut cell_m = CELL_M;
+        let cells = |c: f64| {
+            (0..3)
+                .map(|a| ((ws_max[a] - ws_min[a]) / c).ceil().max(1.0))
+                .product::<f64>()
+        };
+        while cells(cell_m) > MAX_CELLS {
+            cell_m *= 1.5;
         }
-        self.inv_cell = (1.0 / CELL_M) as f32;
+        for a in 0..3 {
+            self.dims[a] = (((ws_max[a] - ws_min[a]) / cell_m).ceil() as usize).max(1);
+            self.origin[a] = ws_min[a] as f32;
+            self.max_cell[a] = (self.dims[a] - 1) as f32;
+        }
+        self.inv_cell = (1.0 / cell_m) as f32;
         self.masks.clear();
         self.masks.resize(self.dims.iter().product(), 0);
         for (index, s) in shapes.iter().enumerate() {
@@ -150,7 +164,7 @@ impl SelfFilter {
                     .map(|j| wr[(a, j)].abs() * local_half[j])
                     .sum::<f64>()
                     + 1e-4;
-                let cell = |x: f64| ((x - ws_min[a]) / CELL_M).floor();
+                let cell = |x: f64| ((x - ws_min[a]) / cell_m).floor();
                 let (l, h) = (cell(c[a] - ext), cell(c[a] + ext));
                 if h < 0.0 || l >= self.dims[a] as f64 {
                     lo[a] = 1;
@@ -181,7 +195,12 @@ impl SelfFilter {
     pub(crate) fn contains(&self, p: [f32; 3]) -> bool {
         let mut idx = [0usize; 3];
         for a in 0..3 {
-            let c = ((p[a] - self.origin[a]) * self.inv_cell) as usize; // saturates at 0 for negatives
+            let c = ((p[a] - self.origin[a]) * self.inv_cell)
+                .max(0.0)
+                .min(self.max_cell[a]);
+            // SAFETY: `c` is finite (max() maps NaN to 0) and within [0, dims - 1], so it fits
+            // a u32; the checked `as` conversion costs several times the rest of this test.
+            let c = unsafe { c.to_int_unchecked::<u32>() } as usize;
             idx[a] = c.min(self.dims[a] - 1);
         }
         let mut mask = match self

@@ -7,7 +7,7 @@ use twinloop_fusion::synthetic::{
 };
 use twinloop_fusion::{
     fps_exact, validate_camera_info, validate_color, validate_depth, CameraFrame, Cloud,
-    FusionConfig, FusionError, FusionPipeline, RawImage,
+    FusionConfig, FusionError, FusionPipeline, Intrinsics, RawImage,
 };
 
 /// Owned message bytes for one view in a chosen encoding.
@@ -296,4 +296,37 @@ fn empty_or_invalid_depth_gives_no_points_not_a_panic() {
         pipe.run(&[], &[]).unwrap_err(),
         FusionError::NoPoints { frames: 0 }
     );
+}
+
+#[test]
+fn cameras_of_different_resolutions_fuse_together() {
+    let (scene, center) = cabinet_scene();
+    let rig = partmanip_rig(center);
+    let half = Intrinsics {
+        fx: 307.5,
+        fy: 307.5,
+        cx: 159.5,
+        cy: 119.5,
+        width: 320,
+        height: 240,
+    };
+    let wide = Intrinsics {
+        fx: 900.0,
+        fy: 900.0,
+        cx: 639.5,
+        cy: 359.5,
+        width: 1280,
+        height: 720,
+    };
+    let views = [
+        scene.render(half, rig[0]),
+        scene.render(d435_640x480(), rig[1]),
+        scene.render(wide, rig[2]),
+    ];
+    let msgs: Vec<Msg> = views.iter().map(|v| Msg::new(v, "16UC1", "bgr8")).collect();
+    let frames: Vec<CameraFrame<'_>> = msgs.iter().map(Msg::frame).collect();
+    let mut pipe = FusionPipeline::new(bench_config()).unwrap();
+    let cloud = pipe.run(&frames, &[]).unwrap().clone();
+    assert_eq!(cloud.points.len(), 4096);
+    assert!(max_error(&scene, pipe.voxel_points()) < 0.002);
 }
