@@ -8,6 +8,7 @@
 pub mod camera;
 pub mod model;
 pub mod objects;
+pub mod script;
 pub mod shapes;
 pub mod world;
 

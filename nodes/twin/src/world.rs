@@ -88,7 +88,7 @@ pub struct EpisodeSpec {
 pub enum Mode {
     /// Physics moves the arm from the commands.
     Sim,
-    /// The arm follows mirrored external joint positions kinematically.
+    /// The arm follows mirrored external joint positions (position-locked, not force-driven).
     Twin,
 }
 
@@ -127,8 +127,8 @@ impl Default for WorldConfig {
             finger_force_n: 35.0,
             finger_friction: 1.2,
             handle_friction: 1.0,
-            grasp_assist: true,
-            object_front_x_m: 0.62,
+            grasp_assist: false,
+            object_front_x_m: 0.7,
             placement_jitter_m: 0.03,
             object_joint_damping: 2.0,
             joint_prefix: "panda_".into(),
@@ -511,10 +511,11 @@ impl World {
             } else {
                 RigidBodyBuilder::dynamic()
             };
-            let mut builder =
-                builder
-                    .pose(to_pose(&poses[i]))
-                    .gravity_scale(if is_robot { 0.0 } else { 1.0 });
+            let mut builder = builder
+                .pose(to_pose(&poses[i]))
+                .gravity_scale(if is_robot { 0.0 } else { 1.0 })
+                // Motor target changes do not wake sleeping bodies; the scene is small anyway.
+                .can_sleep(false);
             if b.mass_kg > 0.0 {
                 let m = &b.inertia;
                 let inertia = Matrix::from_cols_array(&[
@@ -664,11 +665,14 @@ impl World {
         )
     }
 
-    /// Push motor targets and kinematic flags into the multibody.
+    /// Push the sim-mode motor targets into the multibody.
     fn configure_robot_motors(&mut self) {
         let Some(robot) = &self.robot else { return };
         let (k, d) = self.arm_gains();
-        let twin = self.mode == Mode::Twin;
+        if self.mode == Mode::Twin {
+            // Twin mode drives the joints per step in `drive_mirror`.
+            return;
+        }
         let half_w = (self.width_cmd / 2.0) as f32;
         for (bi, h) in robot.bodies.iter().enumerate() {
             let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(MultibodyJointHandle(h.0))
@@ -694,12 +698,10 @@ impl World {
                 );
                 jd.set_motor_max_force(JointAxis::AngX, effort);
                 jd.set_motor_model(JointAxis::AngX, MotorModel::AccelerationBased);
-                link.joint.kinematic = twin;
             } else if self.finger_bodies.contains(&bi) {
                 jd.set_motor(JointAxis::LinX, half_w, 0.0, k * 4.0, d * 2.0);
                 jd.set_motor_max_force(JointAxis::LinX, self.cfg.finger_force_n as f32);
                 jd.set_motor_model(JointAxis::LinX, MotorModel::AccelerationBased);
-                link.joint.kinematic = twin;
             }
         }
     }
@@ -817,20 +819,31 @@ impl World {
         if self.cfg.grasp_assist {
             self.update_grasp();
         }
-        self.pw.step();
+        // A rapier panic on a degenerate state is reported as a blow-up, never propagated.
+        let pw = &mut self.pw;
+        if std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| pw.step())).is_err() {
+            return Err(TwinError::BlowUp(format!(
+                "physics engine panicked at step {}",
+                self.steps
+            )));
+        }
         self.steps += 1;
         self.time_s = self.steps as f64 * h;
         self.check_health()
     }
 
-    /// Kinematic joints integrate the velocity we set: aim to land on the mirrored position,
-    /// limited to 1.5x the joint's velocity limit so a stale jump does not teleport the arm.
+    /// Twin mode: rapier's kinematic multibody joints cannot be toggled at run time, so the
+    /// mirrored joints are driven by very stiff motors with a large force limit instead: the
+    /// arm lands on the mirrored position every step (rate-limited to 1.5x the joint's
+    /// velocity limit so a stale jump does not teleport it) and is not pushed back by the
+    /// object, while contacts still push the object.
     fn drive_mirror(&mut self, h: f64) {
         let (Some(m), Some(robot)) = (self.mirror_q, &self.robot) else {
             return;
         };
-        let mut targets = vec![];
-        for (k, b) in self
+        let w = std::f64::consts::TAU * (self.cfg.physics_hz / 20.0);
+        let (k, d) = ((w * w) as f32, (2.0 * w) as f32);
+        for (slot, b) in self
             .arm_bodies
             .iter()
             .chain(&self.finger_bodies)
@@ -843,9 +856,10 @@ impl World {
                 .and_then(|x| x.joint.as_ref());
             let vmax = j.map(|j| j.velocity).filter(|v| *v > 0.0).unwrap_or(2.0) * 1.5;
             let (lo, hi) = j.map(|j| (j.lower, j.upper)).unwrap_or((-3.0, 3.0));
-            targets.push((robot.bodies[*b], m[k].clamp(lo, hi), vmax));
-        }
-        for (hnd, target, vmax) in targets {
+            let target = m[slot].clamp(lo, hi);
+            let Some(hnd) = robot.bodies.get(*b) else {
+                continue;
+            };
             let Some((mb, link_id)) = self
                 .pw
                 .multibody_joints
@@ -853,20 +867,22 @@ impl World {
             else {
                 continue;
             };
-            let Some(link) = mb.link(link_id) else {
+            let Some(link) = mb.link_mut(link_id) else {
                 continue;
             };
+            let prismatic = !link.joint.data.locked_axes.contains(JointAxesMask::LIN_X);
             let coords = link.joint.coords();
-            let q = if link.joint.data.locked_axes.contains(JointAxesMask::LIN_X) {
-                coords[3]
+            let q = if prismatic { coords[0] } else { coords[3] } as f64;
+            let step = (target - q).clamp(-vmax * h, vmax * h);
+            let axis = if prismatic {
+                JointAxis::LinX
             } else {
-                coords[0]
-            } as f64;
-            let v = ((target - q) / h).clamp(-vmax, vmax) as f32;
-            let idx = link.assembly_id();
-            if let Some(x) = mb.generalized_velocity_mut().get_mut(idx) {
-                *x = v;
-            }
+                JointAxis::AngX
+            };
+            let jd = &mut link.joint.data;
+            jd.set_motor(axis, (q + step) as f32, (step / h) as f32, k, d);
+            jd.set_motor_max_force(axis, 1.0e4);
+            jd.set_motor_model(axis, MotorModel::AccelerationBased);
         }
     }
 
@@ -1162,6 +1178,30 @@ impl World {
             target,
             success: progress >= target - SUCCESS_TOLERANCE,
         })
+    }
+
+    /// Touching body pairs (names) and their deepest penetration, metres (diagnostics).
+    pub fn active_contacts(&self) -> Vec<(String, String, f64)> {
+        let mut out = vec![];
+        for pair in self.pw.narrow_phase.contact_pairs() {
+            if !pair.has_any_active_contact() {
+                continue;
+            }
+            let body = |c: ColliderHandle| {
+                self.pw
+                    .colliders
+                    .get(c)
+                    .and_then(|c| c.parent())
+                    .map(|h| self.body_name(h))
+                    .unwrap_or_default()
+            };
+            let depth = pair
+                .find_deepest_contact()
+                .map(|(_, c)| -c.dist as f64)
+                .unwrap_or(0.0);
+            out.push((body(pair.collider1), body(pair.collider2), depth));
+        }
+        out
     }
 
     /// Whether the grasp assist currently holds a part.
