@@ -93,3 +93,140 @@ pub fn topics(ctx: &ros2_client::Context) -> Vec<TopicInfo> {
     }
     map.into_values().collect()
 }
+
+/// One of this node's own publishers or subscriptions, for the QoS compatibility check.
+#[derive(Clone, Debug)]
+pub struct LocalEndpoint {
+    pub topic: String,
+    pub publisher: bool,
+    pub qos: QosProfile,
+}
+
+fn describe(q: &rustdds::QosPolicies) -> String {
+    let rel = match q.reliability() {
+        Some(policy::Reliability::Reliable { .. }) => "reliable",
+        Some(policy::Reliability::BestEffort) => "best_effort",
+        None => "reliability unset",
+    };
+    let dur = match q.durability() {
+        Some(policy::Durability::Volatile) | None => "volatile",
+        Some(_) => "transient_local",
+    };
+    format!("{rel}/{dur}")
+}
+
+/// Remote endpoints whose QoS cannot match one of ours: `(key, message)` pairs, the key
+/// stable per pair so callers report each once.
+pub fn qos_incompatibilities(
+    ctx: &ros2_client::Context,
+    ours: &[LocalEndpoint],
+) -> Vec<(String, String)> {
+    use rustdds::RTPSEntity;
+    let dp = ctx.domain_participant();
+    let me = dp.guid().prefix;
+    let mut out = Vec::new();
+    let writers = dp.discovered_writers();
+    let readers = dp.discovered_readers();
+    for ep in ours {
+        let dds_topic = crate::raw::dds_topic_name(&ep.topic);
+        let ours_q: rustdds::QosPolicies = (&ep.qos).into();
+        if ep.publisher {
+            for r in readers
+                .iter()
+                .filter(|r| r.subscription_topic_data.topic_name() == &dds_topic)
+            {
+                let d = &r.subscription_topic_data;
+                if d.key().prefix == me {
+                    continue;
+                }
+                let requested = d.qos();
+                if let Some(p) = ours_q.compliance_failure_wrt(&requested) {
+                    out.push((
+                        format!("pub {} {:?}", ep.topic, d.key()),
+                        format!(
+                            "QoS incompatible on {}: a subscription requests {} but we publish {} ({p:?}); it gets no data",
+                            ep.topic,
+                            describe(&requested),
+                            describe(&ours_q)
+                        ),
+                    ));
+                }
+            }
+        } else {
+            for w in writers
+                .iter()
+                .filter(|w| w.publication_topic_data.topic_name == dds_topic)
+            {
+                let d = &w.publication_topic_data;
+                if d.key.prefix == me {
+                    continue;
+                }
+                let offered = d.qos();
+                if let Some(p) = offered.compliance_failure_wrt(&ours_q) {
+                    out.push((
+                        format!("sub {} {:?}", ep.topic, d.key),
+                        format!(
+                            "QoS incompatible on {}: we subscribe {} but a publisher offers {} ({p:?}); we get no data from it",
+                            ep.topic,
+                            describe(&ours_q),
+                            describe(&offered)
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Reads `ros_discovery_info` (which every ROS 2 participant publishes, latched, listing its
+/// nodes) for `wait`, and returns the fully qualified node names seen, sorted.
+pub fn node_names(
+    ctx: &ros2_client::Context,
+    wait: std::time::Duration,
+    keep_going: impl Fn() -> bool,
+) -> Result<Vec<String>, crate::RuntimeError> {
+    use ros2_client::entities_info::ParticipantEntitiesInfo;
+    use ros2_client::ros2::policy as p;
+    use rustdds::CDRDeserializerAdapter;
+    let dds = |e: rustdds::dds::CreateError| crate::RuntimeError::Dds(format!("{e:?}"));
+    let qos = rustdds::QosPolicyBuilder::new()
+        .reliability(p::Reliability::Reliable {
+            max_blocking_time: rustdds::Duration::from_millis(100),
+        })
+        .durability(p::Durability::TransientLocal)
+        .history(p::History::KeepAll)
+        .build();
+    let dp = ctx.domain_participant();
+    let topic = dp
+        .create_topic(
+            "ros_discovery_info".into(),
+            "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_".into(),
+            &qos,
+            rustdds::TopicKind::NoKey,
+        )
+        .map_err(dds)?;
+    let sub = dp.create_subscriber(&qos).map_err(dds)?;
+    let reader = sub
+        .create_simple_datareader_no_key::<ParticipantEntitiesInfo, CDRDeserializerAdapter<ParticipantEntitiesInfo>>(&topic, Some(qos))
+        .map_err(dds)?;
+    let deadline = std::time::Instant::now() + wait;
+    let mut by_participant = BTreeMap::new();
+    while std::time::Instant::now() < deadline && keep_going() {
+        while let Ok(Some(change)) = reader.try_take_one() {
+            let info = change.sample;
+            let names: Vec<String> = info
+                .nodes()
+                .iter()
+                .map(|n| n.fully_qualified_name())
+                .collect();
+            // A participant republishes its whole node list on every change: keep the latest.
+            by_participant.insert(info.gid(), names);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let mut all: Vec<String> = by_participant.into_values().flatten().collect();
+    all.sort();
+    all.dedup();
+    Ok(all)
+}

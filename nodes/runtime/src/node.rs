@@ -65,10 +65,24 @@ pub fn domain_id_from_env() -> Result<u16, RuntimeError> {
     }
 }
 
+/// The process's DDS participant. Held here only while nodes use it: the last node to go
+/// takes it out, so the participant is dropped and peers are told it left.
+static SHARED_CONTEXT: OnceLock<Mutex<Option<Context>>> = OnceLock::new();
+static LIVE_NODES: Mutex<usize> = Mutex::new(0);
+
+fn release_shared_context_if_unused() {
+    let mut live = LIVE_NODES.lock().unwrap_or_else(|e| e.into_inner());
+    *live = live.saturating_sub(1);
+    if *live == 0 {
+        if let Some(cell) = SHARED_CONTEXT.get() {
+            cell.lock().unwrap_or_else(|e| e.into_inner()).take();
+        }
+    }
+}
+
 /// One DDS participant per process, shared by every node in it (as rclcpp's default context).
 pub fn shared_context() -> Result<Context, RuntimeError> {
-    static CTX: OnceLock<Mutex<Option<Context>>> = OnceLock::new();
-    let cell = CTX.get_or_init(|| Mutex::new(None));
+    let cell = SHARED_CONTEXT.get_or_init(|| Mutex::new(None));
     let mut guard = cell.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(ctx) = guard.as_ref() {
         return Ok(ctx.clone());
@@ -179,8 +193,11 @@ impl RosClock {
 pub struct RosNode<C: NodeConfig> {
     // Field order is drop order: the node must go before the spinner thread is joined and
     // the context dropped, so RustDDS can tell peers we left.
-    node: ros2_client::Node,
+    node: std::mem::ManuallyDrop<ros2_client::Node>,
     spinner: Option<std::thread::JoinHandle<()>>,
+    endpoints: Arc<Mutex<Vec<crate::graph::LocalEndpoint>>>,
+    watcher_stop: Arc<AtomicBool>,
+    watcher: Option<std::thread::JoinHandle<()>>,
     pub params: Arc<ParamBinding<C>>,
     pub clock: RosClock,
     pub log: Logger,
@@ -243,6 +260,7 @@ impl<C: NodeConfig> RosNode<C> {
         }
 
         let context = shared_context()?;
+        *LIVE_NODES.lock().unwrap_or_else(|e| e.into_inner()) += 1;
         let node_name = NodeName::new(&namespace, &name).map_err(|e| RuntimeError::Name {
             name: fq.clone(),
             reason: format!("{e:?}"),
@@ -270,9 +288,20 @@ impl<C: NodeConfig> RosNode<C> {
             rosout: Arc::new(node.logging_handle()),
             throttle: Arc::default(),
         };
+        let endpoints: Arc<Mutex<Vec<crate::graph::LocalEndpoint>>> = Arc::default();
+        let watcher_stop = Arc::new(AtomicBool::new(false));
+        let watcher = spawn_qos_watcher(
+            context.clone(),
+            Arc::clone(&endpoints),
+            log.clone(),
+            Arc::clone(&watcher_stop),
+        );
         let mut me = RosNode {
-            node,
+            node: std::mem::ManuallyDrop::new(node),
             spinner: Some(spin_thread),
+            endpoints,
+            watcher_stop,
+            watcher,
             params,
             clock: RosClock {
                 sim: None,
@@ -343,6 +372,7 @@ impl<C: NodeConfig> RosNode<C> {
         qos: QosProfile,
     ) -> Result<Publisher<M>, RuntimeError> {
         let t = self.topic::<M>(topic, &qos)?;
+        self.remember(topic, true, &qos);
         self.node.create_publisher(&t, Some(qos)).map_err(dds)
     }
 
@@ -352,7 +382,21 @@ impl<C: NodeConfig> RosNode<C> {
         qos: QosProfile,
     ) -> Result<Subscription<M>, RuntimeError> {
         let t = self.topic::<M>(topic, &qos)?;
+        self.remember(topic, false, &qos);
         self.node.create_subscription(&t, Some(qos)).map_err(dds)
+    }
+
+    /// Records an endpoint for the QoS compatibility watcher.
+    pub fn remember(&self, topic: &str, publisher: bool, qos: &QosProfile) {
+        let ep = crate::graph::LocalEndpoint {
+            topic: self.resolve(topic),
+            publisher,
+            qos: qos.clone(),
+        };
+        self.endpoints
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(ep);
     }
 
     fn service_name<S: RosService>(
@@ -403,11 +447,52 @@ impl<C: NodeConfig> RosNode<C> {
     }
 }
 
+/// Every second, compares this node's endpoints with the discovered remote ones and warns once
+/// per incompatible pair (DDS silently never matches them otherwise).
+fn spawn_qos_watcher(
+    ctx: Context,
+    endpoints: Arc<Mutex<Vec<crate::graph::LocalEndpoint>>>,
+    log: Logger,
+    stop: Arc<AtomicBool>,
+) -> Option<std::thread::JoinHandle<()>> {
+    std::thread::Builder::new()
+        .name("qos-watch".into())
+        .spawn(move || {
+            let mut reported = std::collections::HashSet::new();
+            while !stop.load(Ordering::SeqCst) {
+                let ours = endpoints.lock().unwrap_or_else(|e| e.into_inner()).clone();
+                for (key, msg) in crate::graph::qos_incompatibilities(&ctx, &ours) {
+                    if reported.insert(key) {
+                        log.warn(&msg);
+                    }
+                }
+                for _ in 0..10 {
+                    if stop.load(Ordering::SeqCst) {
+                        return;
+                    }
+                    std::thread::sleep(Duration::from_millis(100));
+                }
+            }
+        })
+        .ok()
+}
+
 impl<C: NodeConfig> Drop for RosNode<C> {
     fn drop(&mut self) {
+        self.watcher_stop.store(true, Ordering::SeqCst);
+        if let Some(t) = self.watcher.take() {
+            let _ = t.join();
+        }
         self.node.stop_spinner();
         if let Some(t) = self.spinner.take() {
             let _ = t.join();
         }
+        // SAFETY: `node` is never used again; this is its only drop.
+        unsafe { std::mem::ManuallyDrop::drop(&mut self.node) };
+        // Dropping the node publishes the participant's updated node list (reliable); give it a
+        // moment on the wire before the participant itself goes, or peers keep a ghost node.
+        std::thread::sleep(Duration::from_millis(150));
+        // Our own `_context` clone goes last (field order), after the shared one.
+        release_shared_context_if_unused();
     }
 }

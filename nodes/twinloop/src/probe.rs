@@ -1,7 +1,7 @@
 //! `twinloop probe`: a diagnostic node that exercises the runtime the way every twinloop node
 //! uses it. It publishes `chatter` (std_msgs/String) at `rate_hz`, relays each message type
 //! from `relay_in/<pkg>/<Type>` to `relay_out/<pkg>/<Type>` through the typed decoder and
-//! encoder, serves `~/trigger` (std_srvs/Trigger) and `set_enabled` (std_srvs/SetBool), and can
+//! encoder, publishes its clock on `~/now`, serves `~/trigger` (std_srvs/Trigger) and `set_enabled` (std_srvs/SetBool), and can
 //! call a Trigger service. The interop tests drive it from rclpy.
 
 use anyhow::Result;
@@ -106,6 +106,8 @@ macro_rules! relays {
 pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
     let mut node: RosNode<ProbeConfig> = RosNode::new("probe", ros_args, ProbeConfig::default())?;
     let chatter = node.publisher::<StringMsg>("chatter", qos::reliable())?;
+    // The node's clock (sim time under use_sim_time), so tests can see what it reads.
+    let now_pub = node.publisher::<Time>("~/now", qos::reliable())?;
     let relays: Vec<Box<dyn Relay>> = relays!(
         &mut node,
         Time,
@@ -166,12 +168,14 @@ pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
                     data: format!("{} {sent}", cfg.label),
                 });
             }
+            let _ = now_pub.publish(Time::from_nanos(node.now_ns()));
         }
         for r in &relays {
             r.pump();
         }
         while let Ok(Some((id, _req))) = trigger.receive_request() {
             triggers += 1;
+            node.log.info(&format!("trigger #{triggers} served"));
             let _ = trigger.send_response(
                 id,
                 TriggerResponse {

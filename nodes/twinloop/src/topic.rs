@@ -62,7 +62,7 @@ pub enum NodeCommand {
 #[derive(Args, Clone, Copy)]
 pub struct Discovery {
     /// Seconds to wait for discovery before answering.
-    #[arg(long = "spin-time", default_value_t = 2.0)]
+    #[arg(long = "spin-time", default_value_t = 3.0)]
     spin_time_s: f64,
 }
 
@@ -232,32 +232,11 @@ fn wait_for_publisher(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<T
 
 pub fn run_node(cmd: NodeCommand, args: RosArgs) -> Result<()> {
     let NodeCommand::List { discovery } = cmd;
-    let mut node = cli_node(args)?;
+    let node = cli_node(args)?;
     let me = node.fully_qualified_name();
-    let events = node
-        .ros_node()
-        .status_receiver()
-        .context("node has no spinner")?;
-    let deadline = Instant::now() + Duration::from_secs_f64(discovery.spin_time_s.max(0.0));
-    let mut names = std::collections::BTreeMap::new();
-    while Instant::now() < deadline && node.ok() {
-        while let Ok(ev) = events.try_recv() {
-            if let ros2_client::NodeEvent::ParticipantEntities(info) = ev {
-                // Each announcement replaces that participant's node list.
-                let list: Vec<String> = info
-                    .nodes()
-                    .iter()
-                    .map(|n| n.fully_qualified_name())
-                    .collect();
-                names.insert(info.gid(), list);
-            }
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let mut all: Vec<String> = names.into_values().flatten().filter(|n| *n != me).collect();
-    all.sort();
-    all.dedup();
-    for n in all {
+    let wait = Duration::from_secs_f64(discovery.spin_time_s.max(0.0));
+    let names = graph::node_names(&twinloop_runtime::shared_context()?, wait, || node.ok())?;
+    for n in names.into_iter().filter(|n| *n != me) {
         println!("{n}");
     }
     Ok(())

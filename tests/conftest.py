@@ -1,0 +1,50 @@
+"""Shared fixtures for the interop suite: the twinloop binary and a runner that puts each
+scenario (an rclpy peer script that starts the Rust nodes it needs) in its own loopback-only
+network namespace with its own ROS_DOMAIN_ID."""
+import itertools
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+_domain = itertools.count(10 + os.getpid() % 50)
+
+
+def twinloop_bin():
+    env = os.environ.get("TWINLOOP_BIN")
+    if env:
+        return env
+    for profile in ("release", "debug"):
+        p = ROOT / "target" / profile / "twinloop"
+        if p.exists():
+            return str(p)
+    pytest.fail("no twinloop binary: run `cargo build --release` or set TWINLOOP_BIN")
+
+
+def run_scenario(script, *args, timeout=120, env=None):
+    """Runs tests/interop/<script> in a fresh netns; fails the test with its output on error."""
+    e = dict(os.environ)
+    e.update({
+        "TWINLOOP_BIN": twinloop_bin(),
+        "ROS_DOMAIN_ID": str(next(_domain) % 200),
+        "PYTHONPATH": str(ROOT / "tests" / "interop") + os.pathsep + str(ROOT / "tests"),
+        "PYTHONUNBUFFERED": "1",
+    })
+    e.update(env or {})
+    cmd = ["bash", str(ROOT / "tests" / "netns.sh"), sys.executable, str(ROOT / "tests" / "interop" / script), *args]
+    try:
+        r = subprocess.run(cmd, env=e, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired as t:
+        out = (t.stdout or b"").decode(errors="replace") if isinstance(t.stdout, bytes) else (t.stdout or "")
+        pytest.fail(f"{script} timed out after {timeout}s\n{out[-4000:]}")
+    if r.returncode != 0:
+        pytest.fail(f"{script} failed ({r.returncode}):\n{r.stdout[-6000:]}\n{r.stderr[-6000:]}")
+    return r.stdout
+
+
+@pytest.fixture
+def scenario():
+    return run_scenario

@@ -1,0 +1,80 @@
+"""Helpers for rclpy peer scenarios: start twinloop processes, spin until a condition holds,
+fail with a clear message."""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+BIN = os.environ.get("TWINLOOP_BIN", "twinloop")
+
+
+def fail(msg):
+    print(f"FAIL: {msg}", flush=True)
+    sys.exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+
+
+class Proc:
+    """A twinloop subprocess whose stdout and stderr lines are collected as they come."""
+
+    def __init__(self, *args):
+        self.args = [BIN, *args]
+        self.p = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.out, self.err = [], []
+        for stream, sink in ((self.p.stdout, self.out), (self.p.stderr, self.err)):
+            threading.Thread(target=self._pump, args=(stream, sink), daemon=True).start()
+
+    @staticmethod
+    def _pump(stream, sink):
+        for line in stream:
+            sink.append(line.rstrip("\n"))
+
+    def wait_for(self, text, timeout=10.0, stream="out"):
+        lines = self.out if stream == "out" else self.err
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            for line in list(lines):
+                if text in line:
+                    return line
+            if self.p.poll() is not None and not any(text in l for l in lines):
+                time.sleep(0.2)
+                break
+            time.sleep(0.05)
+        fail(f"`{text}` not seen from {' '.join(self.args)} in {timeout}s\nstdout: {self.out[-20:]}\nstderr: {self.err[-20:]}")
+
+    def stop(self, sig=signal.SIGINT, timeout=5.0):
+        if self.p.poll() is None:
+            self.p.send_signal(sig)
+            try:
+                self.p.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.p.kill()
+                self.p.wait()
+                fail(f"{' '.join(self.args)} did not stop within {timeout}s of {sig!r}")
+        return self.p.returncode
+
+    def output(self):
+        return "\n".join(self.out) + "\n" + "\n".join(self.err)
+
+
+def spin_until(node, cond, timeout=10.0, what="condition"):
+    import rclpy
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        if cond():
+            return time.time() - t0
+        rclpy.spin_once(node, timeout_sec=0.05)
+    fail(f"timed out after {timeout}s waiting for {what}")
+
+
+def run_cli(*args, timeout=30):
+    r = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=timeout)
+    if r.returncode != 0:
+        fail(f"twinloop {' '.join(args)} exited {r.returncode}: {r.stderr[-2000:]}")
+    return r.stdout

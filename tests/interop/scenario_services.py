@@ -1,0 +1,54 @@
+"""Services both ways: rclpy calls std_srvs services the Rust node serves, and the Rust node
+calls a std_srvs/Trigger service that rclpy serves."""
+import time
+
+import rclpy
+from rclpy.node import Node
+from std_srvs.srv import SetBool, Trigger
+
+from peer import Proc, check, spin_until
+
+rclpy.init()
+node = Node("service_peer")
+served = []
+
+
+def on_trigger(req, resp):
+    served.append(1)
+    resp.success = True
+    resp.message = "served by rclpy"
+    return resp
+
+
+node.create_service(Trigger, "/py_trigger", on_trigger)
+probe = Proc("probe", "--call-trigger", "/py_trigger")
+probe.wait_for("READY")
+
+
+def call(srv, name, req):
+    cli = node.create_client(srv, name)
+    check(cli.wait_for_service(timeout_sec=10), f"{name} not available")
+    # wait_for_service sees only the request path; a reply sent before the reply path has
+    # matched is lost (the usual DDS service race), so resend as robust clients do.
+    for attempt in range(4):
+        fut = cli.call_async(req)
+        t0 = time.time()
+        while not fut.done() and time.time() - t0 < 2.5:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        if fut.done():
+            return fut.result()
+    check(False, f"no reply from {name} after 4 requests")
+
+
+r = call(Trigger, "/probe/trigger", Trigger.Request())
+check(r.success and r.message == "trigger #1 from probe", f"Rust Trigger reply: {r}")
+r = call(SetBool, "/set_enabled", SetBool.Request(data=False))
+check(r.success and r.message == "enabled=false", f"Rust SetBool reply: {r}")
+
+# The probe calls our service and exits after printing the answer.
+spin_until(node, lambda: any("CALL_RESULT" in l for l in probe.out), timeout=15, what="the Rust client's call")
+line = probe.wait_for("CALL_RESULT")
+check(line == "CALL_RESULT success=true message=served by rclpy", f"Rust client saw: {line}")
+check(served, "our service was never called")
+probe.p.wait(5)
+print("OK services both ways")
