@@ -284,6 +284,12 @@ mod tests {
     use super::*;
 
     #[test]
+    fn writes_rosbag2_humble_layout() {
+        let want = "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false";
+        assert_eq!(qos_profiles_to_yaml(&[QosProfile::latched()]), want);
+    }
+
+    #[test]
     fn round_trips_integer_form() {
         let profiles = [
             QosProfile::default(),
