@@ -426,3 +426,43 @@ fn ros_distro_metadata_round_trips() {
     .validate()
     .is_err());
 }
+
+#[test]
+fn truncated_foreign_file_reads_its_complete_chunks_in_log_time_order() {
+    // mcap_ros2 puts schemas and channels inside chunks and interleaves log times.
+    let dir = scratch("foreign");
+    let full = dir.join("full.mcap");
+    common::peer(&["write-mcap-ros2", full.to_str().unwrap(), "zstd"]);
+    let buf = std::fs::read(&full).unwrap();
+    let summary = mcap::Summary::read(&buf).unwrap().unwrap();
+    let mut chunks = summary.chunk_indexes.clone();
+    chunks.sort_by_key(|c| c.chunk_start_offset);
+    assert!(chunks.len() > 5);
+    for k in [1, chunks.len() / 2, chunks.len() - 1] {
+        let cut = (chunks[k - 1].chunk_start_offset + chunks[k - 1].chunk_length + 5) as usize;
+        let mut expected: Vec<(u64, Vec<u8>)> = chunks[..k]
+            .iter()
+            .flat_map(|c| {
+                summary
+                    .stream_chunk(&buf, c)
+                    .unwrap()
+                    .map(|m| m.unwrap())
+                    .map(|m| (m.log_time, m.data.into_owned()))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        expected.sort_by_key(|e| e.0);
+        let path = dir.join("cut.mcap");
+        std::fs::write(&path, &buf[..cut]).unwrap();
+        let bag = BagReader::open(&path).unwrap();
+        assert!(bag.scan_report().is_some());
+        assert_eq!(bag.topics().count(), 2);
+        let got: Vec<(u64, Vec<u8>)> = bag
+            .messages(&ReadFilter::default())
+            .unwrap()
+            .map(|m| m.unwrap())
+            .map(|m| (m.log_time_ns, m.data))
+            .collect();
+        assert_eq!(got, expected, "cut after chunk {k}");
+    }
+}
