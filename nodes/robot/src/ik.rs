@@ -21,8 +21,12 @@ pub struct IkConfig {
     pub max_iters_per_attempt: u32,
     /// Attempts from random seeds after the first one (from the caller's seed).
     pub max_restarts: u32,
-    /// Gain of the null-space pull toward the seed configuration (per iteration, 0..1).
+    /// Gain of the null-space pull toward the seed configuration (per iteration, 0..1),
+    /// applied after convergence: it slides the solution along the self-motion manifold
+    /// toward the seed while the Newton term holds the pose.
     pub null_space_gain: f64,
+    /// Iterations of that pull (0: off).
+    pub null_space_iters: u32,
     /// Largest joint change of one iteration (keeps Newton steps inside the linear region).
     pub max_step_rad: f64,
     /// Solutions stay this far inside the URDF position limits.
@@ -38,7 +42,8 @@ impl Default for IkConfig {
             rot_tol_rad: 1e-5,
             max_iters_per_attempt: 64,
             max_restarts: 64,
-            null_space_gain: 0.05,
+            null_space_gain: 0.5,
+            null_space_iters: 8,
             max_step_rad: 0.4,
             limit_margin_rad: 0.0,
             base_damping: 1e-6,
@@ -255,14 +260,10 @@ impl<const N: usize> IkSolver<N> {
                 let r = rng.get_or_insert_with(|| ChaCha8Rng::seed_from_u64(rng_seed));
                 std::array::from_fn(|i| r.random_range(self.lower[i]..=self.upper[i]))
             };
-            // The pull toward the seed only on the first attempt: a restart is about finding
-            // any solution.
-            let gain = if attempt == 0 {
-                self.config.null_space_gain
-            } else {
-                0.0
-            };
-            let out = self.attempt(target, start, &home, gain);
+            let mut out = self.attempt(target, start);
+            if out.converged {
+                out = self.toward_seed(target, out, &home);
+            }
             iterations += out.iterations;
             if out.converged {
                 if accept(&out.q) {
@@ -296,13 +297,7 @@ impl<const N: usize> IkSolver<N> {
         })
     }
 
-    fn attempt(
-        &self,
-        target: &Isometry3<f64>,
-        mut q: [f64; N],
-        home: &[f64; N],
-        null_gain: f64,
-    ) -> Attempt<N> {
+    fn attempt(&self, target: &Isometry3<f64>, mut q: [f64; N]) -> Attempt<N> {
         let c = &self.config;
         let mut at_limit = false;
         let mut last = (f64::INFINITY, f64::INFINITY);
@@ -352,17 +347,6 @@ impl<const N: usize> IkSolver<N> {
                     break;
                 };
                 dq = jac.transpose() * chol.solve(&e);
-                // The pull acts near the solution only: far away it fights the Newton step.
-                if null_gain > 0.0 && ep < 0.01 && er < 0.05 {
-                    let z = SVector::<f64, N>::from_fn(|i, _| {
-                        if jac.column(i).iter().all(|v| *v == 0.0) {
-                            0.0
-                        } else {
-                            null_gain * (home[i] - q[i])
-                        }
-                    });
-                    dq += z - jac.transpose() * chol.solve(&(jac * z));
-                }
                 let mut frozen = false;
                 for i in 0..N {
                     let out = (q[i] <= self.lower[i] && dq[i] < 0.0)
@@ -393,6 +377,73 @@ impl<const N: usize> IkSolver<N> {
             pos_err_m: last.0,
             rot_err_rad: last.1,
         }
+    }
+
+    /// Moves a converged solution toward `home` in the Jacobian's null space, keeping the pose
+    /// within tolerance; returns the last configuration that still met it.
+    fn toward_seed(
+        &self,
+        target: &Isometry3<f64>,
+        best: Attempt<N>,
+        home: &[f64; N],
+    ) -> Attempt<N> {
+        let c = &self.config;
+        if c.null_space_gain <= 0.0 || c.null_space_iters == 0 {
+            return best;
+        }
+        let mut best = best;
+        let mut q = best.q;
+        for _ in 0..c.null_space_iters {
+            let (tip, jac) = self.arm.fk_jacobian(&q);
+            let e = pose_error(&tip, target);
+            let (ep, er) = norms(&e);
+            best.iterations += 1;
+            if ep < c.pos_tol_m && er < c.rot_tol_rad {
+                best.q = q;
+                best.pos_err_m = ep;
+                best.rot_err_rad = er;
+            } else if q != best.q {
+                break;
+            }
+            let z = SVector::<f64, N>::from_fn(|i, _| {
+                let pull = c.null_space_gain * (home[i] - q[i]);
+                // A joint on a limit does not take part in the pull toward it.
+                let blocked =
+                    (q[i] <= self.lower[i] && pull < 0.0) || (q[i] >= self.upper[i] && pull > 0.0);
+                if blocked {
+                    0.0
+                } else {
+                    pull
+                }
+            });
+            let mut a: SMatrix<f64, 6, 6> = jac * jac.transpose();
+            for k in 0..6 {
+                a[(k, k)] += c.base_damping;
+            }
+            let Some(chol) = a.cholesky() else { break };
+            let mut zp = z - jac.transpose() * chol.solve(&(jac * z));
+            let zn = zp.norm();
+            // Already the closest point of the self-motion manifold (to this precision).
+            if zn < NULL_DONE_RAD {
+                break;
+            }
+            if zn > MAX_PULL_RAD {
+                zp *= MAX_PULL_RAD / zn;
+            }
+            let dq = jac.transpose() * chol.solve(&e) + zp;
+            for i in 0..N {
+                q[i] += dq[i];
+            }
+            self.clamp(&mut q);
+        }
+        let (tip, _) = self.arm.fk_jacobian(&q);
+        let (ep, er) = norms(&pose_error(&tip, target));
+        if ep < c.pos_tol_m && er < c.rot_tol_rad {
+            best.q = q;
+            best.pos_err_m = ep;
+            best.rot_err_rad = er;
+        }
+        best
     }
 
     /// One damped-least-squares step toward `target` from `q` (PartManip's controller uses
@@ -426,6 +477,11 @@ impl<const N: usize> IkSolver<N> {
         Ok(out)
     }
 }
+
+/// The null-space pull stops when its projected step is below this.
+const NULL_DONE_RAD: f64 = 1e-3;
+/// Largest null-space pull per iteration (keeps the pose inside the tolerance).
+const MAX_PULL_RAD: f64 = 0.05;
 
 struct Attempt<const N: usize> {
     q: [f64; N],

@@ -308,7 +308,7 @@ fn mesh_paths_resolve_relative_file_and_package_forms() {
     );
     let path = dir.join("robot/t.urdf");
     std::fs::write(&path, urdf).unwrap();
-    let model = UrdfModel::from_file(&path, &[dir.clone()]).unwrap();
+    let model = UrdfModel::from_file(&path, std::slice::from_ref(&dir)).unwrap();
     let got: Vec<_> = model.mesh_paths().into_iter().map(|(_, p)| p).collect();
     assert_eq!(
         got,

@@ -46,6 +46,7 @@ fn round_trip_random_reachable_poses() {
 fn nearby_seed_gives_nearby_solution_and_is_deterministic() {
     let s = solver();
     let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let mut worst: f64 = 0.0;
     for k in 0..200 {
         let q = random_q(&s, &mut rng);
         let seed: [f64; DOF] = std::array::from_fn(|i| {
@@ -72,7 +73,21 @@ fn nearby_seed_gives_nearby_solution_and_is_deterministic() {
             d_sol <= d_true + 1e-3,
             "solution {d_sol} rad from seed, generator {d_true}"
         );
+        // And locally the closest: (seed - q) has (almost) no component along the self-motion
+        // direction (the Jacobian's null space), unless a joint sits on a limit.
+        let (_, jac) = s.arm().fk_jacobian(&a.q);
+        let on_limit =
+            (0..DOF).any(|i| a.q[i] <= s.lower()[i] + 1e-9 || a.q[i] >= s.upper()[i] - 1e-9);
+        let jd = nalgebra::DMatrix::from_fn(6, DOF, |r, c| jac[(r, c)]);
+        let u = jd.transpose().svd(true, false).u.unwrap(); // row-space basis, 7x6
+        let d = nalgebra::DVector::from_fn(DOF, |i, _| seed[i] - a.q[i]);
+        let null_part = (&d - &u * (u.transpose() * &d)).norm();
+        if !on_limit {
+            worst = worst.max(null_part);
+        }
     }
+    eprintln!("worst null-space distance to the seed: {worst:.2e} rad");
+    assert!(worst < 2.5e-3, "null-space distance to seed {worst}");
 }
 
 #[test]
