@@ -1,0 +1,62 @@
+//! Speed figures: physics real-time factor with arm + cabinet + grasp contacts, and the time
+//! to render the three 640x480 RGB-D cameras.
+//! `cargo run --release -p twinloop-twin --example bench_twin -- [THREADS] [RENDER_REPS]`
+use std::time::Instant;
+use twinloop_twin::camera::{default_rig, Intrinsics};
+use twinloop_twin::objects::Split;
+use twinloop_twin::script::{plan_grasp_and_move, sample};
+use twinloop_twin::world::{EpisodeSpec, Task, World, WorldConfig};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let a: Vec<String> = std::env::args().skip(1).collect();
+    let threads: usize = a.first().map(|s| s.parse()).transpose()?.unwrap_or(2);
+    let reps: usize = a.get(1).map(|s| s.parse()).transpose()?.unwrap_or(30);
+    let mut w = World::with_default_robot(WorldConfig::default())?;
+    let info = w.reset(EpisodeSpec {
+        split: Split::Train,
+        object_index: 1,
+        seed: 1,
+        task: Task::OpenDrawer,
+    })?;
+    let plan = plan_grasp_and_move(&w, 0.23)?;
+    let end = plan.last().map(|p| p.t_s).unwrap_or(0.0);
+    // Physics: the scripted episode at 1 kHz, commands at 100 Hz; the contact phase is
+    // timed separately (fingers on the handle, drawer moving).
+    let (mut t, mut contact_wall, mut contact_sim) = (0.0, 0.0, 0.0);
+    let t0 = Instant::now();
+    while t < end {
+        if let Some((q, g)) = sample(&plan, t) {
+            w.set_arm_command(&q, &[])?;
+            w.set_gripper(g)?;
+        }
+        let s = Instant::now();
+        w.step(0.01);
+        if t >= 4.5 {
+            contact_wall += s.elapsed().as_secs_f64();
+            contact_sim += 0.01;
+        }
+        t += 0.01;
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let steps = w.physics_steps() as f64;
+    let success = w.task_status().map(|s| s.success).unwrap_or(false);
+
+    let rig = default_rig(info.point_indicator_m, Intrinsics::realsense(640, 480));
+    w.render_cameras(&rig, threads)?;
+    let t1 = Instant::now();
+    for _ in 0..reps {
+        std::hint::black_box(w.render_cameras(&rig, threads)?);
+    }
+    let render_ms = t1.elapsed().as_secs_f64() * 1000.0 / reps as f64;
+    let prims = w.render_scene().len();
+    println!(
+        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
+        steps / wall,
+        t / wall,
+        contact_sim / contact_wall,
+        info.point_indicator_m[0],
+        info.point_indicator_m[1],
+        info.point_indicator_m[2]
+    );
+    Ok(())
+}
