@@ -8,6 +8,7 @@ mod error;
 pub mod info;
 pub mod playback;
 pub mod qos;
+pub mod queued;
 pub mod reader;
 pub mod recover;
 pub mod writer;
@@ -19,6 +20,7 @@ pub use qos::{
     qos_profiles_from_yaml, qos_profiles_to_yaml, Durability, History, Liveliness, QosDuration,
     QosProfile, Reliability,
 };
+pub use queued::{QueueError, QueueStats, QueuedWriter};
 pub use reader::{BagMessage, BagReader, Messages, ReadFilter, ScanReport, TopicInfo};
 pub use recover::{recover, RecoverReport};
 pub use writer::{
@@ -35,5 +37,6 @@ mod tests {
         send::<crate::BagReader>();
         send::<crate::Messages<'static>>();
         send::<crate::Scheduler>();
+        send::<crate::QueuedWriter>();
     }
 }
