@@ -45,6 +45,9 @@ pub struct ControllerConfig {
     /// Reject IK solutions that collide (self or `collision.boxes`).
     pub reject_colliding: bool,
     pub collision: CollisionConfig,
+    /// When the measured position is farther than this from the last command (the arm did not
+    /// follow: stopped, blocked, or a controller switch), hold where it is and restart from there.
+    pub max_tracking_error_rad: f64,
     /// Widest gripper opening (both fingers together).
     pub max_gripper_width_m: f64,
     pub start_enabled: bool,
@@ -66,6 +69,7 @@ impl Default for ControllerConfig {
             ik: IkConfig::default(),
             reject_colliding: true,
             collision: CollisionConfig::default(),
+            max_tracking_error_rad: 0.3,
             max_gripper_width_m: 0.08,
             start_enabled: true,
         }
@@ -112,6 +116,8 @@ pub enum Reason {
     TargetTimeout { age_s: f64 },
     #[error("target stale, already holding")]
     AlreadyHeld,
+    #[error("joint {joint} is {error_rad:.3} rad from the last command: holding where it is")]
+    TrackingError { joint: usize, error_rad: f64 },
     #[error("IK failed, keeping the last safe command: {0}")]
     Ik(IkError),
     #[error("safety filter refused, keeping the last safe command: {0}")]
@@ -136,8 +142,15 @@ pub enum ArmTick {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tick {
     pub arm: ArmTick,
-    /// Finger position (each finger, m) when a new gripper target is to be sent.
-    pub gripper_finger_m: Option<f64>,
+    /// A new gripper target to send (once).
+    pub gripper: Option<GripperTarget>,
+}
+
+/// Gripper opening: total width and the matching position of each finger joint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GripperTarget {
+    pub width_m: f64,
+    pub finger_m: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -160,7 +173,7 @@ pub struct ControllerCore {
     held_stale: bool,
     /// The last command that passed the safety filter (the filter's state).
     last: Option<SafetyState>,
-    gripper_pending: Option<f64>,
+    gripper_pending: Option<GripperTarget>,
     ik_calls: u64,
 }
 
@@ -182,6 +195,7 @@ impl ControllerCore {
         pos(cfg.joint_state_timeout_s, "joint_state_timeout_s")?;
         pos(cfg.time_from_start_s, "time_from_start_s")?;
         pos(cfg.max_gripper_width_m, "max_gripper_width_m")?;
+        pos(cfg.max_tracking_error_rad, "max_tracking_error_rad")?;
         if let IkMode::DlsStep { lambda } = cfg.ik_mode {
             pos(lambda, "ik_mode.lambda")?;
         }
@@ -361,7 +375,10 @@ impl ControllerCore {
         if !(0.0..=self.cfg.max_gripper_width_m).contains(&width_m) {
             return Err(InputError::GripperRange(width_m));
         }
-        self.gripper_pending = Some(width_m / 2.0);
+        self.gripper_pending = Some(GripperTarget {
+            width_m,
+            finger_m: width_m / 2.0,
+        });
         Ok(())
     }
 
@@ -386,15 +403,12 @@ impl ControllerCore {
     /// One control period at time `now_s` (same clock as the stamps).
     pub fn tick(&mut self, now_s: f64) -> Tick {
         let arm = self.arm_tick(now_s);
-        let gripper_finger_m = if self.enabled {
+        let gripper = if self.enabled {
             self.gripper_pending.take()
         } else {
             None
         };
-        Tick {
-            arm,
-            gripper_finger_m,
-        }
+        Tick { arm, gripper }
     }
 
     fn arm_tick(&mut self, now_s: f64) -> ArmTick {
@@ -421,11 +435,27 @@ impl ControllerCore {
                 return ArmTick::Nothing(Reason::AlreadyHeld);
             }
             self.held_stale = true;
-            self.last = Some(SafetyState::at_rest(&measured));
+            let mut q = measured;
+            self.safety.clamp_position(&mut q);
+            self.last = Some(SafetyState::at_rest(&q));
             return ArmTick::Hold(
-                self.point(measured, [0.0; DOF]),
+                self.point(q, [0.0; DOF]),
                 Reason::TargetTimeout { age_s: t_age },
             );
+        }
+        if let Some(last) = &self.last {
+            let far = (0..DOF)
+                .map(|i| (i, (measured[i] - last.q[i]).abs()))
+                .find(|(_, e)| *e > self.cfg.max_tracking_error_rad);
+            if let Some((joint, error_rad)) = far {
+                let mut q = measured;
+                self.safety.clamp_position(&mut q);
+                self.last = Some(SafetyState::at_rest(&q));
+                return ArmTick::Hold(
+                    self.point(q, [0.0; DOF]),
+                    Reason::TrackingError { joint, error_rad },
+                );
+            }
         }
         let state = match &self.last {
             Some(s) => s.clone(),

@@ -153,7 +153,7 @@ impl<const N: usize> IkSolver<N> {
             } else {
                 std::f64::consts::TAU
             };
-            if lower[i] > upper[i] {
+            if lower[i].is_nan() || upper[i].is_nan() || lower[i] > upper[i] {
                 return Err(format!("joint {i}: limit margin {m} rad leaves no range"));
             }
         }

@@ -14,8 +14,8 @@ pub mod safety;
 
 pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
 pub use controller::{
-    ArmTick, ControllerConfig, ControllerCore, ControllerError, IkMode, InputError, LogLimiter,
-    Reason, Tick, TrajectoryPoint,
+    ArmTick, ControllerConfig, ControllerCore, ControllerError, GripperTarget, IkMode, InputError,
+    LogLimiter, Reason, Tick, TrajectoryPoint,
 };
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};

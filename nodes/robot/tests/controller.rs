@@ -215,12 +215,18 @@ fn enable_disable_gripper_and_prefix() {
     c.set_enabled(false);
     let t = c.tick(0.0);
     assert_eq!(t.arm, ArmTick::Nothing(Reason::Disabled));
-    assert_eq!(t.gripper_finger_m, None);
+    assert_eq!(t.gripper, None);
     c.set_enabled(true);
     let t = c.tick(0.0);
     assert!(matches!(t.arm, ArmTick::Command(_)));
-    assert_eq!(t.gripper_finger_m, Some(0.03));
-    assert_eq!(c.tick(0.0).gripper_finger_m, None, "sent once");
+    assert_eq!(
+        t.gripper,
+        Some(twinloop_robot::GripperTarget {
+            width_m: 0.06,
+            finger_m: 0.03
+        })
+    );
+    assert_eq!(c.tick(0.0).gripper, None, "sent once");
     // panda_ names are missing for an fr3_ controller.
     assert!(c.on_joint_state(0.0, &names("panda_"), &pos).is_err());
 }
@@ -267,4 +273,32 @@ fn log_limiter_rate_limits() {
     assert!(!l.allow("ik", 0.5));
     assert!(l.allow("stale", 0.5));
     assert!(l.allow("ik", 1.0));
+}
+
+#[test]
+fn arm_not_following_holds_where_it_is() {
+    let mut c = core();
+    let goal = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5];
+    let (p, r) = target_of(&goal);
+    js(&mut c, 0.0, &READY);
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
+    // The arm was pushed 0.5 rad away on joint 1 (or never moved).
+    let mut pushed = READY;
+    pushed[0] += 0.5;
+    js(&mut c, 0.01, &pushed);
+    c.on_target(0.01, "panda_link0", p, r).unwrap();
+    match c.tick(0.01).arm {
+        ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) => {
+            assert_eq!(pt.positions, pushed)
+        }
+        other => panic!("{other:?}"),
+    }
+    // Then it continues from where the arm is.
+    js(&mut c, 0.02, &pushed);
+    c.on_target(0.02, "panda_link0", p, r).unwrap();
+    let ArmTick::Command(pt) = c.tick(0.02).arm else {
+        panic!()
+    };
+    assert!((pt.positions[0] - pushed[0]).abs() < 0.05);
 }

@@ -327,3 +327,47 @@ fn mesh_paths_resolve_relative_file_and_package_forms() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn malformed_urdfs_are_errors() {
+    let cyc = r#"<robot name="c"><link name="a"/><link name="b"/><link name="x"/>
+      <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+      <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>"#;
+    let m = UrdfModel::from_str(cyc, &[]).unwrap();
+    assert!(matches!(
+        m.chain("x", "b"),
+        Err(twinloop_robot::ModelError::NoPath { .. })
+    ));
+    let zero_axis = r#"<robot name="z"><link name="a"/><link name="b"/>
+      <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
+    let m = UrdfModel::from_str(zero_axis, &[]).unwrap();
+    assert!(matches!(
+        m.chain("a", "b"),
+        Err(twinloop_robot::ModelError::InvalidJoint { .. })
+    ));
+    let inverted = zero_axis
+        .replace("0 0 0", "0 0 1")
+        .replace("lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\"");
+    let m = UrdfModel::from_str(&inverted, &[]).unwrap();
+    assert!(matches!(
+        m.chain("a", "b"),
+        Err(twinloop_robot::ModelError::InvalidJoint { .. })
+    ));
+    let floating = zero_axis.replace("revolute", "floating");
+    let m = UrdfModel::from_str(&floating, &[]).unwrap();
+    assert!(matches!(
+        m.chain("a", "b"),
+        Err(twinloop_robot::ModelError::UnsupportedJoint { .. })
+    ));
+    for junk in [
+        "",
+        "<robot/>",
+        "<robot name='x'><joint name='j' type='nope'/></robot>",
+        "\u{0}\u{1}",
+    ] {
+        if let Ok(m) = UrdfModel::from_str(junk, &[]) {
+            assert!(m.chain("a", "b").is_err());
+        }
+    }
+}
