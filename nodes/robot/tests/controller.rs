@@ -302,3 +302,34 @@ fn arm_not_following_holds_where_it_is() {
     };
     assert!((pt.positions[0] - pushed[0]).abs() < 0.05);
 }
+
+#[test]
+fn same_inputs_same_outputs() {
+    let run = || {
+        let mut c = core();
+        let mut out = Vec::new();
+        let mut q = READY;
+        for k in 0..100 {
+            let now = k as f64 * 0.01;
+            let goal = [
+                0.3 * (k as f64 * 0.05).sin(),
+                -0.5,
+                0.2,
+                -2.0,
+                0.1,
+                1.8,
+                0.5,
+            ];
+            let (p, r) = target_of(&goal);
+            js(&mut c, now, &q);
+            c.on_target(now, "panda_link0", p, r).unwrap();
+            let t = c.tick(now);
+            if let ArmTick::Command(pt) = &t.arm {
+                q = pt.positions;
+            }
+            out.push(t);
+        }
+        out
+    };
+    assert_eq!(run(), run());
+}
