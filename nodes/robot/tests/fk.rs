@@ -371,3 +371,30 @@ fn malformed_urdfs_are_errors() {
         }
     }
 }
+
+#[test]
+fn python_peer_helper_agrees_on_our_panda() {
+    // tests/robot/panda_fk.py is what the DDS suite uses to check commands; it must agree.
+    let s = twinloop_robot::panda::default_solver().unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let qs: Vec<[f64; 7]> = (0..200)
+        .map(|_| std::array::from_fn(|i| rng.random_range(s.lower()[i]..=s.upper()[i])))
+        .collect();
+    let out: serde_json::Value = serde_json::from_str(&common::run_peer(
+        "panda_fk.py",
+        &["tcp"],
+        &serde_json::json!({ "q": qs }).to_string(),
+    ))
+    .unwrap();
+    let poses: Vec<[f64; 7]> = serde_json::from_value(out["poses"].clone()).unwrap();
+    for (q, r) in qs.iter().zip(&poses) {
+        let theirs = Isometry3::from_parts(
+            Translation3::new(r[0], r[1], r[2]),
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(r[6], r[3], r[4], r[5])),
+        );
+        let (dp, dr) = errors(&s.arm().fk(q), &theirs);
+        assert!(dp < 1e-9 && dr < 1e-9, "{dp:e} m {dr:e} rad");
+    }
+    let lower: Vec<f64> = serde_json::from_value(out["limits"]["lower"].clone()).unwrap();
+    assert_eq!(lower.as_slice(), s.lower());
+}
