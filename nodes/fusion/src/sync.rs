@@ -111,7 +111,7 @@ impl<T> ApproxSync<T> {
             return Err(SyncConfigError("need at least one camera".into()));
         }
         Ok(ApproxSync {
-            slop_ns: (config.slop_s * 1e9).round() as i64,
+            slop_ns: (config.slop_s * 1e9).round() as i64, // saturating; validated >= 0
             timeout_ns: (config.camera_timeout_s * 1e9).round() as i64,
             cams: (0..cameras)
                 .map(|_| Camera {
@@ -207,7 +207,10 @@ impl<T> ApproxSync<T> {
             // frame at or after the pivot.
             for &i in &live {
                 let q = &mut self.cams[i].queue;
-                while q.front().is_some_and(|(s, _)| *s < pivot - self.slop_ns) {
+                while q
+                    .front()
+                    .is_some_and(|(s, _)| *s < pivot.saturating_sub(self.slop_ns))
+                {
                     q.pop_front();
                 }
             }
@@ -216,7 +219,7 @@ impl<T> ApproxSync<T> {
                 .map(|&i| {
                     let q = &self.cams[i].queue;
                     (0..q.len())
-                        .min_by_key(|&j| (q[j].0 - pivot).abs())
+                        .min_by_key(|&j| q[j].0.abs_diff(pivot))
                         .unwrap_or(0)
                 })
                 .collect();
@@ -229,7 +232,7 @@ impl<T> ApproxSync<T> {
                 return None;
             }
             let (lo, hi) = (stamps.iter().min()?, stamps.iter().max()?);
-            if hi - lo <= self.slop_ns {
+            if hi.abs_diff(*lo) <= self.slop_ns as u64 {
                 let stamp_ns = *hi;
                 let mut frames = Vec::with_capacity(live.len());
                 for (&i, &j) in live.iter().zip(&nearest) {
@@ -248,8 +251,8 @@ impl<T> ApproxSync<T> {
             let pivot_dead = live.iter().any(|&i| {
                 let q = &self.cams[i].queue;
                 let newest = q.back().map_or(i64::MIN, |f| f.0);
-                newest > pivot + self.slop_ns
-                    && !q.iter().any(|f| (f.0 - pivot).abs() <= self.slop_ns)
+                newest > pivot.saturating_add(self.slop_ns)
+                    && !q.iter().any(|f| f.0.abs_diff(pivot) <= self.slop_ns as u64)
             });
             if !pivot_dead {
                 return None;

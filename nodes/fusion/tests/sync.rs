@@ -184,3 +184,30 @@ fn bad_config_and_camera_index_are_errors() {
     assert_eq!(sets(&ev).len(), 1);
     assert_eq!(sets(&ev)[0].frames[0].2, 2);
 }
+
+proptest::proptest! {
+    /// Arbitrary arrival sequences (any stamps, any receive times) never panic, never reuse a
+    /// frame and never emit a set wider than the slop.
+    #[test]
+    fn arbitrary_streams_keep_the_invariants(
+        pushes in proptest::collection::vec((0usize..3, -5i64..200, 0i64..300), 0..200),
+        extreme in proptest::bool::ANY,
+    ) {
+        let config = SyncConfig { slop_s: 0.01, camera_timeout_s: 0.05, ..SyncConfig::default() };
+        let mut sync = ApproxSync::new(3, config, 0).unwrap();
+        let mut used = std::collections::HashSet::new();
+        for (n, (cam, stamp_ms, now_ms)) in pushes.into_iter().enumerate() {
+            let stamp = if extreme && n % 7 == 0 { [i64::MIN, i64::MAX][n % 2] } else { stamp_ms * MS };
+            for e in sync.push(cam, stamp, n, now_ms * MS).unwrap() {
+                if let SyncEvent::Set(s) = e {
+                    let lo = s.frames.iter().map(|f| f.1).min().unwrap();
+                    let hi = s.frames.iter().map(|f| f.1).max().unwrap();
+                    proptest::prop_assert!(hi.abs_diff(lo) <= 10 * MS as u64);
+                    for f in &s.frames {
+                        proptest::prop_assert!(used.insert(f.2), "frame {} reused", f.2);
+                    }
+                }
+            }
+        }
+    }
+}
