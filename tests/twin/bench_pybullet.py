@@ -51,11 +51,15 @@ def main():
             p.getCameraImage(a.width, a.height, v, proj, renderer=p.ER_TINY_RENDERER)
 
     frame_set()  # warm-up
-    t0 = time.perf_counter()
+    times = []
     for _ in range(a.reps):
+        t0 = time.perf_counter()
         frame_set()
-    ms = (time.perf_counter() - t0) * 1000 / a.reps
-    print(json.dumps({"pybullet_three_640x480_ms": round(ms, 2), "pybullet_per_frame_ms": round(ms / 3, 2), "reps": a.reps}))
+        times.append((time.perf_counter() - t0) * 1000)
+    times.sort()
+    # Minimum, like the twin's figure: robust to other load on the machine.
+    ms = times[0]
+    print(json.dumps({"pybullet_three_640x480_ms": round(ms, 2), "pybullet_three_640x480_median_ms": round(times[len(times) // 2], 2), "pybullet_per_frame_ms": round(ms / 3, 2), "reps": a.reps}))
 
 
 if __name__ == "__main__":

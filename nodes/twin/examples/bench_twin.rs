@@ -43,14 +43,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let rig = default_rig(info.point_indicator_m, Intrinsics::realsense(640, 480));
     w.render_cameras(&rig, threads)?;
-    let t1 = Instant::now();
-    for _ in 0..reps {
+    // Minimum and median over repetitions: the minimum is robust to other load on the box.
+    let mut times = vec![];
+    for _ in 0..reps.max(1) {
+        let t1 = Instant::now();
         std::hint::black_box(w.render_cameras(&rig, threads)?);
+        times.push(t1.elapsed().as_secs_f64() * 1000.0);
     }
-    let render_ms = t1.elapsed().as_secs_f64() * 1000.0 / reps as f64;
+    times.sort_by(f64::total_cmp);
+    let render_ms = times[0];
+    let render_median_ms = times[times.len() / 2];
     let prims = w.render_scene().len();
     println!(
-        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
+        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_three_640x480_median_ms\": {render_median_ms:.2}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
         steps / wall,
         t / wall,
         contact_sim / contact_wall,

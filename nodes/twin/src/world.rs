@@ -116,6 +116,11 @@ pub struct WorldConfig {
     pub objects_dir: PathBuf,
     /// Max penetration before the episode is declared blown up, metres.
     pub max_penetration_m: f64,
+    /// Max body speed before the episode is declared blown up, m/s.
+    pub max_speed_m_s: f64,
+    /// Max joint speed (any arm/object joint) before the episode is declared blown up,
+    /// rad/s or m/s.
+    pub max_joint_speed: f64,
 }
 
 impl Default for WorldConfig {
@@ -134,6 +139,8 @@ impl Default for WorldConfig {
             joint_prefix: "panda_".into(),
             objects_dir: crate::objects::default_assets_dir(),
             max_penetration_m: 0.03,
+            max_speed_m_s: 50.0,
+            max_joint_speed: 50.0,
         }
     }
 }
@@ -997,6 +1004,18 @@ impl World {
                 )));
             }
         }
+        for mb in self.pw.multibody_joints.multibodies() {
+            let v = mb.generalized_velocity();
+            if v.iter()
+                .any(|x| !x.is_finite() || x.abs() as f64 > self.cfg.max_joint_speed)
+            {
+                return Err(TwinError::BlowUp(format!(
+                    "joint runaway at step {} (max |qd| = {:.1})",
+                    self.steps,
+                    v.amax()
+                )));
+            }
+        }
         // Interpenetration check every 10 steps (contact queries are not free).
         if self.steps % 10 == 0 {
             for pair in self.pw.narrow_phase.contact_pairs() {
@@ -1202,6 +1221,28 @@ impl World {
             out.push((body(pair.collider1), body(pair.collider2), depth));
         }
         out
+    }
+
+    /// Fastest body speed (m/s) and fastest joint speed (generalized, m/s or rad/s).
+    pub fn max_speeds(&self) -> (f64, f64) {
+        let body = self
+            .pw
+            .bodies
+            .iter()
+            .map(|(_, b)| b.linvel().length() as f64)
+            .fold(0.0, f64::max);
+        let joint = self
+            .pw
+            .multibody_joints
+            .multibodies()
+            .flat_map(|m| {
+                m.generalized_velocity()
+                    .iter()
+                    .map(|v| v.abs() as f64)
+                    .collect::<Vec<_>>()
+            })
+            .fold(0.0, f64::max);
+        (body, joint)
     }
 
     /// Whether the grasp assist currently holds a part.

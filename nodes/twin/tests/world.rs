@@ -200,3 +200,38 @@ fn bad_commands_are_errors_not_panics() {
     assert!(w.robot_joint_state().position.iter().all(|x| x.is_finite()));
     let _ = READY_POSE;
 }
+
+#[test]
+fn blow_up_is_detected_reported_and_the_episode_reset() {
+    // A speed limit far below the arm's motion makes the first fast move count as a
+    // blow-up: the guard must report it and restart the episode, never panic.
+    let cfg = WorldConfig {
+        max_joint_speed: 0.05,
+        ..WorldConfig::default()
+    };
+    let mut w = World::new(
+        cfg,
+        &std::fs::read_to_string(twinloop_twin::world::default_robot_urdf()).unwrap(),
+    )
+    .unwrap();
+    w.reset(spec(Split::Train, 1, Task::OpenDrawer)).unwrap();
+    let plan = plan_grasp_and_move(&w, 0.1).unwrap();
+    let mut report = None;
+    for k in 0..600 {
+        let (q, g) = sample(&plan, k as f64 * 0.01).unwrap();
+        w.set_arm_command(&q, &[]).unwrap();
+        w.set_gripper(g).unwrap();
+        if let Some(b) = w.step(0.01).blow_up {
+            report = Some(b);
+            break;
+        }
+    }
+    let msg = report.expect("runaway detected");
+    assert!(msg.contains("runaway"), "{msg}");
+    assert_eq!(w.faults().0, 1);
+    assert_eq!(w.time_s(), 0.0, "episode restarted");
+    let q = w.robot_joint_state().position;
+    for i in 0..7 {
+        assert!((q[i] - READY_POSE[i]).abs() < 1e-6);
+    }
+}
