@@ -49,6 +49,8 @@ pub struct FusionPipeline {
     row_y: Vec<f32>,
     row_z: Vec<f32>,
     row_key: Vec<u32>,
+    /// Self-filter grid cell of each pixel of the row.
+    row_fcell: Vec<u32>,
     voxel_xyz: Vec<[f32; 3]>,
     voxel_rgb: Vec<[u8; 3]>,
     samples: Vec<u32>,
@@ -83,6 +85,7 @@ impl FusionPipeline {
             row_y: Vec::new(),
             row_z: Vec::new(),
             row_key: Vec::new(),
+            row_fcell: Vec::new(),
             voxel_xyz: Vec::new(),
             voxel_rgb: Vec::new(),
             samples: Vec::new(),
@@ -205,6 +208,8 @@ impl FusionPipeline {
         }
         self.row_key.clear();
         self.row_key.resize(w, NO_VOXEL);
+        self.row_fcell.clear();
+        self.row_fcell.resize(w, 0);
         let u16 = f.depth().encoding() == DepthEncoding::U16Millimetres;
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
@@ -306,6 +311,9 @@ impl FusionPipeline {
                 (*ox, *oy, *oz) = (p[0], p[1], p[2]);
                 *okey = if keep { key } else { NO_VOXEL };
             }
+            if let Some(sf) = filter {
+                sf.cells(&self.row_x, &self.row_y, &self.row_z, &mut self.row_fcell);
+            }
             // Consecutive pixels of a row mostly share a voxel: sum the run in registers and
             // look a new key up in the row above before probing the hash table.
             let mut run = Run::new();
@@ -316,13 +324,14 @@ impl FusionPipeline {
                 .zip(&self.row_y)
                 .zip(&self.row_z)
                 .zip(self.row_cache.iter_mut())
-                .zip(crow.chunks_exact(cbpp));
-            for (((((&key, &x), &y), &z), up), c) in pass2 {
+                .zip(crow.chunks_exact(cbpp))
+                .zip(&self.row_fcell);
+            for ((((((&key, &x), &y), &z), up), c), &fcell) in pass2 {
                 if key == NO_VOXEL {
                     continue;
                 }
                 let p = [x, y, z];
-                if filter.is_some_and(|sf| sf.contains(p)) {
+                if filter.is_some_and(|sf| sf.contains_in(fcell, p)) {
                     continue;
                 }
                 if key != run.key {

@@ -190,23 +190,40 @@ impl SelfFilter {
         Ok(())
     }
 
-    /// True when `p` (inside the workspace) lies in a padded robot shape.
-    #[inline]
-    pub(crate) fn contains(&self, p: [f32; 3]) -> bool {
-        let mut idx = [0usize; 3];
-        for a in 0..3 {
+    /// The grid cell of a point (any point: outside ones clamp to the border cells).
+    #[inline(always)]
+    fn cell_of(&self, p: [f32; 3]) -> u32 {
+        let axis = |a: usize| {
             let c = ((p[a] - self.origin[a]) * self.inv_cell)
                 .max(0.0)
                 .min(self.max_cell[a]);
             // SAFETY: `c` is finite (max() maps NaN to 0) and within [0, dims - 1], so it fits
-            // a u32; the checked `as` conversion costs several times the rest of this test.
-            let c = unsafe { c.to_int_unchecked::<u32>() } as usize;
-            idx[a] = c.min(self.dims[a] - 1);
+            // a u32; the checked `as` conversion would stop the row loop from vectorizing.
+            let c = unsafe { c.to_int_unchecked::<u32>() };
+            c.min(self.dims[a] as u32 - 1)
+        };
+        let (nx, ny) = (self.dims[0] as u32, self.dims[1] as u32);
+        axis(0).wrapping_add(nx.wrapping_mul(axis(1).wrapping_add(ny.wrapping_mul(axis(2)))))
+    }
+
+    /// Grid cells of a row of points, in a loop the compiler vectorizes.
+    #[inline(always)]
+    pub(crate) fn cells(&self, xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [u32]) {
+        for (((x, y), z), o) in xs.iter().zip(ys).zip(zs).zip(out.iter_mut()) {
+            *o = self.cell_of([*x, *y, *z]);
         }
-        let mut mask = match self
-            .masks
-            .get(idx[0] + self.dims[0] * (idx[1] + self.dims[1] * idx[2]))
-        {
+    }
+
+    /// True when `p` (inside the workspace) lies in a padded robot shape.
+    #[inline]
+    pub(crate) fn contains(&self, p: [f32; 3]) -> bool {
+        self.contains_in(self.cell_of(p), p)
+    }
+
+    /// [`SelfFilter::contains`] with `p`'s grid cell already known.
+    #[inline]
+    pub(crate) fn contains_in(&self, cell: u32, p: [f32; 3]) -> bool {
+        let mut mask = match self.masks.get(cell as usize) {
             Some(&m) => m,
             None => return false,
         };
