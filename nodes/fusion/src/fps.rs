@@ -107,6 +107,8 @@ pub struct FpsSampler {
     keys: Vec<u32>,
     counts: Vec<u32>,
     radius2: f32,
+    /// Never use the AVX2 build (to test that both give the same samples).
+    portable: bool,
 }
 
 /// Bucket edge in units of the point spacing. Buckets are scanned linearly for every sample,
@@ -131,12 +133,18 @@ impl FpsSampler {
         }
         self.build(points, spacing_m);
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if !self.portable && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, the only feature `run_avx2` is compiled for.
             unsafe { self.run_avx2(k, out) };
             return;
         }
         self.run(k, out);
+    }
+
+    /// Use only the baseline-ISA build of the loops (for tests: results must not change).
+    #[doc(hidden)]
+    pub fn force_portable(&mut self, portable: bool) {
+        self.portable = portable;
     }
 
     /// Coverage of the last `sample` call: the largest distance from a point to its nearest sample.

@@ -56,6 +56,7 @@ pub struct FusionPipeline {
     samples: Vec<u32>,
     cloud: Cloud,
     timings: StageTimings,
+    portable: bool,
 }
 
 /// The crop box and voxel grid in f32, shared by every frame of a run.
@@ -91,7 +92,15 @@ impl FusionPipeline {
             samples: Vec::new(),
             cloud: Cloud::default(),
             timings: StageTimings::default(),
+            portable: false,
         })
+    }
+
+    /// Use only the baseline-ISA build of the hot loops (for tests: results must not change).
+    #[doc(hidden)]
+    pub fn force_portable(&mut self, portable: bool) {
+        self.portable = portable;
+        self.fps.force_portable(portable);
     }
 
     pub fn config(&self) -> &FusionConfig {
@@ -212,7 +221,7 @@ impl FusionPipeline {
         self.row_fcell.resize(w, 0);
         let u16 = f.depth().encoding() == DepthEncoding::U16Millimetres;
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if !self.portable && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, the only feature `project_avx2` is compiled for.
             unsafe { self.project_avx2(f, grid, u16) };
             return;

@@ -238,6 +238,10 @@ fn output_is_deterministic_and_fps_is_exact() {
     let fresh = fuse(bench_config(), &frames);
     assert_eq!(first, again);
     assert_eq!(first, fresh);
+    // The AVX2 build of the hot loops (used when the CPU has it) changes nothing.
+    let mut portable = FusionPipeline::new(bench_config()).unwrap();
+    portable.force_portable(true);
+    assert_eq!(&first, portable.run(&frames, &[]).unwrap());
     // The pruned sampler picks exactly what textbook FPS picks.
     let voxels = pipe.voxel_points().to_vec();
     let exact: Vec<[f32; 3]> = fps_exact(&voxels, 4096)

@@ -281,6 +281,13 @@ fn self_filter_removes_points_inside_robot_shapes() {
     let mut pipe = FusionPipeline::new(config).unwrap();
     let unfiltered = pipe.run(&frames, &[]).unwrap().distinct_points;
     let cloud = pipe.run(&frames, &shapes).unwrap().clone();
+    let mut portable = FusionPipeline::new(bench_config()).unwrap();
+    portable.force_portable(true);
+    assert_eq!(
+        &cloud,
+        portable.run(&frames, &shapes).unwrap(),
+        "AVX2 and baseline builds differ"
+    );
     assert!(
         cloud.distinct_points < unfiltered - 500,
         "{} vs {unfiltered}",
