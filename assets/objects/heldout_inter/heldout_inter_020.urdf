@@ -61,7 +61,7 @@
   </joint>
   <joint name="door_1_joint" type="revolute">
     <parent link="base"/><child link="door_1"/>
-    <origin xyz="0.19426 -0.31995 0.26678" rpy="0 0 0"/><axis xyz="0.00000 0.00000 1.00000"/>
+    <origin xyz="0.19426 -0.31995 0.26678" rpy="0 0 0"/><axis xyz="0.00000 0.00000 -1.00000"/>
     <limit lower="0.00000" upper="1.60000" effort="100" velocity="2"/>
     <dynamics damping="2.0" friction="0.0"/>
   </joint>

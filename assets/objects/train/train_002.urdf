@@ -31,7 +31,7 @@
   </link>
   <joint name="door_0_joint" type="revolute">
     <parent link="base"/><child link="door_0"/>
-    <origin xyz="0.23402 0.20867 0.09825" rpy="0 0 0"/><axis xyz="0.00000 0.00000 -1.00000"/>
+    <origin xyz="0.23402 0.20867 0.09825" rpy="0 0 0"/><axis xyz="0.00000 0.00000 1.00000"/>
     <limit lower="0.00000" upper="1.60000" effort="100" velocity="2"/>
     <dynamics damping="2.0" friction="0.0"/>
   </joint>

@@ -648,7 +648,7 @@ impl Gen<'_> {
         };
         self.urdf.link(&name, &[panel], &[], 500.0);
         // Positive angle swings the free edge outward (+x) for both hinge sides.
-        let axis = Vector3::new(0.0, 0.0, -side);
+        let axis = Vector3::new(0.0, 0.0, side);
         let upper = 1.6;
         self.urdf.joint(
             &format!("{name}_joint"),
@@ -892,6 +892,35 @@ mod tests {
                     .parts
                     .iter()
                     .any(|p| p.kind == PartKind::Handle));
+            }
+        }
+    }
+
+    #[test]
+    fn doors_open_outward() {
+        // A positive joint angle must swing the free edge out of the front (+x), for both
+        // hinge sides.
+        for i in 0..16 {
+            let obj = generate(Split::Train, i, 5);
+            for p in obj
+                .annotation
+                .parts
+                .iter()
+                .filter(|p| p.kind == PartKind::Door)
+            {
+                let j = p.joint.as_ref().unwrap();
+                let frame = PartFrame::from_corners(&p.bbox_link_m).unwrap();
+                // Door centre relative to the hinge, in the base frame (door link = hinge).
+                let c = frame.pose.translation.vector;
+                let rot = UnitQuaternion::from_axis_angle(
+                    &nalgebra::Unit::new_normalize(Vector3::from(j.axis)),
+                    0.3,
+                );
+                assert!(
+                    (rot * c).x > c.x + 0.01,
+                    "{} door opens outward",
+                    obj.annotation.id
+                );
             }
         }
     }

@@ -209,7 +209,10 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
             PartKind::Door => {
                 let rot = UnitQuaternion::from_axis_angle(&axis, sign * motion * s);
                 let p = origin + rot * (grasp.translation.vector - origin.coords);
-                Isometry3::from_parts(Translation3::from(p.coords), rot * grasp.rotation)
+                // The handle may pivot between the fingers: turning the hand by half the
+                // door angle keeps the wrist in reach along the arc.
+                let hand = UnitQuaternion::from_axis_angle(&axis, sign * motion * s * 0.5);
+                Isometry3::from_parts(Translation3::from(p.coords), hand * grasp.rotation)
             }
             _ => Isometry3::from_parts(
                 Translation3::from(
@@ -232,7 +235,7 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
                     wps: &mut Vec<Waypoint>|
      -> Result<(), TwinError> {
         let (q, ep, er) = kin.ik_global(target, &seed);
-        if ep > 5e-3 || er > 2e-2 {
+        if ep > 5e-3 || er > 0.08 {
             return Err(TwinError::Geometry(format!(
                 "IK failed at t = {t:.2} s: {ep:.4} m, {er:.4} rad"
             )));

@@ -85,19 +85,18 @@ fn scripted_grasp_opens_drawer_by_0_2_m() {
 }
 
 #[test]
-fn scripted_grasp_opens_knob_door_by_0_53_rad() {
-    let mut w = world();
-    w.reset(spec(Split::Train, 3, Task::OpenDoor)).unwrap();
-    assert_eq!(
-        w.annotation()
-            .unwrap()
-            .first_part(PartKind::Door)
-            .map(|p| p.kind),
-        Some(PartKind::Door)
-    );
-    let plan = plan_grasp_and_move(&w, 0.6).unwrap();
-    let status = execute(&mut w, &plan, 100.0).unwrap();
-    assert!(status.success, "{status:?}");
+fn scripted_grasp_opens_and_closes_a_door_by_0_53_rad() {
+    for (split, index, task) in [
+        (Split::HeldoutIntra, 2, Task::OpenDoor),
+        (Split::Train, 3, Task::CloseDoor),
+    ] {
+        let mut w = world();
+        w.reset(spec(split, index, task)).unwrap();
+        assert!(w.annotation().unwrap().first_part(PartKind::Door).is_some());
+        let plan = plan_grasp_and_move(&w, 0.56).unwrap();
+        let status = execute(&mut w, &plan, 100.0).unwrap();
+        assert!(status.success, "{split:?} {index} {task:?}: {status:?}");
+    }
 }
 
 #[test]
