@@ -367,7 +367,11 @@ impl BagReader {
                         .is_some_and(|end| end <= file_bytes)
             });
             let has_data = !s.channels.is_empty() && !s.chunk_indexes.is_empty();
-            chunks_fit && (messages == Some(0) || (messages.is_some() && has_data))
+            // Per-topic counts must be there too, or `info()` would report zeros.
+            let counted = s.stats.as_ref().is_some_and(|st| {
+                st.channel_message_counts.values().sum::<u64>() == st.message_count
+            });
+            chunks_fit && counted && (messages == Some(0) || has_data)
         });
         let (index, loose, counts, bounds, ros_distro, scan_report) = match summary {
             Some(s) => {
