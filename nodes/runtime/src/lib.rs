@@ -9,6 +9,8 @@ pub mod node;
 pub mod params;
 pub mod qos;
 pub mod raw;
+pub mod transport;
+pub mod tf;
 
 pub use args::{LogLevel, RosArgs};
 pub use node::{

@@ -6,7 +6,7 @@ use crate::args::{ArgsError, LogLevel, RosArgs};
 use crate::names;
 use crate::params::{params_file_overrides, NodeConfig, ParamBinding, ParamError, ParamValue};
 use ros2_client::{
-    Client, Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher,
+    Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher,
     QosProfile, RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
 };
 use std::collections::HashMap;
@@ -87,8 +87,13 @@ pub fn shared_context() -> Result<Context, RuntimeError> {
     if let Some(ctx) = guard.as_ref() {
         return Ok(ctx.clone());
     }
-    let ctx = Context::with_options(ContextOptions::new().domain_id(domain_id_from_env()?))
-        .map_err(dds)?;
+    // Our own participant, not Context::with_options: the settings that make large messages
+    // work with Fast DDS peers are in crate::transport.
+    let (participant, report) = crate::transport::participant(domain_id_from_env()?).map_err(dds)?;
+    for w in &report.warnings {
+        eprintln!("[WARN] [twinloop.transport]: {w}");
+    }
+    let ctx = Context::from_domain_participant(participant).map_err(dds)?;
     *guard = Some(ctx.clone());
     Ok(ctx)
 }

@@ -46,3 +46,9 @@ pub fn clock() -> QosProfile {
 pub fn services() -> QosProfile {
     reliable()
 }
+
+/// Subscribing to state that others publish (`/joint_states`): best effort matches both
+/// reliable and best-effort publishers, and a late sample is useless anyway.
+pub fn state_subscription() -> QosProfile {
+    sensor().history(History::KeepLast { depth: 10 })
+}

@@ -1,6 +1,7 @@
 //! `twinloop`: one binary, one subcommand per node or tool. ROS arguments (`--ros-args ...`)
 //! are split off before the subcommand's own flags are parsed, as ros2 run does.
 
+mod controller;
 mod ddsbench;
 mod probe;
 mod topic;
@@ -21,6 +22,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The position controller: target TCP poses -> IK -> safety filter -> JointTrajectory
+    /// for franka_ros2's joint_trajectory_controller.
+    Controller,
     /// Inspect topics in the ROS 2 graph (like `ros2 topic`).
     #[command(subcommand)]
     Topic(topic::TopicCommand),
@@ -48,6 +52,7 @@ fn main() {
     let result = match cli.command {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
+        Command::Controller => controller::run(ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
     };

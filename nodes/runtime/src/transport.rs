@@ -1,0 +1,148 @@
+//! How our DDS participant is built, so large messages (camera images, point clouds) flow both
+//! ways between twinloop and Fast DDS (rclpy/rclcpp) nodes.
+//!
+//! Found with `twinloop dds-bench` (tests/interop/large/) against rclpy 9 / Fast DDS 3.2 and
+//! RustDDS 0.15.1:
+//!
+//! * **rclpy -> Rust, reliable, fragmented samples, stall after ~150 samples.** Our reader
+//!   advertised a unicast and a multicast (239.255.0.1, user-traffic port) locator, and the
+//!   Fast DDS writer sent every DATA_FRAG datagram to both, so each fragment arrived twice.
+//!   RustDDS's fragment assembler does not check whether a sequence number was already
+//!   delivered: the second copy of a sample's last datagram(s), arriving after the first copy
+//!   completed it, opens a fresh assembly buffer that can never complete. One such stale
+//!   buffer per sample; they are only reclaimed after 10 s idle, and at more than 128 per
+//!   writer a reliable reader evicts the *newest* buffer, which is the sample it is waiting
+//!   for. At 30 Hz that cap is reached after ~4.3 s (128 samples plus a few), and from then
+//!   on no fragmented sample completes. At 10 Hz only ~100 buffers ever coexist, so it works.
+//!   Fix: our participant does not open the user-traffic multicast listener, so it advertises
+//!   no user multicast locator and peers send user data to it by unicast only. Discovery
+//!   multicast (SPDP, port 7400 + 250 * domain) is untouched, so discovery on a LAN works
+//!   as before. See [`UserMulticastGuard`] for how.
+//! * **Rust -> rclpy, images lost.** A 900 KB image leaves RustDDS as a burst of UDP datagrams
+//!   (~64 KB each on loopback, ~1.4 KB on Ethernet) faster than the rclpy process reads them;
+//!   Fast DDS keeps its sockets at the OS default receive buffer (208 KiB on Linux), which
+//!   overflows. That is a receiver-side setting: the rclpy side needs the Fast DDS profile in
+//!   tests/fastdds_profile.xml (4 MiB socket buffers) and the kernel must allow it
+//!   (`net.core.rmem_max`). Our own sockets ask for [`SOCKET_BUFFER_BYTES`].
+
+use rustdds::{DomainParticipant, DomainParticipantBuilder};
+use std::net::UdpSocket;
+use std::time::{Duration, Instant};
+
+/// SO_RCVBUF / SO_SNDBUF asked for on every RustDDS socket: room for several 900 KB images.
+/// Linux clamps it to net.core.rmem_max / wmem_max.
+pub const SOCKET_BUFFER_BYTES: usize = 8 * 1024 * 1024;
+
+/// Below this kernel ceiling, a burst of one or two images overflows our receive sockets.
+pub const MIN_USEFUL_RMEM_MAX_BYTES: usize = 4 * 1024 * 1024;
+
+/// Set to `1` to keep RustDDS's user-traffic multicast listener (its default).
+pub const USER_MULTICAST_ENV: &str = "TWINLOOP_DDS_USER_MULTICAST";
+
+/// RTPS well-known user-traffic multicast port (RTPS 2.5, 9.6.2.3: PB + DG * domain + d2,
+/// with PB = 7400, DG = 250, d2 = 1).
+pub fn user_multicast_port(domain_id: u16) -> Option<u16> {
+    let port = 7400u32 + 250 * u32::from(domain_id) + 1;
+    u16::try_from(port).ok()
+}
+
+/// While alive, holds the user-traffic multicast port without SO_REUSEADDR, so the
+/// participant built meanwhile fails to bind its user multicast listener (RustDDS logs a
+/// warning and goes on without it) and therefore advertises no user multicast locator.
+/// Dropped right after the participant is built, so other DDS processes on the host can use
+/// the port. It cannot take the port if another process holds it for good (a RustDDS
+/// application that is not twinloop, in the same domain, on the same host): then the
+/// participant keeps multicast and [`UserMulticastGuard::acquire`] says so.
+pub struct UserMulticastGuard {
+    _socket: UdpSocket,
+}
+
+impl UserMulticastGuard {
+    /// Tries for up to `wait` (another twinloop process may be building its participant and
+    /// holding the port for a moment). `Err` explains why the port could not be held.
+    pub fn acquire(domain_id: u16, wait: Duration) -> Result<Self, String> {
+        let port = user_multicast_port(domain_id)
+            .ok_or_else(|| format!("domain {domain_id} has no valid user multicast port"))?;
+        let deadline = Instant::now() + wait;
+        loop {
+            match UdpSocket::bind(("0.0.0.0", port)) {
+                Ok(socket) => return Ok(Self { _socket: socket }),
+                Err(e) if e.kind() == std::io::ErrorKind::AddrInUse && Instant::now() < deadline => {
+                    std::thread::sleep(Duration::from_millis(25));
+                }
+                Err(e) => return Err(format!("UDP port {port} is held by another process: {e}")),
+            }
+        }
+    }
+}
+
+/// What [`participant`] decided, for the node to log.
+#[derive(Debug, Default)]
+pub struct TransportReport {
+    /// Warnings a user should see (degraded large-message delivery and why).
+    pub warnings: Vec<String>,
+}
+
+/// Reads a sysctl value in bytes (Linux); `None` elsewhere or when unreadable.
+fn sysctl_bytes(path: &str) -> Option<usize> {
+    std::fs::read_to_string(path).ok()?.trim().parse().ok()
+}
+
+/// Builds the process's DDS participant for `domain_id` with the settings above.
+pub fn participant(
+    domain_id: u16,
+) -> Result<(DomainParticipant, TransportReport), rustdds::dds::CreateError> {
+    let mut report = TransportReport::default();
+    let keep_multicast = std::env::var(USER_MULTICAST_ENV).is_ok_and(|v| v.trim() == "1");
+    let guard = if keep_multicast {
+        None
+    } else {
+        match UserMulticastGuard::acquire(domain_id, Duration::from_secs(2)) {
+            Ok(g) => Some(g),
+            Err(why) => {
+                report.warnings.push(format!(
+                    "DDS user-traffic multicast stays on ({why}): reliable large messages from \
+                     Fast DDS publishers may stall at high rates"
+                ));
+                None
+            }
+        }
+    };
+    let dp = DomainParticipantBuilder::new(domain_id)
+        .socket_receive_buffer_size(SOCKET_BUFFER_BYTES)
+        .socket_send_buffer_size(SOCKET_BUFFER_BYTES)
+        .build()?;
+    drop(guard);
+    if let Some(max) = sysctl_bytes("/proc/sys/net/core/rmem_max") {
+        if max < MIN_USEFUL_RMEM_MAX_BYTES {
+            report.warnings.push(format!(
+                "net.core.rmem_max is {max} bytes: UDP receive buffers are clamped to it and \
+                 large messages (images) will be lost; raise it with \
+                 `sudo sysctl -w net.core.rmem_max={MIN_USEFUL_RMEM_MAX_BYTES}`"
+            ));
+        }
+    }
+    Ok((dp, report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn well_known_ports() {
+        assert_eq!(user_multicast_port(0), Some(7401));
+        assert_eq!(user_multicast_port(1), Some(7651));
+        assert_eq!(user_multicast_port(232), Some(65401));
+        assert_eq!(user_multicast_port(u16::MAX), None);
+    }
+
+    #[test]
+    fn guard_is_exclusive_while_held_and_released_on_drop() {
+        // Domain 200's user multicast port: unlikely to be used on a build machine.
+        let g = UserMulticastGuard::acquire(200, Duration::ZERO).expect("port free");
+        assert!(UserMulticastGuard::acquire(200, Duration::ZERO).is_err());
+        drop(g);
+        assert!(UserMulticastGuard::acquire(200, Duration::from_millis(100)).is_ok());
+    }
+}

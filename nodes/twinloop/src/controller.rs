@@ -1,0 +1,193 @@
+//! `twinloop controller`: the ROS adapter around `twinloop_robot::ControllerCore`. It turns
+//! target TCP poses (geometry_msgs/PoseStamped, any frame TF can express in `panda_link0`) into
+//! trajectory_msgs/JointTrajectory for franka_ros2's joint_trajectory_controller, at a fixed
+//! rate, through the core's IK and safety filter.
+//!
+//! Staleness is judged by arrival time on this node's clock, so clock offsets between the robot
+//! PC and this one cannot make fresh data look old (or old data fresh).
+
+use anyhow::{Context as _, Result};
+use serde::{Deserialize, Serialize};
+use std::time::{Duration, Instant};
+use twinloop_msgs::*;
+use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore, LogLimiter};
+use twinloop_runtime::tf::TfBuffer;
+use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ControllerNodeConfig {
+    #[serde(flatten)]
+    pub core: ControllerConfig,
+    pub topics: Topics,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Topics {
+    pub joint_states: String,
+    /// geometry_msgs/PoseStamped of the TCP (`panda_hand_tcp`).
+    pub target_pose: String,
+    /// std_msgs/Float64: gripper opening, both fingers together, metres.
+    pub gripper_target: String,
+    pub arm_command: String,
+    /// trajectory_msgs/JointTrajectory for the finger joints.
+    pub gripper_command: String,
+}
+
+impl Default for Topics {
+    fn default() -> Self {
+        Topics {
+            joint_states: "/joint_states".into(),
+            target_pose: "/policy/target_pose".into(),
+            gripper_target: "/policy/gripper_target".into(),
+            arm_command: "/panda_arm_controller/joint_trajectory".into(),
+            gripper_command: "/panda_gripper/joint_trajectory".into(),
+        }
+    }
+}
+
+impl Default for ControllerNodeConfig {
+    fn default() -> Self {
+        ControllerNodeConfig { core: ControllerConfig::default(), topics: Topics::default() }
+    }
+}
+
+impl NodeConfig for ControllerNodeConfig {
+    fn validate(&self) -> Result<(), String> {
+        // The core checks its own numbers; building one is the validation.
+        ControllerCore::new(self.core.clone()).map(|_| ()).map_err(|e| e.to_string())
+    }
+}
+
+fn secs(ns: i64) -> f64 {
+    ns as f64 * 1e-9
+}
+
+pub fn run(ros_args: RosArgs) -> Result<()> {
+    let mut node: RosNode<ControllerNodeConfig> = RosNode::new("controller", ros_args, ControllerNodeConfig::default())?;
+    let cfg = node.params.get();
+    let mut core = ControllerCore::new(cfg.core.clone()).context("controller config")?;
+    let t = &cfg.topics;
+    let joint_states = node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
+    let targets = node.subscription::<PoseStamped>(&t.target_pose, qos::reliable())?;
+    let gripper = node.subscription::<Float64>(&t.gripper_target, qos::reliable())?;
+    let tf = node.subscription::<TFMessage>("/tf", qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 100 }))?;
+    let tf_static = node.subscription::<TFMessage>("/tf_static", qos::latched().history(ros2_client::qos::History::KeepLast { depth: 100 }))?;
+    let arm_pub = node.publisher::<JointTrajectory>(&t.arm_command, qos::command())?;
+    let grip_pub = node.publisher::<JointTrajectory>(&t.gripper_command, qos::command())?;
+    let enable = node.server::<SetBool>("~/enable")?;
+    let mut tfs = TfBuffer::default();
+    let mut limiter = LogLimiter::new(2.0);
+    let period = Duration::from_secs_f64(1.0 / cfg.core.rate_hz);
+    let mut next = Instant::now();
+    node.log.info(&format!(
+        "controller at {} Hz: {} -> {} (joints {}1..7)",
+        cfg.core.rate_hz, t.target_pose, t.arm_command, cfg.core.joint_prefix
+    ));
+    while node.ok() {
+        let now_ns = node.now_ns();
+        let now = secs(now_ns);
+        let mut warn = |key: &str, msg: String| {
+            if limiter.allow(key, now) {
+                node.log.warn(&msg);
+            }
+        };
+        while let Ok(Some((m, _))) = tf.take() {
+            tfs.insert(&m);
+        }
+        while let Ok(Some((m, _))) = tf_static.take() {
+            tfs.insert(&m);
+        }
+        while let Ok(Some((js, _))) = joint_states.take() {
+            if let Err(e) = core.on_joint_state(now, &js.name, &js.position) {
+                warn("joint_states", format!("joint_states: {e}"));
+            }
+        }
+        while let Ok(Some((p, _))) = targets.take() {
+            let frame = p.header.frame_id.trim_start_matches('/');
+            let pose = match p.pose.to_isometry() {
+                Some(iso) => iso,
+                None => {
+                    warn("target", format!("target pose rejected: non-finite position or non-unit quaternion {:?}", p.pose));
+                    continue;
+                }
+            };
+            let in_base = if frame.is_empty() || frame == twinloop_robot::panda::BASE_LINK {
+                Ok(pose)
+            } else {
+                tfs.lookup(twinloop_robot::panda::BASE_LINK, frame).map(|b_t_f| b_t_f * pose)
+            };
+            match in_base {
+                Ok(iso) => {
+                    let q = iso.rotation;
+                    let tr = iso.translation.vector;
+                    if let Err(e) = core.on_target(now, twinloop_robot::panda::BASE_LINK, [tr.x, tr.y, tr.z], [q.i, q.j, q.k, q.w]) {
+                        warn("target", format!("target pose rejected: {e}"));
+                    }
+                }
+                Err(e) => warn("target", format!("target pose in frame `{frame}` rejected: {e}")),
+            }
+        }
+        while let Ok(Some((g, _))) = gripper.take() {
+            if let Err(e) = core.on_gripper(g.data) {
+                warn("gripper", format!("gripper target rejected: {e}"));
+            }
+        }
+        while let Ok(Some((id, req))) = enable.receive_request() {
+            core.set_enabled(req.data);
+            let msg = if req.data { "commanding enabled" } else { "commanding disabled" };
+            node.log.info(msg);
+            let _ = enable.send_response(id, SetBoolResponse { success: true, message: msg.into() });
+        }
+
+        let tick = core.tick(now);
+        let header = Header::new(now_ns, "");
+        let point = |tp: &twinloop_robot::TrajectoryPoint| JointTrajectoryPoint {
+            positions: tp.positions.to_vec(),
+            velocities: tp.velocities.to_vec(),
+            time_from_start: twinloop_msgs::Duration::from_secs_f64(tp.time_from_start_s),
+            ..Default::default()
+        };
+        let names = core.joint_names().to_vec();
+        match &tick.arm {
+            ArmTick::Command(tp) => {
+                let _ = arm_pub.publish(JointTrajectory { header: header.clone(), joint_names: names, points: vec![point(tp)] });
+            }
+            ArmTick::Hold(tp, reason) => {
+                let _ = arm_pub.publish(JointTrajectory { header: header.clone(), joint_names: names, points: vec![point(tp)] });
+                if limiter.allow(&format!("{reason:?}").chars().take(24).collect::<String>(), now) {
+                    node.log.warn(&format!("holding: {reason}"));
+                }
+            }
+            ArmTick::Nothing(reason) => {
+                let key: String = format!("{reason:?}").chars().take(24).collect();
+                if limiter.allow(&key, now) {
+                    node.log.log(LogLevel::Info, &format!("not commanding: {reason}"));
+                }
+            }
+        }
+        if let Some(g) = tick.gripper {
+            let finger = g.finger_m;
+            let fingers = core.finger_joint_names().to_vec();
+            let _ = grip_pub.publish(JointTrajectory {
+                header,
+                joint_names: fingers,
+                points: vec![JointTrajectoryPoint {
+                    positions: vec![finger, finger],
+                    time_from_start: twinloop_msgs::Duration::from_secs_f64(0.1),
+                    ..Default::default()
+                }],
+            });
+        }
+        next += period;
+        if !node.sleep_until(next) {
+            break;
+        }
+        if Instant::now() > next + period * 10 {
+            next = Instant::now(); // fell far behind (suspended?): do not burst to catch up
+        }
+    }
+    node.log.info("controller stopped");
+    Ok(())
+}
