@@ -53,16 +53,9 @@ pub fn coverage_radius(points: &[[f32; 3]], samples: &[[f32; 3]]) -> f32 {
     worst.sqrt()
 }
 
-/// Folds sample `s` into a bucket's nearest distances; returns the bucket's largest one and its
-/// first position. Buckets hold points in ascending original index, so "first" is the lowest.
+/// Folds sample `s` into a bucket's nearest distances; returns the bucket's largest one.
 #[inline(always)]
-fn bucket_update(
-    xs: &[f32],
-    ys: &[f32],
-    zs: &[f32],
-    mind: &mut [f32],
-    s: [f32; 3],
-) -> (f32, usize) {
+fn bucket_update(xs: &[f32], ys: &[f32], zs: &[f32], mind: &mut [f32], s: [f32; 3]) -> f32 {
     for (((x, y), z), m) in xs.iter().zip(ys).zip(zs).zip(mind.iter_mut()) {
         let d = d2([*x, *y, *z], s);
         if d < *m {
@@ -71,16 +64,7 @@ fn bucket_update(
     }
     // Distances are >= 0, where f32 order equals the order of the bit patterns as integers:
     // an integer max reduction vectorizes, a float one does not.
-    let best = mind.iter().map(|m| m.to_bits()).max().unwrap_or(0);
-    let i = mind.iter().position(|m| m.to_bits() == best).unwrap_or(0);
-    (f32::from_bits(best), i)
-}
-
-/// Orders candidates by distance (non-negative, so its bits order like the value), then by the
-/// lower original index.
-#[inline(always)]
-fn rank(d: f32, orig: u32) -> u64 {
-    (u64::from(d.to_bits()) << 32) | u64::from(u32::MAX - orig)
+    f32::from_bits(mind.iter().map(|m| m.to_bits()).max().unwrap_or(0))
 }
 
 /// Reusable exact FPS with spatial pruning.
@@ -92,15 +76,12 @@ pub struct FpsSampler {
     zs: Vec<f32>,
     orig: Vec<u32>,
     mind: Vec<f32>,
-    /// Per bucket: bounds, point range, largest nearest-sample distance and where it is.
+    /// Per bucket: bounds, point range and largest nearest-sample distance.
     lo: [Vec<f32>; 3],
     hi: [Vec<f32>; 3],
     start: Vec<u32>,
     end: Vec<u32>,
     best: Vec<f32>,
-    arg: Vec<u32>,
-    /// `rank(best, original index of arg)`: larger is the better next sample.
-    rank: Vec<u64>,
     /// Position of each original index in the bucket-sorted arrays.
     pos_of: Vec<u32>,
     gap2: Vec<f32>,
@@ -188,23 +169,36 @@ impl FpsSampler {
                     continue;
                 }
                 let r = self.start[j] as usize..self.end[j] as usize;
-                let (b, i) = bucket_update(
+                self.best[j] = bucket_update(
                     &self.xs[r.clone()],
                     &self.ys[r.clone()],
                     &self.zs[r.clone()],
-                    &mut self.mind[r.clone()],
+                    &mut self.mind[r],
                     s,
                 );
-                self.best[j] = b;
-                let at = r.start + i;
-                self.arg[j] = at as u32;
-                self.rank[j] = rank(b, self.orig[at]);
             }
-            // The next sample: the largest distance overall, the lowest original index on ties,
-            // as one vectorized integer max over the bucket ranks.
-            let top = self.rank.iter().copied().max().unwrap_or(0);
-            cur = self.orig_pos(u32::MAX - top as u32);
-            self.radius2 = f32::from_bits((top >> 32) as u32);
+            // The next sample: the largest distance overall (a vectorized integer max), at the
+            // lowest original index on ties. Only the buckets holding that maximum (almost
+            // always one) are searched for where it is; buckets list points in ascending
+            // original index, so the first match in each is its lowest.
+            let top = self.best.iter().map(|b| b.to_bits()).max().unwrap_or(0);
+            let mut pick = u32::MAX;
+            for j in 0..self.best.len() {
+                if self.best[j].to_bits() != top {
+                    continue;
+                }
+                let r = self.start[j] as usize..self.end[j] as usize;
+                let at = r.start
+                    + self.mind[r]
+                        .iter()
+                        .position(|m| m.to_bits() == top)
+                        .unwrap_or(0);
+                if self.orig[at] < pick {
+                    pick = self.orig[at];
+                    cur = at;
+                }
+            }
+            self.radius2 = f32::from_bits(top);
         }
     }
 
@@ -279,14 +273,6 @@ impl FpsSampler {
         }
         self.best.clear();
         self.best.resize(nb, f32::INFINITY);
-        self.arg.clear();
-        self.arg.extend(self.start.iter().copied());
-        self.rank.clear();
-        self.rank.extend(
-            self.arg
-                .iter()
-                .map(|&a| rank(f32::INFINITY, self.orig[a as usize])),
-        );
         self.pos_of.clear();
         self.pos_of.resize(n, 0);
         for (j, &o) in self.orig.iter().enumerate() {
