@@ -1,10 +1,13 @@
 //! `twinloop`: one binary, one subcommand per node or tool. ROS arguments (`--ros-args ...`)
 //! are split off before the subcommand's own flags are parsed, as ros2 run does.
 
+mod bag_node;
 mod controller;
 mod ddsbench;
+mod fusion_node;
 mod probe;
 mod topic;
+mod twin_node;
 
 use clap::{Parser, Subcommand};
 use twinloop_runtime::RosArgs;
@@ -25,6 +28,12 @@ enum Command {
     /// The position controller: target TCP poses -> IK -> safety filter -> JointTrajectory
     /// for franka_ros2's joint_trajectory_controller.
     Controller,
+    /// Point-cloud fusion: N RGB-D cameras -> one colored PointCloud2 in panda_link0.
+    Fusion(fusion_node::FusionArgs),
+    /// The digital twin: rapier Panda, articulated GAPart objects, three RGB-D cameras.
+    Twin(twin_node::TwinArgs),
+    /// Record, play and inspect MCAP bags (like `ros2 bag`).
+    Bag(bag_node::BagArgs),
     /// Inspect topics in the ROS 2 graph (like `ros2 topic`).
     #[command(subcommand)]
     Topic(topic::TopicCommand),
@@ -53,6 +62,9 @@ fn main() {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
         Command::Controller => controller::run(ros_args),
+        Command::Fusion(args) => fusion_node::run(args, ros_args),
+        Command::Twin(args) => twin_node::run(args, ros_args),
+        Command::Bag(args) => bag_node::run(args, ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
     };
