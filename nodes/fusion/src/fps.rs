@@ -67,6 +67,21 @@ fn bucket_update(xs: &[f32], ys: &[f32], zs: &[f32], mind: &mut [f32], s: [f32; 
     f32::from_bits(mind.iter().map(|m| m.to_bits()).max().unwrap_or(0))
 }
 
+/// Indices of the non-zero bytes of `flags`, skipping eight zero bytes at a time (most are zero).
+#[inline(always)]
+fn flagged(flags: &[u8]) -> impl Iterator<Item = usize> + '_ {
+    flags.chunks_exact(8).enumerate().flat_map(|(c, w)| {
+        let mut word = u64::from_le_bytes(w.try_into().unwrap_or([0; 8]));
+        std::iter::from_fn(move || {
+            (word != 0).then(|| {
+                let byte = word.trailing_zeros() / 8;
+                word &= !(0xFF << (byte * 8));
+                c * 8 + byte as usize
+            })
+        })
+    })
+}
+
 /// Reusable exact FPS with spatial pruning.
 #[derive(Debug, Default)]
 pub struct FpsSampler {
@@ -84,7 +99,8 @@ pub struct FpsSampler {
     best: Vec<f32>,
     /// Position of each original index in the bucket-sorted arrays.
     pos_of: Vec<u32>,
-    gap2: Vec<f32>,
+    /// One byte per bucket, scratch for [`flagged`].
+    flags: Vec<u8>,
     keys: Vec<u32>,
     counts: Vec<u32>,
     radius2: f32,
@@ -146,28 +162,29 @@ impl FpsSampler {
         for _ in 0..k {
             out.push(self.orig[cur]);
             let s = [self.xs[cur], self.ys[cur], self.zs[cur]];
-            // Squared distance from s to each bucket's bounds (a vectorized pass).
+            // Which buckets s may bring nearer, as one flag byte each (a vectorized pass): every
+            // point of a bucket is at least `gap` from s (f32 subtraction and squaring are
+            // monotonic), so if that is no less than the bucket's largest distance, none of its
+            // points would get nearer.
             let bounds = self.lo[0]
                 .iter()
                 .zip(&self.hi[0])
                 .zip(self.lo[1].iter().zip(&self.hi[1]));
-            let bounds = bounds.zip(self.lo[2].iter().zip(&self.hi[2]));
-            for ((((lx, hx), (ly, hy)), (lz, hz)), g) in bounds.zip(self.gap2.iter_mut()) {
+            let bounds = bounds
+                .zip(self.lo[2].iter().zip(&self.hi[2]))
+                .zip(&self.best);
+            for (((((lx, hx), (ly, hy)), (lz, hz)), best), flag) in
+                bounds.zip(self.flags.iter_mut())
+            {
                 let gap = |lo: f32, hi: f32, v: f32| (lo - v).max(v - hi).max(0.0);
                 let (gx, gy, gz) = (
                     gap(*lx, *hx, s[0]),
                     gap(*ly, *hy, s[1]),
                     gap(*lz, *hz, s[2]),
                 );
-                *g = gx * gx + gy * gy + gz * gz;
+                *flag = u8::from(gx * gx + gy * gy + gz * gz < *best);
             }
-            for j in 0..self.best.len() {
-                // Every point of the bucket is at least gap away from s (f32 subtraction and
-                // squaring are monotonic), so if that is no less than the bucket's largest
-                // distance, none of its points would get nearer: skip it.
-                if self.gap2[j] >= self.best[j] {
-                    continue;
-                }
+            for j in flagged(&self.flags) {
                 let r = self.start[j] as usize..self.end[j] as usize;
                 self.best[j] = bucket_update(
                     &self.xs[r.clone()],
@@ -182,17 +199,14 @@ impl FpsSampler {
             // always one) are searched for where it is; buckets list points in ascending
             // original index, so the first match in each is its lowest.
             let top = self.best.iter().map(|b| b.to_bits()).max().unwrap_or(0);
+            for (b, flag) in self.best.iter().zip(self.flags.iter_mut()) {
+                *flag = u8::from(b.to_bits() == top);
+            }
             let mut pick = u32::MAX;
-            for j in 0..self.best.len() {
-                if self.best[j].to_bits() != top {
-                    continue;
-                }
+            for j in flagged(&self.flags) {
                 let r = self.start[j] as usize..self.end[j] as usize;
-                let at = r.start
-                    + self.mind[r]
-                        .iter()
-                        .position(|m| m.to_bits() == top)
-                        .unwrap_or(0);
+                let first = self.mind[r.clone()].iter().position(|m| m.to_bits() == top);
+                let at = r.start + first.unwrap_or(0);
                 if self.orig[at] < pick {
                     pick = self.orig[at];
                     cur = at;
@@ -278,8 +292,9 @@ impl FpsSampler {
         for (j, &o) in self.orig.iter().enumerate() {
             self.pos_of[o as usize] = j as u32;
         }
-        self.gap2.clear();
-        self.gap2.resize(nb, 0.0);
+        self.flags.clear();
+        // Padded to whole words for `flagged`.
+        self.flags.resize(nb.div_ceil(8) * 8, 0);
         self.mind.clear();
         self.mind.resize(n, f32::INFINITY);
     }
