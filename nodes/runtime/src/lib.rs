@@ -9,8 +9,8 @@ pub mod node;
 pub mod params;
 pub mod qos;
 pub mod raw;
-pub mod transport;
 pub mod tf;
+pub mod transport;
 
 pub use args::{LogLevel, RosArgs};
 pub use node::{

@@ -6,8 +6,8 @@ use crate::args::{ArgsError, LogLevel, RosArgs};
 use crate::names;
 use crate::params::{params_file_overrides, NodeConfig, ParamBinding, ParamError, ParamValue};
 use ros2_client::{
-    Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher,
-    QosProfile, RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
+    Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher, QosProfile,
+    RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
 };
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -89,7 +89,8 @@ pub fn shared_context() -> Result<Context, RuntimeError> {
     }
     // Our own participant, not Context::with_options: the settings that make large messages
     // work with Fast DDS peers are in crate::transport.
-    let (participant, report) = crate::transport::participant(domain_id_from_env()?).map_err(dds)?;
+    let (participant, report) =
+        crate::transport::participant(domain_id_from_env()?).map_err(dds)?;
     for w in &report.warnings {
         eprintln!("[WARN] [twinloop.transport]: {w}");
     }

@@ -67,7 +67,9 @@ impl UserMulticastGuard {
         loop {
             match UdpSocket::bind(("0.0.0.0", port)) {
                 Ok(socket) => return Ok(Self { _socket: socket }),
-                Err(e) if e.kind() == std::io::ErrorKind::AddrInUse && Instant::now() < deadline => {
+                Err(e)
+                    if e.kind() == std::io::ErrorKind::AddrInUse && Instant::now() < deadline =>
+                {
                     std::thread::sleep(Duration::from_millis(25));
                 }
                 Err(e) => return Err(format!("UDP port {port} is held by another process: {e}")),

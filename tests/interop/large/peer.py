@@ -107,7 +107,7 @@ def main():
         try:
             while time.monotonic() < end:
                 rclpy.spin_once(node, timeout_sec=0.05)
-        except Exception:  # SIGINT from the driver once the receiver is done
+        except BaseException:  # SIGINT from the driver once the receiver is done
             pass
     else:
         st = {"seen": set(), "corrupt": 0, "dup": 0, "lat": [], "last": None}

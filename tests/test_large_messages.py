@@ -1,0 +1,53 @@
+"""Large messages between a Rust node (`twinloop dds-bench`) and an rclpy node, both ways,
+reliable and best-effort: every message sent after discovery arrives, and its data matches
+the CRC-32 the sender put in frame_id. Each combination runs in its own loopback-only network
+namespace with its own ROS_DOMAIN_ID. The rclpy side uses tests/fastdds_profile.xml (the
+Fast DDS socket buffer setting users need for large data, see the README)."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SECONDS = float(os.environ.get("TWINLOOP_LARGE_SECONDS", "5"))
+RATE_HZ = 30.0
+
+
+def twinloop_bin():
+    env = os.environ.get("TWINLOOP_BIN")
+    if env:
+        return env
+    for sub in ("release", "debug"):
+        p = ROOT / "target" / sub / "twinloop"
+        if p.exists():
+            return str(p)
+    pytest.fail("no twinloop binary: build it (cargo build --release) or set TWINLOOP_BIN")
+
+
+COMBOS = [(p, d, q) for p in ("rgb8", "mono16", "cloud")
+          for d in ("rust2py", "py2rust") for q in ("reliable", "best-effort")]
+
+
+@pytest.mark.parametrize("payload,direction,qos", COMBOS)
+def test_large_messages(payload, direction, qos):
+    domain = 150 + COMBOS.index((payload, direction, qos))
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
+    proc = subprocess.run(
+        ["bash", str(ROOT / "tests" / "netns.sh"), sys.executable,
+         str(ROOT / "tests" / "interop" / "large" / "combo.py"), "--bin", twinloop_bin(),
+         "--payload", payload, "--direction", direction, "--qos", qos,
+         "--seconds", str(SECONDS), "--rate-hz", str(RATE_HZ),
+         "--profile", str(ROOT / "tests" / "fastdds_profile.xml")],
+        capture_output=True, text=True, env=env, timeout=SECONDS + 90)
+    lines = [l for l in proc.stdout.splitlines() if l.startswith("COMBO ")]
+    assert lines, f"no result (rc={proc.returncode}):\n{proc.stdout}\n{proc.stderr[-4000:]}"
+    r = json.loads(lines[0][6:])
+    count = int(round(SECONDS * RATE_HZ))
+    assert r["sent"] == count and r["publish_failed"] == 0, (r, proc.stderr[-4000:])
+    assert r["corrupt"] == 0, r
+    assert r["received"] == count, (r, proc.stderr[-4000:])
+    assert r["first_seq"] == 0 and r["last_seq"] == count - 1, r
