@@ -10,7 +10,8 @@ pub struct FusionConfig {
     /// Depth readings outside `[min_depth_m, max_depth_m]` (along the optical axis) are dropped.
     pub min_depth_m: f64,
     pub max_depth_m: f64,
-    /// Workspace crop box corners in the base frame.
+    /// Workspace crop box corners in the base frame. The default starts 5 mm above z = 0, so a
+    /// ground plane under the robot base is cropped away while objects standing on it stay.
     pub workspace_min_m: [f64; 3],
     pub workspace_max_m: [f64; 3],
     /// Edge of the downsampling voxel; each occupied voxel becomes its points' centroid and mean color.
@@ -26,7 +27,7 @@ impl Default for FusionConfig {
         FusionConfig {
             min_depth_m: 0.1,
             max_depth_m: 3.0,
-            workspace_min_m: [-0.2, -0.8, -0.05],
+            workspace_min_m: [-0.2, -0.8, 0.005],
             workspace_max_m: [1.4, 0.8, 1.5],
             voxel_size_m: 0.005,
             num_points: 4096,
