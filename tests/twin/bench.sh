@@ -19,8 +19,11 @@ import json, sys
 r, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
 print(json.dumps({**r, **b}))
 print(f"physics: {r['physics_steps_per_s']:.0f} steps/s at 1 kHz (real-time factor {r['rtf_episode']:.2f}, "
-      f"{r['rtf_grasp_phase']:.2f} while grasping)")
+      f"{r['rtf_grasp_phase']:.2f} while grasping; {r['rtf_cpu_time']:.2f} per CPU second)")
+print(f"render three 640x480 RGB-D: {r['render_three_640x480_cpu_ms']:.1f} ms of CPU time per set (all threads)")
 print(f"render three 640x480 RGB-D: twin {r['render_three_640x480_ms']:.1f} ms ({r['render_threads']} threads), "
       f"pybullet TinyRenderer {b['pybullet_three_640x480_ms']:.1f} ms -> twin is "
       f"{b['pybullet_three_640x480_ms'] / r['render_three_640x480_ms']:.1f}x faster")
+print(f"CPU time per three frames: twin {r['render_three_640x480_cpu_ms']:.1f} ms, pybullet {b['pybullet_three_640x480_cpu_ms']:.1f} ms "
+      f"-> ratio {b['pybullet_three_640x480_cpu_ms'] / r['render_three_640x480_cpu_ms']:.1f}x")
 PY

@@ -52,14 +52,16 @@ def main():
 
     frame_set()  # warm-up
     times = []
+    c0 = time.process_time()
     for _ in range(a.reps):
         t0 = time.perf_counter()
         frame_set()
         times.append((time.perf_counter() - t0) * 1000)
+    cpu_ms = (time.process_time() - c0) * 1000 / a.reps
     times.sort()
     # Minimum, like the twin's figure: robust to other load on the machine.
     ms = times[0]
-    print(json.dumps({"pybullet_three_640x480_ms": round(ms, 2), "pybullet_three_640x480_median_ms": round(times[len(times) // 2], 2), "pybullet_per_frame_ms": round(ms / 3, 2), "reps": a.reps}))
+    print(json.dumps({"pybullet_three_640x480_ms": round(ms, 2), "pybullet_three_640x480_cpu_ms": round(cpu_ms, 1), "pybullet_three_640x480_median_ms": round(times[len(times) // 2], 2), "pybullet_per_frame_ms": round(ms / 3, 2), "reps": a.reps}))
 
 
 if __name__ == "__main__":

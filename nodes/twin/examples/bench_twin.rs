@@ -7,6 +7,19 @@ use twinloop_twin::objects::Split;
 use twinloop_twin::script::{plan_grasp_and_move, sample};
 use twinloop_twin::world::{EpisodeSpec, Task, World, WorldConfig};
 
+/// Process CPU time (user + system, all threads) in seconds, from /proc/self/stat: robust to
+/// other load on a shared machine, unlike wall time.
+fn cpu_s() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    let after = stat.rsplit_once(')').map(|x| x.1).unwrap_or("");
+    let f: Vec<f64> = after
+        .split_whitespace()
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    // Fields 14 and 15 (utime, stime) are at 11 and 12 after the ')' (state is not numeric).
+    (f.get(10).copied().unwrap_or(0.0) + f.get(11).copied().unwrap_or(0.0)) / 100.0
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let a: Vec<String> = std::env::args().skip(1).collect();
     let threads: usize = a.first().map(|s| s.parse()).transpose()?.unwrap_or(2);
@@ -24,6 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // timed separately (fingers on the handle, drawer moving).
     let (mut t, mut contact_wall, mut contact_sim) = (0.0, 0.0, 0.0);
     let t0 = Instant::now();
+    let c0 = cpu_s();
     while t < end {
         if let Some((q, g)) = sample(&plan, t) {
             w.set_arm_command(&q, &[])?;
@@ -38,6 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         t += 0.01;
     }
     let wall = t0.elapsed().as_secs_f64();
+    let physics_cpu = cpu_s() - c0;
     let steps = w.physics_steps() as f64;
     let success = w.task_status().map(|s| s.success).unwrap_or(false);
 
@@ -45,20 +60,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     w.render_cameras(&rig, threads)?;
     // Minimum and median over repetitions: the minimum is robust to other load on the box.
     let mut times = vec![];
+    let c1 = cpu_s();
     for _ in 0..reps.max(1) {
         let t1 = Instant::now();
         std::hint::black_box(w.render_cameras(&rig, threads)?);
         times.push(t1.elapsed().as_secs_f64() * 1000.0);
     }
+    let render_cpu_ms = (cpu_s() - c1) * 1000.0 / reps.max(1) as f64;
     times.sort_by(f64::total_cmp);
     let render_ms = times[0];
     let render_median_ms = times[times.len() / 2];
     let prims = w.render_scene().len();
     println!(
-        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_three_640x480_median_ms\": {render_median_ms:.2}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
+        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"rtf_cpu_time\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_three_640x480_median_ms\": {render_median_ms:.2}, \"render_three_640x480_cpu_ms\": {render_cpu_ms:.1}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
         steps / wall,
         t / wall,
         contact_sim / contact_wall,
+        t / physics_cpu.max(1e-9),
         info.point_indicator_m[0],
         info.point_indicator_m[1],
         info.point_indicator_m[2]

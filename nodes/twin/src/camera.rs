@@ -213,6 +213,19 @@ pub struct RgbdFrame {
 const TILE: usize = 16;
 const BACKGROUND: [u8; 3] = [40, 44, 52];
 
+impl Prepared {
+    /// Camera ray (a, b, 1) in the shape frame.
+    #[inline]
+    fn dir(&self, a: f32, b: f32) -> [f32; 3] {
+        let m = &self.rot;
+        [
+            m[0][0] * a + m[0][1] * b + m[0][2],
+            m[1][0] * a + m[1][1] * b + m[1][2],
+            m[2][0] * a + m[2][1] * b + m[2][2],
+        ]
+    }
+}
+
 struct Prepared {
     shape: RayShape,
     /// Camera -> shape rotation (row-major) and camera origin in the shape frame.
@@ -371,6 +384,10 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// Render one band of tile rows. Primitive-major per tile: each candidate is tested
+    /// against all pixels of the tile in one loop (same shape type, predictable branches),
+    /// keeping the nearest hit per pixel; candidates are sorted by their nearest possible
+    /// depth, so the loop stops once no pixel can get closer.
     fn band(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
         let (fx, fy, cx, cy) = (
             self.k.fx_px as f32,
@@ -379,73 +396,119 @@ impl Ctx<'_> {
             self.k.cy_px as f32,
         );
         let rows = depth.len() / self.w;
+        let mut best = [f32::INFINITY; TILE * TILE];
+        let mut hit_id = [u32::MAX; TILE * TILE];
+        let mut normal = [[0.0f32; 3]; TILE * TILE];
+        let bs: Vec<f32> = (0..rows)
+            .map(|r| ((ty * TILE + r) as f32 + 0.5 - cy) / fy)
+            .collect();
         for tx in 0..self.tiles_x {
             let list = self
                 .tiles
                 .get(ty * self.tiles_x + tx)
                 .map(|l| l.as_slice())
                 .unwrap_or(&[]);
-            for r in 0..rows {
-                let v = (ty * TILE + r) as f32;
-                let b = (v + 0.5 - cy) / fy;
-                let x_end = ((tx + 1) * TILE).min(self.w);
-                for x in tx * TILE..x_end {
-                    let a = (x as f32 + 0.5 - cx) / fx;
-                    let i = r * self.w + x;
-                    let (z, color) = self.trace(list, a, b);
-                    let (d, c) = match z {
-                        Some(z) if z >= self.near && z <= self.far => {
-                            ((z * 1000.0).round().min(65535.0) as u16, color)
+            let x0 = tx * TILE;
+            let tw = (x0 + TILE).min(self.w).saturating_sub(x0);
+            let n = tw * rows;
+            let as_: Vec<f32> = (0..tw).map(|c| ((x0 + c) as f32 + 0.5 - cx) / fx).collect();
+            best[..n].fill(f32::INFINITY);
+            hit_id[..n].fill(u32::MAX);
+            let mut tile_far = f32::INFINITY;
+            for &pi in list {
+                let Some(p) = self.prepared.get(pi as usize) else {
+                    continue;
+                };
+                if p.z_min >= tile_far {
+                    break;
+                }
+                if let RayShape::Box(h) = p.shape {
+                    // Branch-free slab test (most of the scene is boxes).
+                    let o = p.origin;
+                    for (r, &b) in bs.iter().enumerate() {
+                        for (c, &a) in as_.iter().enumerate() {
+                            let k = r * tw + c;
+                            let d = p.dir(a, b);
+                            let mut tn = [0.0f32; 3];
+                            let mut tf = [0.0f32; 3];
+                            for i in 0..3 {
+                                let inv = 1.0 / d[i];
+                                let t0 = (-h[i] - o[i]) * inv;
+                                let t1 = (h[i] - o[i]) * inv;
+                                tn[i] = t0.min(t1);
+                                tf[i] = t0.max(t1);
+                            }
+                            let tmin = tn[0].max(tn[1]).max(tn[2]);
+                            let tmax = tf[0].min(tf[1]).min(tf[2]);
+                            if tmin <= tmax && tmin > 0.0 && tmin < best[k] {
+                                let axis = if tn[0] >= tn[1] && tn[0] >= tn[2] {
+                                    0
+                                } else if tn[1] >= tn[2] {
+                                    1
+                                } else {
+                                    2
+                                };
+                                let mut nrm = [0.0; 3];
+                                nrm[axis] = if d[axis] > 0.0 { -1.0 } else { 1.0 };
+                                best[k] = tmin;
+                                hit_id[k] = pi;
+                                normal[k] = nrm;
+                            }
                         }
-                        Some(_) => (0, color),
+                    }
+                } else {
+                    for (r, &b) in bs.iter().enumerate() {
+                        for (c, &a) in as_.iter().enumerate() {
+                            let k = r * tw + c;
+                            let d = p.dir(a, b);
+                            if let Some((t, nrm)) = ray_hit(&p.shape, p.origin, d) {
+                                if t < best[k] {
+                                    best[k] = t;
+                                    hit_id[k] = pi;
+                                    normal[k] = nrm;
+                                }
+                            }
+                        }
+                    }
+                }
+                tile_far = best[..n].iter().fold(0.0f32, |m, x| m.max(*x));
+            }
+            for (r, &b) in bs.iter().enumerate() {
+                for (c, &a) in as_.iter().enumerate() {
+                    let k = r * tw + c;
+                    let i = r * self.w + x0 + c;
+                    let (d, color) = match self.prepared.get(hit_id[k] as usize) {
+                        Some(p) => {
+                            let z = best[k];
+                            // Headlight shading: brightness from the angle between normal and ray.
+                            let (nv, dv) = (normal[k], p.dir(a, b));
+                            let nn = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2])
+                                .sqrt()
+                                .max(1e-12);
+                            let dn = (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2])
+                                .sqrt()
+                                .max(1e-12);
+                            let cos =
+                                ((nv[0] * dv[0] + nv[1] * dv[1] + nv[2] * dv[2]) / (nn * dn)).abs();
+                            let shade = 0.45 + 0.55 * cos;
+                            let color = p.color.map(|x| (x * shade).min(255.0) as u8);
+                            // +0.5 then truncate: f32::round is a libm call without SSE4.1.
+                            let mm = if z >= self.near && z <= self.far {
+                                (z * 1000.0 + 0.5).min(65535.0) as u16
+                            } else {
+                                0
+                            };
+                            (mm, color)
+                        }
                         None => (0, BACKGROUND),
                     };
                     if let (Some(dp), Some(px)) = (depth.get_mut(i), rgb.get_mut(3 * i..3 * i + 3))
                     {
                         *dp = d;
-                        px.copy_from_slice(&c);
+                        px.copy_from_slice(&color);
                     }
                 }
             }
-        }
-    }
-
-    /// Nearest hit along camera ray (a, b, 1): returns z-depth and shaded colour.
-    #[inline]
-    fn trace(&self, list: &[u32], a: f32, b: f32) -> (Option<f32>, [u8; 3]) {
-        let mut best = f32::INFINITY;
-        let mut hit: Option<(usize, [f32; 3], [f32; 3])> = None;
-        for &pi in list {
-            let Some(p) = self.prepared.get(pi as usize) else {
-                continue;
-            };
-            if p.z_min >= best {
-                break;
-            }
-            let m = &p.rot;
-            let d = [
-                m[0][0] * a + m[0][1] * b + m[0][2],
-                m[1][0] * a + m[1][1] * b + m[1][2],
-                m[2][0] * a + m[2][1] * b + m[2][2],
-            ];
-            if let Some((t, n)) = ray_hit(&p.shape, p.origin, d) {
-                if t < best {
-                    best = t;
-                    hit = Some((pi as usize, n, d));
-                }
-            }
-        }
-        match hit {
-            Some((pi, n, d)) => {
-                let p = &self.prepared[pi];
-                // Headlight shading: brightness from the angle between normal and view ray.
-                let nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(1e-12);
-                let dn = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
-                let cos = ((n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / (nn * dn)).abs();
-                let s = 0.45 + 0.55 * cos;
-                (Some(best), p.color.map(|c| (c * s).min(255.0) as u8))
-            }
-            None => (None, BACKGROUND),
         }
     }
 }
