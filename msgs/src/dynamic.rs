@@ -112,7 +112,7 @@ struct Reader<'a> {
 
 impl Reader<'_> {
     fn align(&mut self, n: usize) {
-        while self.pos % n != 0 {
+        while !self.pos.is_multiple_of(n) {
             self.padding.push(self.pos);
             self.pos += 1;
         }

@@ -49,7 +49,13 @@ impl TfBuffer {
     }
 
     pub fn set(&mut self, parent: &str, child: &str, parent_t_child: Isometry3<f64>) {
-        self.edges.insert(strip(child).to_string(), Edge { parent: strip(parent).to_string(), transform: parent_t_child });
+        self.edges.insert(
+            strip(child).to_string(),
+            Edge {
+                parent: strip(parent).to_string(),
+                transform: parent_t_child,
+            },
+        );
     }
 
     /// `root_T_frame` and the root's name, walking parents (bounded, so a cycle ends).
@@ -87,7 +93,10 @@ impl TfBuffer {
         let (rt, root_t_target) = self.to_root(target);
         let (rs, root_t_source) = self.to_root(source);
         if rt != rs {
-            return Err(TfError::NotConnected(target.to_string(), source.to_string()));
+            return Err(TfError::NotConnected(
+                target.to_string(),
+                source.to_string(),
+            ));
         }
         Ok(root_t_target.inverse() * root_t_source)
     }
@@ -100,23 +109,42 @@ mod tests {
     use twinloop_msgs::{Header, Transform, TransformStamped};
 
     fn tf(parent: &str, child: &str, iso: Isometry3<f64>) -> TransformStamped {
-        TransformStamped { header: Header::new(0, parent), child_frame_id: child.into(), transform: Transform::from_isometry(&iso) }
+        TransformStamped {
+            header: Header::new(0, parent),
+            child_frame_id: child.into(),
+            transform: Transform::from_isometry(&iso),
+        }
     }
 
     #[test]
     fn lookups_across_branches() {
-        let base_cam = Isometry3::from_parts(Translation3::new(0.5, 0.0, 1.0), UnitQuaternion::from_euler_angles(3.0, 0.1, 0.2));
+        let base_cam = Isometry3::from_parts(
+            Translation3::new(0.5, 0.0, 1.0),
+            UnitQuaternion::from_euler_angles(3.0, 0.1, 0.2),
+        );
         let base_obj = Isometry3::new(Vector3::new(0.8, 0.1, 0.0), Vector3::new(0.0, 0.0, 0.5));
         let mut b = TfBuffer::default();
-        let msg = TFMessage { transforms: vec![tf("world", "panda_link0", Isometry3::identity()), tf("panda_link0", "cam", base_cam), tf("/world", "obj", base_obj)] };
+        let msg = TFMessage {
+            transforms: vec![
+                tf("world", "panda_link0", Isometry3::identity()),
+                tf("panda_link0", "cam", base_cam),
+                tf("/world", "obj", base_obj),
+            ],
+        };
         assert_eq!(b.insert(&msg), 0);
         let cam_t_obj = b.lookup("cam", "obj").unwrap();
         let want = base_cam.inverse() * base_obj;
         assert!((cam_t_obj.translation.vector - want.translation.vector).norm() < 1e-12);
         assert_eq!(b.lookup("cam", "cam").unwrap(), Isometry3::identity());
-        assert_eq!(b.lookup("cam", "nowhere"), Err(TfError::UnknownFrame("nowhere".into())));
+        assert_eq!(
+            b.lookup("cam", "nowhere"),
+            Err(TfError::UnknownFrame("nowhere".into()))
+        );
         b.set("other_root", "island", Isometry3::identity());
-        assert!(matches!(b.lookup("cam", "island"), Err(TfError::NotConnected(..))));
+        assert!(matches!(
+            b.lookup("cam", "island"),
+            Err(TfError::NotConnected(..))
+        ));
     }
 
     #[test]
@@ -124,7 +152,13 @@ mod tests {
         let mut b = TfBuffer::default();
         let mut bad = tf("a", "b", Isometry3::identity());
         bad.transform.rotation.w = 0.0;
-        let msg = TFMessage { transforms: vec![bad, tf("a", "a", Isometry3::identity()), tf("", "c", Isometry3::identity())] };
+        let msg = TFMessage {
+            transforms: vec![
+                bad,
+                tf("a", "a", Isometry3::identity()),
+                tf("", "c", Isometry3::identity()),
+            ],
+        };
         assert_eq!(b.insert(&msg), 3);
         assert!(!b.knows("b"));
     }

@@ -7,14 +7,15 @@
 //! PC and this one cannot make fresh data look old (or old data fresh).
 
 use anyhow::{Context as _, Result};
+use nalgebra::Isometry3;
 use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 use twinloop_msgs::*;
-use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore, LogLimiter};
+use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore, InputError, LogLimiter, Reason};
 use twinloop_runtime::tf::TfBuffer;
 use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode};
 
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ControllerNodeConfig {
     #[serde(flatten)]
@@ -49,15 +50,68 @@ impl Default for Topics {
 
 impl Default for ControllerNodeConfig {
     fn default() -> Self {
-        ControllerNodeConfig { core: ControllerConfig::default(), topics: Topics::default() }
+        ControllerNodeConfig {
+            core: ControllerConfig::default(),
+            topics: Topics::default(),
+        }
     }
 }
 
 impl NodeConfig for ControllerNodeConfig {
     fn validate(&self) -> Result<(), String> {
         // The core checks its own numbers; building one is the validation.
-        ControllerCore::new(self.core.clone()).map(|_| ()).map_err(|e| e.to_string())
+        ControllerCore::new(self.core.clone())
+            .map(|_| ())
+            .map_err(|e| e.to_string())
     }
+}
+
+/// Rate-limiter key: the reason's kind, so one kind of trouble cannot silence another.
+fn reason_key(reason: &Reason) -> String {
+    let debug = format!("{reason:?}");
+    debug
+        .split([' ', '('])
+        .next()
+        .unwrap_or_default()
+        .to_string()
+}
+
+/// The target pose in the robot base frame, or a log key and a message saying why not.
+fn target_in_base(
+    pose: &Pose,
+    frame: &str,
+    tfs: &TfBuffer,
+) -> Result<Isometry3<f64>, (&'static str, String)> {
+    let (p, o) = (pose.position, pose.orientation);
+    if ![p.x, p.y, p.z, o.x, o.y, o.z, o.w]
+        .iter()
+        .all(|v| v.is_finite())
+    {
+        let e = InputError::NonFinite {
+            what: "target pose",
+        };
+        return Err((
+            "target_nonfinite",
+            format!(
+                "{e}: position ({}, {}, {}), orientation ({}, {}, {}, {})",
+                p.x, p.y, p.z, o.x, o.y, o.z, o.w
+            ),
+        ));
+    }
+    let Some(iso) = pose.to_isometry() else {
+        let norm = (o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w).sqrt();
+        return Err((
+            "target_quaternion",
+            InputError::BadQuaternion { norm }.to_string(),
+        ));
+    };
+    let base = twinloop_robot::panda::BASE_LINK;
+    if frame.is_empty() || frame == base {
+        return Ok(iso);
+    }
+    tfs.lookup(base, frame)
+        .map(|b_t_f| b_t_f * iso)
+        .map_err(|e| ("target_frame", e.to_string()))
 }
 
 fn secs(ns: i64) -> f64 {
@@ -65,15 +119,23 @@ fn secs(ns: i64) -> f64 {
 }
 
 pub fn run(ros_args: RosArgs) -> Result<()> {
-    let mut node: RosNode<ControllerNodeConfig> = RosNode::new("controller", ros_args, ControllerNodeConfig::default())?;
+    let mut node: RosNode<ControllerNodeConfig> =
+        RosNode::new("controller", ros_args, ControllerNodeConfig::default())?;
     let cfg = node.params.get();
     let mut core = ControllerCore::new(cfg.core.clone()).context("controller config")?;
     let t = &cfg.topics;
-    let joint_states = node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
+    let joint_states =
+        node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
     let targets = node.subscription::<PoseStamped>(&t.target_pose, qos::reliable())?;
     let gripper = node.subscription::<Float64>(&t.gripper_target, qos::reliable())?;
-    let tf = node.subscription::<TFMessage>("/tf", qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 100 }))?;
-    let tf_static = node.subscription::<TFMessage>("/tf_static", qos::latched().history(ros2_client::qos::History::KeepLast { depth: 100 }))?;
+    let tf = node.subscription::<TFMessage>(
+        "/tf",
+        qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 100 }),
+    )?;
+    let tf_static = node.subscription::<TFMessage>(
+        "/tf_static",
+        qos::latched().history(ros2_client::qos::History::KeepLast { depth: 100 }),
+    )?;
     let arm_pub = node.publisher::<JointTrajectory>(&t.arm_command, qos::command())?;
     let grip_pub = node.publisher::<JointTrajectory>(&t.gripper_command, qos::command())?;
     let enable = node.server::<SetBool>("~/enable")?;
@@ -106,27 +168,20 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         }
         while let Ok(Some((p, _))) = targets.take() {
             let frame = p.header.frame_id.trim_start_matches('/');
-            let pose = match p.pose.to_isometry() {
-                Some(iso) => iso,
-                None => {
-                    warn("target", format!("target pose rejected: non-finite position or non-unit quaternion {:?}", p.pose));
+            let base = twinloop_robot::panda::BASE_LINK;
+            let in_base = match target_in_base(&p.pose, frame, &tfs) {
+                Ok(iso) => iso,
+                Err((key, msg)) => {
+                    warn(
+                        key,
+                        format!("target pose in frame `{frame}` rejected: {msg}"),
+                    );
                     continue;
                 }
             };
-            let in_base = if frame.is_empty() || frame == twinloop_robot::panda::BASE_LINK {
-                Ok(pose)
-            } else {
-                tfs.lookup(twinloop_robot::panda::BASE_LINK, frame).map(|b_t_f| b_t_f * pose)
-            };
-            match in_base {
-                Ok(iso) => {
-                    let q = iso.rotation;
-                    let tr = iso.translation.vector;
-                    if let Err(e) = core.on_target(now, twinloop_robot::panda::BASE_LINK, [tr.x, tr.y, tr.z], [q.i, q.j, q.k, q.w]) {
-                        warn("target", format!("target pose rejected: {e}"));
-                    }
-                }
-                Err(e) => warn("target", format!("target pose in frame `{frame}` rejected: {e}")),
+            let (q, tr) = (in_base.rotation, in_base.translation.vector);
+            if let Err(e) = core.on_target(now, base, [tr.x, tr.y, tr.z], [q.i, q.j, q.k, q.w]) {
+                warn("target", format!("target pose rejected: {e}"));
             }
         }
         while let Ok(Some((g, _))) = gripper.take() {
@@ -136,9 +191,19 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         }
         while let Ok(Some((id, req))) = enable.receive_request() {
             core.set_enabled(req.data);
-            let msg = if req.data { "commanding enabled" } else { "commanding disabled" };
+            let msg = if req.data {
+                "commanding enabled"
+            } else {
+                "commanding disabled"
+            };
             node.log.info(msg);
-            let _ = enable.send_response(id, SetBoolResponse { success: true, message: msg.into() });
+            let _ = enable.send_response(
+                id,
+                SetBoolResponse {
+                    success: true,
+                    message: msg.into(),
+                },
+            );
         }
 
         let tick = core.tick(now);
@@ -152,18 +217,26 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         let names = core.joint_names().to_vec();
         match &tick.arm {
             ArmTick::Command(tp) => {
-                let _ = arm_pub.publish(JointTrajectory { header: header.clone(), joint_names: names, points: vec![point(tp)] });
+                let _ = arm_pub.publish(JointTrajectory {
+                    header: header.clone(),
+                    joint_names: names,
+                    points: vec![point(tp)],
+                });
             }
             ArmTick::Hold(tp, reason) => {
-                let _ = arm_pub.publish(JointTrajectory { header: header.clone(), joint_names: names, points: vec![point(tp)] });
-                if limiter.allow(&format!("{reason:?}").chars().take(24).collect::<String>(), now) {
+                let _ = arm_pub.publish(JointTrajectory {
+                    header: header.clone(),
+                    joint_names: names,
+                    points: vec![point(tp)],
+                });
+                if limiter.allow(&reason_key(reason), now) {
                     node.log.warn(&format!("holding: {reason}"));
                 }
             }
             ArmTick::Nothing(reason) => {
-                let key: String = format!("{reason:?}").chars().take(24).collect();
-                if limiter.allow(&key, now) {
-                    node.log.log(LogLevel::Info, &format!("not commanding: {reason}"));
+                if limiter.allow(&reason_key(reason), now) {
+                    node.log
+                        .log(LogLevel::Info, &format!("not commanding: {reason}"));
                 }
             }
         }

@@ -6,6 +6,7 @@ mod controller;
 mod ddsbench;
 mod fusion_node;
 mod probe;
+mod tfpub;
 mod topic;
 mod twin_node;
 
@@ -46,6 +47,8 @@ enum Command {
     /// Large-message DDS benchmark peer: publishes or receives Images/PointCloud2 with
     /// checksums and reports delivery and latency (see tests/interop/large/).
     DdsBench(ddsbench::DdsBenchArgs),
+    /// Publish one static transform on /tf_static (latched) until stopped.
+    TfStatic(tfpub::TfStaticArgs),
 }
 
 fn main() {
@@ -67,6 +70,7 @@ fn main() {
         Command::Bag(args) => bag_node::run(args, ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
+        Command::TfStatic(args) => tfpub::run(args, ros_args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");
