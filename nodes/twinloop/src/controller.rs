@@ -48,15 +48,6 @@ impl Default for Topics {
     }
 }
 
-impl Default for ControllerNodeConfig {
-    fn default() -> Self {
-        ControllerNodeConfig {
-            core: ControllerConfig::default(),
-            topics: Topics::default(),
-        }
-    }
-}
-
 impl NodeConfig for ControllerNodeConfig {
     fn validate(&self) -> Result<(), String> {
         // The core checks its own numbers; building one is the validation.
