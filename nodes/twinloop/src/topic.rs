@@ -133,7 +133,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
                     Some(msg) => {
                         match dynamic::decode(&defs, &ty, &msg.payload) {
                             Ok(v) => {
-                                print!("{}---\n", twinloop_msgs::yaml::to_echo_yaml(&v, truncate))
+                                println!("{}---", twinloop_msgs::yaml::to_echo_yaml(&v, truncate))
                             }
                             Err(e) => eprintln!(
                                 "cannot decode a {ty} message ({} bytes): {e}",
