@@ -2,7 +2,7 @@
 //!
 //! Plain library code with no DDS: [`BagWriter`] stores raw CDR payloads in rosbag2-compatible
 //! MCAP, [`BagReader`] reads any ROS 2 MCAP (falling back to a linear scan for crashed files),
-//! [`recover`] rewrites such a file complete, and [`Scheduler`]/[`ClockTicker`] time playback.
+//! [`recover()`] rewrites such a file complete, and [`Scheduler`]/[`ClockTicker`] time playback.
 
 mod error;
 pub mod info;
