@@ -140,22 +140,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("rust_median_wall_ms={:.3}", median_ms(total));
     println!("rust_median_cpu_ms={:.3}", median_ms(cpu));
     println!("rust_coverage_m={:.5}", cloud.coverage_radius_m);
-    // With a robot self-filter: an arm of capsules reaching over the cabinet, its box hand
-    // touching the top.
-    let shapes = arm_shapes();
-    let with_filter: Vec<f64> = (0..iters.max(1))
-        .map(|_| {
-            let c = thread_cpu_ms();
-            let _ = pipe.run(&frames, &shapes);
-            thread_cpu_ms() - c
-        })
-        .collect();
-    let removed = cloud.kept_points - pipe.run(&frames, &shapes)?.kept_points;
-    println!(
-        "with self-filter ({} shapes, {removed} points removed): median cpu ms {:.3}",
-        shapes.len(),
-        median_ms(with_filter)
-    );
     if exact {
         let pts = pipe.voxel_points().to_vec();
         let t = Instant::now();
@@ -197,6 +181,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
+    // With a robot self-filter: an arm of capsules reaching over the cabinet, its box hand
+    // touching the top.
+    let shapes = arm_shapes();
+    let with_filter: Vec<f64> = (0..iters.max(1))
+        .map(|_| {
+            let c = thread_cpu_ms();
+            let _ = pipe.run(&frames, &shapes);
+            thread_cpu_ms() - c
+        })
+        .collect();
+    let removed = cloud.kept_points - pipe.run(&frames, &shapes)?.kept_points;
+    println!(
+        "with self-filter ({} shapes, {removed} points removed): median cpu ms {:.3}",
+        shapes.len(),
+        median_ms(with_filter)
+    );
     println!("frames written to {}", out.display());
     Ok(())
 }
