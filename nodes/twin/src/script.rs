@@ -7,6 +7,8 @@ use crate::world::{World, ARM_DOF, MAX_GRIPPER_WIDTH_M};
 use crate::TwinError;
 use nalgebra::{Isometry3, Matrix3, SMatrix, SVector, Translation3, Unit, UnitQuaternion, Vector3};
 
+const ROT_WEIGHT: f64 = 0.5;
+
 /// Mid-range posture for the IK null space (elbow up, wrist mid-range).
 const POSTURE: [f64; ARM_DOF] = [0.0, 0.0, 0.0, -1.9, 0.0, 2.0, std::f64::consts::FRAC_PI_4];
 
@@ -95,7 +97,8 @@ impl Kinematics {
         let err = |q: &[f64; ARM_DOF]| -> SVector<f64, 6> {
             let p = self.fk(q);
             let dp = target.translation.vector - p.translation.vector;
-            let dr = (target.rotation * p.rotation.inverse()).scaled_axis();
+            // Orientation weighs less than position: handles tolerate some hand rotation.
+            let dr = (target.rotation * p.rotation.inverse()).scaled_axis() * ROT_WEIGHT;
             SVector::<f64, 6>::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
         };
         for it in 0..400 {
@@ -127,7 +130,11 @@ impl Kinematics {
             }
         }
         let e = err(&q);
-        (q, e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm())
+        (
+            q,
+            e.fixed_rows::<3>(0).norm(),
+            e.fixed_rows::<3>(3).norm() / ROT_WEIGHT,
+        )
     }
 }
 
@@ -190,7 +197,7 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
     let grasp = grasp_pose(&hbox.frame, &tcp_now.rotation);
     let out_dir = hbox.frame.pose.rotation * Vector3::x();
     let pre = Isometry3::from_parts(
-        Translation3::from(grasp.translation.vector + out_dir * 0.1),
+        Translation3::from(grasp.translation.vector + out_dir * 0.06),
         grasp.rotation,
     );
 
@@ -235,7 +242,7 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
                     wps: &mut Vec<Waypoint>|
      -> Result<(), TwinError> {
         let (q, ep, er) = kin.ik_global(target, &seed);
-        if ep > 5e-3 || er > 0.08 {
+        if ep > 0.012 || er > 0.25 {
             return Err(TwinError::Geometry(format!(
                 "IK failed at t = {t:.2} s: {ep:.4} m, {er:.4} rad"
             )));

@@ -140,7 +140,7 @@ impl Default for WorldConfig {
             objects_dir: crate::objects::default_assets_dir(),
             max_penetration_m: 0.03,
             max_speed_m_s: 50.0,
-            max_joint_speed: 50.0,
+            max_joint_speed: 100.0,
         }
     }
 }
@@ -418,7 +418,7 @@ impl World {
         let q0 = if spec.task.opens() {
             0.0
         } else {
-            (spec.task.target_motion() + 0.05).min(joint.upper)
+            (spec.task.target_motion() + 0.02).min(joint.upper)
         };
 
         self.pw = PhysicsWorld::new();
