@@ -598,6 +598,39 @@ mod tests {
     }
 
     #[test]
+    fn noise_is_off_by_default_and_seeded_when_on() {
+        let k = Intrinsics::realsense(32, 24);
+        let mut cam =
+            CameraConfig::looking_at("t", k, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+        let plane = RenderPrimitive {
+            pose: Isometry3::translation(0.0, 0.0, -0.05),
+            shape: Shape::Box {
+                half_m: Vector3::new(5.0, 5.0, 0.05),
+            },
+            color: [200, 10, 10],
+        };
+        let clean = render(&cam, &[plane], 1, 0).unwrap();
+        assert!(clean.depth_mm.iter().all(|d| (990..=1010).contains(d)));
+        cam.noise = Some(DepthNoise {
+            sigma_at_1m_m: 0.01,
+            dropout_prob: 0.1,
+        });
+        let a = render(&cam, &[plane], 1, 5).unwrap();
+        assert_eq!(
+            a,
+            render(&cam, &[plane], 2, 5).unwrap(),
+            "same seed, same noise"
+        );
+        assert_ne!(a, render(&cam, &[plane], 1, 6).unwrap());
+        let dropped = a.depth_mm.iter().filter(|d| **d == 0).count();
+        assert!(
+            dropped > 20 && dropped < 150,
+            "about 10% of 768 dropped: {dropped}"
+        );
+        assert_eq!(a.rgb, clean.rgb, "noise only touches depth");
+    }
+
+    #[test]
     fn rejects_bad_config() {
         let mut cam = CameraConfig::looking_at(
             "t",
