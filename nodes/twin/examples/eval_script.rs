@@ -1,5 +1,5 @@
 //! Success rate of the scripted expert over a split:
-//! `cargo run --release -p twinloop-twin --example eval_script -- SPLIT TASK [COUNT]`
+//! `cargo run --release -p twinloop-twin --example eval_script -- SPLIT TASK [COUNT] [OBJECT_FRONT_X_M]`
 use twinloop_twin::objects::{default_assets_dir, load_object, Split};
 use twinloop_twin::script::{execute, plan_grasp_and_move};
 use twinloop_twin::world::{EpisodeSpec, Task, World, WorldConfig};
@@ -9,7 +9,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let split = Split::parse(a.first().map(|s| s.as_str()).unwrap_or("train"))?;
     let task = Task::parse(a.get(1).map(|s| s.as_str()).unwrap_or("open_drawer"))?;
     let count: usize = a.get(2).map(|s| s.parse()).transpose()?.unwrap_or(24);
-    let mut w = World::with_default_robot(WorldConfig::default())?;
+    let mut cfg = WorldConfig::default();
+    if let Some(x) = a.get(3) {
+        cfg.object_front_x_m = x.parse()?;
+    }
+    let mut w = World::with_default_robot(cfg)?;
     let (mut tried, mut ok) = (0, 0);
     for i in 0..count {
         let obj = load_object(&default_assets_dir(), split, i)?;

@@ -11,7 +11,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|s| s.parse())
         .transpose()?
         .unwrap_or(task.target_motion() + 0.03);
-    let assist = std::env::var("ASSIST").map(|v| v != "0").unwrap_or(true);
+    let assist = std::env::var("ASSIST").map(|v| v == "1").unwrap_or(false);
     let mut w = World::with_default_robot(WorldConfig {
         grasp_assist: assist,
         ..WorldConfig::default()

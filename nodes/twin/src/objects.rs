@@ -866,6 +866,14 @@ pub fn load_object(
     Ok(GeneratedObject { urdf, annotation })
 }
 
+/// Number of committed objects in a split (consecutive `<split>_NNN.json` from 000).
+pub fn split_len(assets_dir: &Path, split: Split) -> usize {
+    let sdir = assets_dir.join(split.name());
+    (0..)
+        .take_while(|i| sdir.join(format!("{}_{i:03}.json", split.name())).is_file())
+        .count()
+}
+
 /// Default asset directory (`<workspace>/assets/objects`).
 pub fn default_assets_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/objects")
@@ -892,6 +900,24 @@ mod tests {
                     .parts
                     .iter()
                     .any(|p| p.kind == PartKind::Handle));
+            }
+        }
+    }
+
+    #[test]
+    fn committed_assets_match_the_generator() {
+        let dir = default_assets_dir();
+        for split in Split::ALL {
+            assert_eq!(split_len(&dir, split), OBJECTS_PER_SPLIT);
+            for i in [0, OBJECTS_PER_SPLIT - 1] {
+                let committed = load_object(&dir, split, i).unwrap();
+                let fresh = generate(split, i, ASSET_SEED);
+                assert_eq!(
+                    committed.urdf, fresh.urdf,
+                    "{} regenerate with the gen_objects example",
+                    fresh.annotation.id
+                );
+                assert_eq!(committed.annotation, fresh.annotation.rounded());
             }
         }
     }
