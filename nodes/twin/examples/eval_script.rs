@@ -27,7 +27,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             seed: i as u64,
             task,
         })?;
-        let outcome = plan_grasp_and_move(&w, task.target_motion() + 0.03)
+        let extra: f64 = std::env::var("EXTRA")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0.03);
+        let outcome = plan_grasp_and_move(&w, task.target_motion() + extra)
             .and_then(|p| execute(&mut w, &p, 100.0));
         match outcome {
             Ok(s) if s.success => ok += 1,

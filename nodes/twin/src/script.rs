@@ -270,7 +270,13 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
     let n = 40;
     for i in 1..=n {
         let s = i as f64 / n as f64;
-        push(4.5 + s * 4.0, &moved(s), 0.0, &mut wps)?;
+        // Past half way, stop where the arm runs out of reach instead of failing the plan.
+        if let Err(e) = push(4.5 + s * 4.0, &moved(s), 0.0, &mut wps) {
+            if 2 * i > n {
+                break;
+            }
+            return Err(e);
+        }
     }
     let last = wps.last().map(|w| w.q).unwrap_or(q_now);
     wps.push(Waypoint {
