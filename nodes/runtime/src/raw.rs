@@ -167,6 +167,7 @@ fn timestamp_ns(t: rustdds::Timestamp) -> i64 {
 pub struct RawPublisher {
     writer: DataWriter<Vec<u8>, RawAdapter>,
     _publisher: rustdds::Publisher,
+    matched: std::sync::atomic::AtomicUsize,
 }
 
 impl RawPublisher {
@@ -186,6 +187,7 @@ impl RawPublisher {
         Ok(RawPublisher {
             writer,
             _publisher: publisher,
+            matched: Default::default(),
         })
     }
 
@@ -199,6 +201,31 @@ impl RawPublisher {
         self.writer
             .write(payload[4..].to_vec(), None)
             .map_err(|e| RuntimeError::Dds(format!("{e:?}")))
+    }
+
+    /// How many subscriptions this writer has matched (so a player can wait for its readers),
+    /// from the writer's publication-matched status events.
+    pub fn matched_subscriptions(&self) -> usize {
+        use rustdds::StatusEvented;
+        use std::sync::atomic::Ordering;
+        while let Some(status) = self.writer.try_recv_status() {
+            if let rustdds::DataWriterStatus::PublicationMatched {
+                current, ..
+            } = status
+            {
+                self.matched
+                    .store(current.count().max(0) as usize, Ordering::Relaxed);
+            }
+        }
+        self.matched.load(Ordering::Relaxed)
+    }
+
+    /// Waits until every matched reliable reader acknowledged what was written, or `max_wait`
+    /// passed; true if all acknowledged.
+    pub fn wait_for_acknowledgments(&self, max_wait: std::time::Duration) -> bool {
+        self.writer
+            .wait_for_acknowledgments(max_wait)
+            .unwrap_or(false)
     }
 }
 

@@ -1,12 +1,135 @@
-//! `twinloop bag`: placeholder, being written.
+//! `twinloop bag record | play | info | recover`: the DDS side of MCAP bags. The file format,
+//! playback timing and repair live in twinloop-bag; this module discovers topics, moves raw
+//! CDR payloads between DDS and that core, and talks to the user.
 
-use anyhow::Result;
-use clap::Args;
+mod load;
+mod play;
+mod record;
+
+use anyhow::{Context as _, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use twinloop_bag::{BagInfo, BagReader, Compression, WriterOptions};
 use twinloop_runtime::RosArgs;
 
 #[derive(Args)]
-pub struct BagArgs {}
+pub struct BagArgs {
+    #[command(subcommand)]
+    command: BagCommand,
+}
 
-pub fn run(_args: BagArgs, _ros: RosArgs) -> Result<()> {
-    anyhow::bail!("twinloop bag is not implemented yet")
+#[derive(Subcommand)]
+enum BagCommand {
+    /// Record topics from the DDS graph into an MCAP file (like `ros2 bag record -s mcap`).
+    Record(record::RecordArgs),
+    /// Publish an MCAP bag's messages with their recorded timing (like `ros2 bag play`).
+    Play(play::PlayArgs),
+    /// Print what `ros2 bag info` prints: duration, start/end, size, counts per topic.
+    Info {
+        /// One file, or every file of a split bag.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Rewrite a damaged or unfinished bag (e.g. a SIGKILLed recorder's) as a complete file.
+    Recover {
+        input: PathBuf,
+        output: PathBuf,
+        #[arg(long, value_enum, default_value_t = CompressionArg::None)]
+        compression: CompressionArg,
+    },
+    /// Benchmark load: publish the twin's cameras and joint states (for `record` loss tests).
+    #[command(name = "load-pub", hide = true)]
+    LoadPub(load::LoadArgs),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CompressionArg {
+    None,
+    Zstd,
+    Lz4,
+}
+
+impl From<CompressionArg> for Compression {
+    fn from(c: CompressionArg) -> Self {
+        match c {
+            CompressionArg::None => Compression::None,
+            CompressionArg::Zstd => Compression::Zstd,
+            CompressionArg::Lz4 => Compression::Lz4,
+        }
+    }
+}
+
+pub fn run(args: BagArgs, ros: RosArgs) -> Result<()> {
+    match args.command {
+        BagCommand::Record(a) => record::run(a, ros),
+        BagCommand::Play(a) => play::run(a, ros),
+        BagCommand::Info { files } => {
+            let mut parts = Vec::new();
+            for f in &files {
+                let bag = BagReader::open(f)?;
+                if let Some(scan) = bag.scan_report() {
+                    eprintln!(
+                        "note: {} has no usable summary; counted by a scan ({} of {} bytes readable{})",
+                        f.display(),
+                        scan.valid_bytes,
+                        scan.file_bytes,
+                        scan.stopped_because
+                            .as_deref()
+                            .map(|r| format!(", stopped: {r}"))
+                            .unwrap_or_default()
+                    );
+                }
+                parts.push(bag.info());
+            }
+            let info = if parts.len() == 1 {
+                parts.remove(0)
+            } else {
+                BagInfo::combine(&parts)
+            };
+            println!("{info}");
+            Ok(())
+        }
+        BagCommand::Recover {
+            input,
+            output,
+            compression,
+        } => {
+            let options = WriterOptions {
+                compression: compression.into(),
+                ..Default::default()
+            };
+            let report = twinloop_bag::recover(&input, &output, options)
+                .with_context(|| format!("recovering {}", input.display()))?;
+            if let Some(scan) = &report.scan {
+                println!(
+                    "{}: no usable summary; read {} of {} bytes{}",
+                    input.display(),
+                    scan.valid_bytes,
+                    scan.file_bytes,
+                    scan.stopped_because
+                        .as_deref()
+                        .map(|r| format!(" (stopped: {r})"))
+                        .unwrap_or_default()
+                );
+            }
+            for s in &report.skipped_topics {
+                println!("skipped topic {s}");
+            }
+            println!(
+                "recovered {} messages into {}",
+                report.messages,
+                output.display()
+            );
+            Ok(())
+        }
+        BagCommand::LoadPub(a) => load::run(a, ros),
+    }
+}
+
+/// Wall-clock time in ns since the epoch (bag log times are wall time, as rosbag2's).
+fn wall_ns() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos().min(u64::MAX as u128) as u64)
+        .unwrap_or(0)
 }

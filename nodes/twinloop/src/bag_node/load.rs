@@ -1,0 +1,137 @@
+//! `twinloop bag load-pub`: the twin's recording load (N cameras x 640x480 rgb8 color and
+//! 16UC1 depth at 30 Hz, plus 1 kHz JointState) for measuring what `bag record` loses.
+//! Prints `SENT {topic: count, ...}` as JSON at the end.
+
+use anyhow::{bail, Result};
+use clap::Args;
+use std::time::{Duration, Instant};
+use twinloop_msgs::{Header, Image, JointState, Time};
+use twinloop_runtime::{qos, Publisher, RosArgs, RosNode};
+
+#[derive(Args)]
+pub struct LoadArgs {
+    #[arg(long, default_value_t = 10.0)]
+    seconds: f64,
+    #[arg(long, default_value_t = 3)]
+    cameras: usize,
+    #[arg(long = "camera-hz", default_value_t = 30.0)]
+    camera_hz: f64,
+    #[arg(long = "joint-hz", default_value_t = 1000.0)]
+    joint_hz: f64,
+    /// Reliable writer history depth (a slow reader makes older samples drop beyond it).
+    #[arg(long, default_value_t = 100)]
+    depth: usize,
+    /// Wait at most this long for every topic to have a subscriber.
+    #[arg(long = "discovery-timeout", default_value_t = 20.0)]
+    discovery_timeout_s: f64,
+}
+
+fn stamp(ns: u64) -> Time {
+    Time::from_nanos(ns.min(i64::MAX as u64) as i64)
+}
+
+fn image(encoding: &str, bytes_per_px: u32, frame: &str) -> Image {
+    let (w, h) = (640u32, 480u32);
+    Image {
+        header: Header {
+            stamp: Time::default(),
+            frame_id: frame.into(),
+        },
+        height: h,
+        width: w,
+        encoding: encoding.into(),
+        is_bigendian: 0,
+        step: w * bytes_per_px,
+        data: (0..(w * h * bytes_per_px))
+            .map(|i| (i % 251) as u8)
+            .collect(),
+    }
+}
+
+pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
+    if !(args.camera_hz > 0.0 && args.joint_hz > 0.0 && args.seconds > 0.0) {
+        bail!("rates and duration must be positive");
+    }
+    let mut node: RosNode<()> = RosNode::new("twinloop_bag_load", ros, ())?;
+    let q = qos::reliable().history(ros2_client::qos::History::KeepLast { depth: args.depth });
+    let mut cams: Vec<(String, Publisher<Image>, Image, u64)> = Vec::new();
+    for i in 0..args.cameras {
+        for (kind, enc, bpp) in [("color", "rgb8", 3), ("depth", "16UC1", 2)] {
+            let topic = format!("/cam{i}/{kind}/image_raw");
+            let p = node.publisher::<Image>(&topic, q.clone())?;
+            cams.push((topic, p, image(enc, bpp, &format!("cam{i}_{kind}")), 0));
+        }
+    }
+    let joints = node.publisher::<JointState>("/joint_states", q.clone())?;
+    let mut joint_count = 0u64;
+    println!("READY");
+    let deadline = Instant::now() + Duration::from_secs_f64(args.discovery_timeout_s);
+    loop {
+        let all = cams
+            .iter()
+            .all(|c| c.1.get_subscription_count(node.ros_node()) > 0)
+            && joints.get_subscription_count(node.ros_node()) > 0;
+        if all {
+            break;
+        }
+        if Instant::now() > deadline || !node.ok() {
+            bail!("not every topic got a subscriber in time");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    node.sleep_until(Instant::now() + Duration::from_secs(1));
+    let start = Instant::now();
+    let cam_period = Duration::from_secs_f64(1.0 / args.camera_hz);
+    let joint_period = Duration::from_secs_f64(1.0 / args.joint_hz);
+    let (mut next_cam, mut next_joint) = (start, start);
+    let end = start + Duration::from_secs_f64(args.seconds);
+    let mut failed = 0u64;
+    while node.ok() && Instant::now() < end {
+        let now = Instant::now();
+        if now >= next_joint {
+            next_joint += joint_period;
+            joint_count += 1;
+            let msg = JointState {
+                header: Header {
+                    stamp: stamp(super::wall_ns()),
+                    frame_id: String::new(),
+                },
+                name: (1..=7).map(|j| format!("panda_joint{j}")).collect(),
+                position: (0..7)
+                    .map(|j| (joint_count as f64) * 1e-3 + j as f64)
+                    .collect(),
+                velocity: vec![0.0; 7],
+                effort: vec![0.0; 7],
+            };
+            if joints.publish(msg).is_err() {
+                failed += 1;
+            }
+        }
+        if now >= next_cam {
+            next_cam += cam_period;
+            for (_, p, img, n) in cams.iter_mut() {
+                *n += 1;
+                img.header.stamp = stamp(super::wall_ns());
+                if p.publish(img.clone()).is_err() {
+                    failed += 1;
+                }
+            }
+        }
+        let wake = next_cam.min(next_joint);
+        if let Some(d) = wake.checked_duration_since(Instant::now()) {
+            std::thread::sleep(d);
+        }
+    }
+    let mut parts: Vec<String> = cams
+        .iter()
+        .map(|(t, _, _, n)| format!("\"{t}\": {n}"))
+        .collect();
+    parts.push(format!("\"/joint_states\": {joint_count}"));
+    println!("SENT {{{}}}", parts.join(", "));
+    if failed > 0 {
+        eprintln!("{failed} publish calls failed");
+    }
+    // Let the reliable writers finish retransmissions before the participant goes away.
+    node.sleep_until(Instant::now() + Duration::from_secs(3));
+    Ok(())
+}

@@ -1,0 +1,432 @@
+//! `twinloop bag play`: publish a bag's raw payloads on the Scheduler's timing.
+
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use ros2_client::qos::{Durability as DdsDurability, History, Reliability as DdsReliability};
+use std::collections::HashMap;
+use std::io::{IsTerminal, Read, Write};
+use std::path::PathBuf;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+use twinloop_bag::{
+    BagMessage, BagReader, ClockTicker, Durability, PlaybackSettings, QosProfile, ReadFilter,
+    Reliability, Scheduler, Step,
+};
+use twinloop_msgs::{Clock, Time, Trigger, TriggerResponse};
+use twinloop_runtime::raw::RawPublisher;
+use twinloop_runtime::{qos, RosArgs, RosNode};
+
+#[derive(Args)]
+pub struct PlayArgs {
+    file: PathBuf,
+    /// Playback speed (2.0 = twice as fast as recorded).
+    #[arg(short = 'r', long, default_value_t = 1.0)]
+    rate: f64,
+    /// Start over at the end, without a gap.
+    #[arg(short = 'l', long = "loop")]
+    loop_playback: bool,
+    /// Play only these topics (names as recorded).
+    #[arg(long, num_args = 1..)]
+    topics: Vec<String>,
+    /// Start this many seconds into the bag.
+    #[arg(long = "start-offset", default_value_t = 0.0)]
+    start_offset_s: f64,
+    /// Publish /clock (rosgraph_msgs/Clock) at this rate, for nodes with use_sim_time.
+    #[arg(long, num_args = 0..=1, default_missing_value = "40")]
+    clock: Option<f64>,
+    /// Publish topic `a` as `b` (repeatable).
+    #[arg(long, num_args = 1..)]
+    remap: Vec<String>,
+    /// Load every message into memory before starting (steadier timing for small bags).
+    #[arg(long = "read-ahead")]
+    read_ahead: bool,
+    /// Before starting, wait (up to 10 s) until every topic has a matched subscription.
+    #[arg(long = "wait-for-subscribers")]
+    wait_for_subscribers: bool,
+    /// Seconds to wait after setting up publishers (and subscribers) before the first message.
+    #[arg(long = "delay", default_value_t = 0.0)]
+    delay_s: f64,
+    /// Start paused (resume with space, `~/resume` or `~/toggle_paused`).
+    #[arg(long = "start-paused")]
+    start_paused: bool,
+}
+
+/// The DDS QoS to replay a channel with: what all its recorded publishers agreed on.
+/// `/tf_static` always latches (a bag recorded without that metadata would not otherwise).
+fn playback_qos(topic: &str, recorded: &[QosProfile]) -> ros2_client::QosProfile {
+    let reliable = recorded.is_empty()
+        || recorded
+            .iter()
+            .all(|p| p.reliability != Reliability::BestEffort);
+    let latched = topic == "/tf_static"
+        || (!recorded.is_empty()
+            && recorded
+                .iter()
+                .all(|p| p.durability == Durability::TransientLocal));
+    let depth = recorded.iter().map(|p| p.depth).max().unwrap_or(10).max(10);
+    let mut q = qos::reliable().history(History::KeepLast {
+        depth: depth.min(10_000) as usize,
+    });
+    if !reliable {
+        q = q.reliability(DdsReliability::BestEffort);
+    }
+    if latched {
+        q = q.durability(DdsDurability::TransientLocal);
+    }
+    q
+}
+
+fn parse_remaps(remaps: &[String]) -> Result<HashMap<String, String>> {
+    remaps
+        .iter()
+        .map(|r| {
+            let (a, b) = r
+                .split_once(":=")
+                .with_context(|| format!("--remap wants FROM:=TO, got `{r}`"))?;
+            Ok((a.to_string(), b.to_string()))
+        })
+        .collect()
+}
+
+/// Puts the terminal in non-canonical mode so single keys arrive, and back on drop.
+struct RawTty;
+impl RawTty {
+    fn enable() -> Option<RawTty> {
+        let ok = std::process::Command::new("stty")
+            .args(["-icanon", "-echo", "min", "1"])
+            .stdin(std::process::Stdio::inherit())
+            .status()
+            .is_ok_and(|s| s.success());
+        ok.then_some(RawTty)
+    }
+}
+impl Drop for RawTty {
+    fn drop(&mut self) {
+        let _ = std::process::Command::new("stty")
+            .args(["icanon", "echo"])
+            .stdin(std::process::Stdio::inherit())
+            .status();
+    }
+}
+
+fn spawn_key_reader() -> mpsc::Receiver<u8> {
+    let (tx, rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        let mut b = [0u8; 1];
+        let mut stdin = std::io::stdin();
+        while stdin.read_exact(&mut b).is_ok() {
+            if tx.send(b[0]).is_err() {
+                break;
+            }
+        }
+    });
+    rx
+}
+
+fn percentile(sorted: &[u64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return 0.0;
+    }
+    let i = ((sorted.len() - 1) as f64 * q).round() as usize;
+    sorted.get(i).copied().unwrap_or(0) as f64 / 1e6
+}
+
+pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
+    if !(args.start_offset_s.is_finite() && args.start_offset_s >= 0.0) {
+        bail!("--start-offset must be a non-negative number of seconds");
+    }
+    let bag = BagReader::open(&args.file)?;
+    if let Some(scan) = bag.scan_report() {
+        eprintln!(
+            "note: {} has no usable summary; playing what a scan recovered ({} of {} bytes)",
+            args.file.display(),
+            scan.valid_bytes,
+            scan.file_bytes
+        );
+    }
+    let remaps = parse_remaps(&args.remap)?;
+    let mut node: RosNode<()> = RosNode::new("twinloop_bag_player", ros, ())?;
+    let ctx = twinloop_runtime::shared_context()?;
+
+    let mut publishers: HashMap<u16, (RawPublisher, String)> = HashMap::new();
+    for t in bag.topics() {
+        if !args.topics.is_empty() && !args.topics.contains(&t.topic) {
+            continue;
+        }
+        if t.message_encoding != "cdr" {
+            eprintln!(
+                "skipping {}: message encoding `{}` is not cdr",
+                t.topic, t.message_encoding
+            );
+            continue;
+        }
+        if let Some(e) = &t.qos_error {
+            eprintln!(
+                "note: {}: recorded QoS unreadable ({e}); using defaults",
+                t.topic
+            );
+        }
+        let out = remaps
+            .get(&t.topic)
+            .cloned()
+            .unwrap_or_else(|| t.topic.clone());
+        let q = playback_qos(&out, &t.qos);
+        match RawPublisher::new(&ctx, &out, &t.type_name, &q) {
+            Ok(p) => {
+                println!(
+                    "Publishing '{out}' [{}] ({} messages)",
+                    t.type_name, t.message_count
+                );
+                publishers.insert(t.channel_id, (p, out));
+            }
+            Err(e) => eprintln!("skipping {}: {e}", t.topic),
+        }
+    }
+    if publishers.is_empty() {
+        bail!(
+            "nothing to play: no playable topic in {}",
+            args.file.display()
+        );
+    }
+    let clock_pub = match args.clock {
+        Some(_) => Some(node.publisher::<Clock>("/clock", qos::clock())?),
+        None => None,
+    };
+    let servers = [
+        node.server::<Trigger>("~/pause")?,
+        node.server::<Trigger>("~/resume")?,
+        node.server::<Trigger>("~/toggle_paused")?,
+    ];
+
+    let filter = ReadFilter {
+        topics: Some(
+            bag.topics()
+                .filter(|t| publishers.contains_key(&t.channel_id))
+                .map(|t| t.topic.clone())
+                .collect(),
+        ),
+        start_offset_ns: (args.start_offset_s * 1e9) as u64,
+    };
+    // Log times for the scheduler; payloads either all now (--read-ahead) or streamed.
+    let mut preloaded: Vec<BagMessage> = Vec::new();
+    let mut log_times = Vec::new();
+    for m in bag.messages(&filter)? {
+        let m = m?;
+        log_times.push(m.log_time_ns);
+        if args.read_ahead {
+            preloaded.push(m);
+        }
+    }
+    let total = log_times.len();
+    let (bag_first, bag_last) = (
+        log_times.first().copied().unwrap_or(0),
+        log_times.last().copied().unwrap_or(0),
+    );
+
+    if args.wait_for_subscribers {
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while node.ok()
+            && Instant::now() < deadline
+            && publishers
+                .values()
+                .any(|(p, _)| p.matched_subscriptions() == 0)
+        {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        for (p, name) in publishers.values() {
+            if p.matched_subscriptions() == 0 {
+                eprintln!("note: no subscriber on {name}; playing anyway");
+            }
+        }
+    }
+    if args.delay_s > 0.0 && args.delay_s.is_finite() {
+        node.sleep_until(Instant::now() + Duration::from_secs_f64(args.delay_s));
+    }
+
+    let t0 = Instant::now();
+    let now = || t0.elapsed().as_nanos() as u64;
+    let settings = PlaybackSettings {
+        rate: args.rate,
+        start_offset_ns: 0,
+        loop_playback: args.loop_playback,
+    };
+    let mut sched = Scheduler::new(log_times, &settings, now())?;
+    if args.start_paused {
+        sched.clock_mut().pause(now());
+    }
+    let mut ticker = match args.clock {
+        Some(hz) => Some(ClockTicker::new(hz, now())?),
+        None => None,
+    };
+    let is_tty = std::io::stdin().is_terminal();
+    let _tty = if is_tty { RawTty::enable() } else { None };
+    let keys = _tty.as_ref().map(|_| spawn_key_reader());
+    let progress_tty = std::io::stderr().is_terminal();
+    if keys.is_some() {
+        eprintln!("press space to pause/resume");
+    }
+
+    let mut stream = if args.read_ahead {
+        None
+    } else {
+        Some(bag.messages(&filter)?)
+    };
+    let mut next_index = 0usize;
+    let mut published = 0u64;
+    let mut errors: HashMap<String, u64> = HashMap::new();
+    let mut lateness: Vec<u64> = Vec::with_capacity(total.min(1 << 20));
+    let mut next_progress = Instant::now();
+    println!("PLAYING {total} messages");
+    while node.ok() {
+        let t = now();
+        // Pause controls: keys, then services.
+        let mut toggle = false;
+        let mut set: Option<bool> = None;
+        if let Some(k) = &keys {
+            while let Ok(c) = k.try_recv() {
+                toggle ^= c == b' ';
+            }
+        }
+        for (i, srv) in servers.iter().enumerate() {
+            while let Ok(Some((id, _))) = srv.receive_request() {
+                match i {
+                    0 => set = Some(true),
+                    1 => set = Some(false),
+                    _ => toggle ^= true,
+                }
+                let _ = srv.send_response(
+                    id,
+                    TriggerResponse {
+                        success: true,
+                        message: String::new(),
+                    },
+                );
+            }
+        }
+        let paused = sched.clock().is_paused();
+        let want_paused = match set {
+            Some(p) => p ^ toggle,
+            None => paused ^ toggle,
+        };
+        if want_paused != paused {
+            if want_paused {
+                sched.clock_mut().pause(t);
+            } else {
+                sched.clock_mut().resume(t);
+            }
+        }
+
+        let mut wait_ns = 20_000_000u64;
+        if let (Some(tk), Some(cp)) = (ticker.as_mut(), clock_pub.as_ref()) {
+            match tk.poll(sched.clock(), t) {
+                Ok(bag_ns) => {
+                    let _ = cp.publish(Clock {
+                        clock: Time::from_nanos(bag_ns.min(i64::MAX as u64) as i64),
+                    });
+                }
+                Err(w) => wait_ns = wait_ns.min(w),
+            }
+        }
+        match sched.next(t) {
+            Step::Publish { index, due_wall_ns } => {
+                let msg = match &mut stream {
+                    None => preloaded.get(index).cloned(),
+                    Some(s) => {
+                        if index < next_index {
+                            // Looped: read from the start again.
+                            *s = bag.messages(&filter)?;
+                            next_index = 0;
+                        }
+                        let mut found = None;
+                        while next_index <= index {
+                            found = s.next().transpose()?;
+                            next_index += 1;
+                        }
+                        found
+                    }
+                };
+                if let Some(m) = msg {
+                    if let Some((p, name)) = publishers.get(&m.channel_id) {
+                        match p.publish(&m.data) {
+                            Ok(()) => published += 1,
+                            Err(e) => {
+                                let n = errors.entry(name.clone()).or_insert(0);
+                                if *n == 0 {
+                                    eprintln!("cannot publish on {name}: {e}");
+                                }
+                                *n += 1;
+                            }
+                        }
+                    }
+                }
+                lateness.push(now().saturating_sub(due_wall_ns));
+                continue;
+            }
+            Step::Wait { ns } => wait_ns = wait_ns.min(ns),
+            Step::Paused => {}
+            Step::Finished => break,
+        }
+        if Instant::now() >= next_progress {
+            let bag_ns = sched.clock().bag_time_ns(now());
+            let state = if sched.clock().is_paused() {
+                "PAUSED "
+            } else {
+                "RUNNING"
+            };
+            let line = format!(
+                "[{state}] Bag Time {:.6}  Duration {:.3}/{:.3}",
+                bag_ns as f64 / 1e9,
+                bag_ns.saturating_sub(bag_first) as f64 / 1e9,
+                bag_last.saturating_sub(bag_first) as f64 / 1e9
+            );
+            let mut err = std::io::stderr();
+            if progress_tty {
+                let _ = write!(err, "\r{line}");
+                next_progress = Instant::now() + Duration::from_millis(100);
+            } else {
+                let _ = writeln!(err, "{line}");
+                next_progress = Instant::now() + Duration::from_secs(1);
+            }
+        }
+        std::thread::sleep(Duration::from_nanos(wait_ns));
+    }
+    if progress_tty {
+        eprintln!();
+    }
+    // Reliable readers may still be acknowledging the last samples.
+    for (p, _) in publishers.values() {
+        p.wait_for_acknowledgments(Duration::from_secs(2));
+    }
+    lateness.sort_unstable();
+    println!(
+        "Played {published} of {total} messages (lateness p50 {:.3} ms, p99 {:.3} ms, max {:.3} ms)",
+        percentile(&lateness, 0.5),
+        percentile(&lateness, 0.99),
+        percentile(&lateness, 1.0)
+    );
+    for (topic, n) in &errors {
+        eprintln!("{n} messages on {topic} could not be published");
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tf_static_latches_and_best_effort_carries_over() {
+        let q = playback_qos("/tf_static", &[]);
+        assert_eq!(q.durability, DdsDurability::TransientLocal);
+        let q = playback_qos("/cam", &[QosProfile::sensor_data(5)]);
+        assert_eq!(q.reliability, DdsReliability::BestEffort);
+        assert_eq!(q.durability, DdsDurability::Volatile);
+    }
+
+    #[test]
+    fn remaps_parse() {
+        let m = parse_remaps(&["/a:=/b".into()]).unwrap();
+        assert_eq!(m.get("/a").map(String::as_str), Some("/b"));
+        assert!(parse_remaps(&["/a".into()]).is_err());
+    }
+}

@@ -1,0 +1,316 @@
+//! `twinloop bag record`: subscribe raw to discovered topics, hand payloads to a QueuedWriter.
+
+use super::{wall_ns, CompressionArg};
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use regex::Regex;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+use twinloop_bag::{
+    BagWriter, ChannelHandle, Durability, QosProfile, QueuedWriter, Reliability, WriterOptions,
+};
+use twinloop_runtime::graph::{self, OfferedQos, TopicInfo};
+use twinloop_runtime::raw::RawSubscription;
+use twinloop_runtime::{RosArgs, RosNode};
+
+#[derive(Args)]
+pub struct RecordArgs {
+    /// Output file (`NAME.mcap`; split files become `NAME_0.mcap`, `NAME_1.mcap`, ...).
+    #[arg(short = 'o', long = "output")]
+    output: PathBuf,
+    /// Topics to record (relative names resolve in the node's namespace).
+    topics: Vec<String>,
+    /// Record every topic (except hidden ones, whose names have a part starting with `_`).
+    #[arg(short = 'a', long)]
+    all: bool,
+    /// Record topics whose name matches this regular expression.
+    #[arg(short = 'e', long)]
+    regex: Option<String>,
+    /// Leave out topics whose name matches this regular expression.
+    #[arg(short = 'x', long)]
+    exclude: Option<String>,
+    #[arg(long, value_enum, default_value_t = CompressionArg::None)]
+    compression: CompressionArg,
+    /// Chunk size in bytes (rosbag2's default is 768 KiB).
+    #[arg(long = "chunk-size", default_value_t = twinloop_bag::DEFAULT_CHUNK_SIZE_BYTES)]
+    chunk_size_bytes: u64,
+    /// Start a new file once this many bytes are written.
+    #[arg(short = 'b', long = "max-bag-size")]
+    max_bag_size_bytes: Option<u64>,
+    /// Start a new file after this many seconds of recording.
+    #[arg(short = 'd', long = "max-bag-duration")]
+    max_bag_duration_s: Option<f64>,
+    /// A definition for a type twinloop does not know: `pkg/msg/Type=FILE.msg` (repeatable).
+    #[arg(long = "schema")]
+    schemas: Vec<String>,
+    /// Memory for payloads waiting to be written, in MiB (a full queue holds up reception).
+    #[arg(long = "queue-mib", default_value_t = 512)]
+    queue_mib: usize,
+    /// Include hidden topics with --all / --regex.
+    #[arg(long)]
+    include_hidden_topics: bool,
+}
+
+/// Which discovered topics to record.
+struct TopicSelection {
+    names: BTreeSet<String>,
+    all: bool,
+    regex: Option<Regex>,
+    exclude: Option<Regex>,
+    include_hidden: bool,
+}
+
+impl TopicSelection {
+    fn wants(&self, topic: &str) -> bool {
+        if self.exclude.as_ref().is_some_and(|x| x.is_match(topic)) {
+            return false;
+        }
+        if self.names.contains(topic) {
+            return true;
+        }
+        let hidden = topic.split('/').any(|part| part.starts_with('_'));
+        if hidden && !self.include_hidden {
+            return false;
+        }
+        self.all || self.regex.as_ref().is_some_and(|r| r.is_match(topic))
+    }
+}
+
+/// What rosbag2 would store for a publisher offering `o`: we only learn reliability and
+/// durability from discovery, the rest is rmw's default.
+fn offered_profile(o: &OfferedQos) -> QosProfile {
+    QosProfile {
+        reliability: if o.reliable {
+            Reliability::Reliable
+        } else {
+            Reliability::BestEffort
+        },
+        durability: if o.transient_local {
+            Durability::TransientLocal
+        } else {
+            Durability::Volatile
+        },
+        depth: if o.transient_local { 1 } else { 10 },
+        ..QosProfile::default()
+    }
+}
+
+fn describe_qos(t: &TopicInfo) -> String {
+    let rel = if !t.publishers.is_empty() && t.publishers.iter().all(|p| p.reliable) {
+        "reliable"
+    } else {
+        "best_effort"
+    };
+    let dur = if !t.publishers.is_empty() && t.publishers.iter().all(|p| p.transient_local) {
+        "transient_local"
+    } else {
+        "volatile"
+    };
+    format!("{rel}, {dur}")
+}
+
+/// Parses `--schema TYPE=FILE` into type -> .msg text.
+fn user_definitions(args: &[String]) -> Result<HashMap<String, String>> {
+    let mut defs = HashMap::new();
+    for a in args {
+        let (ty, file) = a
+            .split_once('=')
+            .with_context(|| format!("--schema wants TYPE=FILE.msg, got `{a}`"))?;
+        let text = std::fs::read_to_string(file)
+            .with_context(|| format!("reading the definition of {ty} from {file}"))?;
+        defs.insert(twinloop_msgs::schema::normalize_type_name(ty), text);
+    }
+    Ok(defs)
+}
+
+struct Recorded {
+    sub: RawSubscription,
+    handle: ChannelHandle,
+    count: u64,
+}
+
+pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
+    if args.topics.is_empty() && !args.all && args.regex.is_none() {
+        bail!("say what to record: topic names, --all or --regex RE");
+    }
+    let user_defs = user_definitions(&args.schemas)?;
+    let node: RosNode<()> = RosNode::new("twinloop_bag_recorder", ros, ())?;
+    let selection = TopicSelection {
+        names: args.topics.iter().map(|t| node.resolve(t)).collect(),
+        all: args.all,
+        regex: args.regex.as_deref().map(Regex::new).transpose()?,
+        exclude: args.exclude.as_deref().map(Regex::new).transpose()?,
+        include_hidden: args.include_hidden_topics,
+    };
+    let options = WriterOptions {
+        compression: args.compression.into(),
+        chunk_size_bytes: args.chunk_size_bytes,
+        split_max_bytes: args.max_bag_size_bytes,
+        split_max_duration_ns: args
+            .max_bag_duration_s
+            .map(|s| {
+                if s.is_finite() && s > 0.0 {
+                    Ok((s * 1e9) as u64)
+                } else {
+                    Err(anyhow::anyhow!(
+                        "--max-bag-duration must be a positive number of seconds"
+                    ))
+                }
+            })
+            .transpose()?,
+        ros_distro: Some("kilted".into()),
+    };
+    let writer = BagWriter::create(&args.output, options)?;
+    let queue = QueuedWriter::spawn(writer, args.queue_mib.max(1) << 20)?;
+    let ctx = twinloop_runtime::shared_context()?;
+    println!("Recording to {}", args.output.display());
+
+    let mut recorded: BTreeMap<String, Recorded> = BTreeMap::new();
+    let mut skipped: BTreeSet<String> = BTreeSet::new();
+    let mut next_discovery = Instant::now();
+    let mut next_stats = Instant::now() + Duration::from_secs(5);
+    let mut failure = None;
+    'outer: while node.ok() {
+        if Instant::now() >= next_discovery {
+            next_discovery = Instant::now() + Duration::from_millis(200);
+            for t in graph::topics(&ctx) {
+                if t.publishers.is_empty()
+                    || recorded.contains_key(&t.name)
+                    || skipped.contains(&t.name)
+                    || !selection.wants(&t.name)
+                {
+                    continue;
+                }
+                let Some(ty) = t.types.first().cloned() else {
+                    continue;
+                };
+                if t.types.len() > 1 {
+                    eprintln!(
+                        "warning: {} has several types ({}); recording it as {ty}",
+                        t.name,
+                        t.types.join(", ")
+                    );
+                }
+                let lookup = |name: &str| {
+                    user_defs
+                        .get(name)
+                        .cloned()
+                        .or_else(|| twinloop_msgs::schema::definition(name).map(str::to_string))
+                };
+                let schema = match twinloop_msgs::schema::ros2msg_schema_with(&ty, &lookup) {
+                    Ok(s) => s,
+                    Err(e) => {
+                        println!(
+                            "Skipping topic '{}' [{ty}]: no definition for its type ({e}); pass --schema {ty}=FILE.msg to record it",
+                            t.name
+                        );
+                        skipped.insert(t.name.clone());
+                        continue;
+                    }
+                };
+                let offered: Vec<QosProfile> = t.publishers.iter().map(offered_profile).collect();
+                let handle = queue.add_topic(&t.name, &ty, &schema, &offered)?;
+                let sub = RawSubscription::new(&ctx, &t.name, &ty, &t.compatible_qos())?;
+                println!(
+                    "Subscribed to topic '{}' [{ty}] ({})",
+                    t.name,
+                    describe_qos(&t)
+                );
+                recorded.insert(
+                    t.name.clone(),
+                    Recorded {
+                        sub,
+                        handle,
+                        count: 0,
+                    },
+                );
+            }
+        }
+        let mut got = 0usize;
+        for r in recorded.values_mut() {
+            // Bounded per topic and pass, so one busy topic cannot starve the others.
+            for _ in 0..64 {
+                let Some(msg) = r.sub.take()? else { break };
+                let log_ns = wall_ns();
+                let pub_ns = msg
+                    .source_time_ns
+                    .and_then(|t| u64::try_from(t).ok())
+                    .unwrap_or(log_ns);
+                if let Err(e) = queue.write(r.handle, log_ns, pub_ns, msg.payload) {
+                    failure = Some(e);
+                    break 'outer;
+                }
+                r.count += 1;
+                got += 1;
+            }
+        }
+        if Instant::now() >= next_stats {
+            next_stats = Instant::now() + Duration::from_secs(5);
+            let s = queue.stats();
+            eprintln!(
+                "recording: {} messages written, {} queued ({:.1} MB, peak {:.1} MB)",
+                s.written,
+                s.queued_messages,
+                s.queued_bytes as f64 / 1e6,
+                s.peak_queued_bytes as f64 / 1e6
+            );
+        }
+        if got == 0 {
+            std::thread::sleep(Duration::from_micros(500));
+        }
+    }
+    let peak = queue.stats().peak_queued_bytes;
+    let written = queue.finish();
+    for (name, r) in &recorded {
+        println!("RECORDED {name} {}", r.count);
+    }
+    if let Some(e) = failure {
+        bail!("recording stopped: {e} (what was written before stays readable)");
+    }
+    let written = written?;
+    let files: Vec<String> = written
+        .files
+        .iter()
+        .map(|f| f.display().to_string())
+        .collect();
+    println!(
+        "Recorded {} messages on {} topics into {} (peak queue {:.1} MB)",
+        written.message_count,
+        recorded.len(),
+        files.join(", "),
+        peak as f64 / 1e6
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn selection_by_name_regex_exclude_hidden() {
+        let sel = TopicSelection {
+            names: ["/a".to_string()].into(),
+            all: false,
+            regex: Some(Regex::new("^/cam").unwrap()),
+            exclude: Some(Regex::new("depth").unwrap()),
+            include_hidden: false,
+        };
+        assert!(sel.wants("/a"));
+        assert!(sel.wants("/cam0/color"));
+        assert!(!sel.wants("/cam0/depth"));
+        assert!(!sel.wants("/cam/_hidden"));
+        assert!(!sel.wants("/b"));
+    }
+
+    #[test]
+    fn offered_latched_profile() {
+        let p = offered_profile(&OfferedQos {
+            reliable: true,
+            transient_local: true,
+        });
+        assert_eq!(p.durability, Durability::TransientLocal);
+        assert_eq!(p.reliability, Reliability::Reliable);
+    }
+}

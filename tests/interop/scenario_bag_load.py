@@ -1,0 +1,70 @@
+"""Recording loss under the twin's camera load: `twinloop bag load-pub` (N cameras x 640x480
+rgb8 + 16UC1 at 30 Hz, 1 kHz JointState) -> `twinloop bag record` -> published vs recorded per
+topic, counted in the file with PyPI mcap.
+
+usage: scenario_bag_load.py SECONDS CAMERAS COMPRESSION [OUT_DIR] [--kill]
+With --kill the recorder is SIGKILLed halfway and `bag recover` must give back a complete file."""
+import json
+import os
+import signal
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from peer import Proc, check, fail, run_cli
+
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+kill = "--kill" in sys.argv
+seconds, cameras, compression = float(args[0]), int(args[1]), args[2]
+out_dir = Path(args[3]) if len(args) > 3 else Path(tempfile.mkdtemp(prefix="bag_load_"))
+out_dir.mkdir(parents=True, exist_ok=True)
+out = out_dir / "load.mcap"
+if out.exists():
+    out.unlink()
+
+topics = [f"/cam{i}/{k}/image_raw" for i in range(cameras) for k in ("color", "depth")] + ["/joint_states"]
+rec = Proc("bag", "record", "-o", str(out), "--compression", compression, *topics)
+load = Proc("bag", "load-pub", "--seconds", str(seconds), "--cameras", str(cameras))
+for t in topics:
+    rec.wait_for(f"Subscribed to topic '{t}'", timeout=30)
+if kill:
+    time.sleep(seconds / 2 + 2)
+    rec.p.send_signal(signal.SIGKILL)
+    rec.p.wait()
+    load.stop()
+    fixed = out_dir / "recovered.mcap"
+    r = run_cli("bag", "recover", str(out), str(fixed), timeout=120)
+    print(r)
+    from mcap.reader import make_reader
+    with open(fixed, "rb") as f:
+        reader = make_reader(f)
+        check(reader.get_summary() is not None, "recovered file has no summary")
+        n = sum(1 for _ in reader.iter_messages())
+    check(n > 0 and f"recovered {n} messages" in r, f"recover output vs {n} messages in the file:\n{r}")
+    print(f"OK SIGKILLed recorder: {n} messages recovered")
+    sys.exit(0)
+
+sent_line = load.wait_for("SENT ", timeout=seconds + 60)
+check(load.stop(timeout=10) == 0, f"load-pub failed:\n{load.output()}")
+time.sleep(1.0)
+check(rec.stop(signal.SIGINT, timeout=60) == 0, f"recorder failed:\n{rec.output()}")
+sent = json.loads(sent_line.split("SENT ", 1)[1])
+from mcap.reader import make_reader
+
+recorded = {}
+with open(out, "rb") as f:
+    for _, ch, _ in make_reader(f).iter_messages():
+        recorded[ch.topic] = recorded.get(ch.topic, 0) + 1
+size = os.path.getsize(out)
+print("topic, published, recorded, lost")
+lost_total = 0
+for t in topics:
+    lost = sent.get(t, 0) - recorded.get(t, 0)
+    lost_total += lost
+    print(f"{t}, {sent.get(t, 0)}, {recorded.get(t, 0)}, {lost}")
+print("\n".join(l for l in rec.err if "recording:" in l)[-400:])
+print("\n".join(rec.out[-3:]))
+print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'file_bytes': size})}")
+check(lost_total == 0, f"{lost_total} messages lost")
+print(f"OK recorded all {sum(recorded.values())} messages")
