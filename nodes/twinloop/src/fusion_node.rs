@@ -1,12 +1,597 @@
-//! `twinloop fusion`: placeholder, being written.
+//! `twinloop fusion`: the ROS adapter around `twinloop_fusion`. N RGB-D cameras (aligned depth,
+//! color and CameraInfo as realsense2_camera publishes them) -> one fixed-size colored
+//! PointCloud2 in `panda_link0` on `/fusion/points`, stamped with the synchronized set's stamp.
+//!
+//! Every message is validated on arrival and a bad one is dropped with a rate-limited log line;
+//! color and depth of one camera are paired by stamp, the pair's optical frame is posed from TF
+//! (or the camera's configured fallback pose), and the cameras are synchronized approximately.
 
-use anyhow::Result;
+mod extrinsics;
+mod robot_shapes;
+
+use anyhow::{Context as _, Result};
 use clap::Args;
-use twinloop_runtime::RosArgs;
+use extrinsics::{Fallback, Source};
+use nalgebra::Isometry3;
+use serde::{Deserialize, Serialize};
+use std::collections::{HashMap, VecDeque};
+use std::fmt::Write as _;
+use std::time::{Duration, Instant};
+use twinloop_fusion::{
+    validate_camera_info, validate_color, validate_depth, ApproxSync, CameraFrame, FusionConfig,
+    FusionPipeline, InputError, LogLimiter, RawImage, RobotShape, SyncConfig, SyncEvent,
+    BASE_FRAME,
+};
+use twinloop_msgs::{
+    CameraInfo, Header, Image, JointState, PointCloud2, PointField, StringMsg, TFMessage,
+};
+use twinloop_runtime::tf::TfBuffer;
+use twinloop_runtime::{qos, NodeConfig, RosArgs, RosNode, Subscription};
 
 #[derive(Args)]
 pub struct FusionArgs {}
 
-pub fn run(_args: FusionArgs, _ros: RosArgs) -> Result<()> {
-    anyhow::bail!("twinloop fusion is not implemented yet")
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FusionNodeConfig {
+    /// One entry per camera; `{name}` in the topic and frame templates is replaced by it.
+    pub camera_names: Vec<String>,
+    pub color_topic: String,
+    pub camera_info_topic: String,
+    pub depth_topic: String,
+    /// The optical frame each camera's fallback pose is for.
+    pub optical_frame: String,
+    /// `panda_link0_T_<optical frame>` per camera, 7 numbers each (x y z qx qy qz qw, metres),
+    /// in `camera_names` order; used only while TF has no path to that frame. Empty: TF only.
+    pub fallback_extrinsics: Vec<f64>,
+    pub output_topic: String,
+    /// Per-set stage timings as JSON (std_msgs/String) on `~/timing`.
+    pub publish_timing: bool,
+    /// Remove points inside the robot's collision shapes posed from `joint_states_topic`.
+    pub self_filter: bool,
+    pub joint_states_topic: String,
+    /// URDF for the self-filter; empty: the repository's Panda.
+    pub urdf_path: String,
+    /// Color and depth of one camera pair when their stamps differ by at most this.
+    pub pair_tolerance_s: f64,
+    /// At most one log line per kind of problem per camera in this interval.
+    pub log_interval_s: f64,
+    pub sync: SyncConfig,
+    pub fusion: FusionConfig,
+}
+
+impl Default for FusionNodeConfig {
+    fn default() -> Self {
+        FusionNodeConfig {
+            camera_names: ["top", "left", "right"].map(String::from).to_vec(),
+            color_topic: "/camera_{name}/color/image_raw".into(),
+            camera_info_topic: "/camera_{name}/color/camera_info".into(),
+            depth_topic: "/camera_{name}/aligned_depth_to_color/image_raw".into(),
+            optical_frame: "camera_{name}_color_optical_frame".into(),
+            fallback_extrinsics: vec![],
+            output_topic: "/fusion/points".into(),
+            publish_timing: false,
+            self_filter: false,
+            joint_states_topic: "/joint_states".into(),
+            urdf_path: String::new(),
+            pair_tolerance_s: 0.001,
+            log_interval_s: 2.0,
+            sync: SyncConfig::default(),
+            fusion: FusionConfig::default(),
+        }
+    }
+}
+
+impl FusionNodeConfig {
+    fn expand(template: &str, name: &str) -> String {
+        template.replace("{name}", name)
+    }
+
+    fn fallbacks(&self) -> Result<Vec<Option<Fallback>>, String> {
+        let n = self.camera_names.len();
+        if self.fallback_extrinsics.is_empty() {
+            return Ok(vec![None; n]);
+        }
+        if self.fallback_extrinsics.len() != 7 * n {
+            return Err(format!(
+                "fallback_extrinsics: {} numbers for {n} cameras (need 7 per camera, or none)",
+                self.fallback_extrinsics.len()
+            ));
+        }
+        self.fallback_extrinsics
+            .chunks(7)
+            .zip(&self.camera_names)
+            .map(|(v, name)| {
+                let pose = extrinsics::pose_from_xyz_quat(v)
+                    .map_err(|e| format!("fallback_extrinsics of camera `{name}`: {e}"))?;
+                Ok(Some(Fallback {
+                    frame: Self::expand(&self.optical_frame, name),
+                    base_t_frame: pose,
+                }))
+            })
+            .collect()
+    }
+}
+
+impl NodeConfig for FusionNodeConfig {
+    fn validate(&self) -> Result<(), String> {
+        let names = &self.camera_names;
+        if names.is_empty() || names.iter().any(|n| n.is_empty()) {
+            return Err("camera_names must name at least one camera, none empty".into());
+        }
+        if (1..names.len()).any(|i| names[..i].contains(&names[i])) {
+            return Err(format!("camera_names has duplicates: {names:?}"));
+        }
+        for (what, v) in [
+            ("pair_tolerance_s", self.pair_tolerance_s),
+            ("log_interval_s", self.log_interval_s),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("{what} must be finite and >= 0, got {v}"));
+            }
+        }
+        self.fallbacks()?;
+        self.sync.validate().map_err(|e| e.to_string())?;
+        FusionPipeline::new(self.fusion.clone()).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+}
+
+/// A camera's validated color + depth pair, posed, waiting for the other cameras.
+struct Pending {
+    color: Image,
+    depth: Image,
+    info: CameraInfo,
+    base_t_optical: Isometry3<f64>,
+}
+
+fn raw(img: &Image) -> RawImage<'_> {
+    RawImage {
+        width: img.width,
+        height: img.height,
+        encoding: &img.encoding,
+        is_bigendian: img.is_bigendian,
+        step: img.step,
+        data: &img.data,
+        frame_id: img.header.frame_id.trim_start_matches('/'),
+    }
+}
+
+impl Pending {
+    /// The frame the pipeline takes; also the pair's consistency check.
+    fn frame(&self, stamp_ns: i64) -> Result<CameraFrame<'_>, InputError> {
+        let depth = validate_depth(&raw(&self.depth))?;
+        let color = validate_color(&raw(&self.color))?;
+        let k = validate_camera_info(
+            self.info.width,
+            self.info.height,
+            &self.info.k,
+            self.info.header.frame_id.trim_start_matches('/'),
+        )?;
+        CameraFrame::with_info_frame(
+            depth,
+            color,
+            k,
+            self.info.header.frame_id.trim_start_matches('/'),
+            self.base_t_optical,
+            stamp_ns,
+        )
+    }
+}
+
+/// Log key of an input error: its kind, so one kind of trouble cannot hide another.
+fn kind_of(e: &InputError) -> String {
+    format!("{e:?}")
+        .split([' ', '(', '{'])
+        .next()
+        .unwrap_or_default()
+        .to_string()
+}
+
+fn stamp_ns(h: &Header) -> i64 {
+    i64::from(h.stamp.sec) * 1_000_000_000 + i64::from(h.stamp.nanosec)
+}
+
+struct Camera {
+    name: String,
+    topics: [String; 3],
+    color_sub: Subscription<Image>,
+    depth_sub: Subscription<Image>,
+    info_sub: Subscription<CameraInfo>,
+    info: Option<CameraInfo>,
+    colors: VecDeque<Image>,
+    depths: VecDeque<Image>,
+    source: Option<Source>,
+}
+
+const PAIR_QUEUE: usize = 4;
+
+impl Camera {
+    /// Oldest color/depth pair within `tol_ns`, dropping everything older than it.
+    fn take_pair(&mut self, tol_ns: i64) -> Option<(Image, Image)> {
+        let (ci, di) = self.colors.iter().enumerate().find_map(|(ci, c)| {
+            let sc = stamp_ns(&c.header);
+            self.depths
+                .iter()
+                .position(|d| (stamp_ns(&d.header) - sc).abs() <= tol_ns)
+                .map(|di| (ci, di))
+        })?;
+        self.colors.drain(..ci);
+        self.depths.drain(..di);
+        Some((self.colors.pop_front()?, self.depths.pop_front()?))
+    }
+}
+
+/// What the fusion loop reports per set on `~/timing`.
+fn timing_json(
+    stamp: i64,
+    latency_ms: f64,
+    cams: &[&str],
+    partial: bool,
+    t: &twinloop_fusion::StageTimings,
+    counts: (u64, u64),
+) -> String {
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let mut s = format!("{{\"stamp_ns\":{stamp},\"latency_ms\":{latency_ms:.3},\"cameras\":[");
+    for (i, c) in cams.iter().enumerate() {
+        let _ = write!(
+            s,
+            "{}\"{}\"",
+            if i > 0 { "," } else { "" },
+            c.replace('"', "")
+        );
+    }
+    let _ = write!(
+        s,
+        "],\"partial\":{partial},\"stages_ms\":{{\"self_filter_setup\":{:.3},\"project_voxelize\":{:.3},\
+         \"voxel_finish\":{:.3},\"fps\":{:.3},\"total\":{:.3}}},\"sets\":{},\"published\":{}}}",
+        ms(t.self_filter_setup),
+        ms(t.project_voxelize),
+        ms(t.voxel_finish),
+        ms(t.fps),
+        ms(t.total),
+        counts.0,
+        counts.1
+    );
+    s
+}
+
+pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
+    let mut node: RosNode<FusionNodeConfig> =
+        RosNode::new("fusion", ros_args, FusionNodeConfig::default())?;
+    let mut cfg = node.params.get();
+    let mut version = node.params.version();
+    let mut cams = Vec::new();
+    for name in &cfg.camera_names {
+        let e = |t: &str| FusionNodeConfig::expand(t, name);
+        let topics = [
+            e(&cfg.color_topic),
+            e(&cfg.depth_topic),
+            e(&cfg.camera_info_topic),
+        ];
+        cams.push(Camera {
+            name: name.clone(),
+            color_sub: node.subscription::<Image>(&topics[0], qos::sensor())?,
+            depth_sub: node.subscription::<Image>(&topics[1], qos::sensor())?,
+            info_sub: node.subscription::<CameraInfo>(&topics[2], qos::sensor())?,
+            topics,
+            info: None,
+            colors: VecDeque::new(),
+            depths: VecDeque::new(),
+            source: None,
+        });
+    }
+    let deep =
+        |q: ros2_client::QosProfile| q.history(ros2_client::qos::History::KeepLast { depth: 100 });
+    let tf_sub = node.subscription::<TFMessage>("/tf", deep(qos::reliable()))?;
+    let tf_static_sub = node.subscription::<TFMessage>("/tf_static", deep(qos::latched()))?;
+    let js_sub =
+        node.subscription::<JointState>(&cfg.joint_states_topic, qos::state_subscription())?;
+    let cloud_pub = node.publisher::<PointCloud2>(&cfg.output_topic, qos::reliable())?;
+    let timing_pub = node.publisher::<StringMsg>("~/timing", qos::reliable())?;
+
+    let mut robot = if cfg.self_filter {
+        let path = if cfg.urdf_path.is_empty() {
+            twinloop_robot::panda::urdf_path()
+        } else {
+            cfg.urdf_path.clone().into()
+        };
+        let model = twinloop_robot::UrdfModel::from_file(&path, &[])
+            .with_context(|| format!("self-filter URDF {}", path.display()))?;
+        Some(robot_shapes::RobotShapes::new(
+            &model,
+            BASE_FRAME,
+            twinloop_robot::panda::TCP_LINK,
+        )?)
+    } else {
+        None
+    };
+    let mut joints: HashMap<String, f64> = HashMap::new();
+    let mut shapes: Vec<RobotShape> = Vec::new();
+    let mut joints_fresh = false;
+
+    let mut pipeline = FusionPipeline::new(cfg.fusion.clone())?;
+    let mut sync: ApproxSync<Pending> =
+        ApproxSync::new(cams.len(), cfg.sync.clone(), node.now_ns())?;
+    let mut fallbacks = cfg.fallbacks().map_err(anyhow::Error::msg)?;
+    let mut tfs = TfBuffer::default();
+    let mut limiter = LogLimiter::new(cfg.log_interval_s);
+    let mut cloud_data = Vec::new();
+    let (mut sets, mut published) = (0u64, 0u64);
+    let mut last_poll = Instant::now();
+    node.log.info(&format!(
+        "fusing {} camera(s) [{}] -> {} in {BASE_FRAME}: {} points, slop {} s, camera timeout {} s{}{}",
+        cams.len(),
+        cfg.camera_names.join(", "),
+        cfg.output_topic,
+        cfg.fusion.num_points,
+        cfg.sync.slop_s,
+        cfg.sync.camera_timeout_s,
+        if cfg.self_filter { ", self-filter on" } else { "" },
+        if cfg.publish_timing { ", timing on ~/timing" } else { "" },
+    ));
+
+    while node.ok() {
+        let now = node.now_ns();
+        if node.params.version() != version {
+            // Parameters were set (already validated): rebuild what depends on them. Topics,
+            // camera names and the self-filter switch take effect at restart.
+            version = node.params.version();
+            let new = node.params.get();
+            match (
+                FusionPipeline::new(new.fusion.clone()),
+                ApproxSync::new(cams.len(), new.sync.clone(), now),
+                new.fallbacks(),
+            ) {
+                (Ok(p), Ok(s), Ok(f)) => {
+                    (pipeline, sync, fallbacks) = (p, s, f);
+                    limiter = LogLimiter::new(new.log_interval_s);
+                    cfg = new;
+                    node.log
+                        .info("parameters changed: fusion and sync reconfigured");
+                }
+                _ => node.log.warn("parameters changed but could not be applied"),
+            }
+        }
+
+        let mut warn = |key: String, msg: String| {
+            if let Some(held) = limiter.allow(&key, now) {
+                let more = if held > 0 {
+                    format!(" ({held} more like it since the last report)")
+                } else {
+                    String::new()
+                };
+                node.log.warn(&format!("{msg}{more}"));
+            }
+        };
+        let mut busy = false;
+
+        for sub in [&tf_sub, &tf_static_sub] {
+            while let Ok(Some((m, _))) = sub.take() {
+                let rejected = tfs.insert(&m);
+                if rejected > 0 {
+                    warn(
+                        "tf".into(),
+                        format!("TF: dropped {rejected} transform(s) with non-finite or non-unit poses or bad frame names"),
+                    );
+                }
+            }
+        }
+        while let Ok(Some((js, _))) = js_sub.take() {
+            if js.name.len() != js.position.len() {
+                warn(
+                    "joint_states".into(),
+                    format!(
+                        "joint_states dropped: {} names but {} positions",
+                        js.name.len(),
+                        js.position.len()
+                    ),
+                );
+                continue;
+            }
+            for (n, p) in js.name.iter().zip(&js.position) {
+                joints.insert(n.clone(), *p);
+            }
+            joints_fresh = true;
+        }
+        if let (Some(r), true) = (robot.as_mut(), joints_fresh) {
+            joints_fresh = false;
+            match r.posed(&joints) {
+                Ok(s) => shapes = s,
+                Err(e) => warn("self_filter".into(), format!("self-filter: {e}")),
+            }
+        }
+
+        let mut events = Vec::new();
+        for (ci, cam) in cams.iter_mut().enumerate() {
+            let name = cam.name.clone();
+            while let Ok(Some((info, _))) = cam.info_sub.take() {
+                busy = true;
+                let frame = info.header.frame_id.trim_start_matches('/');
+                match validate_camera_info(info.width, info.height, &info.k, frame) {
+                    Ok(_) => cam.info = Some(info),
+                    Err(e) => warn(
+                        format!("{name}/info/{}", kind_of(&e)),
+                        format!("camera `{name}`: dropped {}: {e}", cam.topics[2]),
+                    ),
+                }
+            }
+            for (is_depth, sub) in [(false, &cam.color_sub), (true, &cam.depth_sub)] {
+                while let Ok(Some((img, _))) = sub.take() {
+                    busy = true;
+                    let r = raw(&img);
+                    let checked = if is_depth {
+                        validate_depth(&r).map(|_| ())
+                    } else {
+                        validate_color(&r).map(|_| ())
+                    };
+                    if let Err(e) = checked {
+                        let topic = &cam.topics[usize::from(is_depth)];
+                        warn(
+                            format!("{name}/{is_depth}/{}", kind_of(&e)),
+                            format!("camera `{name}`: dropped {topic}: {e}"),
+                        );
+                        continue;
+                    }
+                    let q = if is_depth {
+                        &mut cam.depths
+                    } else {
+                        &mut cam.colors
+                    };
+                    q.push_back(img);
+                    if q.len() > PAIR_QUEUE {
+                        q.pop_front();
+                    }
+                }
+            }
+            let tol = (cfg.pair_tolerance_s * 1e9) as i64;
+            while let Some((color, depth)) = cam.take_pair(tol) {
+                let stamp = stamp_ns(&color.header);
+                let Some(info) = cam.info.clone() else {
+                    warn(
+                        format!("{name}/noinfo"),
+                        format!(
+                            "camera `{name}`: dropped an image pair: no valid {} yet",
+                            cam.topics[2]
+                        ),
+                    );
+                    continue;
+                };
+                let frame_id = color.header.frame_id.trim_start_matches('/').to_string();
+                let fallback = fallbacks.get(ci).and_then(|f| f.as_ref());
+                let base_t_optical =
+                    match extrinsics::resolve(&tfs, BASE_FRAME, &frame_id, fallback) {
+                        Ok((iso, src)) => {
+                            if cam.source != Some(src) {
+                                cam.source = Some(src);
+                                node.log.info(&format!(
+                                "camera `{name}`: extrinsics {BASE_FRAME} <- {frame_id} from {}",
+                                if src == Source::Tf { "TF" } else { "the fallback pose" }
+                            ));
+                            }
+                            iso
+                        }
+                        Err(e) => {
+                            warn(
+                                format!("{name}/frame"),
+                                format!("camera `{name}`: dropped an image pair: {e}"),
+                            );
+                            continue;
+                        }
+                    };
+                let pending = Pending {
+                    color,
+                    depth,
+                    info,
+                    base_t_optical,
+                };
+                if let Err(e) = pending.frame(stamp) {
+                    warn(
+                        format!("{name}/pair/{}", kind_of(&e)),
+                        format!("camera `{name}`: dropped an image pair: {e}"),
+                    );
+                    continue;
+                }
+                match sync.push(ci, stamp, pending, now) {
+                    Ok(ev) => events.extend(ev),
+                    Err(e) => warn("sync".into(), format!("sync: {e}")),
+                }
+            }
+        }
+        if last_poll.elapsed() >= Duration::from_millis(20) {
+            last_poll = Instant::now();
+            events.extend(sync.poll(now));
+        }
+
+        for ev in events {
+            match ev {
+                SyncEvent::CameraSilent {
+                    camera,
+                    silent_for_s,
+                } => {
+                    let c = cams.get(camera).map(|c| c.name.as_str()).unwrap_or("?");
+                    let what = if cfg.sync.continue_without_silent {
+                        "fusing the other cameras without it"
+                    } else {
+                        "waiting for it (sync.continue_without_silent is false)"
+                    };
+                    node.log.warn(&format!(
+                        "camera `{c}` silent for {silent_for_s:.1} s: {what}"
+                    ));
+                }
+                SyncEvent::CameraResumed { camera } => {
+                    let c = cams.get(camera).map(|c| c.name.as_str()).unwrap_or("?");
+                    node.log.info(&format!("camera `{c}` resumed"));
+                }
+                SyncEvent::Set(set) => {
+                    sets += 1;
+                    let frames: Vec<CameraFrame<'_>> = set
+                        .frames
+                        .iter()
+                        .filter_map(|(_, stamp, p)| p.frame(*stamp).ok())
+                        .collect();
+                    let robot_shapes: &[RobotShape] = if robot.is_some() { &shapes } else { &[] };
+                    let cloud = match pipeline.run(&frames, robot_shapes) {
+                        Ok(c) => c,
+                        Err(e) => {
+                            warn(
+                                "fusion".into(),
+                                format!("no cloud for the set at {} ns: {e}", set.stamp_ns),
+                            );
+                            continue;
+                        }
+                    };
+                    let layout = cloud.pack_pointcloud2(&mut cloud_data);
+                    let msg = PointCloud2 {
+                        header: Header::new(set.stamp_ns, BASE_FRAME),
+                        height: layout.height,
+                        width: layout.width,
+                        fields: layout
+                            .fields
+                            .iter()
+                            .map(|f| PointField {
+                                name: f.name.into(),
+                                offset: f.offset,
+                                datatype: f.datatype,
+                                count: f.count,
+                            })
+                            .collect(),
+                        is_bigendian: layout.is_bigendian,
+                        point_step: layout.point_step,
+                        row_step: layout.row_step,
+                        data: cloud_data.clone(),
+                        is_dense: layout.is_dense,
+                    };
+                    match cloud_pub.publish(msg) {
+                        Ok(()) => published += 1,
+                        Err(e) => warn(
+                            "publish".into(),
+                            format!("publishing the cloud failed: {e:?}"),
+                        ),
+                    }
+                    if cfg.publish_timing {
+                        let names: Vec<&str> = set
+                            .frames
+                            .iter()
+                            .filter_map(|(i, _, _)| cams.get(*i).map(|c| c.name.as_str()))
+                            .collect();
+                        let latency_ms = (node.now_ns() - set.stamp_ns) as f64 * 1e-6;
+                        let data = timing_json(
+                            set.stamp_ns,
+                            latency_ms,
+                            &names,
+                            set.partial,
+                            pipeline.timings(),
+                            (sets, published),
+                        );
+                        let _ = timing_pub.publish(StringMsg { data });
+                    }
+                }
+            }
+        }
+        if !busy {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+    }
+    Ok(())
 }

@@ -1,0 +1,126 @@
+//! The self-filter's robot: every URDF collision primitive attached to the arm chain, posed by
+//! forward kinematics from `/joint_states`.
+
+use anyhow::{bail, Context as _, Result};
+use nalgebra::{Isometry3, Vector3};
+use std::collections::HashMap;
+use twinloop_fusion::{RobotShape, ShapeKind};
+use twinloop_robot::model::pose_to_isometry;
+use twinloop_robot::{Chain, UrdfModel};
+
+pub struct RobotShapes {
+    chain: Chain,
+    /// (chain link index, link_T_shape, shape)
+    parts: Vec<(usize, Isometry3<f64>, ShapeKind)>,
+    links: Vec<Isometry3<f64>>,
+    q: Vec<f64>,
+}
+
+fn kind(geom: &urdf_rs::Geometry) -> Option<(ShapeKind, Isometry3<f64>)> {
+    use urdf_rs::Geometry as G;
+    Some(match geom {
+        G::Sphere { radius } => (
+            ShapeKind::Sphere { radius_m: *radius },
+            Isometry3::identity(),
+        ),
+        // A capsule covers its cylinder (and overhangs the flat ends by the radius, which only
+        // makes the filter a little more conservative there).
+        G::Cylinder { radius, length } | G::Capsule { radius, length } => (
+            ShapeKind::Capsule {
+                half_length_m: length / 2.0,
+                radius_m: *radius,
+            },
+            Isometry3::identity(),
+        ),
+        G::Box { size } => (
+            ShapeKind::Box {
+                half_extents_m: size.0.map(|s| s / 2.0),
+            },
+            Isometry3::identity(),
+        ),
+        G::Mesh { .. } => return None,
+    })
+}
+
+impl RobotShapes {
+    /// Collision primitives of every link on `base -> tip` and of the links hanging off it
+    /// (fingers, posed at their joints' upper limit: open, the larger volume).
+    pub fn new(model: &UrdfModel, base: &str, tip: &str) -> Result<Self> {
+        let chain = model.chain(base, tip).context("self-filter chain")?;
+        let on_chain: HashMap<&str, usize> = chain
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.name.as_str(), i))
+            .collect();
+        let mut parts = Vec::new();
+        for link in &model.robot.links {
+            let mut offset = Isometry3::identity();
+            let mut cur = link.name.as_str();
+            let mut attach = None;
+            for _ in 0..=model.robot.joints.len() {
+                if let Some(&i) = on_chain.get(cur) {
+                    attach = Some(i);
+                    break;
+                }
+                let Some(j) = model.parent_joint(cur) else {
+                    break;
+                };
+                let axis = Vector3::from(j.axis.xyz.0);
+                let v = j.limit.upper;
+                let motion = match j.joint_type {
+                    urdf_rs::JointType::Fixed => Isometry3::identity(),
+                    urdf_rs::JointType::Prismatic if v.is_finite() && axis.norm() > 1e-12 => {
+                        Isometry3::from_parts((axis.normalize() * v).into(), Default::default())
+                    }
+                    _ => break, // a moving off-chain joint we cannot pose: leave its links out
+                };
+                offset = pose_to_isometry(&j.origin) * motion * offset;
+                cur = j.parent.link.as_str();
+            }
+            let Some(chain_link) = attach else { continue };
+            for c in &link.collision {
+                if let Some((k, local)) = kind(&c.geometry) {
+                    parts.push((chain_link, offset * pose_to_isometry(&c.origin) * local, k));
+                }
+            }
+        }
+        if parts.len() > twinloop_fusion::MAX_SHAPES {
+            bail!(
+                "{} collision primitives, the self-filter takes at most {}",
+                parts.len(),
+                twinloop_fusion::MAX_SHAPES
+            );
+        }
+        let links = vec![Isometry3::identity(); chain.links.len()];
+        let q = vec![0.0; chain.dof()];
+        Ok(RobotShapes {
+            chain,
+            parts,
+            links,
+            q,
+        })
+    }
+
+    /// Poses every shape for the joint positions `by_name` (from /joint_states).
+    pub fn posed(&mut self, by_name: &HashMap<String, f64>) -> Result<Vec<RobotShape>, String> {
+        for (qi, j) in self.q.iter_mut().zip(&self.chain.joints) {
+            *qi = *by_name
+                .get(&j.name)
+                .ok_or_else(|| format!("joint `{}` missing from /joint_states", j.name))?;
+        }
+        self.chain
+            .fk_links(&self.q, &mut self.links)
+            .map_err(|e| e.to_string())?;
+        Ok(self
+            .parts
+            .iter()
+            .filter_map(|(l, offset, kind)| {
+                Some(RobotShape {
+                    base_t_shape: self.links.get(*l)? * offset,
+                    kind: *kind,
+                })
+            })
+            .collect())
+    }
+}

@@ -1,0 +1,279 @@
+"""`twinloop fusion` driven through DDS by rclpy: this script plays three RGB-D cameras
+(realsense2_camera topics, aligned depth) looking at a known scene (tests/fusion/scene.py,
+rendered with numpy) and checks the fused /fusion/points against the scene geometry.
+
+    scenario_fusion.py CASE    CASE: geometry | bad_input | silent | tf
+
+geometry:  extrinsics from the config fallback; every point within 2 mm of a scene surface,
+           colors of points away from surface edges exactly their surface's paint, exactly
+           4096 points, x/y/z/rgb float32 fields, frame panda_link0, stamp of a published set;
+           16UC1+rgb8 and 32FC1+bgr8 cameras mixed; ~/timing JSON.
+bad_input: while the good streams run, camera `top` also gets messages with a wrong encoding,
+           wrong step, short data, singular and NaN K, and an unknown frame; each is dropped
+           with its log line (rate-limited) and the clouds stay right; NaN or non-unit fallback
+           poses set over the parameter service are refused.
+silent:    camera `right` stops: reported silent, the others keep fusing (partial sets), and it
+           is reported resumed when it comes back.
+tf:        no fallback poses; `twinloop tf-static` publishes the three camera frames on
+           /tf_static and the clouds are right (extrinsics from TF).
+"""
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+os.environ.setdefault("FASTDDS_DEFAULT_PROFILES_FILE", str(ROOT / "tests" / "fastdds_profile.xml"))
+sys.path.insert(0, str(ROOT / "tests" / "fusion"))
+
+import numpy as np  # noqa: E402
+import rclpy  # noqa: E402
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue  # noqa: E402
+from rcl_interfaces.srv import SetParameters  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
+
+import scene  # noqa: E402
+from peer import Proc, check, fail, spin_until  # noqa: E402
+
+CASE = sys.argv[1] if len(sys.argv) > 1 else "geometry"
+NAMES = ["top", "left", "right"]
+RATE_HZ = 10.0
+ENCODINGS = {"top": ("16UC1", "rgb8"), "left": ("16UC1", "rgb8"), "right": ("32FC1", "bgr8")}
+
+
+def image(frame, width, height, encoding, step, data):
+    m = Image()
+    m.header.frame_id = frame
+    m.width, m.height, m.encoding, m.step = width, height, encoding, step
+    m.data = bytes(data)
+    return m
+
+
+def camera_messages(cam):
+    depth_m, rgb = cam.render()
+    denc, cenc = ENCODINGS[cam.name]
+    if denc == "16UC1":
+        depth = image(cam.frame, cam.width, cam.height, denc, cam.width * 2,
+                      np.round(depth_m * 1000).astype("<u2").tobytes())
+    else:
+        depth = image(cam.frame, cam.width, cam.height, denc, cam.width * 4, depth_m.astype("<f4").tobytes())
+    pixels = rgb if cenc == "rgb8" else rgb[..., ::-1]
+    color = image(cam.frame, cam.width, cam.height, cenc, cam.width * 3, np.ascontiguousarray(pixels).tobytes())
+    info = CameraInfo()
+    info.header.frame_id = cam.frame
+    info.width, info.height = cam.width, cam.height
+    info.k = [float(v) for v in cam.K]
+    info.distortion_model = "plumb_bob"
+    info.d = [0.0] * 5
+    return color, depth, info
+
+
+class Cameras(Node):
+    def __init__(self):
+        super().__init__("fake_cameras")
+        self.cams = {n: scene.Camera(n) for n in NAMES}
+        self.msgs = {n: camera_messages(c) for n, c in self.cams.items()}
+        self.pubs = {}
+        for n in NAMES:
+            base = f"/camera_{n}"
+            self.pubs[n] = (
+                self.create_publisher(Image, f"{base}/color/image_raw", qos_profile_sensor_data),
+                self.create_publisher(Image, f"{base}/aligned_depth_to_color/image_raw", qos_profile_sensor_data),
+                self.create_publisher(CameraInfo, f"{base}/color/camera_info", qos_profile_sensor_data),
+            )
+        self.live = set(NAMES)
+        self.stamps = set()
+        self.extra = []  # (camera, which, message) published every tick, stamped 3 ms later
+        self.create_timer(1.0 / RATE_HZ, self.tick)
+
+    def tick(self):
+        now = self.get_clock().now()
+        stamp = now.to_msg()
+        self.stamps.add(now.nanoseconds)
+        for n in NAMES:
+            if n not in self.live:
+                continue
+            for pub, m in zip(self.pubs[n], self.msgs[n]):
+                m.header.stamp = stamp
+                pub.publish(m)
+        later = rclpy.time.Time(nanoseconds=now.nanoseconds + 3_000_000).to_msg()
+        for n, which, m in self.extra:
+            m.header.stamp = later
+            self.pubs[n][which].publish(m)
+
+
+class Clouds(Node):
+    def __init__(self):
+        super().__init__("cloud_checker")
+        deep = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
+        self.clouds, self.timings = [], []
+        self.create_subscription(PointCloud2, "/fusion/points", lambda m: self.clouds.append((time.time(), m)), deep)
+        self.create_subscription(String, "/fusion/timing", lambda m: self.timings.append(json.loads(m.data)), deep)
+
+
+def check_cloud(msg, published_stamps, surfaces_needed=(0,)):
+    check(msg.header.frame_id == "panda_link0", f"frame_id {msg.header.frame_id!r}")
+    stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+    check(stamp in published_stamps, f"cloud stamp {stamp} is not the stamp of a published camera set")
+    check(msg.height * msg.width == 4096 and len(msg.data) == 4096 * msg.point_step,
+          f"{msg.height}x{msg.width} points, {len(msg.data)} bytes")
+    fields = [(f.name, f.offset, f.datatype, f.count) for f in msg.fields]
+    check(fields == [("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1), ("rgb", 12, 7, 1)], f"fields {fields}")
+    check(msg.point_step == 16 and not msg.is_bigendian, f"point_step {msg.point_step}")
+    xyz, rgb = scene.decode_cloud(msg)
+    dist = scene.surface_distances(xyz)
+    order = np.sort(dist, axis=1)
+    worst = order[:, 0].max()
+    check(worst < 0.002, f"a point is {worst * 1000:.2f} mm from every scene surface (max allowed 2 mm)")
+    # Away from edges (second surface > 1 cm), a voxel holds one surface only: its paint exactly.
+    clear = order[:, 1] > 0.01
+    want = np.array([r[4] for r in scene.RECTS], np.uint8)[np.argmin(dist, axis=1)]
+    bad = np.abs(rgb[clear].astype(int) - want[clear].astype(int)).max(axis=1) > 1
+    check(clear.mean() > 0.5, f"only {clear.mean():.0%} of the points are away from edges")
+    check(not bad.any(), f"{bad.sum()} of {clear.sum()} points away from edges have the wrong color, "
+          f"e.g. {rgb[clear][bad][:3].tolist()} instead of {want[clear][bad][:3].tolist()}")
+    surfaces = set(np.argmin(dist, axis=1)[clear].tolist())
+    check(set(surfaces_needed) <= surfaces, f"surfaces seen: {sorted(surfaces)}, need {sorted(surfaces_needed)}")
+    return stamp, worst
+
+
+def main():
+    rclpy.init()
+    cams, sink = Cameras(), Clouds()
+    fallback = [v for n in NAMES for v in cams.cams[n].pose7()]
+    args = ["fusion", "--ros-args", "-p", "publish_timing:=true", "-p", "log_interval_s:=1.0"]
+    tfs = []
+    if CASE == "tf":
+        for n in NAMES:
+            c = cams.cams[n]
+            tfs.append(Proc("tf-static", "panda_link0", c.frame, *map(str, c.pose7())))
+    else:
+        args += ["-p", "fallback_extrinsics:=[" + ", ".join(repr(v) for v in fallback) + "]"]
+    fusion = Proc(*args)
+    fusion.wait_for("fusing 3 camera(s)", stream="err", timeout=20)
+
+    class Spinner(Node):
+        pass
+
+    def spin(cond, timeout, what):
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            if cond():
+                return
+            rclpy.spin_once(cams, timeout_sec=0.005)
+            rclpy.spin_once(sink, timeout_sec=0.005)
+        fail(f"timed out after {timeout}s waiting for {what}\nfusion stderr: {fusion.err[-25:]}")
+
+    def log_lines(text):
+        return [line for line in fusion.err if text in line]
+
+    spin(lambda: len(sink.clouds) >= 5, 30, "5 clouds")
+    for _, m in sink.clouds:
+        check_cloud(m, cams.stamps)
+    worst = max(check_cloud(m, cams.stamps)[1] for _, m in sink.clouds)
+    print(f"first {len(sink.clouds)} clouds right: worst point {worst * 1000:.3f} mm from the surfaces")
+
+    ALL = (0, 3, 4, 5)  # box top, both long sides (one per side camera), wall
+    if CASE == "geometry":
+        for _, m in sink.clouds:
+            check_cloud(m, cams.stamps, ALL)
+        spin(lambda: len(sink.timings) >= 3, 10, "~/timing")
+        t = sink.timings[-1]
+        check(t["cameras"] == NAMES and not t["partial"] and t["stages_ms"]["total"] > 0, f"timing {t}")
+        check(log_lines("extrinsics panda_link0 <- camera_top_color_optical_frame from the fallback pose"),
+              "no log line says where top's extrinsics came from")
+    elif CASE == "tf":
+        # Until a camera's frame is on /tf_static its pairs are dropped (no fallback here).
+        spin(lambda: all(log_lines(f"extrinsics panda_link0 <- camera_{n}_color_optical_frame from TF")
+                         for n in NAMES), 20, "every camera's extrinsics from TF")
+        n = len(sink.timings)
+        spin(lambda: sum(t["cameras"] == NAMES for t in sink.timings[n:]) >= 5, 20, "5 full sets")
+        full = {t["stamp_ns"] for t in sink.timings[n:] if t["cameras"] == NAMES}
+        for _, m in sink.clouds:
+            if m.header.stamp.sec * 10**9 + m.header.stamp.nanosec in full:
+                check_cloud(m, cams.stamps, ALL)
+        check(not log_lines("from the fallback pose"), "a fallback pose was used")
+        print(f"{len(full)} full sets with extrinsics from /tf_static: clouds right")
+    elif CASE == "bad_input":
+        top = cams.cams["top"]
+        color, depth, info = cams.msgs["top"]
+        wrong_enc = image(top.frame, top.width, top.height, "yuv422", top.width * 3, color.data)
+        wrong_step = image(top.frame, top.width, top.height, "16UC1", top.width * 2 - 2, depth.data)
+        short = image(top.frame, top.width, top.height, "rgb8", top.width * 3, bytes(color.data)[:-5])
+        singular = CameraInfo(header=info.header, width=info.width, height=info.height, k=[0.0] * 9)
+        nan_k = CameraInfo(header=info.header, width=info.width, height=info.height,
+                           k=[float("nan")] + list(info.k)[1:])
+        mystery_c = image("mystery_optical_frame", top.width, top.height, "rgb8", top.width * 3, color.data)
+        mystery_d = image("mystery_optical_frame", top.width, top.height, "16UC1", top.width * 2, depth.data)
+        cams.extra = [("top", 0, wrong_enc), ("top", 1, wrong_step), ("top", 0, short),
+                      ("top", 2, singular), ("top", 2, nan_k), ("top", 0, mystery_c), ("top", 1, mystery_d)]
+        before = len(sink.clouds)
+        t0 = time.time()
+        expect = ["color: unsupported encoding \"yuv422\"", "depth: step", "color: data length",
+                  "K is singular", "K has a non-finite entry", "unknown frame `mystery_optical_frame`"]
+        spin(lambda: all(log_lines(e) for e in expect) and len(sink.clouds) >= before + 15, 30,
+             "a log line for every bad input while clouds keep coming")
+        elapsed = time.time() - t0
+        for _, m in sink.clouds[before:]:
+            check_cloud(m, cams.stamps)
+        # Rate-limited: one line per kind per log_interval_s (1 s), not one per message.
+        n = len(log_lines("unsupported encoding"))
+        check(n <= elapsed / 1.0 + 2, f"{n} encoding lines in {elapsed:.1f} s: not rate-limited")
+        print(f"bad inputs dropped with {sum(len(log_lines(e)) for e in expect)} log lines in {elapsed:.1f} s; "
+              f"{len(sink.clouds) - before} good clouds meanwhile, all right")
+        for e in expect:
+            print("  ", log_lines(e)[0].split("]: ", 1)[-1])
+        cli = sink.create_client(SetParameters, "/fusion/set_parameters")
+        check(cli.wait_for_service(timeout_sec=10), "no /fusion/set_parameters")
+        for bad, why in ((float("nan"), "NaN"), (2.0, "norm")):
+            pose = list(fallback)
+            pose[0 if why == "NaN" else 6] = bad
+            req = SetParameters.Request(parameters=[Parameter(
+                name="fallback_extrinsics",
+                value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE_ARRAY, double_array_value=pose))])
+            fut = cli.call_async(req)
+            spin(fut.done, 10, "set_parameters reply")
+            r = fut.result().results[0]
+            check(not r.successful, f"a {why} fallback pose was accepted")
+            if why == "norm":
+                check("norm" in r.reason, f"reason {r.reason!r}")
+            print(f"  {why} fallback pose refused: {r.reason}")
+        before = len(sink.clouds)
+        spin(lambda: len(sink.clouds) >= before + 3, 10, "clouds after the refused parameters")
+        check_cloud(sink.clouds[-1][1], cams.stamps)
+    elif CASE == "silent":
+        cams.live.discard("right")
+        t_off = time.time()
+        spin(lambda: log_lines("camera `right` silent"), 10, "the silent report")
+        print(f"reported after {time.time() - t_off:.2f} s:", log_lines("camera `right` silent")[0].split("]: ", 1)[-1])
+        t_rep = time.time()
+        spin(lambda: sum(1 for t, _ in sink.clouds if t > t_rep) >= 10, 15, "clouds without camera right")
+        for t, m in sink.clouds:
+            if t > t_rep:
+                check_cloud(m, cams.stamps)
+        spin(lambda: any(t["cameras"] == ["top", "left"] and t["partial"] for t in sink.timings), 10,
+             "a partial set of top and left on ~/timing")
+        cams.live.add("right")
+        spin(lambda: log_lines("camera `right` resumed"), 10, "the resumed report")
+        n = len(sink.timings)
+        spin(lambda: any(t["cameras"] == NAMES for t in sink.timings[n:]), 10, "full sets again")
+        print("right silent: reported, top+left kept fusing; resumed: full sets again")
+    else:
+        fail(f"unknown case {CASE}")
+
+    rc = fusion.stop()
+    for p in tfs:
+        p.stop()
+    check(rc == 0, f"fusion exited {rc}")
+    print(f"OK fusion {CASE}")
+    cams.destroy_node()
+    sink.destroy_node()
+    rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    main()
