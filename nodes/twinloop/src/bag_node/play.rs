@@ -276,6 +276,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     let mut errors: HashMap<String, u64> = HashMap::new();
     let mut lateness: Vec<u64> = Vec::with_capacity(total.min(1 << 20));
     let mut next_progress = Instant::now();
+    let mut slowest_publish = Duration::ZERO;
     println!("PLAYING {total} messages");
     while node.ok() {
         let t = now();
@@ -347,7 +348,10 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
                 };
                 if let Some(m) = msg {
                     if let Some((p, name)) = publishers.get(&m.channel_id) {
-                        match p.publish(&m.data) {
+                        let started = Instant::now();
+                        let result = p.publish(&m.data);
+                        slowest_publish = slowest_publish.max(started.elapsed());
+                        match result {
                             Ok(()) => published += 1,
                             Err(e) => {
                                 let n = errors.entry(name.clone()).or_insert(0);
@@ -399,10 +403,11 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     }
     lateness.sort_unstable();
     println!(
-        "Played {published} of {total} messages (lateness p50 {:.3} ms, p99 {:.3} ms, max {:.3} ms)",
+        "Played {published} of {total} messages (lateness p50 {:.3} ms, p99 {:.3} ms, max {:.3} ms; slowest publish call {:.3} ms)",
         percentile(&lateness, 0.5),
         percentile(&lateness, 0.99),
-        percentile(&lateness, 1.0)
+        percentile(&lateness, 1.0),
+        slowest_publish.as_secs_f64() * 1e3
     );
     for (topic, n) in &errors {
         eprintln!("{n} messages on {topic} could not be published");
