@@ -19,7 +19,7 @@ pub struct LoadArgs {
     #[arg(long = "joint-hz", default_value_t = 1000.0)]
     joint_hz: f64,
     /// Reliable writer history depth (a slow reader makes older samples drop beyond it).
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 1000)]
     depth: usize,
     /// Wait at most this long for every topic to have a subscriber.
     #[arg(long = "discovery-timeout", default_value_t = 20.0)]

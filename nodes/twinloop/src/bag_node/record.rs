@@ -47,6 +47,9 @@ pub struct RecordArgs {
     /// Memory for payloads waiting to be written, in MiB (a full queue holds up reception).
     #[arg(long = "queue-mib", default_value_t = 512)]
     queue_mib: usize,
+    /// Messages each subscription may hold before the recorder takes them.
+    #[arg(long = "reader-depth", default_value_t = 2000)]
+    reader_depth: usize,
     /// Include hidden topics with --all / --regex.
     #[arg(long)]
     include_hidden_topics: bool,
@@ -211,7 +214,12 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 };
                 let offered: Vec<QosProfile> = t.publishers.iter().map(offered_profile).collect();
                 let handle = queue.add_topic(&t.name, &ty, &schema, &offered)?;
-                let sub = RawSubscription::new(&ctx, &t.name, &ty, &t.compatible_qos())?;
+                // A deep reader history rides out stalls of this process (a loaded machine
+                // can pause it for 100 ms: 100 joint states) without dropping reliable samples.
+                let qos = t.compatible_qos().history(ros2_client::qos::History::KeepLast {
+                    depth: args.reader_depth.max(1),
+                });
+                let sub = RawSubscription::new(&ctx, &t.name, &ty, &qos)?;
                 println!(
                     "Subscribed to topic '{}' [{ty}] ({})",
                     t.name,
