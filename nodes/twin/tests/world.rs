@@ -87,7 +87,7 @@ fn scripted_grasp_opens_drawer_by_0_2_m() {
 #[test]
 fn scripted_grasp_opens_and_closes_a_door_by_0_53_rad() {
     for (split, index, task) in [
-        (Split::HeldoutIntra, 2, Task::OpenDoor),
+        (Split::HeldoutIntra, 6, Task::OpenDoor),
         (Split::Train, 3, Task::CloseDoor),
     ] {
         let mut w = world();
