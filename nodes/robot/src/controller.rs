@@ -390,14 +390,33 @@ impl ControllerCore {
         }
     }
 
-    fn keep_last(&self, reason: Reason) -> ArmTick {
-        match &self.last {
-            Some(s) => {
-                let q = std::array::from_fn(|i| s.q[i]);
-                ArmTick::Hold(self.point(q, [0.0; DOF]), reason)
+    /// Keeps the last safe command: while it still moves, the next step of a stop as fast as the
+    /// limits allow (a hold at its position would be an instant stop, far past the acceleration
+    /// limit), then its position at rest.
+    fn keep_last(&mut self, reason: Reason) -> ArmTick {
+        let Some(s) = self.last.clone() else {
+            return ArmTick::Nothing(reason);
+        };
+        match self.safety.filter(&s, &s.q, self.dt) {
+            Ok(cmd) => {
+                let point = self.point(
+                    std::array::from_fn(|i| cmd.q[i]),
+                    std::array::from_fn(|i| cmd.qd[i]),
+                );
+                self.last = Some(cmd.state());
+                ArmTick::Hold(point, reason)
             }
-            None => ArmTick::Nothing(reason),
+            Err(_) => ArmTick::Hold(
+                self.point(std::array::from_fn(|i| s.q[i]), [0.0; DOF]),
+                reason,
+            ),
         }
+    }
+
+    fn moving(&self) -> bool {
+        self.last
+            .as_ref()
+            .is_some_and(|s| s.qd.iter().chain(&s.qdd).any(|v| *v != 0.0))
     }
 
     /// One control period at time `now_s` (same clock as the stamps).
@@ -434,14 +453,23 @@ impl ControllerCore {
             if self.held_stale {
                 return ArmTick::Nothing(Reason::AlreadyHeld);
             }
+            let reason = Reason::TargetTimeout { age_s: t_age };
+            if self.moving() {
+                return self.keep_last(reason); // stop first, within the limits
+            }
             self.held_stale = true;
-            let mut q = measured;
-            self.safety.clamp_position(&mut q);
+            // At rest: hold the last command (where the arm is, within tracking error), or
+            // where the arm is when there is none.
+            let q = match &self.last {
+                Some(s) => std::array::from_fn(|i| s.q[i]),
+                None => {
+                    let mut q = measured;
+                    self.safety.clamp_position(&mut q);
+                    q
+                }
+            };
             self.last = Some(SafetyState::at_rest(&q));
-            return ArmTick::Hold(
-                self.point(q, [0.0; DOF]),
-                Reason::TargetTimeout { age_s: t_age },
-            );
+            return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
         }
         if let Some(last) = &self.last {
             let far = (0..DOF)

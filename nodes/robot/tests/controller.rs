@@ -333,3 +333,70 @@ fn same_inputs_same_outputs() {
     };
     assert_eq!(run(), run());
 }
+
+/// Finite-difference velocity, acceleration and jerk of consecutive commands (dt 0.01 s) as a
+/// fraction of the Panda's limits; starts from rest at `q0`.
+fn worst_limit_ratio(q0: &[f64; DOF], cmds: &[[f64; DOF]]) -> f64 {
+    let (v, a, j) = (
+        [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61],
+        [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0],
+        [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0],
+    );
+    let mut h = vec![*q0; 3];
+    h.extend_from_slice(cmds);
+    let dt = 0.01;
+    let mut worst: f64 = 0.0;
+    for w in h.windows(4) {
+        for i in 0..DOF {
+            let d1 = (w[3][i] - w[2][i]) / dt;
+            let d2 = (w[3][i] - 2.0 * w[2][i] + w[1][i]) / dt.powi(2);
+            let d3 = (w[3][i] - 3.0 * w[2][i] + 3.0 * w[1][i] - w[0][i]) / dt.powi(3);
+            worst = worst
+                .max((d1 / v[i]).abs())
+                .max((d2 / a[i]).abs())
+                .max((d3 / j[i]).abs());
+        }
+    }
+    worst
+}
+
+#[test]
+fn stops_within_limits_when_the_target_fails_while_moving() {
+    let far = [0.6, -0.485, -0.5, -1.956, 0.5, 1.171, 1.285];
+    let (p, r) = target_of(&far);
+    for stale in [false, true] {
+        let mut c = core();
+        let mut cmds = Vec::new();
+        let mut held = 0;
+        // Both take effect 0.25 s in, at speed (a stale target after command_timeout_s 0.2 s).
+        let last_good = if stale { 5 } else { 25 };
+        for k in 0..200 {
+            let now = k as f64 * 0.01;
+            js(&mut c, now, cmds.last().unwrap_or(&READY));
+            if k < last_good {
+                c.on_target(now, "panda_link0", p, r).unwrap();
+            } else if !stale {
+                c.on_target(now, "panda_link0", [3.0, 0.0, 0.5], r).unwrap();
+            }
+            match c.tick(now).arm {
+                ArmTick::Command(pt) => cmds.push(pt.positions),
+                ArmTick::Hold(pt, reason) => {
+                    assert!(matches!(
+                        (stale, &reason),
+                        (true, Reason::TargetTimeout { .. }) | (false, Reason::Ik(_))
+                    ));
+                    cmds.push(pt.positions);
+                    held += 1;
+                }
+                ArmTick::Nothing(Reason::AlreadyHeld) if stale => {}
+                other => panic!("stale={stale} tick {k}: {other:?}"),
+            }
+        }
+        let ratio = worst_limit_ratio(&READY, &cmds);
+        assert!(ratio <= 1.0 + 1e-6, "stale={stale}: {ratio} of a limit");
+        let n = cmds.len();
+        assert_eq!(cmds[n - 1], cmds[n - 2], "stale={stale}: not at rest");
+        // More than one hold: it braked over several periods instead of stopping at once.
+        assert!(held > 5, "stale={stale}: {held} holds");
+    }
+}

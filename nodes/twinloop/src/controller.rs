@@ -100,6 +100,11 @@ fn target_in_base(
     if frame.is_empty() || frame == base {
         return Ok(iso);
     }
+    if !tfs.knows(frame) {
+        // Say which frame is missing: the lookup names the base first when TF is empty.
+        let e = twinloop_runtime::tf::TfError::UnknownFrame(frame.to_string());
+        return Err(("target_frame", e.to_string()));
+    }
     tfs.lookup(base, frame)
         .map(|b_t_f| b_t_f * iso)
         .map_err(|e| ("target_frame", e.to_string()))
@@ -135,7 +140,7 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let period = Duration::from_secs_f64(1.0 / cfg.core.rate_hz);
     let mut next = Instant::now();
     node.log.info(&format!(
-        "controller at {} Hz: {} -> {} (joints {}1..7)",
+        "controller at {} Hz: {} -> {} (joints {}joint1..7)",
         cfg.core.rate_hz, t.target_pose, t.arm_command, cfg.core.joint_prefix
     ));
     while node.ok() {

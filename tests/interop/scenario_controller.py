@@ -1,0 +1,397 @@
+"""`twinloop controller` driven through DDS by rclpy: this script plays the robot (publishes
+/joint_states at 200 Hz and moves its joints the way a position-controlled arm follows
+JointTrajectory points) and the policy (publishes target poses at 50 Hz), and checks the
+commands with its own FK (tests/robot/panda_fk.py, pinocchio) and limits.
+
+    scenario_controller.py CASE     CASE: reach | prefix | timeout | joint_states | bad_input
+                                          | unreachable | midmotion | enable
+"""
+import math
+import sys
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+from std_srvs.srv import SetBool
+from trajectory_msgs.msg import JointTrajectory
+
+from peer import Proc, check, fail, spin_until
+from robot.panda_fk import PandaFk
+
+CASE = sys.argv[1] if len(sys.argv) > 1 else "reach"
+PREFIX = "fr3_" if CASE == "prefix" else "panda_"
+READY = [0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4]
+DT = 0.01  # the controller's default rate_hz 100
+MARGIN = 0.02  # its default position_margin_rad
+FK = PandaFk(prefix=PREFIX)
+LIM = {k: np.asarray(v) for k, v in FK.limits.items()}
+
+
+def quat_mul(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz]
+
+
+def quat_rotate(q, v):
+    x, y, z, w = quat_mul(quat_mul(q, [*v, 0.0]), [-q[0], -q[1], -q[2], q[3]])
+    return [x, y, z]
+
+
+def pose_error(a, b):
+    """Position (m) and rotation angle (rad) between two (xyz, quat_xyzw) poses."""
+    dp = math.dist(a[0], b[0])
+    dot = abs(sum(x * y for x, y in zip(a[1], b[1])))
+    return dp, 2 * math.acos(min(1.0, dot))
+
+
+class Robot(Node):
+    """A position-controlled arm: each JointTrajectory point is reached linearly over its
+    time_from_start, starting from where the arm is when it arrives (as a trajectory controller
+    does); /joint_states at 200 Hz."""
+
+    def __init__(self):
+        super().__init__("fake_panda")
+        self.q = np.array(READY)
+        self.start, self.goal, self.t0, self.T = self.q.copy(), self.q.copy(), 0.0, 1e-9
+        self.cmds = []  # (arrival time, JointTrajectory)
+        self.q_at_cmd = []  # where the arm was when each came
+        self.grip = []
+        self.publish_states = True
+        self.drop = None  # a joint name left out of /joint_states
+        self.target = None  # (frame, xyz, quat) published at 50 Hz, or None
+        self.extra_targets = []  # also published each policy period (bad input)
+        deep = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+        self.js_pub = self.create_publisher(JointState, "/joint_states", 10)
+        self.target_pub = self.create_publisher(PoseStamped, "/policy/target_pose", 10)
+        self.grip_pub = self.create_publisher(Float64, "/policy/gripper_target", 10)
+        self.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory", self.on_cmd, deep)
+        self.create_subscription(JointTrajectory, "/panda_gripper/joint_trajectory", lambda m: self.grip.append(m), deep)
+        self.create_timer(0.005, self.step)
+        self.create_timer(0.02, self.policy)
+
+    def on_cmd(self, m):
+        now = time.monotonic()
+        self.cmds.append((now, m))
+        self.q_at_cmd.append(self.q.copy())
+        if list(m.joint_names) != FK.joint_names or len(m.points) != 1:
+            fail(f"command has joints {list(m.joint_names)} and {len(m.points)} points")
+        p = m.points[0]
+        self.start, self.goal, self.t0 = self.q.copy(), np.array(p.positions), now
+        self.T = max(p.time_from_start.sec + p.time_from_start.nanosec * 1e-9, 1e-9)
+
+    def step(self):
+        s = min(1.0, (time.monotonic() - self.t0) / self.T)
+        self.q = self.start + s * (self.goal - self.start)
+        if not self.publish_states:
+            return
+        names = list(FK.joint_names) + [f"{PREFIX}finger_joint1", f"{PREFIX}finger_joint2"]
+        pos = list(self.q) + [0.02, 0.02]
+        keep = [i for i, n in enumerate(names) if n != self.drop]
+        msg = JointState(name=[names[i] for i in keep], position=[pos[i] for i in keep])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.js_pub.publish(msg)
+
+    def send_target(self, frame, xyz, quat):
+        m = PoseStamped()
+        m.header.frame_id = frame
+        m.header.stamp = self.get_clock().now().to_msg()
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = map(float, xyz)
+        o = m.pose.orientation
+        o.x, o.y, o.z, o.w = map(float, quat)
+        self.target_pub.publish(m)
+
+    def policy(self):
+        if self.target is not None:
+            self.send_target(*self.target)
+        for t in self.extra_targets:
+            self.send_target(*t)
+
+    def spin_for(self, seconds):
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < seconds:
+            rclpy.spin_once(self, timeout_sec=0.005)
+
+    def moving(self):
+        """True while the last command moves or the arm has not got there yet."""
+        if not self.cmds:
+            return True
+        p = self.cmds[-1][1].points[0]
+        return max(map(abs, p.velocities), default=0.0) > 1e-9 or np.abs(self.q - np.array(p.positions)).max() > 1e-12
+
+    def go(self, q_goal, frame="panda_link0", frame_t=None, timeout=12.0):
+        """Publishes FK(q_goal) (expressed in `frame` when frame_t = panda_link0_T_frame), waits
+        until the arm has stopped, returns the final TCP error (m, rad) by our FK."""
+        xyz, quat = FK.tcp_pose(q_goal)
+        want = (xyz, quat)
+        if frame_t is not None:  # frame_T_tcp = inv(link0_T_frame) * link0_T_tcp
+            t, r = frame_t
+            r_inv = [-r[0], -r[1], -r[2], r[3]]
+            xyz = quat_rotate(r_inv, [a - b for a, b in zip(xyz, t)])
+            quat = quat_mul(r_inv, quat)
+        self.target = (frame, xyz, quat)
+        n0 = len(self.cmds)
+
+        def arrived():
+            return len(self.cmds) > n0 + 5 and not self.moving() and pose_error(FK.tcp_pose(self.q), want)[0] < 1e-3
+
+        spin_until(self, arrived, timeout=timeout, what=f"the arm to reach {list(q_goal)} (now at {list(self.q)}, "
+                   f"{len(self.cmds) - n0} commands); controller log:\n" + "\n".join((ctl.out + ctl.err)[-15:] + [f"{len(ctl.out)} out, {len(ctl.err)} err lines"]))
+        self.spin_for(0.1)
+        return pose_error(FK.tcp_pose(self.q), want)
+
+    def commands_in(self, t0, t1=math.inf):
+        return [m for t, m in self.cmds if t0 <= t < t1]
+
+
+def check_limits():
+    """Every point within the position limits less the margin, its velocities within the velocity
+    limits, and across consecutive commands (period DT) the finite-difference velocity,
+    acceleration and jerk within limits. Only after a tick without a command (a header stamp gap)
+    may a command instead start a new run from rest where the arm was when it came."""
+    tol = 1e-6
+    lo, hi = LIM["lower"] + MARGIN - 1e-9, LIM["upper"] - MARGIN + 1e-9
+    worst = {"vel": 0.0, "acc": 0.0, "jerk": 0.0}
+
+    def ratios(h):
+        q0, q1, q2, q3 = h
+        d = {"vel": (q3 - q2) / DT, "acc": (q3 - 2 * q2 + q1) / DT**2, "jerk": (q3 - 3 * q2 + 3 * q1 - q0) / DT**3}
+        lim = {"vel": LIM["velocity"], "acc": LIM["acceleration"], "jerk": LIM["jerk"]}
+        return {k: float(np.max(np.abs(v) / lim[k])) for k, v in d.items()}
+
+    hist, stamp_prev, restarts, tracking_holds = None, None, 0, 0
+    for k, ((t, m), q_arm) in enumerate(zip(robot.cmds, robot.q_at_cmd)):
+        p = m.points[0]
+        q = np.array(p.positions)
+        stamp = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
+        check(len(q) == 7 and np.all(np.isfinite(q)), f"bad command {p}")
+        check(np.all(q >= lo) and np.all(q <= hi), f"position outside limits less margin: {q}")
+        v_field = np.abs(np.array(p.velocities)) if len(p.velocities) else np.zeros(7)
+        check(np.all(v_field <= LIM["velocity"] * (1 + tol)), f"velocity field over limit: {v_field}")
+        cand = [(hist[-3:] + [q], False)] if hist is not None else []
+        if hist is None or stamp - stamp_prev > 1.5 * DT:
+            cand.append(([q_arm] * 3 + [q], True))
+        # The arm fell more than max_tracking_error_rad behind (this test's processes stalled on
+        # a loaded machine): the controller holds where the arm is, at rest, by design.
+        if hist is not None and v_field.max() == 0.0 and np.abs(q - q_arm).max() < 0.1 and log_count(ctl, "from the last command: holding where it is"):
+            cand.append(([q] * 4, "tracking"))
+        results = [(max(ratios(h).values()), h, fresh) for h, fresh in cand]
+        best = next((r for r in results if r[0] <= 1 + tol), results[0])  # continuity first
+        if best[0] > 1 + tol:
+            r = ratios(results[0][1])
+            around = "\n".join(f"  {i}: arrived {robot.cmds[i][0] - t:+.3f} s, stamp {robot.cmds[i][1].header.stamp.sec % 1000}.{robot.cmds[i][1].header.stamp.nanosec:09d} "
+                                f"q {np.round(robot.cmds[i][1].points[0].positions, 4)} arm {np.round(robot.q_at_cmd[i], 4)}"
+                                for i in range(max(0, k - 4), min(len(robot.cmds), k + 3)))
+            fail(f"command {k} of {len(robot.cmds)} ({t - robot.cmds[0][0]:.3f} s, stamp gap {stamp - (stamp_prev or stamp):.3f} s) "
+                 f"breaks a limit: vel/acc/jerk as fraction of limit {r}; commands around it:\n{around}\ncontroller log:\n"
+                 + "\n".join(ctl.err[-12:]))
+        hist, stamp_prev = best[1], stamp
+        restarts += best[2] is True and k > 0
+        tracking_holds += best[2] == "tracking"
+        for name, val in ratios(hist).items():
+            worst[name] = max(worst[name], val)
+    worst["restarts"], worst["tracking_holds"] = restarts, tracking_holds
+    return worst
+
+
+def log_count(ctl, text):
+    return sum(text in line for line in ctl.out + ctl.err)
+
+
+def random_configs(n, seed):
+    """In-limit configurations (less the margin) within 0.6 rad of ready: reachable and clear of
+    self-collision, so the IK has an answer the controller may use."""
+    rng = np.random.default_rng(seed)
+    lo, hi = LIM["lower"] + MARGIN + 0.05, LIM["upper"] - MARGIN - 0.05
+    return [np.clip(np.array(READY) + rng.uniform(-0.6, 0.6, 7), lo, hi) for _ in range(n)]
+
+
+rclpy.init()
+robot = Robot()
+tfpub = None
+if CASE == "reach":
+    # panda_link0_T_table: 0.3 m ahead, 0.1 m left, 0.05 m down, rotated 30 deg about z.
+    TABLE = ([0.3, 0.1, -0.05], [0.0, 0.0, math.sin(math.pi / 12), math.cos(math.pi / 12)])
+    tfpub = Proc("tf-static", "panda_link0", "table", *map(str, TABLE[0] + TABLE[1]))
+    tfpub.wait_for("READY")
+ros = ["--ros-args", "-p", f"joint_prefix:={PREFIX}"] if CASE == "prefix" else []
+ctl = Proc("controller", *ros)
+spin_until(robot, lambda: robot.count_subscribers("/joint_states") > 0 and robot.count_publishers("/panda_arm_controller/joint_trajectory") > 0,
+           timeout=15, what="the controller to appear in the graph")
+robot.spin_for(0.3)
+check(not robot.cmds, f"commands before any target: {robot.cmds[:1]}")
+spin_until(robot, lambda: log_count(ctl, "not commanding: no target received yet"), timeout=10, what="the 'no target' log line")
+# Hold where the arm is until commands arrive: then discovery has matched both ways and no
+# command is lost to a late match (the limit checks need every one).
+robot.target = ("panda_link0", *FK.tcp_pose(READY))
+spin_until(robot, lambda: len(robot.cmds) >= 5, timeout=10, what="commands at the ready pose")
+
+
+def hold_at_rest(before):
+    """The arm stopped on the last target: the commands are its position, velocity zero."""
+    q = robot.q.copy()
+    for m in robot.commands_in(before):
+        p = m.points[0]
+        check(np.abs(np.array(p.positions) - q).max() < 1e-9 and max(map(abs, p.velocities)) < 1e-12,
+              f"expected the last safe command {list(q)}, got {list(p.positions)} v={list(p.velocities)}")
+
+
+if CASE in ("reach", "prefix"):
+    errs = []
+    for q in random_configs(4 if CASE == "reach" else 2, seed=7 if CASE == "reach" else 8):
+        errs.append(robot.go(q))
+    if CASE == "reach":
+        errs.append(robot.go(random_configs(1, seed=9)[0], frame="table", frame_t=TABLE))
+        robot.grip_pub.publish(Float64(data=0.06))
+        spin_until(robot, lambda: robot.grip, timeout=5, what="a gripper command")
+        g = robot.grip[-1]
+        check(list(g.joint_names) == ["panda_finger_joint1", "panda_finger_joint2"] and list(g.points[0].positions) == [0.03, 0.03],
+              f"gripper command {g}")
+    for i, (dp, dr) in enumerate(errs):
+        check(dp < 1e-3 and dr < 0.01, f"target {i}: final TCP error {dp} m, {dr} rad")
+    worst = check_limits()
+    print(f"reached {len(errs)} targets: worst TCP error {max(e[0] for e in errs):.2e} m, {max(e[1] for e in errs):.2e} rad; "
+          f"{len(robot.cmds)} commands, worst vel/acc/jerk as fraction of limit "
+          f"{worst['vel']:.3f}/{worst['acc']:.3f}/{worst['jerk']:.3f}, {worst['restarts']} restarts from rest, {worst['tracking_holds']} tracking-error holds")
+
+elif CASE == "timeout":
+    robot.go(random_configs(1, seed=1)[0])
+    robot.target = None
+    t_stop = time.monotonic()
+    robot.spin_for(1.5)
+    after = [(t, m) for t, m in robot.cmds if t > t_stop]
+    check(after, "no command after the policy stopped")
+    t_last = after[-1][0]
+    check(0.1 < t_last - t_stop < 0.6, f"last command {t_last - t_stop:.3f} s after the target stopped (timeout 0.2 s)")
+    hold_at_rest(t_stop)
+    check(log_count(ctl, "(command_timeout_s): holding position") == 1, f"hold log line:\n{ctl.output()[-2000:]}")
+    # A fresh target resumes commanding.
+    robot.go(random_configs(1, seed=2)[0])
+    check_limits()
+    print(f"timeout: last command {t_last - t_stop:.3f} s after the policy stopped, then silence for {t_stop + 1.5 - t_last:.2f} s")
+
+elif CASE == "joint_states":
+    robot.go(random_configs(1, seed=3)[0])
+    for what in ("stale", "missing"):
+        if what == "stale":
+            robot.publish_states = False
+        else:
+            robot.drop = f"{PREFIX}joint4"
+        t0 = time.monotonic()
+        robot.spin_for(1.2)
+        late = [t for t, _ in robot.cmds if t > t0 + (0.45 if what == "stale" else 0.1)]
+        check(not late, f"{what} joint_states: {len(late)} commands")
+        text = "joint_states are stale" if what == "stale" else 'joint_states lack joints ["panda_joint4"]'
+        check(log_count(ctl, text) >= 1, f"no `{text}` in the log:\n{ctl.output()[-2000:]}")
+        robot.publish_states, robot.drop = True, None
+        n = len(robot.cmds)
+        spin_until(robot, lambda: len(robot.cmds) > n + 5, timeout=5, what=f"commands after {what} joint_states recover")
+    robot.go(random_configs(1, seed=4)[0])
+    check_limits()
+    print("joint_states: stale and missing joints command nothing, with the reason logged; both recover")
+
+elif CASE == "bad_input":
+    q_a = random_configs(1, seed=5)[0]
+    robot.go(q_a)
+    xyz, quat = FK.tcp_pose(random_configs(1, seed=6)[0])
+    bad = {  # NaN and inf share a log key (2 s rate limit): the other two come between
+        "NaN": (("panda_link0", [math.nan, xyz[1], xyz[2]], quat), "contains NaN or infinity"),
+        "unknown frame": (("nowhere", xyz, quat), "frame `nowhere` is unknown"),
+        "non-unit quaternion": (("panda_link0", xyz, [0.0, 0.0, 0.0, 2.0]), "norm 2"),
+        "inf": (("panda_link0", xyz, [math.inf, 0, 0, 1]), "contains NaN or infinity"),
+    }
+    for name, (target, text) in bad.items():
+        robot.extra_targets = [target]  # alongside the good one, which stays fresh
+        t0, n_lines = time.monotonic(), len(ctl.err)
+        robot.spin_for(0.75)
+        robot.extra_targets = []
+        check(len(robot.commands_in(t0)) >= 20, f"{name}: the controller stopped commanding")
+        hold_at_rest(t0)
+        line = next((l for l in ctl.err[n_lines:] if "rejected" in l and text in l), None)
+        check(line, f"{name}: no rejection line with `{text}`:\n{ctl.output()[-3000:]}")
+        print(f"{name}: {line.split(']: ', 1)[-1]}")
+    check_limits()
+    print("bad_input: NaN, inf, unknown frame and non-unit quaternion rejected, last safe command kept")
+
+elif CASE == "unreachable":
+    robot.go(random_configs(1, seed=10)[0])
+    t0 = time.monotonic()
+    robot.target = ("panda_link0", [1.5, 0.0, 0.5], [1.0, 0.0, 0.0, 0.0])  # 1.58 m out: past the reach
+    robot.spin_for(3.0)
+    check(len(robot.commands_in(t0)) >= 100, f"only {len(robot.commands_in(t0))} commands in 3 s")
+    hold_at_rest(t0)
+    n_log = log_count(ctl, "IK failed, keeping the last safe command")
+    check(1 <= n_log <= 3, f"{n_log} IK-failure log lines in 3 s (rate limit 2 s):\n{ctl.output()[-2000:]}")
+    robot.go(random_configs(1, seed=11)[0])
+    check_limits()
+    print(f"unreachable: last safe command kept, {n_log} IK-failure log lines over 3 s of failures")
+
+elif CASE == "enable":
+    robot.go(random_configs(1, seed=12)[0])
+    cli = robot.create_client(SetBool, "/controller/enable")
+    check(cli.wait_for_service(timeout_sec=10), "/controller/enable not available")
+
+    def call(on):
+        for _ in range(4):  # resend: a reply sent before the reply path matched is lost
+            fut = cli.call_async(SetBool.Request(data=on))
+            t = time.monotonic()
+            while not fut.done() and time.monotonic() - t < 2.5:
+                rclpy.spin_once(robot, timeout_sec=0.02)
+            if fut.done():
+                return fut.result()
+        fail("no reply from /controller/enable")
+
+    r = call(False)
+    check(r.success and "disabled" in r.message, f"disable reply {r}")
+    t0 = time.monotonic()
+    robot.target = ("panda_link0", *FK.tcp_pose(random_configs(1, seed=13)[0]))
+    robot.spin_for(1.0)
+    check(not robot.commands_in(t0 + 0.05), f"{len(robot.commands_in(t0 + 0.05))} commands while disabled")
+    check(log_count(ctl, "commanding is disabled") >= 1, "no 'disabled' reason in the log")
+    r = call(True)
+    check(r.success and "enabled" in r.message, f"enable reply {r}")
+    err = robot.go(random_configs(1, seed=13)[0])
+    check(err[0] < 1e-3 and err[1] < 0.01, f"after re-enable: TCP error {err}")
+    check_limits()
+    print("enable: false -> no commands, true -> resumes and reaches the target")
+elif CASE == "midmotion":
+    # An IK failure or a target timeout while the arm moves fast: the controller stops it within
+    # the limits (an instant hold would be far past the acceleration limit), then holds.
+    far = np.array(READY) + np.array([0.6, 0.3, -0.5, 0.4, 0.5, -0.4, 0.5])
+    for what in ("unreachable", "timeout"):
+        robot.go(np.array(READY))
+        robot.target = ("panda_link0", *FK.tcp_pose(far))
+        robot.spin_for(0.25)
+        v = max(map(abs, robot.cmds[-1][1].points[0].velocities))
+        check(v > 1.0, f"only {v} rad/s after 0.25 s")
+        robot.target = ("panda_link0", [1.5, 0.0, 0.5], [1.0, 0.0, 0.0, 0.0]) if what == "unreachable" else None
+        t0 = time.monotonic()
+        robot.spin_for(1.2)
+        worst = check_limits()
+        last = robot.cmds[-1]
+        check(max(map(abs, last[1].points[0].velocities)) == 0.0, f"{what}: still moving after 1.2 s: {last[1].points[0]}")
+        if what == "timeout":
+            check(time.monotonic() - last[0] > 0.5, f"timeout: commands went on {last[0] - t0:.2f} s after the policy stopped")
+        else:
+            check(time.monotonic() - last[0] < 0.1, "unreachable: the last safe command was not kept")
+        print(f"{what} at {v:.2f} rad/s: stopped within limits (worst acc/jerk {worst['acc']:.3f}/{worst['jerk']:.3f} of limit), "
+              f"last command {last[0] - t0:.2f} s after")
+        robot.target = ("panda_link0", *FK.tcp_pose(READY))
+        robot.cmds.clear()
+        robot.q_at_cmd.clear()
+else:
+    fail(f"unknown case {CASE}")
+
+code = ctl.stop()
+check(code == 0, f"controller exited {code}:\n{ctl.output()[-2000:]}")
+if tfpub:
+    tfpub.stop()
+robot.destroy_node()
+rclpy.shutdown()
+print(f"OK controller {CASE}")
