@@ -127,6 +127,7 @@ def measure(seconds, rate_hz):
         "camera_sets_sent": sent["sent"], "publisher_late_ticks": sent["late_ticks"],
         "publisher_rate_hz": sent["sent"] / sent["elapsed_s"],
         "sets_synced_by_node": timings[-1]["sets"], "clouds_published": timings[-1]["published"],
+        "stale_sets_skipped": timings[-1].get("skipped_stale", 0),
         "clouds_received": len(arrivals), "full_sets": len(full), "partial_sets": len(timings) - len(full),
         "output_rate_hz": (len(timings) - 1) / span if span > 0 else 0.0,
         "latency_stamp_to_publish_ms": {"p50": pct(node_lat, 50), "p99": pct(node_lat, 99)},

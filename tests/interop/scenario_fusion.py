@@ -178,9 +178,22 @@ def main():
     print(f"first {len(sink.clouds)} clouds right: worst point {worst * 1000:.3f} mm from the surfaces")
 
     ALL = (0, 3, 4, 5)  # box top, both long sides (one per side camera), wall
-    if CASE == "geometry":
+
+    def check_full_sets(count):
+        # A camera whose first CameraInfo was lost (best effort) sits out the first sets.
+        n = len(sink.timings)
+        spin(lambda: sum(t["cameras"] == NAMES for t in sink.timings[n:]) >= count, 20, f"{count} full sets")
+        full = {t["stamp_ns"] for t in sink.timings[n:] if t["cameras"] == NAMES}
+        checked = 0
         for _, m in sink.clouds:
-            check_cloud(m, cams.stamps, ALL)
+            if m.header.stamp.sec * 10**9 + m.header.stamp.nanosec in full:
+                check_cloud(m, cams.stamps, ALL)
+                checked += 1
+        check(checked >= count - 1, f"only {checked} clouds of full sets arrived")
+        return checked
+
+    if CASE == "geometry":
+        print(f"{check_full_sets(5)} clouds of full sets right, every surface seen")
         spin(lambda: len(sink.timings) >= 3, 10, "~/timing")
         t = sink.timings[-1]
         check(t["cameras"] == NAMES and not t["partial"] and t["stages_ms"]["total"] > 0, f"timing {t}")
@@ -190,14 +203,9 @@ def main():
         # Until a camera's frame is on /tf_static its pairs are dropped (no fallback here).
         spin(lambda: all(log_lines(f"extrinsics panda_link0 <- camera_{n}_color_optical_frame from TF")
                          for n in NAMES), 20, "every camera's extrinsics from TF")
-        n = len(sink.timings)
-        spin(lambda: sum(t["cameras"] == NAMES for t in sink.timings[n:]) >= 5, 20, "5 full sets")
-        full = {t["stamp_ns"] for t in sink.timings[n:] if t["cameras"] == NAMES}
-        for _, m in sink.clouds:
-            if m.header.stamp.sec * 10**9 + m.header.stamp.nanosec in full:
-                check_cloud(m, cams.stamps, ALL)
+        n = check_full_sets(5)
         check(not log_lines("from the fallback pose"), "a fallback pose was used")
-        print(f"{len(full)} full sets with extrinsics from /tf_static: clouds right")
+        print(f"{n} clouds of full sets with extrinsics from /tf_static: right")
     elif CASE == "bad_input":
         top = cams.cams["top"]
         color, depth, info = cams.msgs["top"]

@@ -229,7 +229,7 @@ fn timing_json(
     cams: &[&str],
     partial: bool,
     t: &twinloop_fusion::StageTimings,
-    counts: (u64, u64),
+    counts: (u64, u64, u64),
 ) -> String {
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let mut s = format!("{{\"stamp_ns\":{stamp},\"latency_ms\":{latency_ms:.3},\"cameras\":[");
@@ -244,14 +244,15 @@ fn timing_json(
     let _ = write!(
         s,
         "],\"partial\":{partial},\"stages_ms\":{{\"self_filter_setup\":{:.3},\"project_voxelize\":{:.3},\
-         \"voxel_finish\":{:.3},\"fps\":{:.3},\"total\":{:.3}}},\"sets\":{},\"published\":{}}}",
+         \"voxel_finish\":{:.3},\"fps\":{:.3},\"total\":{:.3}}},\"sets\":{},\"published\":{},\"skipped_stale\":{}}}",
         ms(t.self_filter_setup),
         ms(t.project_voxelize),
         ms(t.voxel_finish),
         ms(t.fps),
         ms(t.total),
         counts.0,
-        counts.1
+        counts.1,
+        counts.2
     );
     s
 }
@@ -317,7 +318,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
     let mut tfs = TfBuffer::default();
     let mut limiter = LogLimiter::new(cfg.log_interval_s);
     let mut cloud_data = Vec::new();
-    let (mut sets, mut published) = (0u64, 0u64);
+    let (mut sets, mut published, mut skipped) = (0u64, 0u64, 0u64);
     let mut last_poll = Instant::now();
     node.log.info(&format!(
         "fusing {} camera(s) [{}] -> {} in {BASE_FRAME}: {} points, slop {} s, camera timeout {} s{}{}",
@@ -503,7 +504,17 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
             events.extend(sync.poll(now));
         }
 
-        for ev in events {
+        // Behind (several sets completed since the last pass, e.g. a burst after a stall): fuse
+        // only the newest, so latency stays bounded instead of a backlog building up.
+        let newest = events.iter().rposition(|e| matches!(e, SyncEvent::Set(_)));
+        for (i, ev) in events.into_iter().enumerate() {
+            if matches!(ev, SyncEvent::Set(_)) {
+                sets += 1;
+                if Some(i) != newest {
+                    skipped += 1;
+                    continue;
+                }
+            }
             match ev {
                 SyncEvent::CameraSilent {
                     camera,
@@ -524,7 +535,6 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                     node.log.info(&format!("camera `{c}` resumed"));
                 }
                 SyncEvent::Set(set) => {
-                    sets += 1;
                     let frames: Vec<CameraFrame<'_>> = set
                         .frames
                         .iter()
@@ -582,7 +592,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                             &names,
                             set.partial,
                             pipeline.timings(),
-                            (sets, published),
+                            (sets, published, skipped),
                         );
                         let _ = timing_pub.publish(StringMsg { data });
                     }

@@ -124,3 +124,62 @@ impl RobotShapes {
             .collect())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Point3;
+    use twinloop_fusion::shape_contains;
+    use twinloop_robot::panda;
+
+    fn ready() -> HashMap<String, f64> {
+        (1..=7)
+            .map(|i| format!("panda_joint{i}"))
+            .zip(panda::READY)
+            .collect()
+    }
+
+    #[test]
+    fn shapes_follow_the_arm() {
+        let model = UrdfModel::from_file(panda::urdf_path(), &[]).unwrap();
+        let mut r = RobotShapes::new(&model, panda::BASE_LINK, panda::TCP_LINK).unwrap();
+        let shapes = r.posed(&ready()).unwrap();
+        let primitives = model
+            .robot
+            .links
+            .iter()
+            .flat_map(|l| &l.collision)
+            .filter(|c| !matches!(c.geometry, urdf_rs::Geometry::Mesh { .. }))
+            .count();
+        assert_eq!(shapes.len(), primitives);
+        let inside = |p: Point3<f64>, s: &[RobotShape]| s.iter().any(|s| shape_contains(s, 0.0, p));
+        // Link origins lie in the robot (but link3's: its simplified primitives start 5 cm
+        // below it, as in the URDF); a point a metre above the arm does not.
+        let links = r.chain.fk_links_vec(&panda::READY).unwrap();
+        for (link, pose) in r.chain.links.iter().zip(&links) {
+            if link.name.starts_with("panda_link") && link.name != "panda_link3" {
+                assert!(inside(pose * Point3::origin(), &shapes), "{}", link.name);
+            }
+        }
+        assert!(!inside(Point3::new(0.3, 0.0, 2.0), &shapes));
+        // Turning joint 1 by 90 degrees swings the hand from +x to +y.
+        let hand = links[r.chain.link_index("panda_hand").unwrap()] * Point3::origin();
+        let mut q = ready();
+        q.insert("panda_joint1".into(), std::f64::consts::FRAC_PI_2);
+        let turned = r.posed(&q).unwrap();
+        let swung = Point3::new(-hand.y, hand.x, hand.z);
+        assert!(inside(swung, &turned) && !inside(swung, &shapes));
+    }
+
+    #[test]
+    fn missing_or_bad_joints_are_errors() {
+        let model = UrdfModel::from_file(panda::urdf_path(), &[]).unwrap();
+        let mut r = RobotShapes::new(&model, panda::BASE_LINK, panda::TCP_LINK).unwrap();
+        let mut q = ready();
+        q.remove("panda_joint3");
+        assert!(r.posed(&q).unwrap_err().contains("panda_joint3"));
+        let mut q = ready();
+        q.insert("panda_joint2".into(), f64::NAN);
+        assert!(r.posed(&q).is_err());
+    }
+}
