@@ -2,7 +2,7 @@
 (realsense2_camera topics, aligned depth) looking at a known scene (tests/fusion/scene.py,
 rendered with numpy) and checks the fused /fusion/points against the scene geometry.
 
-    scenario_fusion.py CASE    CASE: geometry | bad_input | silent | tf
+    scenario_fusion.py CASE    CASE: geometry | bad_input | silent | tf | self_filter
 
 geometry:  extrinsics from the config fallback; every point within 2 mm of a scene surface,
            colors of points away from surface edges exactly their surface's paint, exactly
@@ -14,6 +14,9 @@ bad_input: while the good streams run, camera `top` also gets messages with a wr
            poses set over the parameter service are refused.
 silent:    camera `right` stops: reported silent, the others keep fusing (partial sets), and it
            is reported resumed when it comes back.
+self_filter: /joint_states holds the arm with its hand frame 3 cm above the box top (pointing
+           down, so the hand's collision box cuts the top); with self_filter on, no box-top
+           point lies under the hand, where the geometry case finds some.
 tf:        no fallback poses; `twinloop tf-static` publishes the three camera frames on
            /tf_static and the clouds are right (extrinsics from TF).
 """
@@ -33,7 +36,7 @@ from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue  # noqa:
 from rcl_interfaces.srv import SetParameters  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
-from sensor_msgs.msg import CameraInfo, Image, PointCloud2  # noqa: E402
+from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 
 import scene  # noqa: E402
@@ -42,6 +45,17 @@ from peer import Proc, check, fail, spin_until  # noqa: E402
 CASE = sys.argv[1] if len(sys.argv) > 1 else "geometry"
 NAMES = ["top", "left", "right"]
 RATE_HZ = 10.0
+# Arm pose with the panda_hand frame at (0.6, 0, 0.33), z down (found with tests/robot/panda_fk.py):
+# its 6 x 20 cm collision box (x along world x) spans z 0.264..0.33 and cuts the box top (z 0.3).
+HAND_Q = [0.0, 0.27346, 0.0, -1.96854, 0.0, 2.198, 0.7854]
+
+
+def under_hand(xyz):
+    """Box-top points inside the hand's footprint (less 5 mm; the filter pads it by 1 cm)."""
+    on_top = scene.rect_distance(xyz, scene.RECTS[0]) < 0.002
+    return on_top & (np.abs(xyz[:, 0] - 0.6) < 0.025) & (np.abs(xyz[:, 1]) < 0.095)
+
+
 ENCODINGS = {"top": ("16UC1", "rgb8"), "left": ("16UC1", "rgb8"), "right": ("32FC1", "bgr8")}
 
 
@@ -88,6 +102,7 @@ class Cameras(Node):
         self.live = set(NAMES)
         self.stamps = set()
         self.extra = []  # (camera, which, message) published every tick, stamped 3 ms later
+        self.js_pub = self.create_publisher(JointState, "/joint_states", 10)
         self.create_timer(1.0 / RATE_HZ, self.tick)
 
     def tick(self):
@@ -100,6 +115,10 @@ class Cameras(Node):
             for pub, m in zip(self.pubs[n], self.msgs[n]):
                 m.header.stamp = stamp
                 pub.publish(m)
+        js = JointState(name=[f"panda_joint{i}" for i in range(1, 8)] + ["panda_finger_joint1", "panda_finger_joint2"],
+                        position=HAND_Q + [0.04, 0.04])
+        js.header.stamp = stamp
+        self.js_pub.publish(js)
         later = rclpy.time.Time(nanoseconds=now.nanoseconds + 3_000_000).to_msg()
         for n, which, m in self.extra:
             m.header.stamp = later
@@ -152,6 +171,8 @@ def main():
             c = cams.cams[n]
             tfs.append(Proc("tf-static", "panda_link0", c.frame, *map(str, c.pose7())))
     else:
+        if CASE == "self_filter":
+            args += ["-p", "self_filter:=true"]
         args += ["-p", "fallback_extrinsics:=[" + ", ".join(repr(v) for v in fallback) + "]"]
     fusion = Proc(*args)
     fusion.wait_for("fusing 3 camera(s)", stream="err", timeout=20)
@@ -192,13 +213,27 @@ def main():
         check(checked >= count - 1, f"only {checked} clouds of full sets arrived")
         return checked
 
+    def full_clouds():
+        full = {t["stamp_ns"] for t in sink.timings if t["cameras"] == NAMES}
+        return [m for _, m in sink.clouds if m.header.stamp.sec * 10**9 + m.header.stamp.nanosec in full]
+
     if CASE == "geometry":
         print(f"{check_full_sets(5)} clouds of full sets right, every surface seen")
+        under = [int(under_hand(scene.decode_cloud(m)[0]).sum()) for m in full_clouds()]
+        check(min(under) >= 3, f"box-top points where the self_filter case puts the hand: {under}")
+        print(f"box-top points under the (absent) hand: {min(under)}..{max(under)} per cloud")
         spin(lambda: len(sink.timings) >= 3, 10, "~/timing")
         t = sink.timings[-1]
         check(t["cameras"] == NAMES and not t["partial"] and t["stages_ms"]["total"] > 0, f"timing {t}")
         check(log_lines("extrinsics panda_link0 <- camera_top_color_optical_frame from the fallback pose"),
               "no log line says where top's extrinsics came from")
+    elif CASE == "self_filter":
+        check(log_lines("self-filter on"), "self-filter not on")
+        print(f"{check_full_sets(5)} clouds of full sets right")
+        # The first clouds may predate the first /joint_states (no shapes yet).
+        under = [int(under_hand(scene.decode_cloud(m)[0]).sum()) for m in full_clouds()[3:]]
+        check(len(under) >= 3 and max(under) == 0, f"box-top points under the hand survived the self-filter: {under}")
+        print(f"self-filter: no box-top point under the hand in {len(under)} clouds")
     elif CASE == "tf":
         # Until a camera's frame is on /tf_static its pairs are dropped (no fallback here).
         spin(lambda: all(log_lines(f"extrinsics panda_link0 <- camera_{n}_color_optical_frame from TF")
