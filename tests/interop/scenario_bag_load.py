@@ -50,6 +50,8 @@ check(load.stop(timeout=10) == 0, f"load-pub failed:\n{load.output()}")
 time.sleep(1.0)
 check(rec.stop(signal.SIGINT, timeout=60) == 0, f"recorder failed:\n{rec.output()}")
 sent = json.loads(sent_line.split("SENT ", 1)[1])
+load_line = load.wait_for("LOAD ", timeout=5)
+print(load_line)
 from mcap.reader import make_reader
 
 recorded = {}

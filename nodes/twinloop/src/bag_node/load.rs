@@ -1,6 +1,7 @@
 //! `twinloop bag load-pub`: the twin's recording load (N cameras x 640x480 rgb8 color and
 //! 16UC1 depth at 30 Hz, plus 1 kHz JointState) for measuring what `bag record` loses.
-//! Prints `SENT {topic: count, ...}` as JSON at the end.
+//! Prints `SENT {topic: count, ...}` (successful publish calls) as JSON at the end, after a
+//! `LOAD` line with failed calls and how many were due (a slow machine falls behind the rates).
 
 use anyhow::{bail, Result};
 use clap::Args;
@@ -63,7 +64,7 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
         }
     }
     let joints = node.publisher::<JointState>("/joint_states", q.clone())?;
-    let mut joint_count = 0u64;
+    let (mut joint_count, mut joint_ticks) = (0u64, 0u64);
     println!("READY");
     let deadline = Instant::now() + Duration::from_secs_f64(args.discovery_timeout_s);
     loop {
@@ -90,7 +91,7 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
         let now = Instant::now();
         if now >= next_joint {
             next_joint += joint_period;
-            joint_count += 1;
+            joint_ticks += 1;
             let msg = JointState {
                 header: Header {
                     stamp: stamp(super::wall_ns()),
@@ -103,17 +104,18 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
                 velocity: vec![0.0; 7],
                 effort: vec![0.0; 7],
             };
-            if joints.publish(msg).is_err() {
-                failed += 1;
+            match joints.publish(msg) {
+                Ok(()) => joint_count += 1,
+                Err(_) => failed += 1,
             }
         }
         if now >= next_cam {
             next_cam += cam_period;
             for (_, p, img, n) in cams.iter_mut() {
-                *n += 1;
                 img.header.stamp = stamp(super::wall_ns());
-                if p.publish(img.clone()).is_err() {
-                    failed += 1;
+                match p.publish(img.clone()) {
+                    Ok(()) => *n += 1,
+                    Err(_) => failed += 1,
                 }
             }
         }
@@ -127,10 +129,13 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
         .map(|(t, _, _, n)| format!("\"{t}\": {n}"))
         .collect();
     parts.push(format!("\"/joint_states\": {joint_count}"));
+    // Failed calls (a reliable writer whose reader fell behind) were never sent.
+    let due_joints = (args.seconds * args.joint_hz).round() as u64;
+    let due_frames = (args.seconds * args.camera_hz).round() as u64;
+    println!(
+        "LOAD {{\"failed_publish_calls\": {failed}, \"joint_ticks\": {joint_ticks}, \"due_joint_states\": {due_joints}, \"due_frames_per_camera_topic\": {due_frames}}}"
+    );
     println!("SENT {{{}}}", parts.join(", "));
-    if failed > 0 {
-        eprintln!("{failed} publish calls failed");
-    }
     // Let the reliable writers finish retransmissions before the participant goes away.
     node.sleep_until(Instant::now() + Duration::from_secs(3));
     Ok(())

@@ -216,9 +216,11 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 let handle = queue.add_topic(&t.name, &ty, &schema, &offered)?;
                 // A deep reader history rides out stalls of this process (a loaded machine
                 // can pause it for 100 ms: 100 joint states) without dropping reliable samples.
-                let qos = t.compatible_qos().history(ros2_client::qos::History::KeepLast {
-                    depth: args.reader_depth.max(1),
-                });
+                let qos = t
+                    .compatible_qos()
+                    .history(ros2_client::qos::History::KeepLast {
+                        depth: args.reader_depth.max(1),
+                    });
                 let sub = RawSubscription::new(&ctx, &t.name, &ty, &qos)?;
                 println!(
                     "Subscribed to topic '{}' [{ty}] ({})",
