@@ -23,7 +23,8 @@ pub fn run(args: TfStaticArgs, ros_args: RosArgs) -> Result<()> {
         bail!("need x y z qx qy qz qw")
     };
     let q = Quaternion::new(qw, qx, qy, qz);
-    if !(q.norm() - 1.0).abs().lt(&1e-6) || ![x, y, z].iter().all(|v| v.is_finite()) {
+    let unit = (q.norm() - 1.0).abs() < 1e-6; // false for NaN too
+    if !unit || ![x, y, z].iter().all(|v| v.is_finite()) {
         bail!(
             "transform must be finite with a unit quaternion, got norm {}",
             q.norm()
