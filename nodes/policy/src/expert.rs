@@ -1,0 +1,591 @@
+//! The scripted part-canonicalised expert (PartManip's state-based teacher, as a script rather
+//! than a PPO policy). It reads the privileged part state (GAPart boxes of the handle and the
+//! drawer/door, the joint axis and position), expresses the TCP in the handle's canonical
+//! frame, and runs approach -> pre-grasp -> grasp -> close -> move along the joint -> release
+//! -> retreat. Output: the same TCP target + gripper width as a learned policy.
+//!
+//! Handle box convention (GAPart canonical frame as the twin annotates it): x = outward normal
+//! of the front, y = the handle's long axis, z = x × y; the hand approaches along -x with the
+//! fingers closing along z.
+
+use crate::obs::RobotState;
+use crate::PolicyError;
+use nalgebra::{
+    Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
+};
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExpertTask {
+    OpenDrawer,
+    CloseDrawer,
+    OpenDoor,
+    CloseDoor,
+}
+
+impl ExpertTask {
+    pub fn opens(self) -> bool {
+        matches!(self, ExpertTask::OpenDrawer | ExpertTask::OpenDoor)
+    }
+    pub fn revolute(self) -> bool {
+        matches!(self, ExpertTask::OpenDoor | ExpertTask::CloseDoor)
+    }
+}
+
+/// An oriented GAPart box: pose of its canonical frame in `panda_link0` and its edge lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PartBox {
+    pub pose: Isometry3<f64>,
+    pub size_m: Vector3<f64>,
+}
+
+/// The target part's joint in `panda_link0`: positive motion opens.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PartJoint {
+    pub revolute: bool,
+    pub axis: Unit<Vector3<f64>>,
+    pub origin_m: Point3<f64>,
+    /// Current position (m or rad).
+    pub position: f64,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// Privileged state the expert reads (from the twin: annotations + object joint state).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PartObservation {
+    pub stamp_s: f64,
+    pub task: ExpertTask,
+    /// Required motion in the task direction (PartManip: 0.2 m or 0.53 rad).
+    pub target_motion: f64,
+    pub handle: PartBox,
+    pub part: PartBox,
+    pub joint: PartJoint,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExpertConfig {
+    /// Pre-grasp stand-off in front of the handle (along the handle box x), metres.
+    pub pregrasp_m: f64,
+    /// TCP depth behind the handle centre at the grasp (along -x), metres.
+    pub grasp_depth_m: f64,
+    pub approach_speed_m_s: f64,
+    pub insert_speed_m_s: f64,
+    pub turn_speed_rad_s: f64,
+    /// Pre-grasp reached within this distance / angle.
+    pub reach_tol_m: f64,
+    pub reach_tol_rad: f64,
+    pub close_s: f64,
+    /// How far ahead of the part's current position the target leads while moving it.
+    pub lead_m: f64,
+    pub lead_rad: f64,
+    /// Motion beyond the task's target before releasing (m for drawers, rad for doors).
+    pub overshoot_m: f64,
+    pub overshoot_rad: f64,
+    /// While a door turns, the hand turns by this fraction of the door angle (the handle
+    /// pivots between the fingers; a rigid hand would run the wrist out of reach).
+    pub door_hand_turn_ratio: f64,
+    /// TCP farther than this from the grasp point while moving: the grasp slipped, re-grasp.
+    pub slip_m: f64,
+    pub max_regrasps: u32,
+    pub release_s: f64,
+    pub retreat_m: f64,
+    pub open_width_m: f64,
+}
+
+impl Default for ExpertConfig {
+    fn default() -> Self {
+        ExpertConfig {
+            pregrasp_m: 0.10,
+            grasp_depth_m: 0.0,
+            approach_speed_m_s: 0.25,
+            insert_speed_m_s: 0.08,
+            turn_speed_rad_s: 1.2,
+            reach_tol_m: 0.01,
+            reach_tol_rad: 0.08,
+            close_s: 0.6,
+            lead_m: 0.03,
+            lead_rad: 0.12,
+            overshoot_m: 0.02,
+            overshoot_rad: 0.05,
+            door_hand_turn_ratio: 0.5,
+            slip_m: 0.05,
+            max_regrasps: 2,
+            release_s: 0.4,
+            retreat_m: 0.08,
+            open_width_m: 0.08,
+        }
+    }
+}
+
+impl ExpertConfig {
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        let vals = [
+            self.pregrasp_m,
+            self.approach_speed_m_s,
+            self.insert_speed_m_s,
+            self.turn_speed_rad_s,
+            self.reach_tol_m,
+            self.reach_tol_rad,
+            self.close_s,
+            self.lead_m,
+            self.lead_rad,
+            self.slip_m,
+            self.release_s,
+            self.open_width_m,
+        ];
+        if !vals.iter().all(|v| v.is_finite() && *v > 0.0) {
+            return Err(PolicyError::Manifest(
+                "expert: distances, speeds, tolerances and times must be finite and > 0".into(),
+            ));
+        }
+        let nonneg = [
+            self.grasp_depth_m,
+            self.overshoot_m,
+            self.overshoot_rad,
+            self.retreat_m,
+            self.door_hand_turn_ratio,
+        ];
+        if !nonneg.iter().all(|v| v.is_finite() && *v >= 0.0) || self.door_hand_turn_ratio > 1.0 {
+            return Err(PolicyError::Manifest(
+                "expert: grasp_depth_m, overshoot_*, retreat_m must be >= 0, door_hand_turn_ratio in [0, 1]"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Phase {
+    Approach,
+    Insert,
+    Close { since_s: f64 },
+    Move,
+    Release { since_s: f64 },
+    Retreat,
+    Done,
+}
+
+/// Episode memory, cleared by [`Expert::reset`].
+#[derive(Debug, Clone, Copy)]
+struct Episode {
+    q0: f64,
+    /// Joint position when the grasp closed (the door angle the hand rotation is relative to).
+    q_grasp: f64,
+    /// Moving target ("carrot") in the base frame.
+    carrot: Isometry3<f64>,
+    last_s: f64,
+    regrasps: u32,
+    retreat_from: Option<Isometry3<f64>>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Expert {
+    cfg: ExpertConfig,
+    phase: Phase,
+    ep: Option<Episode>,
+}
+
+/// Grasp orientation for a handle frame: TCP z = -x_h, TCP y = ±z_h (the closer to `current`).
+fn grasp_rotation(handle: &Isometry3<f64>, current: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
+    let r = handle.rotation.to_rotation_matrix();
+    let hx = r.matrix().column(0).into_owned();
+    let hz = r.matrix().column(2).into_owned();
+    let z = -hx;
+    let make = |s: f64| {
+        let y = hz * s;
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+            Matrix3::from_columns(&[y.cross(&z), y, z]),
+        ))
+    };
+    let (a, b) = (make(1.0), make(-1.0));
+    if a.angle_to(current) <= b.angle_to(current) {
+        a
+    } else {
+        b
+    }
+}
+
+/// Moves `from` toward `to` by at most `max_m` and `max_rad`.
+fn step_toward(
+    from: &Isometry3<f64>,
+    to: &Isometry3<f64>,
+    max_m: f64,
+    max_rad: f64,
+) -> Isometry3<f64> {
+    let d = to.translation.vector - from.translation.vector;
+    let p = if d.norm() > max_m {
+        from.translation.vector + d * (max_m / d.norm())
+    } else {
+        to.translation.vector
+    };
+    let angle = from.rotation.angle_to(&to.rotation);
+    let r = if angle > max_rad {
+        from.rotation
+            .try_slerp(&to.rotation, max_rad / angle, 1e-9)
+            .unwrap_or(to.rotation)
+    } else {
+        to.rotation
+    };
+    Isometry3::from_parts(Translation3::from(p), r)
+}
+
+fn dist(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
+    (
+        (a.translation.vector - b.translation.vector).norm(),
+        a.rotation.angle_to(&b.rotation),
+    )
+}
+
+impl Expert {
+    pub fn new(cfg: ExpertConfig) -> Expert {
+        Expert {
+            cfg,
+            phase: Phase::Approach,
+            ep: None,
+        }
+    }
+
+    pub fn reset(&mut self) {
+        self.phase = Phase::Approach;
+        self.ep = None;
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// Signed progress in the task direction since the episode's first step.
+    fn progress(&self, part: &PartObservation, q0: f64) -> f64 {
+        let q = part.joint.position;
+        if part.task.opens() {
+            q - q0
+        } else {
+            q0 - q
+        }
+    }
+
+    /// The TCP pose grasping the handle in its current pose, in the base frame; for doors the
+    /// hand turns by `door_hand_turn_ratio` of the angle turned since the grasp.
+    fn grasp_pose(
+        &self,
+        part: &PartObservation,
+        tcp: &UnitQuaternion<f64>,
+        q_grasp: f64,
+    ) -> Isometry3<f64> {
+        let h = &part.handle.pose;
+        let x = h.rotation * Vector3::x();
+        let p = h.translation.vector - x * self.cfg.grasp_depth_m;
+        let mut rot = grasp_rotation(h, tcp);
+        if part.joint.revolute {
+            let turned = part.joint.position - q_grasp;
+            let back = UnitQuaternion::from_axis_angle(
+                &part.joint.axis,
+                -(1.0 - self.cfg.door_hand_turn_ratio) * turned,
+            );
+            rot = back * rot;
+        }
+        Isometry3::from_parts(Translation3::from(p), rot)
+    }
+
+    /// One control step. `now_s` is the observation clock; the expert keeps its own memory
+    /// (phase, start position of the part, the moving target).
+    pub fn step(
+        &mut self,
+        robot: &RobotState,
+        part: &PartObservation,
+        now_s: f64,
+    ) -> Result<(Isometry3<f64>, f64), PolicyError> {
+        let finite = part.joint.position.is_finite()
+            && part
+                .handle
+                .pose
+                .translation
+                .vector
+                .iter()
+                .all(|v| v.is_finite())
+            && part
+                .handle
+                .pose
+                .rotation
+                .coords
+                .iter()
+                .all(|v| v.is_finite());
+        if !finite {
+            return Err(PolicyError::BadInput("part state is not finite".into()));
+        }
+        let tcp = robot.tcp;
+        let mut ep = self.ep.unwrap_or(Episode {
+            q0: part.joint.position,
+            q_grasp: part.joint.position,
+            carrot: tcp,
+            last_s: now_s,
+            regrasps: 0,
+            retreat_from: None,
+        });
+        let dt = (now_s - ep.last_s).clamp(0.0, 0.1);
+        ep.last_s = now_s;
+        let c = self.cfg.clone();
+        let open = c.open_width_m;
+        let q_ref = if matches!(self.phase, Phase::Move | Phase::Release { .. }) {
+            ep.q_grasp
+        } else {
+            part.joint.position
+        };
+        let grasp = self.grasp_pose(part, &ep.carrot.rotation, q_ref);
+        let out_x = part.handle.pose.rotation * Vector3::x();
+        let pre = Isometry3::from_parts(
+            Translation3::from(grasp.translation.vector + out_x * c.pregrasp_m),
+            grasp.rotation,
+        );
+        let (target, width) = match self.phase {
+            Phase::Approach => {
+                ep.carrot = step_toward(
+                    &ep.carrot,
+                    &pre,
+                    c.approach_speed_m_s * dt,
+                    c.turn_speed_rad_s * dt,
+                );
+                let (dp, dr) = dist(&tcp, &pre);
+                if dp < c.reach_tol_m && dr < c.reach_tol_rad {
+                    self.phase = Phase::Insert;
+                }
+                (ep.carrot, open)
+            }
+            Phase::Insert => {
+                ep.carrot = step_toward(
+                    &ep.carrot,
+                    &grasp,
+                    c.insert_speed_m_s * dt,
+                    c.turn_speed_rad_s * dt,
+                );
+                let (dp, _) = dist(&tcp, &grasp);
+                if dp < 0.5 * c.reach_tol_m {
+                    self.phase = Phase::Close { since_s: now_s };
+                }
+                (ep.carrot, open)
+            }
+            Phase::Close { since_s } => {
+                ep.carrot = grasp;
+                if now_s - since_s >= c.close_s {
+                    ep.q_grasp = part.joint.position;
+                    self.phase = Phase::Move;
+                }
+                (ep.carrot, 0.0)
+            }
+            Phase::Move => {
+                let progress = self.progress(part, ep.q0);
+                let sign = if part.task.opens() { 1.0 } else { -1.0 };
+                let goal = part.target_motion
+                    + if part.joint.revolute {
+                        c.overshoot_rad
+                    } else {
+                        c.overshoot_m
+                    };
+                // Closing ends at the joint's limit whatever the target says.
+                let room = if part.task.opens() {
+                    part.joint.upper - part.joint.position
+                } else {
+                    part.joint.position - part.joint.lower
+                };
+                let slipped = dist(&tcp, &grasp).0 > c.slip_m;
+                if progress >= goal || room < 0.005 {
+                    self.phase = Phase::Release { since_s: now_s };
+                    (ep.carrot, open)
+                } else if slipped {
+                    ep.regrasps += 1;
+                    self.phase = if ep.regrasps > c.max_regrasps {
+                        Phase::Release { since_s: now_s }
+                    } else {
+                        Phase::Approach
+                    };
+                    ep.carrot = tcp;
+                    (tcp, open)
+                } else {
+                    let target = if part.joint.revolute {
+                        let lead = sign * c.lead_rad.min(room.max(0.0) + 0.01);
+                        let rot = UnitQuaternion::from_axis_angle(&part.joint.axis, lead);
+                        let o = part.joint.origin_m.coords;
+                        let p = o + rot * (grasp.translation.vector - o);
+                        let hand = UnitQuaternion::from_axis_angle(
+                            &part.joint.axis,
+                            lead * c.door_hand_turn_ratio,
+                        );
+                        Isometry3::from_parts(Translation3::from(p), hand * grasp.rotation)
+                    } else {
+                        let lead = c.lead_m.min(room.max(0.0) + 0.005);
+                        Isometry3::from_parts(
+                            Translation3::from(
+                                grasp.translation.vector
+                                    + part.joint.axis.into_inner() * sign * lead,
+                            ),
+                            grasp.rotation,
+                        )
+                    };
+                    ep.carrot = target;
+                    (target, 0.0)
+                }
+            }
+            Phase::Release { since_s } => {
+                if now_s - since_s >= c.release_s {
+                    self.phase = Phase::Retreat;
+                    ep.retreat_from = Some(tcp);
+                }
+                (ep.carrot, open)
+            }
+            Phase::Retreat => {
+                let from = ep.retreat_from.unwrap_or(tcp);
+                let back = from * Translation3::new(0.0, 0.0, -c.retreat_m);
+                ep.carrot = step_toward(
+                    &ep.carrot,
+                    &back,
+                    c.insert_speed_m_s * dt,
+                    c.turn_speed_rad_s * dt,
+                );
+                if dist(&ep.carrot, &back).0 < 1e-6 {
+                    self.phase = Phase::Done;
+                }
+                (ep.carrot, open)
+            }
+            Phase::Done => (ep.carrot, open),
+        };
+        self.ep = Some(ep);
+        Ok((target, width))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Kinematic ground truth: the TCP lands on every target (perfect tracking) and a grasped
+    //! part follows the hand along its joint.
+    use super::*;
+    use crate::obs::{JointObs, RobotState};
+
+    struct Sim {
+        revolute: bool,
+        axis: Unit<Vector3<f64>>,
+        origin: Point3<f64>,
+        handle0: Isometry3<f64>,
+        q: f64,
+    }
+
+    impl Sim {
+        fn motion(&self, q: f64) -> Isometry3<f64> {
+            if self.revolute {
+                let r = UnitQuaternion::from_axis_angle(&self.axis, q);
+                Isometry3::from_parts(Translation3::from(self.origin.coords), r)
+                    * Translation3::from(-self.origin.coords)
+            } else {
+                Isometry3::from_parts(
+                    Translation3::from(self.axis.into_inner() * q),
+                    UnitQuaternion::identity(),
+                )
+            }
+        }
+        fn handle(&self) -> Isometry3<f64> {
+            self.motion(self.q) * self.handle0
+        }
+        /// Joint position that puts the handle centre nearest the TCP.
+        fn follow(&mut self, tcp: &Isometry3<f64>) {
+            let d = tcp.translation.vector - self.origin.coords;
+            self.q = if self.revolute {
+                let h = self.handle0.translation.vector - self.origin.coords;
+                let a = self.axis.into_inner();
+                let (hp, dp) = (h - a * a.dot(&h), d - a * a.dot(&d));
+                hp.cross(&dp).dot(&a).atan2(hp.dot(&dp))
+            } else {
+                (tcp.translation.vector - self.handle0.translation.vector).dot(&self.axis)
+            }
+            .clamp(0.0, if self.revolute { 1.6 } else { 0.4 });
+        }
+    }
+
+    fn run(task: ExpertTask, q_start: f64) -> (f64, Phase) {
+        let revolute = task.revolute();
+        // Cabinet front facing the robot (-x); handle long axis vertical for doors.
+        let (hx, hy) = (
+            -Vector3::x(),
+            if revolute { Vector3::z() } else { Vector3::y() },
+        );
+        let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+            Matrix3::from_columns(&[hx, hy, hx.cross(&hy)]),
+        ));
+        let handle0 = Isometry3::from_parts(Translation3::new(0.55, -0.1, 0.35), rot);
+        let mut sim = Sim {
+            revolute,
+            axis: if revolute {
+                -Vector3::z_axis()
+            } else {
+                Unit::new_normalize(hx)
+            },
+            origin: Point3::new(0.6, 0.2, 0.35),
+            handle0,
+            q: q_start,
+        };
+        let mut e = Expert::new(ExpertConfig::default());
+        let mut tcp = Isometry3::from_parts(
+            Translation3::new(0.3, 0.0, 0.5),
+            UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0),
+        );
+        let mut width = 0.08;
+        for k in 0..600 {
+            let t = k as f64 / 30.0;
+            let robot = RobotState {
+                joints: JointObs {
+                    stamp_s: t,
+                    q: [0.0; 7],
+                    qd: [0.0; 7],
+                    gripper_width_m: width,
+                },
+                tcp,
+            };
+            let part = PartObservation {
+                stamp_s: t,
+                task,
+                target_motion: if revolute { 0.53 } else { 0.2 },
+                handle: PartBox {
+                    pose: sim.handle(),
+                    size_m: Vector3::new(0.02, 0.1, 0.02),
+                },
+                part: PartBox {
+                    pose: sim.handle(),
+                    size_m: Vector3::new(0.02, 0.4, 0.3),
+                },
+                joint: PartJoint {
+                    revolute,
+                    axis: sim.axis,
+                    origin_m: sim.origin,
+                    position: sim.q,
+                    lower: 0.0,
+                    upper: if revolute { 1.6 } else { 0.4 },
+                },
+            };
+            let (target, w) = e.step(&robot, &part, t).expect("step");
+            let grasped = width < 0.01 && w < 0.01;
+            tcp = target;
+            width = w;
+            if grasped {
+                sim.follow(&tcp);
+            }
+            if e.phase() == Phase::Done {
+                break;
+            }
+        }
+        (sim.q, e.phase())
+    }
+
+    #[test]
+    fn opens_and_closes_drawers_and_doors_kinematically() {
+        let (q, p) = run(ExpertTask::OpenDrawer, 0.0);
+        assert!(q >= 0.2 && p == Phase::Done, "open drawer: {q} {p:?}");
+        let (q, p) = run(ExpertTask::CloseDrawer, 0.25);
+        assert!(q <= 0.05 && p == Phase::Done, "close drawer: {q} {p:?}");
+        let (q, p) = run(ExpertTask::OpenDoor, 0.0);
+        assert!(q >= 0.53 && p == Phase::Done, "open door: {q} {p:?}");
+        let (q, p) = run(ExpertTask::CloseDoor, 0.58);
+        assert!(q <= 0.05 && p == Phase::Done, "close door: {q} {p:?}");
+    }
+}
