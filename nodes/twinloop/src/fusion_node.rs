@@ -206,20 +206,22 @@ struct Camera {
 
 const PAIR_QUEUE: usize = 4;
 
-impl Camera {
-    /// Oldest color/depth pair within `tol_ns`, dropping everything older than it.
-    fn take_pair(&mut self, tol_ns: i64) -> Option<(Image, Image)> {
-        let (ci, di) = self.colors.iter().enumerate().find_map(|(ci, c)| {
-            let sc = stamp_ns(&c.header);
-            self.depths
-                .iter()
-                .position(|d| (stamp_ns(&d.header) - sc).abs() <= tol_ns)
-                .map(|di| (ci, di))
-        })?;
-        self.colors.drain(..ci);
-        self.depths.drain(..di);
-        Some((self.colors.pop_front()?, self.depths.pop_front()?))
-    }
+/// Oldest color/depth pair within `tol_ns`, dropping every image older than it.
+fn take_pair(
+    colors: &mut VecDeque<Image>,
+    depths: &mut VecDeque<Image>,
+    tol_ns: i64,
+) -> Option<(Image, Image)> {
+    let (ci, di) = colors.iter().enumerate().find_map(|(ci, c)| {
+        let sc = stamp_ns(&c.header);
+        depths
+            .iter()
+            .position(|d| (stamp_ns(&d.header) - sc).abs() <= tol_ns)
+            .map(|di| (ci, di))
+    })?;
+    colors.drain(..ci);
+    depths.drain(..di);
+    Some((colors.pop_front()?, depths.pop_front()?))
 }
 
 /// What the fusion loop reports per set on `~/timing`.
@@ -446,7 +448,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                 }
             }
             let tol = (cfg.pair_tolerance_s * 1e9) as i64;
-            while let Some((color, depth)) = cam.take_pair(tol) {
+            while let Some((color, depth)) = take_pair(&mut cam.colors, &mut cam.depths, tol) {
                 let stamp = stamp_ns(&color.header);
                 let Some(info) = cam.info.clone() else {
                     warn(
@@ -604,4 +606,70 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn image(stamp_ns: i64) -> Image {
+        Image {
+            header: Header::new(stamp_ns, "cam"),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn config_defaults_are_valid_and_bad_values_are_refused_with_reasons() {
+        let ok = FusionNodeConfig::default();
+        assert_eq!(ok.validate(), Ok(()));
+        let pose = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let with = |f: &dyn Fn(&mut FusionNodeConfig)| {
+            let mut c = FusionNodeConfig::default();
+            f(&mut c);
+            c.validate()
+        };
+        assert_eq!(with(&|c| c.fallback_extrinsics = pose.repeat(3)), Ok(()));
+        let e = with(&|c| c.fallback_extrinsics = pose.repeat(2)).unwrap_err();
+        assert!(e.contains("14 numbers for 3 cameras"), "{e}");
+        let e = with(&|c| {
+            c.fallback_extrinsics = pose.repeat(3);
+            c.fallback_extrinsics[15] = f64::NAN;
+        })
+        .unwrap_err();
+        assert!(
+            e.contains("camera `right`") && e.contains("not finite"),
+            "{e}"
+        );
+        assert!(with(&|c| c.camera_names.push("top".into())).is_err());
+        assert!(with(&|c| c.camera_names.clear()).is_err());
+        assert!(with(&|c| c.sync.slop_s = -1.0).is_err());
+        assert!(with(&|c| c.fusion.num_points = 0).is_err());
+        assert!(with(&|c| c.pair_tolerance_s = f64::INFINITY).is_err());
+        let fb = FusionNodeConfig {
+            fallback_extrinsics: pose.repeat(3),
+            ..Default::default()
+        }
+        .fallbacks()
+        .unwrap();
+        let frames: Vec<_> = fb
+            .iter()
+            .map(|f| f.as_ref().unwrap().frame.clone())
+            .collect();
+        assert_eq!(frames[1], "camera_left_color_optical_frame");
+    }
+
+    #[test]
+    fn pairs_by_stamp_and_drops_older_unpaired_images() {
+        let mut colors: VecDeque<Image> = [100, 200, 300].map(image).into();
+        let mut depths: VecDeque<Image> = [150, 300].map(image).into();
+        let pair = take_pair(&mut colors, &mut depths, 10).unwrap();
+        assert_eq!(stamp_ns(&pair.0.header), 300);
+        assert_eq!(stamp_ns(&pair.1.header), 300);
+        assert!(colors.is_empty() && depths.is_empty());
+        let mut colors: VecDeque<Image> = [100].map(image).into();
+        let mut depths: VecDeque<Image> = [105].map(image).into();
+        assert!(take_pair(&mut colors, &mut depths, 4).is_none());
+        assert!(take_pair(&mut colors, &mut depths, 5).is_some());
+    }
 }
