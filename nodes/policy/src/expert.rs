@@ -77,6 +77,9 @@ pub struct ExpertConfig {
     /// Pre-grasp reached within this distance / angle.
     pub reach_tol_m: f64,
     pub reach_tol_rad: f64,
+    /// Approach or insert taking longer than this goes on to the next phase (the arm may stop
+    /// short of a target it cannot quite reach).
+    pub phase_timeout_s: f64,
     pub close_s: f64,
     /// How far ahead of the part's current position the target leads while moving it.
     pub lead_m: f64,
@@ -105,6 +108,7 @@ impl Default for ExpertConfig {
             turn_speed_rad_s: 1.2,
             reach_tol_m: 0.01,
             reach_tol_rad: 0.08,
+            phase_timeout_s: 4.0,
             close_s: 0.6,
             lead_m: 0.03,
             lead_rad: 0.12,
@@ -129,6 +133,7 @@ impl ExpertConfig {
             self.turn_speed_rad_s,
             self.reach_tol_m,
             self.reach_tol_rad,
+            self.phase_timeout_s,
             self.close_s,
             self.lead_m,
             self.lead_rad,
@@ -160,8 +165,8 @@ impl ExpertConfig {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Phase {
-    Approach,
-    Insert,
+    Approach { since_s: f64 },
+    Insert { since_s: f64 },
     Close { since_s: f64 },
     Move,
     Release { since_s: f64 },
@@ -244,13 +249,13 @@ impl Expert {
     pub fn new(cfg: ExpertConfig) -> Expert {
         Expert {
             cfg,
-            phase: Phase::Approach,
+            phase: Phase::Approach { since_s: f64::NAN },
             ep: None,
         }
     }
 
     pub fn reset(&mut self) {
-        self.phase = Phase::Approach;
+        self.phase = Phase::Approach { since_s: f64::NAN };
         self.ep = None;
     }
 
@@ -342,7 +347,11 @@ impl Expert {
             grasp.rotation,
         );
         let (target, width) = match self.phase {
-            Phase::Approach => {
+            Phase::Approach { since_s } => {
+                if since_s.is_nan() {
+                    self.phase = Phase::Approach { since_s: now_s };
+                }
+                let late = now_s - since_s > c.phase_timeout_s;
                 ep.carrot = step_toward(
                     &ep.carrot,
                     &pre,
@@ -350,12 +359,13 @@ impl Expert {
                     c.turn_speed_rad_s * dt,
                 );
                 let (dp, dr) = dist(&tcp, &pre);
-                if dp < c.reach_tol_m && dr < c.reach_tol_rad {
-                    self.phase = Phase::Insert;
+                if (dp < c.reach_tol_m && dr < c.reach_tol_rad) || late {
+                    self.phase = Phase::Insert { since_s: now_s };
                 }
                 (ep.carrot, open)
             }
-            Phase::Insert => {
+            Phase::Insert { since_s } => {
+                let late = now_s - since_s > c.phase_timeout_s;
                 ep.carrot = step_toward(
                     &ep.carrot,
                     &grasp,
@@ -363,7 +373,7 @@ impl Expert {
                     c.turn_speed_rad_s * dt,
                 );
                 let (dp, _) = dist(&tcp, &grasp);
-                if dp < 0.5 * c.reach_tol_m {
+                if dp < 0.5 * c.reach_tol_m || late {
                     self.phase = Phase::Close { since_s: now_s };
                 }
                 (ep.carrot, open)
@@ -400,7 +410,7 @@ impl Expert {
                     self.phase = if ep.regrasps > c.max_regrasps {
                         Phase::Release { since_s: now_s }
                     } else {
-                        Phase::Approach
+                        Phase::Approach { since_s: now_s }
                     };
                     ep.carrot = tcp;
                     (tcp, open)

@@ -18,7 +18,7 @@ enum Engine {
 /// Compute time of the last steps (a measurement only: no output depends on it).
 #[derive(Debug, Clone, Default)]
 pub struct Latency {
-    /// Most recent first-in order, at most [`Latency::WINDOW`] steps.
+    /// Ring buffer of the last [`Latency::WINDOW`] step durations.
     samples: Vec<Duration>,
     next: usize,
     pub last: Duration,
