@@ -1,0 +1,270 @@
+//! Twin state <-> ROS messages. Pure functions: no DDS, nothing here panics on bad input.
+
+use super::BASE_FRAME;
+use nalgebra::Isometry3;
+use twinloop_msgs::*;
+use twinloop_twin::camera::RgbdFrame;
+use twinloop_twin::objects::PartKind;
+use twinloop_twin::world::{JointState as TwinJointState, PartBox, ARM_DOF};
+use twinloop_twin::{CameraConfig, Intrinsics};
+
+/// realsense2_camera's color optical frame for camera `name`.
+pub fn optical_frame(name: &str) -> String {
+    format!("camera_{name}_color_optical_frame")
+}
+
+pub fn joint_state(stamp_ns: i64, s: &TwinJointState) -> JointState {
+    JointState {
+        header: Header::new(stamp_ns, ""),
+        name: s.names.clone(),
+        position: s.position.clone(),
+        velocity: s.velocity.clone(),
+        effort: vec![],
+    }
+}
+
+fn transform(stamp_ns: i64, parent: &str, child: &str, iso: &Isometry3<f64>) -> TransformStamped {
+    TransformStamped {
+        header: Header::new(stamp_ns, parent),
+        child_frame_id: child.to_string(),
+        transform: Transform::from_isometry(iso),
+    }
+}
+
+/// Every link in `panda_link0` (the base itself left out: a frame cannot be its own child).
+pub fn link_tf(stamp_ns: i64, links: &[(String, Isometry3<f64>)]) -> TFMessage {
+    TFMessage {
+        transforms: links
+            .iter()
+            .filter(|(name, _)| name != BASE_FRAME)
+            .map(|(name, iso)| transform(stamp_ns, BASE_FRAME, name, iso))
+            .collect(),
+    }
+}
+
+/// The cameras' optical frames, one latched TFMessage.
+pub fn camera_tf_static(rig: &[CameraConfig], stamp_ns: i64) -> TFMessage {
+    TFMessage {
+        transforms: rig
+            .iter()
+            .map(|c| transform(stamp_ns, BASE_FRAME, &optical_frame(&c.name), &c.pose()))
+            .collect(),
+    }
+}
+
+/// Pinhole CameraInfo (no distortion: the renderer is an ideal pinhole).
+pub fn camera_info(header: Header, k: &Intrinsics) -> CameraInfo {
+    let (fx, fy, cx, cy) = (k.fx_px, k.fy_px, k.cx_px, k.cy_px);
+    CameraInfo {
+        header,
+        height: k.height_px,
+        width: k.width_px,
+        distortion_model: "plumb_bob".into(),
+        d: vec![0.0; 5],
+        k: [fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0],
+        r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+        p: [fx, 0.0, cx, 0.0, 0.0, fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0],
+        ..Default::default()
+    }
+}
+
+/// rgb8 color and 16UC1 (little-endian millimetres) aligned depth.
+pub fn images(header: Header, f: &RgbdFrame) -> (Image, Image) {
+    let color = Image {
+        header: header.clone(),
+        height: f.height,
+        width: f.width,
+        encoding: "rgb8".into(),
+        is_bigendian: 0,
+        step: f.width * 3,
+        data: f.rgb.clone(),
+    };
+    let depth = Image {
+        header,
+        height: f.height,
+        width: f.width,
+        encoding: "16UC1".into(),
+        is_bigendian: 0,
+        step: f.width * 2,
+        data: f.depth_mm.iter().flat_map(|d| d.to_le_bytes()).collect(),
+    };
+    (color, depth)
+}
+
+/// The 12 edges of a box whose corner `k` has sign bit 0/1/2 along x/y/z: corner pairs that
+/// differ in exactly one bit.
+fn box_edges() -> impl Iterator<Item = (usize, usize)> {
+    (0..8usize).flat_map(|i| {
+        [1usize, 2, 4]
+            .into_iter()
+            .filter(move |b| i & b == 0)
+            .map(move |b| (i, i | b))
+    })
+}
+
+pub fn gapart_markers(stamp_ns: i64, boxes: &[PartBox]) -> MarkerArray {
+    let markers = boxes
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            let (ns, color) = match b.kind {
+                PartKind::Drawer => ("drawer", [0.2, 0.5, 0.9]),
+                PartKind::Door => ("door", [0.3, 0.8, 0.4]),
+                PartKind::Handle => ("handle", [1.0, 0.8, 0.1]),
+            };
+            let p = |k: usize| {
+                let c = b.corners_base_m[k];
+                Point {
+                    x: c[0],
+                    y: c[1],
+                    z: c[2],
+                }
+            };
+            Marker {
+                header: Header::new(stamp_ns, BASE_FRAME),
+                ns: ns.into(),
+                id: i as i32,
+                type_: Marker::LINE_LIST,
+                action: Marker::ADD,
+                pose: Pose::default(),
+                scale: Vector3 {
+                    x: 0.004,
+                    ..Default::default()
+                },
+                color: ColorRGBA {
+                    r: color[0],
+                    g: color[1],
+                    b: color[2],
+                    a: 1.0,
+                },
+                points: box_edges().flat_map(|(a, c)| [p(a), p(c)]).collect(),
+                text: b.name.clone(),
+                ..Default::default()
+            }
+        })
+        .collect();
+    MarkerArray { markers }
+}
+
+/// Positions of `names` in a message's name/value lists.
+fn pick(names: &[String], have: &[String], values: &[f64], what: &str) -> Result<Vec<f64>, String> {
+    if have.len() != values.len() {
+        return Err(format!(
+            "{what}: {} names but {} values",
+            have.len(),
+            values.len()
+        ));
+    }
+    names
+        .iter()
+        .map(|n| {
+            let i = have
+                .iter()
+                .position(|h| h == n)
+                .ok_or_else(|| format!("{what}: joint {n} missing (have {have:?})"))?;
+            Ok(values[i])
+        })
+        .collect()
+}
+
+/// The last point of an arm trajectory, reordered to `arm_names`; velocities optional.
+pub fn arm_command(
+    m: &JointTrajectory,
+    arm_names: &[String],
+) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let pt = m.points.last().ok_or("trajectory has no points")?;
+    let q = pick(arm_names, &m.joint_names, &pt.positions, "positions")?;
+    let qd = if pt.velocities.is_empty() {
+        vec![]
+    } else {
+        pick(arm_names, &m.joint_names, &pt.velocities, "velocities")?
+    };
+    Ok((q, qd))
+}
+
+/// Gripper width from a finger trajectory: the sum of both fingers' openings (twice the one
+/// given when only one finger is named).
+pub fn gripper_width(m: &JointTrajectory, finger_names: &[String; 2]) -> Result<f64, String> {
+    let pt = m.points.last().ok_or("trajectory has no points")?;
+    if m.joint_names.len() != pt.positions.len() {
+        return Err("joint_names and positions differ in length".into());
+    }
+    let found: Vec<f64> = finger_names
+        .iter()
+        .filter_map(|n| m.joint_names.iter().position(|h| h == n))
+        .map(|i| pt.positions[i])
+        .collect();
+    let w = match found.as_slice() {
+        [a, b] => a + b,
+        [a] => 2.0 * a,
+        _ => {
+            return Err(format!(
+                "no finger joint {finger_names:?} in {:?}",
+                m.joint_names
+            ))
+        }
+    };
+    if w.is_finite() {
+        Ok(w)
+    } else {
+        Err("non-finite finger position".into())
+    }
+}
+
+/// Twin mode: the real arm's 7 joints (plus both fingers when the message has them).
+pub fn mirror_positions(
+    m: &JointState,
+    arm_names: &[String],
+    finger_names: &[String; 2],
+) -> Result<Vec<f64>, String> {
+    let mut q = pick(arm_names, &m.name, &m.position, "joint_states")?;
+    if let Ok(f) = pick(finger_names, &m.name, &m.position, "joint_states") {
+        q.extend(f);
+    }
+    debug_assert!(q.len() == ARM_DOF || q.len() == ARM_DOF + 2);
+    Ok(q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn box_has_twelve_unit_edges() {
+        let e: Vec<_> = box_edges().collect();
+        assert_eq!(e.len(), 12);
+        assert!(e.iter().all(|(a, b)| (a ^ b).count_ones() == 1));
+    }
+
+    #[test]
+    fn commands_reorder_and_reject() {
+        let names: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+        let mut rev = names.clone();
+        rev.reverse();
+        let m = JointTrajectory {
+            joint_names: rev,
+            points: vec![JointTrajectoryPoint {
+                positions: (0..7).map(f64::from).collect(),
+                ..Default::default()
+            }],
+            ..Default::default()
+        };
+        let (q, qd) = arm_command(&m, &names).unwrap();
+        assert_eq!(q, vec![6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 0.0]);
+        assert!(qd.is_empty());
+        assert!(arm_command(&JointTrajectory::default(), &names).is_err());
+        let fingers = [
+            "panda_finger_joint1".to_string(),
+            "panda_finger_joint2".to_string(),
+        ];
+        let g = JointTrajectory {
+            joint_names: fingers.to_vec(),
+            points: vec![JointTrajectoryPoint {
+                positions: vec![0.01, 0.02],
+                ..Default::default()
+            }],
+            ..Default::default()
+        };
+        assert!((gripper_width(&g, &fingers).unwrap() - 0.03).abs() < 1e-12);
+    }
+}

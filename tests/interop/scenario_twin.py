@@ -1,0 +1,356 @@
+"""`twinloop twin` through DDS, checked by rclpy.
+
+    scenario_twin.py CASE     CASE: streams | reset | twin | drawer
+
+streams: cameras (realsense2_camera topics, sizes, encodings, frames, camera_info, depth that
+         lands on the scene), /tf_static optical frames, /joint_states names and rate (by stamps),
+         /tf, object joint states, GAPart LINE_LIST markers, latched point indicator, task status.
+reset:   sets object_index/seed through the parameter service, calls ~/reset, checks the new
+         episode is reported and the indicator republished.
+twin:    mode twin: the arm mirrors an rclpy /robot/joint_states; tracking error and the stale
+         flag are published.
+drawer:  `twinloop twin` + `twinloop controller`; this script computes TCP targets from the
+         handle box on /twin/gaparts (pre-grasp in front, grasp, close, pull 0.25 m along the
+         drawer axis) and waits for /twin/task_success.
+"""
+import math
+import sys
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PointStamped, PoseStamped
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import SetParameters
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import CameraInfo, Image, JointState
+from std_msgs.msg import Bool, Float64
+from std_srvs.srv import Trigger
+from visualization_msgs.msg import MarkerArray
+
+import yaml
+from peer import Proc, check, fail, run_cli, spin_until
+from robot.panda_fk import PandaFk
+
+CASE = sys.argv[1] if len(sys.argv) > 1 else "streams"
+CAMS = ["top", "left", "right"]
+FRANKA = [f"panda_joint{i}" for i in range(1, 8)] + ["panda_finger_joint1", "panda_finger_joint2"]
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+SENSOR = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
+FK = PandaFk()
+
+
+def echo(topic):
+    """One tf2_msgs/TFMessage (no Python tf2_msgs wheel exists) via `twinloop topic echo`."""
+    docs = [d for d in yaml.safe_load_all(run_cli("topic", "echo", topic, "--once", "--full-length", timeout=30)) if d]
+    check(docs and "transforms" in docs[0], f"no message from `topic echo {topic}`")
+    return docs[0]["transforms"]
+
+
+def stamp_s(h):
+    return h.stamp.sec + h.stamp.nanosec * 1e-9
+
+
+def quat_to_mat(x, y, z, w):
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def mat_to_quat(m):
+    t = np.trace(m)
+    if t > 0:
+        s = math.sqrt(t + 1.0) * 2
+        return [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
+    i = int(np.argmax(np.diag(m)))
+    j, k = (i + 1) % 3, (i + 2) % 3
+    s = math.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k]) * 2
+    q = [0.0] * 4
+    q[i] = 0.25 * s
+    q[j] = (m[j, i] + m[i, j]) / s
+    q[k] = (m[k, i] + m[i, k]) / s
+    q[3] = (m[k, j] - m[j, k]) / s
+    return q
+
+
+class Peer(Node):
+    def __init__(self):
+        super().__init__("twin_peer")
+        self.msgs = {}
+
+        def keep(topic, typ, qos, n=50):
+            self.msgs[topic] = []
+
+            def cb(m):
+                lst = self.msgs[topic]
+                lst.append((time.monotonic(), m))
+                del lst[:-n]
+            self.create_subscription(typ, topic, cb, qos)
+
+        for c in CAMS:
+            keep(f"/camera_{c}/color/image_raw", Image, SENSOR, 3)
+            keep(f"/camera_{c}/aligned_depth_to_color/image_raw", Image, SENSOR, 3)
+            keep(f"/camera_{c}/color/camera_info", CameraInfo, SENSOR)
+            keep(f"/camera_{c}/aligned_depth_to_color/camera_info", CameraInfo, SENSOR)
+        keep("/joint_states", JointState, 10, 400)
+        keep("/twin/object_joint_states", JointState, 10)
+        keep("/twin/gaparts", MarkerArray, 10)
+        keep("/twin/point_indicator", PointStamped, LATCHED)
+        keep("/twin/task_success", Bool, 10)
+        keep("/twin/task_progress", Float64, 10)
+        keep("/twin/tracking_error", JointState, 10)
+        keep("/twin/real_state_stale", Bool, 10)
+
+    def last(self, topic):
+        lst = self.msgs[topic]
+        return lst[-1][1] if lst else None
+
+    def wait(self, topic, timeout=30.0, count=1):
+        spin_until(self, lambda: len(self.msgs[topic]) >= count, timeout, f"{count} message(s) on {topic}")
+        return self.last(topic)
+
+    def spin_for(self, seconds):
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < seconds:
+            rclpy.spin_once(self, timeout_sec=0.01)
+
+    def tcp(self):
+        """TCP pose in panda_link0 from the latest /joint_states (pinocchio FK)."""
+        js = self.last("/joint_states")
+        q = dict(zip(js.name, js.position))
+        return FK.tcp_pose([q[n] for n in FRANKA[:7]])
+
+    def call(self, client, req, timeout=10.0):
+        check(client.wait_for_service(timeout_sec=timeout), f"service {client.srv_name} not available")
+        fut = client.call_async(req)
+        spin_until(self, fut.done, timeout, f"response from {client.srv_name}")
+        return fut.result()
+
+    def set_params(self, node, **values):
+        cli = self.create_client(SetParameters, f"/{node}/set_parameters")
+        req = SetParameters.Request()
+        for name, v in values.items():
+            pv = ParameterValue()
+            if isinstance(v, str):
+                pv.type, pv.string_value = ParameterType.PARAMETER_STRING, v
+            else:
+                pv.type, pv.integer_value = ParameterType.PARAMETER_INTEGER, int(v)
+            req.parameters.append(Parameter(name=name, value=pv))
+        res = self.call(cli, req)
+        for r in res.results:
+            check(r.successful, f"set_parameters {values} refused: {r.reason}")
+
+
+def handle_box(peer):
+    ma = peer.wait("/twin/gaparts")
+    handles = [m for m in ma.markers if m.ns == "handle"]
+    check(handles, f"no handle box in /twin/gaparts: {[m.ns for m in ma.markers]}")
+    return handles[0]
+
+
+def corners(marker):
+    """The 8 corners back from the LINE_LIST (edges (i, i|bit) in order)."""
+    pts = [np.array([p.x, p.y, p.z]) for p in marker.points]
+    c = [None] * 8
+    k = 0
+    for i in range(8):
+        for b in (1, 2, 4):
+            if i & b == 0:
+                c[i], c[i | b] = pts[k], pts[k + 1]
+                k += 2
+    return c
+
+
+def case_streams(peer, twin):
+    w, h = 640, 480
+    for c in CAMS:
+        frame = f"camera_{c}_color_optical_frame"
+        col = peer.wait(f"/camera_{c}/color/image_raw", 60)
+        dep = peer.wait(f"/camera_{c}/aligned_depth_to_color/image_raw")
+        info = peer.wait(f"/camera_{c}/color/camera_info")
+        dinfo = peer.wait(f"/camera_{c}/aligned_depth_to_color/camera_info")
+        check((col.encoding, col.width, col.height, col.step, len(col.data)) == ("rgb8", w, h, 3 * w, 3 * w * h),
+              f"{c} color: {col.encoding} {col.width}x{col.height} step {col.step} len {len(col.data)}")
+        check((dep.encoding, dep.width, dep.height, dep.step, len(dep.data), dep.is_bigendian) == ("16UC1", w, h, 2 * w, 2 * w * h, 0),
+              f"{c} depth: {dep.encoding} {dep.width}x{dep.height} step {dep.step} len {len(dep.data)}")
+        for m in (col, dep, info, dinfo):
+            check(m.header.frame_id == frame, f"{c}: frame {m.header.frame_id!r}, want {frame}")
+        check((info.width, info.height) == (w, h) and info.k[0] > 0 and info.k[8] == 1.0, f"{c} camera_info {info}")
+        check(list(dinfo.k) == list(info.k), f"{c}: depth K {dinfo.k} != color K {info.k}")
+        d = np.frombuffer(bytes(dep.data), dtype="<u2").reshape(h, w)
+        valid = (d > 0).mean()
+        check(valid > 0.5, f"{c}: only {valid:.0%} of depth pixels have a return")
+        rgb = np.frombuffer(bytes(col.data), dtype=np.uint8).reshape(h, w, 3)
+        check(rgb.std() > 5, f"{c}: color image is flat")
+
+    # Camera poses: one latched TFMessage with the three optical frames in panda_link0.
+    st = echo("/tf_static")
+    kids = {t["child_frame_id"]: t for t in st}
+    check(set(kids) == {f"camera_{c}_color_optical_frame" for c in CAMS}, f"/tf_static frames {sorted(kids)}")
+    check(all(t["header"]["frame_id"] == "panda_link0" for t in st), "tf_static parent not panda_link0")
+
+    # The top camera's centre pixel deprojects (through /tf_static) onto the target region.
+    ind = peer.wait("/twin/point_indicator")
+    check(ind.header.frame_id == "panda_link0", f"indicator frame {ind.header.frame_id}")
+    p_ind = np.array([ind.point.x, ind.point.y, ind.point.z])
+    info = peer.last("/camera_top/color/camera_info")
+    dep = peer.last("/camera_top/aligned_depth_to_color/image_raw")
+    d = np.frombuffer(bytes(dep.data), dtype="<u2").reshape(h, w)
+    fx, cx, fy, cy = info.k[0], info.k[2], info.k[4], info.k[5]
+    u, v = int(cx), int(cy)
+    z = d[v, u] / 1000.0
+    check(z > 0, "top camera centre pixel has no depth")
+    p_cam = np.array([(u - cx) / fx * z, (v - cy) / fy * z, z])
+    t = kids["camera_top_color_optical_frame"]["transform"]
+    r, tr = t["rotation"], t["translation"]
+    R = quat_to_mat(r["x"], r["y"], r["z"], r["w"])
+    p_base = R @ p_cam + np.array([tr["x"], tr["y"], tr["z"]])
+    check(np.linalg.norm(p_base - p_ind) < 0.25, f"top centre pixel at {p_base} in base, indicator {p_ind}")
+
+    # Joint states: franka names, 100+ Hz by their stamps.
+    peer.wait("/joint_states", count=100)
+    js = peer.last("/joint_states")
+    check(list(js.name) == FRANKA and len(js.position) == 9, f"/joint_states names {list(js.name)}")
+    stamps = [stamp_s(m.header) for _, m in peer.msgs["/joint_states"]]
+    dts = np.diff(stamps)
+    check(np.all(dts >= 0), "joint_states stamps go backwards")
+    check(np.median(dts) <= 0.0101, f"joint_states median stamp spacing {np.median(dts):.4f} s (want 100+ Hz)")
+
+    tf = {t["child_frame_id"]: t for t in echo("/tf")}
+    for link in ("panda_link7", "panda_hand", "panda_hand_tcp"):
+        check(link in tf, f"/tf has no {link}: {sorted(tf)}")
+    check(any(k.startswith("object_") for k in tf), f"/tf has no object links: {sorted(tf)}")
+    # The hand's TCP on /tf agrees with FK of the published joint states.
+    xyz, _ = peer.tcp()
+    t = tf["panda_hand_tcp"]["transform"]["translation"]
+    check(math.dist(xyz, (t["x"], t["y"], t["z"])) < 0.01, f"TCP on /tf {t} vs FK {xyz}")
+    oj = peer.wait("/twin/object_joint_states")
+    check(len(oj.name) >= 1 and len(oj.name) == len(oj.position), f"object joints {oj}")
+    ma = peer.wait("/twin/gaparts")
+    check(len(ma.markers) >= 2, f"{len(ma.markers)} GAPart markers")
+    for m in ma.markers:
+        check(m.type == 5 and len(m.points) == 24 and m.header.frame_id == "panda_link0", f"marker {m.ns} {m.type} {len(m.points)}")
+    hb = corners(handle_box(peer))
+    check(np.linalg.norm(np.mean(hb, axis=0) - p_ind) < 0.05, f"handle centre {np.mean(hb, axis=0)} far from indicator {p_ind}")
+    check(peer.wait("/twin/task_success").data is False, "task success at the start")
+    check(abs(peer.wait("/twin/task_progress").data) < 0.01, "progress at the start")
+
+
+def case_reset(peer, twin):
+    first = peer.wait("/twin/point_indicator")
+    peer.set_params("twin", object_index=3, seed=2, task="open_drawer")
+    res = peer.call(peer.create_client(Trigger, "/twin/reset"), Trigger.Request())
+    check(res.success and "#3" in res.message and "seed 2" in res.message, f"reset: {res.success} {res.message}")
+    n = len(peer.msgs["/twin/point_indicator"])
+    peer.wait("/twin/point_indicator", count=n + 1, timeout=10) if n < 2 else None
+    second = peer.last("/twin/point_indicator")
+    moved = math.dist((first.point.x, first.point.y, first.point.z), (second.point.x, second.point.y, second.point.z))
+    check(moved > 1e-4, "point indicator unchanged after resetting to another object")
+    bad = SetParameters.Request()
+    bad.parameters.append(Parameter(name="object_index", value=ParameterValue(type=ParameterType.PARAMETER_INTEGER, integer_value=-1)))
+    r = peer.call(peer.create_client(SetParameters, "/twin/set_parameters"), bad)
+    check(not r.results[0].successful, "object_index -1 accepted")
+
+
+def case_twin(peer, twin):
+    pub = peer.create_publisher(JointState, "/robot/joint_states", 10)
+    ready = [0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4]
+    t0 = time.monotonic()
+    target = None
+    while time.monotonic() - t0 < 4.0:
+        s = min(1.0, (time.monotonic() - t0) / 2.0)
+        target = list(ready)
+        target[0] = 0.3 * s
+        pub.publish(JointState(name=FRANKA[:7], position=target))
+        peer.spin_for(0.01)
+    js = peer.last("/joint_states")
+    q = dict(zip(js.name, js.position))
+    err = max(abs(q[n] - v) for n, v in zip(FRANKA[:7], target))
+    check(err < 0.02, f"mirrored arm off by {err:.4f} rad: {q} vs {target}")
+    check(peer.last("/twin/real_state_stale") is not None and peer.last("/twin/real_state_stale").data is False,
+          "stale flag set while the real state streams")
+    peer.spin_for(1.0)
+    check(peer.last("/twin/real_state_stale").data is True, "stale flag not set after 1 s without real state")
+
+
+def case_drawer(peer, twin):
+    ctl = Proc("controller")
+    target_pub = peer.create_publisher(PoseStamped, "/policy/target_pose", 10)
+    grip_pub = peer.create_publisher(Float64, "/policy/gripper_target", 10)
+    peer.wait("/joint_states", count=5)
+    c = corners(handle_box(peer))
+    centre = np.mean(c, axis=0)
+    bx, by, bz = [(c[b] - c[0]) / np.linalg.norm(c[b] - c[0]) for b in (1, 2, 4)]
+    # TCP z approaches along -box x, fingers close along box z; of the two such frames take
+    # the one nearer the current hand orientation (less wrist turning).
+    R_now = quat_to_mat(*peer.tcp()[1])
+    cands = [np.column_stack([-by, bz, -bx]), np.column_stack([by, -bz, -bx])]
+    R = min(cands, key=lambda m: np.arccos(np.clip((np.trace(R_now.T @ m) - 1) / 2, -1, 1)))
+    quat = mat_to_quat(R)
+
+    state = {"pos": centre + 0.10 * bx, "grip": 0.08}
+
+    def send():
+        m = PoseStamped()
+        m.header.frame_id = "panda_link0"
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = map(float, state["pos"])
+        o = m.pose.orientation
+        o.x, o.y, o.z, o.w = map(float, quat)
+        target_pub.publish(m)
+        grip_pub.publish(Float64(data=float(state["grip"])))
+
+    peer.create_timer(0.02, send)
+
+    def tcp_err():
+        return np.linalg.norm(np.array(peer.tcp()[0]) - state["pos"])
+
+    def go(pos, tol, timeout, what):
+        state["pos"] = np.array(pos)
+        spin_until(peer, lambda: tcp_err() < tol, timeout, f"TCP at {what} (error {tcp_err():.3f} m); controller:\n"
+                   + "\n".join(ctl.err[-10:]))
+
+    go(centre + 0.10 * bx, 0.01, 40, "pre-grasp")
+    go(centre + 0.06 * bx, 0.01, 20, "pre-grasp 6 cm")
+    go(centre, 0.008, 20, "grasp")
+    peer.spin_for(0.5)
+    state["grip"] = 0.0
+    peer.spin_for(1.5)
+    fingers = dict(zip(peer.last("/joint_states").name, peer.last("/joint_states").position))
+    width = fingers["panda_finger_joint1"] + fingers["panda_finger_joint2"]
+    check(width > 0.005, f"fingers closed on nothing (width {width:.4f} m)")
+    for k in range(1, 51):  # pull 0.25 m along the drawer axis at 5 cm/s
+        state["pos"] = centre + bx * (0.25 * k / 50)
+        peer.spin_for(0.1)
+        if peer.last("/twin/task_success").data:
+            break
+    spin_until(peer, lambda: peer.last("/twin/task_success").data, 10,
+               f"/twin/task_success (progress {peer.last('/twin/task_progress').data:.3f} m)")
+    print(f"drawer opened: progress {peer.last('/twin/task_progress').data:.3f} m", flush=True)
+    ctl.stop()
+
+
+def main():
+    rclpy.init()
+    args = ["twin", "--ros-args", "-p", "camera_hz:=10.0"]
+    if CASE == "twin":
+        args += ["-p", "mode:=twin", "-p", "camera_hz:=0.0"]
+    if CASE == "drawer":
+        args += ["-p", "camera_hz:=0.0", "-p", "object_index:=1", "-p", "seed:=0"]
+    twin = Proc(*args)
+    peer = Peer()
+    try:
+        twin.wait_for("twin (", timeout=60, stream="err")
+        {"streams": case_streams, "reset": case_reset, "twin": case_twin, "drawer": case_drawer}[CASE](peer, twin)
+    except SystemExit:
+        print("twin log:\n" + "\n".join(twin.err[-20:]), flush=True)
+        raise
+    rc = twin.stop()
+    check(rc == 0, f"twin exited {rc}:\n" + "\n".join(twin.err[-20:]))
+    print(f"OK twin {CASE}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

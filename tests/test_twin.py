@@ -1,0 +1,11 @@
+"""`twinloop twin` through DDS: rclpy peers in a private netns per case
+(tests/interop/scenario_twin.py says what each checks)."""
+import pytest
+
+CASES = ["streams", "reset", "twin", "drawer"]
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_twin(scenario, case):
+    out = scenario("scenario_twin.py", case, timeout=180)
+    assert f"OK twin {case}" in out, out
