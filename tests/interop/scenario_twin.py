@@ -241,7 +241,7 @@ def case_streams(peer, twin):
 
 def case_reset(peer, twin):
     first = peer.wait("/twin/point_indicator")
-    peer.set_params("twin", object_index=3, seed=2, task="open_drawer")
+    peer.set_params("twin", object_index=3, seed=2, task="close_door")
     res = peer.call(peer.create_client(Trigger, "/twin/reset"), Trigger.Request())
     check(res.success and "#3" in res.message and "seed 2" in res.message, f"reset: {res.success} {res.message}")
     n = len(peer.msgs["/twin/point_indicator"])
