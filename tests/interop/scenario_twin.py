@@ -1,12 +1,13 @@
 """`twinloop twin` through DDS, checked by rclpy.
 
-    scenario_twin.py CASE     CASE: streams | reset | twin | drawer
+    scenario_twin.py CASE     CASE: streams | reset | clock | twin | drawer
 
 streams: cameras (realsense2_camera topics, sizes, encodings, frames, camera_info, depth that
          lands on the scene), /tf_static optical frames, /joint_states names and rate (by stamps),
          /tf, object joint states, GAPart LINE_LIST markers, latched point indicator, task status.
 reset:   sets object_index/seed through the parameter service, calls ~/reset, checks the new
          episode is reported and the indicator republished.
+clock:   publish_clock: /clock advances in sim time and stamps follow it.
 twin:    mode twin: the arm mirrors an rclpy /robot/joint_states; tracking error and the stale
          flag are published.
 drawer:  `twinloop twin` + `twinloop controller`; this script computes TCP targets from the
@@ -276,6 +277,18 @@ def case_twin(peer, twin):
     check(peer.last("/twin/real_state_stale").data is True, "stale flag not set after 1 s without real state")
 
 
+def case_clock(peer, twin):
+    from rosgraph_msgs.msg import Clock
+    clocks = []
+    peer.create_subscription(Clock, "/clock", lambda m: clocks.append(m.clock.sec + m.clock.nanosec * 1e-9), SENSOR)
+    spin_until(peer, lambda: len(clocks) >= 50, 20, "50 /clock messages")
+    check(all(b > a for a, b in zip(clocks, clocks[1:])), "/clock not increasing")
+    check(clocks[-1] < 1e6, f"/clock {clocks[-1]} is not sim time")
+    peer.wait("/joint_states", count=20)
+    js = stamp_s(peer.last("/joint_states").header)
+    check(abs(js - clocks[-1]) < 0.5, f"/joint_states stamped {js}, /clock at {clocks[-1]}")
+
+
 def case_drawer(peer, twin):
     ctl = Proc("controller")
     target_pub = peer.create_publisher(PoseStamped, "/policy/target_pose", 10)
@@ -337,13 +350,15 @@ def main():
     args = ["twin", "--ros-args", "-p", "camera_hz:=10.0"]
     if CASE == "twin":
         args += ["-p", "mode:=twin", "-p", "camera_hz:=0.0"]
+    if CASE == "clock":
+        args += ["-p", "publish_clock:=true", "-p", "camera_hz:=0.0"]
     if CASE == "drawer":
         args += ["-p", "camera_hz:=0.0", "-p", "object_index:=1", "-p", "seed:=0"]
     twin = Proc(*args)
     peer = Peer()
     try:
         twin.wait_for("twin (", timeout=60, stream="err")
-        {"streams": case_streams, "reset": case_reset, "twin": case_twin, "drawer": case_drawer}[CASE](peer, twin)
+        {"streams": case_streams, "reset": case_reset, "clock": case_clock, "twin": case_twin, "drawer": case_drawer}[CASE](peer, twin)
     except SystemExit:
         print("twin log:\n" + "\n".join(twin.err[-20:]), flush=True)
         raise
