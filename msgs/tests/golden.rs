@@ -233,8 +233,8 @@ fn every_type_matches_rclpy_both_ways() {
         SetBoolRequest,
         SetBoolResponse
     );
-    // Every type we define is covered, except TFMessage (tf2_msgs is not on PyPI; the MCAP
-    // reader tests decode it from its schema instead).
+    // Every type we define is covered, except TFMessage (tf2_msgs is not on PyPI for rclpy;
+    // `tf_message_matches_rosbags` checks it against rosbags instead).
     for t in MESSAGE_TYPES {
         if *t != "tf2_msgs/msg/TFMessage" && !golden.contains_key(*t) {
             failures.push(format!("{t}: no golden vector"));
@@ -250,4 +250,34 @@ fn every_type_matches_rclpy_both_ways() {
     std::fs::write(&ours_path, Json::Object(ours).to_string()).unwrap();
     let report = run_python(&["check", ours_path.to_str().unwrap()]);
     assert!(report.contains(" 0 mismatches"), "{report}");
+}
+
+/// tf2_msgs is not on PyPI as an rclpy package: TFMessage is checked against rosbags' own CDR
+/// serializer and Kilted definitions instead (tests/msgs/tf_golden.py builds the same values).
+#[test]
+fn tf_message_matches_rosbags() {
+    let py = python();
+    let out = Command::new(&py)
+        .arg(workspace().join("tests/msgs/tf_golden.py"))
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {py:?} ({e}): run tests/setup.sh first"));
+    assert!(out.status.success(), "tf_golden.py failed: {}", String::from_utf8_lossy(&out.stderr));
+    let want = unhex(String::from_utf8_lossy(&out.stdout).trim());
+    let t = |parent: &str, child: &str, x: f64, sec: i32, nanosec: u32| TransformStamped {
+        header: Header { stamp: Time { sec, nanosec }, frame_id: parent.into() },
+        child_frame_id: child.into(),
+        transform: Transform {
+            translation: Vector3 { x, y: -0.25, z: 1.5 },
+            rotation: Quaternion { x: 0.0, y: 0.0, z: 0.6, w: 0.8 },
+        },
+    };
+    let msg = TFMessage {
+        transforms: vec![
+            t("panda_link0", "camera_top_color_optical_frame", 0.5, 17, 3),
+            t("world", "odd", -1.0, 1, 999),
+        ],
+    };
+    let ours = to_cdr(&msg).unwrap();
+    assert_eq!(hex(&ours), hex(&want), "TFMessage bytes differ from rosbags'");
+    assert_eq!(from_cdr::<TFMessage>(&want).unwrap(), msg);
 }
