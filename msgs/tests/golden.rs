@@ -261,14 +261,30 @@ fn tf_message_matches_rosbags() {
         .arg(workspace().join("tests/msgs/tf_golden.py"))
         .output()
         .unwrap_or_else(|e| panic!("cannot run {py:?} ({e}): run tests/setup.sh first"));
-    assert!(out.status.success(), "tf_golden.py failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "tf_golden.py failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let want = unhex(String::from_utf8_lossy(&out.stdout).trim());
     let t = |parent: &str, child: &str, x: f64, sec: i32, nanosec: u32| TransformStamped {
-        header: Header { stamp: Time { sec, nanosec }, frame_id: parent.into() },
+        header: Header {
+            stamp: Time { sec, nanosec },
+            frame_id: parent.into(),
+        },
         child_frame_id: child.into(),
         transform: Transform {
-            translation: Vector3 { x, y: -0.25, z: 1.5 },
-            rotation: Quaternion { x: 0.0, y: 0.0, z: 0.6, w: 0.8 },
+            translation: Vector3 {
+                x,
+                y: -0.25,
+                z: 1.5,
+            },
+            rotation: Quaternion {
+                x: 0.0,
+                y: 0.0,
+                z: 0.6,
+                w: 0.8,
+            },
         },
     };
     let msg = TFMessage {
@@ -278,6 +294,10 @@ fn tf_message_matches_rosbags() {
         ],
     };
     let ours = to_cdr(&msg).unwrap();
-    assert_eq!(hex(&ours), hex(&want), "TFMessage bytes differ from rosbags'");
+    assert_eq!(
+        hex(&ours),
+        hex(&want),
+        "TFMessage bytes differ from rosbags'"
+    );
     assert_eq!(from_cdr::<TFMessage>(&want).unwrap(), msg);
 }

@@ -209,10 +209,7 @@ impl RawPublisher {
         use rustdds::StatusEvented;
         use std::sync::atomic::Ordering;
         while let Some(status) = self.writer.try_recv_status() {
-            if let rustdds::DataWriterStatus::PublicationMatched {
-                current, ..
-            } = status
-            {
+            if let rustdds::DataWriterStatus::PublicationMatched { current, .. } = status {
                 self.matched
                     .store(current.count().max(0) as usize, Ordering::Relaxed);
             }
