@@ -86,7 +86,8 @@ logs = []
 node.create_subscription(Log, "/rosout", lambda m: logs.append(m), QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
 time.sleep(0.5)
 call(Trigger, "/robot/prb/trigger", Trigger.Request())
-spin_until(node, lambda: any("trigger #1 served" in l.msg for l in logs), what="the probe's log line on /rosout")
+spin_until(node, lambda: any(l.msg.startswith("trigger #") and l.msg.endswith(" served") for l in logs),
+           what="the probe's log line on /rosout")
 
 # use_sim_time: the node's clock is the /clock we publish.
 now = []

@@ -1,5 +1,6 @@
 """Services both ways: rclpy calls std_srvs services the Rust node serves, and the Rust node
 calls a std_srvs/Trigger service that rclpy serves."""
+import re
 import time
 
 import rclpy
@@ -41,14 +42,15 @@ def call(srv, name, req):
 
 
 r = call(Trigger, "/probe/trigger", Trigger.Request())
-check(r.success and r.message == "trigger #1 from probe", f"Rust Trigger reply: {r}")
+# A resent request is served again, so the count may be above 1.
+check(r.success and re.fullmatch(r"trigger #\d+ from probe", r.message), f"Rust Trigger reply: {r}")
 r = call(SetBool, "/set_enabled", SetBool.Request(data=False))
 check(r.success and r.message == "enabled=false", f"Rust SetBool reply: {r}")
 
-# The probe calls our service and exits after printing the answer.
+# The probe calls our service once, prints the answer, and keeps serving.
 spin_until(node, lambda: any("CALL_RESULT" in l for l in probe.out), timeout=15, what="the Rust client's call")
 line = probe.wait_for("CALL_RESULT")
 check(line == "CALL_RESULT success=true message=served by rclpy", f"Rust client saw: {line}")
 check(served, "our service was never called")
-probe.p.wait(5)
+check(probe.stop() == 0, "probe did not exit cleanly")
 print("OK services both ways")

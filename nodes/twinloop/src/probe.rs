@@ -143,7 +143,7 @@ pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
     );
     let trigger = node.server::<Trigger>("~/trigger")?;
     let set_enabled = node.server::<SetBool>("set_enabled")?;
-    let client = match &args.call_trigger {
+    let mut client = match &args.call_trigger {
         Some(name) => Some(node.client::<Trigger>(name)?),
         None => None,
     };
@@ -194,6 +194,7 @@ pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
                 },
             );
         }
+        let mut answered = false;
         if let Some(c) = &client {
             // Service discovery has no "ready" signal we can poll cheaply: resend until answered.
             if pending_call.is_none() || Instant::now() >= next_call {
@@ -209,8 +210,11 @@ pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
                 );
                 node.log
                     .info(&format!("trigger call answered: {}", resp.message));
-                break;
+                answered = true;
             }
+        }
+        if answered {
+            client = None; // one call per run; the node keeps serving until stopped
         }
         std::thread::sleep(std::time::Duration::from_millis(1));
     }
