@@ -98,6 +98,15 @@ messages! {
     SetBoolResponse => "std_srvs/srv/SetBool_Response",
 }
 
+/// Invokes `$mac!(ARGS.. T1, T2, ..)` with every message type (not the service halves), so
+/// code that must cover each type (relays, golden tests) shares one list.
+#[macro_export]
+macro_rules! with_message_types {
+    ($mac:ident!($($args:tt)*)) => {
+        $mac!($($args)* $crate::Time, $crate::Duration, $crate::Header, $crate::StringMsg, $crate::Float64, $crate::Bool, $crate::ColorRGBA, $crate::Point, $crate::Vector3, $crate::Quaternion, $crate::Pose, $crate::PointStamped, $crate::PoseStamped, $crate::Transform, $crate::TransformStamped, $crate::Image, $crate::CompressedImage, $crate::RegionOfInterest, $crate::CameraInfo, $crate::PointField, $crate::PointCloud2, $crate::JointState, $crate::JointTrajectoryPoint, $crate::JointTrajectory, $crate::TFMessage, $crate::Clock, $crate::UVCoordinate, $crate::MeshFile, $crate::Marker, $crate::MarkerArray)
+    };
+}
+
 /// ROS service types: request and response messages and the service's full name.
 pub trait RosService {
     type Request: RosMessage;

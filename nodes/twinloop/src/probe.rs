@@ -108,39 +108,7 @@ pub fn run(args: ProbeArgs, ros_args: RosArgs) -> Result<()> {
     let chatter = node.publisher::<StringMsg>("chatter", qos::reliable())?;
     // The node's clock (sim time under use_sim_time), so tests can see what it reads.
     let now_pub = node.publisher::<Time>("~/now", qos::reliable())?;
-    let relays: Vec<Box<dyn Relay>> = relays!(
-        &mut node,
-        Time,
-        Duration,
-        Header,
-        StringMsg,
-        Float64,
-        Bool,
-        ColorRGBA,
-        Point,
-        Vector3,
-        Quaternion,
-        Pose,
-        PointStamped,
-        PoseStamped,
-        Transform,
-        TransformStamped,
-        Image,
-        CompressedImage,
-        RegionOfInterest,
-        CameraInfo,
-        PointField,
-        PointCloud2,
-        JointState,
-        JointTrajectoryPoint,
-        JointTrajectory,
-        TFMessage,
-        Clock,
-        UVCoordinate,
-        MeshFile,
-        Marker,
-        MarkerArray
-    );
+    let relays: Vec<Box<dyn Relay>> = twinloop_msgs::with_message_types!(relays!(&mut node,));
     let trigger = node.server::<Trigger>("~/trigger")?;
     let set_enabled = node.server::<SetBool>("set_enabled")?;
     let mut client = match &args.call_trigger {
