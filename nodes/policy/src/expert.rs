@@ -14,6 +14,8 @@ use nalgebra::{
     Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
 };
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use twinloop_robot::{CollisionConfig, CollisionModel, IkConfig, IkSolver};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -65,7 +67,7 @@ pub struct PartObservation {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct ExpertConfig {
     /// Pre-grasp stand-off in front of the handle (along the handle box x), metres.
     pub pregrasp_m: f64,
@@ -92,10 +94,20 @@ pub struct ExpertConfig {
     pub door_hand_turn_ratio: f64,
     /// TCP farther than this from the grasp point while moving: the grasp slipped, re-grasp.
     pub slip_m: f64,
+    /// The part not moving for this long while moving it: done if past the target, else
+    /// re-grasp.
+    pub stall_s: f64,
     pub max_regrasps: u32,
     pub release_s: f64,
     pub retreat_m: f64,
     pub open_width_m: f64,
+    /// Hand tilts about the handle's long axis (rad) the grasp may use, in order of
+    /// preference; a bar or lip can be pinched from any of them. The first one whose whole
+    /// path (approach, grasp, motion) the arm can reach is used.
+    pub tilt_candidates_rad: Vec<f64>,
+    /// Check candidate grasps with the Panda's IK (joint limits, self-collision) before the
+    /// approach; off: tilt 0, the finger direction nearer the current hand.
+    pub plan_reach: bool,
 }
 
 impl Default for ExpertConfig {
@@ -116,10 +128,13 @@ impl Default for ExpertConfig {
             overshoot_rad: 0.05,
             door_hand_turn_ratio: 0.5,
             slip_m: 0.05,
+            stall_s: 1.5,
             max_regrasps: 2,
             release_s: 0.4,
             retreat_m: 0.08,
             open_width_m: 0.08,
+            tilt_candidates_rad: vec![0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9],
+            plan_reach: true,
         }
     }
 }
@@ -138,6 +153,7 @@ impl ExpertConfig {
             self.lead_m,
             self.lead_rad,
             self.slip_m,
+            self.stall_s,
             self.release_s,
             self.open_width_m,
         ];
@@ -153,6 +169,17 @@ impl ExpertConfig {
             self.retreat_m,
             self.door_hand_turn_ratio,
         ];
+        if self.tilt_candidates_rad.is_empty()
+            || !self
+                .tilt_candidates_rad
+                .iter()
+                .all(|t| t.is_finite() && t.abs() < 1.5)
+        {
+            return Err(PolicyError::Manifest(
+                "expert: tilt_candidates_rad must hold 1 or more finite angles within (-1.5, 1.5) rad"
+                    .into(),
+            ));
+        }
         if !nonneg.iter().all(|v| v.is_finite() && *v >= 0.0) || self.door_hand_turn_ratio > 1.0 {
             return Err(PolicyError::Manifest(
                 "expert: grasp_depth_m, overshoot_*, retreat_m must be >= 0, door_hand_turn_ratio in [0, 1]"
@@ -174,6 +201,17 @@ pub enum Phase {
     Done,
 }
 
+/// The grasp chosen for an episode: the TCP pose in the handle's canonical frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GraspChoice {
+    pub in_handle: Isometry3<f64>,
+    pub tilt_rad: f64,
+    /// +1: TCP y along the handle box z, -1: against it.
+    pub flip: f64,
+    /// The reach check found a path for it (false: nothing passed, the fallback is used).
+    pub reachable: bool,
+}
+
 /// Episode memory, cleared by [`Expert::reset`].
 #[derive(Debug, Clone, Copy)]
 struct Episode {
@@ -185,6 +223,70 @@ struct Episode {
     last_s: f64,
     regrasps: u32,
     retreat_from: Option<Isometry3<f64>>,
+    grasp: Option<GraspChoice>,
+    /// Where the approach started and how far along it the carrot is (0..1): the carrot
+    /// moves along the same interpolated path the reach check solved.
+    approach_from: Isometry3<f64>,
+    approach_frac: f64,
+    /// Last time the part moved by more than a few mm while moving it: (time, position).
+    moved: (f64, f64),
+}
+
+/// The Panda's IK and self-collision model, to check candidate grasps for reach.
+struct Reach {
+    ik: IkSolver<7>,
+    collision: Option<CollisionModel>,
+}
+
+impl std::fmt::Debug for Reach {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Reach")
+    }
+}
+
+impl Reach {
+    /// The repository's Panda (the arm the controller commands), with a joint-limit margin a
+    /// little wider than the controller's so its own IK has room.
+    fn panda() -> Option<Reach> {
+        let (model, chain) =
+            twinloop_robot::panda::load_chain(twinloop_robot::panda::urdf_path()).ok()?;
+        let arm = chain.to_arm::<7>().ok()?;
+        let ik = IkSolver::new(
+            arm,
+            IkConfig {
+                max_restarts: 2,
+                limit_margin_rad: 0.06,
+                ..IkConfig::default()
+            },
+        )
+        .ok()?;
+        let collision = CollisionModel::new(
+            &model,
+            &chain,
+            &CollisionConfig::default(),
+            &twinloop_robot::panda::READY,
+        )
+        .ok();
+        Some(Reach { ik, collision })
+    }
+
+    /// Solves `poses` in order, each seeded with the previous answer. Returns the joint travel,
+    /// or None when one is unreachable or the arm would have to jump to another branch.
+    fn path(&self, q0: &[f64; 7], poses: &[Isometry3<f64>]) -> Option<f64> {
+        let mut q = *q0;
+        let mut travel = 0.0;
+        for (k, p) in poses.iter().enumerate() {
+            let accept = |q: &[f64; 7]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
+            let sol = self.ik.solve_checked(p, &q, k as u64 + 1, &accept).ok()?;
+            let jump = (0..7).map(|i| (sol.q[i] - q[i]).abs()).fold(0.0, f64::max);
+            if jump > 1.2 {
+                return None;
+            }
+            travel += jump;
+            q = sol.q;
+        }
+        Some(travel)
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -192,25 +294,32 @@ pub struct Expert {
     cfg: ExpertConfig,
     phase: Phase,
     ep: Option<Episode>,
+    reach: Option<Arc<Reach>>,
 }
 
-/// Grasp orientation for a handle frame: TCP z = -x_h, TCP y = ±z_h (the closer to `current`).
-fn grasp_rotation(handle: &Isometry3<f64>, current: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
-    let r = handle.rotation.to_rotation_matrix();
-    let hx = r.matrix().column(0).into_owned();
-    let hz = r.matrix().column(2).into_owned();
-    let z = -hx;
-    let make = |s: f64| {
-        let y = hz * s;
-        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
-            Matrix3::from_columns(&[y.cross(&z), y, z]),
-        ))
-    };
-    let (a, b) = (make(1.0), make(-1.0));
-    if a.angle_to(current) <= b.angle_to(current) {
-        a
+/// TCP pose in the handle frame for a tilt about the handle's long axis (y) and a finger
+/// direction: untilted, TCP z = -x_h (approach against the outward normal), TCP y = flip z_h.
+fn grasp_in_handle(tilt: f64, flip: f64, depth_m: f64) -> Isometry3<f64> {
+    let z = -Vector3::x();
+    let y = Vector3::z() * flip;
+    let r0 = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+        Matrix3::from_columns(&[y.cross(&z), y, z]),
+    ));
+    let r = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), tilt) * r0;
+    Isometry3::from_parts(Translation3::new(-depth_m, 0.0, 0.0), r)
+}
+
+/// The rigid motion of the part when its joint moves by `dq` (from its current position).
+fn joint_motion(joint: &PartJoint, dq: f64) -> Isometry3<f64> {
+    if joint.revolute {
+        let r = UnitQuaternion::from_axis_angle(&joint.axis, dq);
+        let o = joint.origin_m.coords;
+        Isometry3::from_parts(Translation3::from(o - r * o), r)
     } else {
-        b
+        Isometry3::from_parts(
+            Translation3::from(joint.axis.into_inner() * dq),
+            UnitQuaternion::identity(),
+        )
     }
 }
 
@@ -238,6 +347,16 @@ fn step_toward(
     Isometry3::from_parts(Translation3::from(p), r)
 }
 
+/// The pose a fraction `f` of the way from `a` to `b`.
+fn lerp(a: &Isometry3<f64>, b: &Isometry3<f64>, f: f64) -> Isometry3<f64> {
+    let p = a.translation.vector.lerp(&b.translation.vector, f);
+    let r = a
+        .rotation
+        .try_slerp(&b.rotation, f, 1e-9)
+        .unwrap_or(b.rotation);
+    Isometry3::from_parts(Translation3::from(p), r)
+}
+
 fn dist(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
     (
         (a.translation.vector - b.translation.vector).norm(),
@@ -247,10 +366,16 @@ fn dist(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
 
 impl Expert {
     pub fn new(cfg: ExpertConfig) -> Expert {
+        let reach = if cfg.plan_reach {
+            Reach::panda().map(Arc::new)
+        } else {
+            None
+        };
         Expert {
             cfg,
             phase: Phase::Approach { since_s: f64::NAN },
             ep: None,
+            reach,
         }
     }
 
@@ -263,6 +388,11 @@ impl Expert {
         self.phase
     }
 
+    /// The grasp chosen for the current approach (None before the first step).
+    pub fn grasp_choice(&self) -> Option<GraspChoice> {
+        self.ep.and_then(|e| e.grasp)
+    }
+
     /// Signed progress in the task direction since the episode's first step.
     fn progress(&self, part: &PartObservation, q0: f64) -> f64 {
         let q = part.joint.position;
@@ -273,31 +403,114 @@ impl Expert {
         }
     }
 
-    /// The TCP pose grasping the handle in its current pose, in the base frame; for doors the
-    /// hand turns by `door_hand_turn_ratio` of the angle turned since the grasp.
-    fn grasp_pose(
+    /// Joint motion still to go in the task direction (signed, from the current position):
+    /// to the target plus overshoot, within the joint's range.
+    fn remaining_motion(&self, part: &PartObservation, q0: f64) -> f64 {
+        let c = &self.cfg;
+        let goal = part.target_motion
+            + if part.joint.revolute {
+                c.overshoot_rad
+            } else {
+                c.overshoot_m
+            };
+        let left = (goal - self.progress(part, q0)).max(0.0);
+        if part.task.opens() {
+            left.min(part.joint.upper - part.joint.position)
+        } else {
+            -left.min(part.joint.position - part.joint.lower)
+        }
+    }
+
+    /// The TCP target grasping the handle after the part moved by `dq` from where it is now;
+    /// for doors the hand turns by `door_hand_turn_ratio` of the door's turn since the grasp.
+    fn grasp_at(
         &self,
         part: &PartObservation,
-        tcp: &UnitQuaternion<f64>,
+        g: &GraspChoice,
+        dq: f64,
         q_grasp: f64,
     ) -> Isometry3<f64> {
-        let h = &part.handle.pose;
-        let x = h.rotation * Vector3::x();
-        let p = h.translation.vector - x * self.cfg.grasp_depth_m;
-        let mut rot = grasp_rotation(h, tcp);
-        if part.joint.revolute {
-            let turned = part.joint.position - q_grasp;
-            let back = UnitQuaternion::from_axis_angle(
-                &part.joint.axis,
-                -(1.0 - self.cfg.door_hand_turn_ratio) * turned,
-            );
-            rot = back * rot;
+        let pose = joint_motion(&part.joint, dq) * part.handle.pose * g.in_handle;
+        if !part.joint.revolute {
+            return pose;
         }
-        Isometry3::from_parts(Translation3::from(p), rot)
+        let turned = part.joint.position + dq - q_grasp;
+        let back = UnitQuaternion::from_axis_angle(
+            &part.joint.axis,
+            -(1.0 - self.cfg.door_hand_turn_ratio) * turned,
+        );
+        Isometry3::from_parts(pose.translation, back * pose.rotation)
+    }
+
+    fn pregrasp(grasp: &Isometry3<f64>, m: f64) -> Isometry3<f64> {
+        grasp * Translation3::new(0.0, 0.0, -m)
+    }
+
+    /// Picks the grasp: the first tilt (in the configured order) for which the arm reaches
+    /// the approach, the grasp and the whole motion along the joint without changing branch;
+    /// of its two finger directions the one with less joint travel.
+    fn choose_grasp(&self, robot: &RobotState, part: &PartObservation, q0: f64) -> GraspChoice {
+        let c = &self.cfg;
+        let nearest = |tilt: f64| {
+            let a = grasp_in_handle(tilt, 1.0, c.grasp_depth_m);
+            let b = grasp_in_handle(tilt, -1.0, c.grasp_depth_m);
+            let ra = (part.handle.pose * a).rotation;
+            let rb = (part.handle.pose * b).rotation;
+            if ra.angle_to(&robot.tcp.rotation) <= rb.angle_to(&robot.tcp.rotation) {
+                (a, 1.0)
+            } else {
+                (b, -1.0)
+            }
+        };
+        let fallback = {
+            let tilt = c.tilt_candidates_rad.first().copied().unwrap_or(0.0);
+            let (in_handle, flip) = nearest(tilt);
+            GraspChoice {
+                in_handle,
+                tilt_rad: tilt,
+                flip,
+                reachable: false,
+            }
+        };
+        let Some(reach) = &self.reach else {
+            return fallback;
+        };
+        let remaining = self.remaining_motion(part, q0);
+        for &tilt in &c.tilt_candidates_rad {
+            let mut best: Option<(f64, GraspChoice)> = None;
+            for flip in [1.0, -1.0] {
+                let g = GraspChoice {
+                    in_handle: grasp_in_handle(tilt, flip, c.grasp_depth_m),
+                    tilt_rad: tilt,
+                    flip,
+                    reachable: true,
+                };
+                let grasp = self.grasp_at(part, &g, 0.0, part.joint.position);
+                let pre = Self::pregrasp(&grasp, c.pregrasp_m);
+                let mut poses: Vec<Isometry3<f64>> = (1..=8)
+                    .map(|k| lerp(&robot.tcp, &pre, k as f64 / 8.0))
+                    .collect();
+                poses.push(Self::pregrasp(&grasp, 0.5 * c.pregrasp_m));
+                poses.push(grasp);
+                for k in 1..=5 {
+                    let dq = remaining * k as f64 / 5.0;
+                    poses.push(self.grasp_at(part, &g, dq, part.joint.position));
+                }
+                if let Some(travel) = reach.path(&robot.joints.q, &poses) {
+                    if best.as_ref().is_none_or(|(t, _)| travel < *t) {
+                        best = Some((travel, g));
+                    }
+                }
+            }
+            if let Some((_, g)) = best {
+                return g;
+            }
+        }
+        fallback
     }
 
     /// One control step. `now_s` is the observation clock; the expert keeps its own memory
-    /// (phase, start position of the part, the moving target).
+    /// (phase, start position of the part, the chosen grasp, the moving target).
     pub fn step(
         &mut self,
         robot: &RobotState,
@@ -305,6 +518,8 @@ impl Expert {
         now_s: f64,
     ) -> Result<(Isometry3<f64>, f64), PolicyError> {
         let finite = part.joint.position.is_finite()
+            && part.joint.origin_m.coords.iter().all(|v| v.is_finite())
+            && part.joint.axis.iter().all(|v| v.is_finite())
             && part
                 .handle
                 .pose
@@ -330,34 +545,50 @@ impl Expert {
             last_s: now_s,
             regrasps: 0,
             retreat_from: None,
+            grasp: None,
+            approach_from: tcp,
+            approach_frac: 0.0,
+            moved: (now_s, part.joint.position),
         });
         let dt = (now_s - ep.last_s).clamp(0.0, 0.1);
         ep.last_s = now_s;
         let c = self.cfg.clone();
         let open = c.open_width_m;
+        if let Phase::Approach { since_s } = self.phase {
+            if since_s.is_nan() || ep.grasp.is_none() {
+                ep.grasp = Some(self.choose_grasp(robot, part, ep.q0));
+                self.phase = Phase::Approach { since_s: now_s };
+                ep.approach_from = tcp;
+                ep.approach_frac = 0.0;
+            }
+        }
+        let g = match ep.grasp {
+            Some(g) => g,
+            None => {
+                let g = self.choose_grasp(robot, part, ep.q0);
+                ep.grasp = Some(g);
+                g
+            }
+        };
         let q_ref = if matches!(self.phase, Phase::Move | Phase::Release { .. }) {
             ep.q_grasp
         } else {
             part.joint.position
         };
-        let grasp = self.grasp_pose(part, &ep.carrot.rotation, q_ref);
-        let out_x = part.handle.pose.rotation * Vector3::x();
-        let pre = Isometry3::from_parts(
-            Translation3::from(grasp.translation.vector + out_x * c.pregrasp_m),
-            grasp.rotation,
-        );
+        let grasp = self.grasp_at(part, &g, 0.0, q_ref);
+        let pre = Self::pregrasp(&grasp, c.pregrasp_m);
         let (target, width) = match self.phase {
             Phase::Approach { since_s } => {
-                if since_s.is_nan() {
-                    self.phase = Phase::Approach { since_s: now_s };
-                }
+                let since_s = if since_s.is_nan() { now_s } else { since_s };
                 let late = now_s - since_s > c.phase_timeout_s;
-                ep.carrot = step_toward(
-                    &ep.carrot,
-                    &pre,
-                    c.approach_speed_m_s * dt,
-                    c.turn_speed_rad_s * dt,
-                );
+                let (lp, lr) = dist(&ep.approach_from, &pre);
+                let total_s = (lp / c.approach_speed_m_s).max(lr / c.turn_speed_rad_s);
+                ep.approach_frac = if total_s > 1e-9 {
+                    (ep.approach_frac + dt / total_s).min(1.0)
+                } else {
+                    1.0
+                };
+                ep.carrot = lerp(&ep.approach_from, &pre, ep.approach_frac);
                 let (dp, dr) = dist(&tcp, &pre);
                 if (dp < c.reach_tol_m && dr < c.reach_tol_rad) || late {
                     self.phase = Phase::Insert { since_s: now_s };
@@ -382,59 +613,49 @@ impl Expert {
                 ep.carrot = grasp;
                 if now_s - since_s >= c.close_s {
                     ep.q_grasp = part.joint.position;
+                    ep.moved = (now_s, part.joint.position);
                     self.phase = Phase::Move;
                 }
                 (ep.carrot, 0.0)
             }
             Phase::Move => {
-                let progress = self.progress(part, ep.q0);
-                let sign = if part.task.opens() { 1.0 } else { -1.0 };
-                let goal = part.target_motion
-                    + if part.joint.revolute {
-                        c.overshoot_rad
-                    } else {
-                        c.overshoot_m
-                    };
-                // Closing ends at the joint's limit whatever the target says.
+                let remaining = self.remaining_motion(part, ep.q0);
+                let slipped = dist(&tcp, &grasp).0 > c.slip_m;
                 let room = if part.task.opens() {
                     part.joint.upper - part.joint.position
                 } else {
                     part.joint.position - part.joint.lower
                 };
-                let slipped = dist(&tcp, &grasp).0 > c.slip_m;
-                if progress >= goal || room < 0.005 {
+                let done_tol = if part.joint.revolute { 0.005 } else { 0.002 };
+                if (part.joint.position - ep.moved.1).abs() > 0.5 * done_tol {
+                    ep.moved = (now_s, part.joint.position);
+                }
+                // The part stopped short of the overshoot (a stop or contact before the
+                // joint limit) but past the task's target: done.
+                let stalled = now_s - ep.moved.0 > c.stall_s;
+                let past_target = self.progress(part, ep.q0) >= part.target_motion;
+                if remaining.abs() < done_tol || room < 0.005 || (stalled && past_target) {
                     self.phase = Phase::Release { since_s: now_s };
                     (ep.carrot, open)
-                } else if slipped {
+                } else if slipped || stalled {
                     ep.regrasps += 1;
                     self.phase = if ep.regrasps > c.max_regrasps {
                         Phase::Release { since_s: now_s }
                     } else {
-                        Phase::Approach { since_s: now_s }
+                        ep.grasp = None;
+                        Phase::Approach { since_s: f64::NAN }
                     };
                     ep.carrot = tcp;
                     (tcp, open)
                 } else {
-                    let target = if part.joint.revolute {
-                        let lead = sign * c.lead_rad.min(room.max(0.0) + 0.01);
-                        let rot = UnitQuaternion::from_axis_angle(&part.joint.axis, lead);
-                        let o = part.joint.origin_m.coords;
-                        let p = o + rot * (grasp.translation.vector - o);
-                        let hand = UnitQuaternion::from_axis_angle(
-                            &part.joint.axis,
-                            lead * c.door_hand_turn_ratio,
-                        );
-                        Isometry3::from_parts(Translation3::from(p), hand * grasp.rotation)
+                    let sign = remaining.signum();
+                    // Lead past the end a little so the part does reach it.
+                    let lead = if part.joint.revolute {
+                        c.lead_rad.min(remaining.abs() + 0.01)
                     } else {
-                        let lead = c.lead_m.min(room.max(0.0) + 0.005);
-                        Isometry3::from_parts(
-                            Translation3::from(
-                                grasp.translation.vector
-                                    + part.joint.axis.into_inner() * sign * lead,
-                            ),
-                            grasp.rotation,
-                        )
+                        c.lead_m.min(remaining.abs() + 0.005)
                     };
+                    let target = self.grasp_at(part, &g, sign * lead, ep.q_grasp);
                     ep.carrot = target;
                     (target, 0.0)
                 }
