@@ -4,6 +4,7 @@
 //! converts, calls this, and publishes `trajectory_msgs/JointTrajectory`.
 
 use crate::collision::{CollisionConfig, CollisionModel};
+use crate::divergence::{DivergenceConfig, DivergenceMonitor, Halt};
 use crate::ik::{IkConfig, IkError, IkSolver};
 use crate::model::UrdfModel;
 use crate::panda::{JointDynLimits, BASE_LINK, DOF, TCP_LINK};
@@ -48,6 +49,10 @@ pub struct ControllerConfig {
     /// When the measured position is farther than this from the last command (the arm did not
     /// follow: stopped, blocked, or a controller switch), hold where it is and restart from there.
     pub max_tracking_error_rad: f64,
+    /// Twin deployment: halt (latched, until re-enabled) when the robot's state is stale or
+    /// frozen or the robot stops following. With it on, `max_tracking_error_rad` halts too
+    /// instead of restarting from the measured position.
+    pub divergence: DivergenceConfig,
     /// Widest gripper opening (both fingers together).
     pub max_gripper_width_m: f64,
     pub start_enabled: bool,
@@ -70,6 +75,7 @@ impl Default for ControllerConfig {
             reject_colliding: true,
             collision: CollisionConfig::default(),
             max_tracking_error_rad: 0.3,
+            divergence: DivergenceConfig::default(),
             max_gripper_width_m: 0.08,
             start_enabled: true,
         }
@@ -122,6 +128,8 @@ pub enum Reason {
     Ik(IkError),
     #[error("safety filter refused, keeping the last safe command: {0}")]
     Safety(SafetyError),
+    #[error("halted by the divergence monitor: {0}; re-enable (~/enable true) to resume")]
+    Halted(Halt),
 }
 
 /// One `trajectory_msgs/JointTrajectoryPoint` for the arm.
@@ -175,6 +183,7 @@ pub struct ControllerCore {
     last: Option<SafetyState>,
     gripper_pending: Option<GripperTarget>,
     ik_calls: u64,
+    monitor: DivergenceMonitor,
 }
 
 fn cfg_err(m: impl std::fmt::Display) -> ControllerError {
@@ -196,6 +205,7 @@ impl ControllerCore {
         pos(cfg.time_from_start_s, "time_from_start_s")?;
         pos(cfg.max_gripper_width_m, "max_gripper_width_m")?;
         pos(cfg.max_tracking_error_rad, "max_tracking_error_rad")?;
+        cfg.divergence.validate().map_err(cfg_err)?;
         if let IkMode::DlsStep { lambda } = cfg.ik_mode {
             pos(lambda, "ik_mode.lambda")?;
         }
@@ -254,6 +264,7 @@ impl ControllerCore {
             last: None,
             gripper_pending: None,
             ik_calls: 0,
+            monitor: DivergenceMonitor::new(cfg.divergence.clone(), cfg.max_tracking_error_rad),
             cfg,
         })
     }
@@ -277,11 +288,18 @@ impl ControllerCore {
         self.enabled
     }
 
-    /// The enable/disable service. Re-enabling starts again from the measured position.
+    /// The divergence monitor's halt, while it holds (until `set_enabled(true)`).
+    pub fn halted(&self) -> Option<&Halt> {
+        self.monitor.halted()
+    }
+
+    /// The enable/disable service. Re-enabling (also after a divergence halt) starts again from
+    /// the measured position.
     pub fn set_enabled(&mut self, on: bool) {
-        if on && !self.enabled {
+        if on && (!self.enabled || self.monitor.halted().is_some()) {
             self.last = None;
             self.held_stale = false;
+            self.monitor.resume();
         }
         self.enabled = on;
     }
@@ -291,6 +309,19 @@ impl ControllerCore {
     pub fn on_joint_state(
         &mut self,
         stamp_s: f64,
+        names: &[String],
+        positions: &[f64],
+    ) -> Result<(), InputError> {
+        self.on_joint_state_sample(stamp_s, None, names, positions)
+    }
+
+    /// [`Self::on_joint_state`] with the message's own header stamp as well (`None` when the
+    /// publisher leaves it zero): the divergence monitor treats a sample whose stamp did not
+    /// advance as old (a frozen driver republishing its last state).
+    pub fn on_joint_state_sample(
+        &mut self,
+        stamp_s: f64,
+        header_stamp_s: Option<f64>,
         names: &[String],
         positions: &[f64],
     ) -> Result<(), InputError> {
@@ -320,6 +351,8 @@ impl ControllerCore {
         }
         self.have_joints = true;
         if missing.is_empty() {
+            self.monitor
+                .on_sample(stamp_s, header_stamp_s.filter(|h| h.is_finite()));
             self.joints = Ok((stamp_s, q));
             Ok(())
         } else {
@@ -422,6 +455,9 @@ impl ControllerCore {
     /// One control period at time `now_s` (same clock as the stamps).
     pub fn tick(&mut self, now_s: f64) -> Tick {
         let arm = self.arm_tick(now_s);
+        if let ArmTick::Command(p) | ArmTick::Hold(p, _) = &arm {
+            self.monitor.on_command(now_s, &p.positions);
+        }
         let gripper = if self.enabled {
             self.gripper_pending.take()
         } else {
@@ -439,11 +475,24 @@ impl ControllerCore {
             Err(_) if !self.have_joints => return ArmTick::Nothing(Reason::NoJointState),
             Err(missing) => return ArmTick::Nothing(Reason::MissingJoints(missing.clone())),
         };
+        if let Some(h) = self.monitor.halted() {
+            return ArmTick::Nothing(Reason::Halted(h.clone()));
+        }
+        if let Some(h) = self.monitor.check_fresh(now_s) {
+            return ArmTick::Nothing(Reason::Halted(h.clone()));
+        }
         let age_s = now_s - stamp;
         if age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s {
             // Commanding from an old state could jump; the filter restarts from a fresh one.
             self.last = None;
+            self.monitor.forget_commands();
             return ArmTick::Nothing(Reason::StaleJointState { age_s });
+        }
+        if let Some(h) = self
+            .monitor
+            .check_following(now_s, &measured, &self.arm_joints)
+        {
+            return ArmTick::Nothing(Reason::Halted(h.clone()));
         }
         let Some(target) = self.target.clone() else {
             return ArmTick::Nothing(Reason::NoTarget);
@@ -471,7 +520,7 @@ impl ControllerCore {
             self.last = Some(SafetyState::at_rest(&q));
             return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
         }
-        if let Some(last) = &self.last {
+        if let (false, Some(last)) = (self.cfg.divergence.enabled, &self.last) {
             let far = (0..DOF)
                 .map(|i| (i, (measured[i] - last.q[i]).abs()))
                 .find(|(_, e)| *e > self.cfg.max_tracking_error_rad);

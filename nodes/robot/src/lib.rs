@@ -7,6 +7,7 @@
 
 pub mod collision;
 pub mod controller;
+pub mod divergence;
 pub mod ik;
 pub mod model;
 pub mod panda;
@@ -17,6 +18,7 @@ pub use controller::{
     ArmTick, ControllerConfig, ControllerCore, ControllerError, GripperTarget, IkMode, InputError,
     LogLimiter, Reason, Tick, TrajectoryPoint,
 };
+pub use divergence::{DivergenceConfig, DivergenceMonitor, Halt};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
 pub use safety::{Command, SafetyConfig, SafetyError, SafetyLimits, SafetyState};

@@ -1,0 +1,269 @@
+#!/usr/bin/env python3
+"""A stand-in for a real Franka Panda behind franka_ros2, for twin-deployment tests.
+
+It is a separate rclpy process, a peer like a user's robot PC:
+
+- takes trajectory_msgs/JointTrajectory on /panda_arm_controller/joint_trajectory as
+  joint_trajectory_controller does (joints matched by name, any order; a new trajectory replaces
+  the old one and starts from the current reference; positions interpolated linearly between
+  points by time_from_start; the last point held), and the finger JointTrajectory the twinloop
+  controller publishes on /panda_gripper/joint_trajectory;
+- has its own dynamics, unlike the twin's: every command acts after --latency-ms; each arm joint
+  follows its reference as a second-order system (--bandwidth-hz, --damping, no velocity
+  feed-forward, so it lags), limited to the Panda's joint and velocity limits; the measurement
+  carries a per-joint bias (--bias-rad, alternating sign) and Gaussian noise (--noise-rad);
+  fingers move at 0.05 m/s each and stop at --grasp-width-m when closing (an object there);
+- publishes /joint_states (franka_ros2 names, header stamped) at --rate-hz (30 Hz as the
+  Panda's bringup);
+- injects faults, from the command line (--fault KIND --fault-after S) or at run time on
+  /standin/fault (std_msgs/String): `none`, `stop_following` (brakes and ignores commands, keeps
+  publishing), `freeze` (republishes its last message unchanged, stamp included), and
+  `stop_publishing` (keeps following, publishes nothing);
+- reports on /standin/status (std_msgs/String, JSON, 5 Hz): commands received, fault, time of
+  the last command, positions.
+
+    standin_robot.py [--latency-ms 20] [--bandwidth-hz 5] [--noise-rad 1e-4] ...
+"""
+import argparse
+import json
+import math
+import random
+import signal
+import sys
+import time
+from collections import deque
+
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from trajectory_msgs.msg import JointTrajectory
+
+READY = [0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4]
+# Franka's FCI limits (shared/reference/franka.md).
+Q_MIN = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]
+Q_MAX = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973]
+V_MAX = [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]
+FAULTS = ("none", "stop_following", "freeze", "stop_publishing")
+DT = 0.001  # integration step
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--prefix", default="panda_", help="joint name prefix (panda_ or fr3_)")
+    p.add_argument("--command-topic", default="/panda_arm_controller/joint_trajectory")
+    p.add_argument("--gripper-topic", default="/panda_gripper/joint_trajectory")
+    p.add_argument("--joint-states-topic", default="/joint_states")
+    p.add_argument("--rate-hz", type=float, default=30.0, help="/joint_states rate")
+    p.add_argument("--latency-ms", type=float, default=20.0, help="command latency")
+    p.add_argument("--bandwidth-hz", type=float, default=5.0, help="joint response bandwidth")
+    p.add_argument("--damping", type=float, default=0.9, help="joint response damping ratio")
+    p.add_argument("--bias-rad", type=float, default=0.002, help="measurement bias (sign alternates per joint)")
+    p.add_argument("--noise-rad", type=float, default=1e-4, help="measurement noise (std dev)")
+    p.add_argument("--grasp-width-m", type=float, default=0.0, help="closing fingers stop at this width")
+    p.add_argument("--initial", type=float, nargs=7, default=READY, help="initial arm joints (rad)")
+    p.add_argument("--initial-width-m", type=float, default=0.08)
+    p.add_argument("--fault", choices=FAULTS, default="none")
+    p.add_argument("--fault-after", type=float, default=0.0, help="seconds after start before --fault")
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    if not (a.rate_hz > 0 and a.bandwidth_hz > 0 and a.damping > 0 and a.latency_ms >= 0 and a.noise_rad >= 0):
+        p.error("rates, bandwidth and damping must be > 0, latency and noise >= 0")
+    return a
+
+
+class Trajectory:
+    """Reference positions over time: linear from `start` (at t0) through each point."""
+
+    def __init__(self, t0, start, points):
+        self.t0, self.start, self.points = t0, list(start), points  # points: [(t_rel, [q...])]
+
+    def at(self, t):
+        s, prev_t, prev_q = t - self.t0, 0.0, self.start
+        for pt, q in self.points:
+            if s <= pt:
+                a = 1.0 if pt <= prev_t else (s - prev_t) / (pt - prev_t)
+                a = min(1.0, max(0.0, a))
+                return [p + a * (x - p) for p, x in zip(prev_q, q)]
+            prev_t, prev_q = pt, q
+        return list(prev_q)
+
+
+class StandinRobot(Node):
+    def __init__(self, a):
+        super().__init__("standin_robot")
+        self.a = a
+        self.rng = random.Random(a.seed)
+        self.arm = [f"{a.prefix}joint{i}" for i in range(1, 8)]
+        self.fingers = [f"{a.prefix}finger_joint1", f"{a.prefix}finger_joint2"]
+        self.q, self.qd = list(a.initial), [0.0] * 7
+        self.finger = [a.initial_width_m / 2] * 2
+        self.finger_goal = list(self.finger)
+        self.traj = Trajectory(0.0, self.q, [])
+        self.pending = deque()  # (apply time, kind, payload)
+        self.t_sim = time.monotonic()
+        self.t_start = self.t_sim
+        self.fault = "none"
+        self.frozen = None  # the last message, republished while frozen
+        self.n_cmds = self.n_grip = self.n_rejected = 0
+        self.last_cmd_t = None
+        self.bias = [a.bias_rad * (1 if i % 2 == 0 else -1) for i in range(7)]
+        deep = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        self.js_pub = self.create_publisher(JointState, a.joint_states_topic, 10)
+        self.status_pub = self.create_publisher(String, "/standin/status", 10)
+        self.create_subscription(JointTrajectory, a.command_topic, lambda m: self.on_traj(m, "arm"), deep)
+        self.create_subscription(JointTrajectory, a.gripper_topic, lambda m: self.on_traj(m, "gripper"), deep)
+        self.create_subscription(String, "/standin/fault", lambda m: self.set_fault(m.data.strip()), 10)
+        self.create_timer(0.005, self.advance)
+        self.create_timer(1.0 / a.rate_hz, self.publish_state)
+        self.create_timer(0.2, self.publish_status)
+        if a.fault != "none":
+            self.create_timer(max(a.fault_after, 1e-3), self.scheduled_fault)
+        self.scheduled = False
+
+    def scheduled_fault(self):
+        if not self.scheduled:
+            self.scheduled = True
+            self.set_fault(self.a.fault)
+
+    def set_fault(self, kind):
+        if kind not in FAULTS:
+            self.get_logger().warning(f"unknown fault `{kind}` (one of {', '.join(FAULTS)})")
+            return
+        self.advance()
+        if kind == "stop_following":
+            self.traj = Trajectory(self.t_sim, self.q, [])  # brakes where it is
+            self.qd = [0.0] * 7
+        self.fault = kind
+        print(f"FAULT {kind} at {time.monotonic() - self.t_start:.3f} s", flush=True)
+
+    def on_traj(self, m, kind):
+        now = time.monotonic()
+        names = self.arm if kind == "arm" else self.fingers
+        idx = []
+        for n in m.joint_names:
+            if n not in names:
+                self.n_rejected += 1
+                self.get_logger().warning(f"{kind} trajectory names unknown joint `{n}`: rejected")
+                return
+            idx.append(names.index(n))
+        points = []
+        for p in m.points:
+            if len(p.positions) != len(idx) or not all(math.isfinite(x) for x in p.positions):
+                self.n_rejected += 1
+                self.get_logger().warning(f"{kind} trajectory point with {len(p.positions)} positions: rejected")
+                return
+            points.append((p.time_from_start.sec + p.time_from_start.nanosec * 1e-9, idx, list(p.positions)))
+        if not points:
+            return
+        if kind == "arm":
+            self.n_cmds += 1
+            self.last_cmd_t = now
+        else:
+            self.n_grip += 1
+        self.pending.append((now + self.a.latency_ms * 1e-3, kind, points))
+
+    def apply(self, t, kind, points):
+        if self.fault in ("stop_following", "freeze"):
+            return
+        if kind == "gripper":
+            _, idx, q = points[-1]
+            for i, x in zip(idx, q):
+                self.finger_goal[i] = min(0.04, max(0.0, x))
+            return
+        start = self.traj.at(t)
+        pts = []
+        for tr, idx, q in points:
+            full = list(pts[-1][1]) if pts else list(start)
+            for i, x in zip(idx, q):
+                full[i] = x
+            pts.append((tr, full))
+        self.traj = Trajectory(t, start, pts)
+
+    def advance(self):
+        """Integrates the arm and fingers up to now, applying commands as their latency expires."""
+        now = time.monotonic()
+        if self.fault == "freeze":
+            self.t_sim = now
+            return
+        w = 2 * math.pi * self.a.bandwidth_hz
+        z = self.a.damping
+        steps = 0
+        while self.t_sim + DT <= now and steps < 1000:
+            self.t_sim += DT
+            steps += 1
+            while self.pending and self.pending[0][0] <= self.t_sim:
+                _, kind, pts = self.pending.popleft()
+                self.apply(self.t_sim, kind, pts)
+            r = self.traj.at(self.t_sim)
+            for i in range(7):
+                acc = w * w * (r[i] - self.q[i]) - 2 * z * w * self.qd[i]
+                self.qd[i] = max(-V_MAX[i], min(V_MAX[i], self.qd[i] + acc * DT))
+                self.q[i] += self.qd[i] * DT
+                if not Q_MIN[i] <= self.q[i] <= Q_MAX[i]:
+                    self.q[i] = min(Q_MAX[i], max(Q_MIN[i], self.q[i]))
+                    self.qd[i] = 0.0
+            floor = self.a.grasp_width_m / 2
+            for i in range(2):
+                step = max(-0.05 * DT, min(0.05 * DT, self.finger_goal[i] - self.finger[i]))
+                nxt = self.finger[i] + step
+                if step < 0 and nxt < floor <= self.finger[i]:
+                    nxt = floor  # stopped by the object
+                self.finger[i] = nxt
+        if steps >= 1000:
+            self.t_sim = now  # the process stalled for over a second: do not replay it
+
+    def publish_state(self):
+        if self.fault == "stop_publishing":
+            return
+        if self.fault == "freeze":
+            if self.frozen is not None:
+                self.js_pub.publish(self.frozen)
+            return
+        self.advance()
+        m = JointState()
+        m.header.stamp = self.get_clock().now().to_msg()
+        m.name = self.arm + self.fingers
+        noise = self.a.noise_rad
+        m.position = [q + b + (self.rng.gauss(0.0, noise) if noise > 0 else 0.0) for q, b in zip(self.q, self.bias)] + list(self.finger)
+        m.velocity = list(self.qd) + [0.0, 0.0]
+        m.effort = [0.0] * 9
+        self.frozen = m
+        self.js_pub.publish(m)
+
+    def status(self):
+        return {
+            "commands": self.n_cmds,
+            "gripper_commands": self.n_grip,
+            "rejected": self.n_rejected,
+            "fault": self.fault,
+            "last_command_age_s": None if self.last_cmd_t is None else time.monotonic() - self.last_cmd_t,
+            "q": self.q,
+            "fingers": self.finger,
+        }
+
+    def publish_status(self):
+        self.status_pub.publish(String(data=json.dumps(self.status())))
+
+
+def main(argv=None):
+    a = parse_args(sys.argv[1:] if argv is None else argv)
+    rclpy.init()
+    node = StandinRobot(a)
+    stop = []
+    signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
+    signal.signal(signal.SIGINT, lambda *_: stop.append(1))
+    print(f"READY standin robot: {a.command_topic} -> {a.joint_states_topic} at {a.rate_hz} Hz, "
+          f"latency {a.latency_ms} ms, bandwidth {a.bandwidth_hz} Hz", flush=True)
+    try:
+        while not stop and rclpy.ok():
+            rclpy.spin_once(node, timeout_sec=0.05)
+    finally:
+        print("FINAL " + json.dumps(node.status()), flush=True)
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()
