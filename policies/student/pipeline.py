@@ -64,12 +64,24 @@ def target_dir() -> str:
     return os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
 
 
-def build() -> dict:
+def binaries(work: str, do_build: bool) -> dict:
+    """The collector and dump binaries, built now, and a snapshot of the expert package taken at
+    the same moment (the expert's code and manifest change together while it is improved)."""
+    if do_build:
+        build()
+    ex = os.path.join(target_dir(), "release", "examples")
+    expert = os.path.join(work, "expert")
+    shutil.copytree(os.path.join(ROOT, "policies", "expert"), expert)
+    logs = os.path.join(work, "logs")
+    os.makedirs(logs, exist_ok=True)
+    return {"collect": os.path.join(ex, "collect"), "dump": os.path.join(ex, "dump_observation"),
+            "expert": expert, "logs": logs}
+
+
+def build():
     cmd = ["cargo", "build", "--release", "-p", "twinloop-policy", "--example", "collect", "--example", "dump_observation"]
     log(" ".join(cmd))
     subprocess.run(cmd, cwd=ROOT, check=True)
-    ex = os.path.join(target_dir(), "release", "examples")
-    return {"collect": os.path.join(ex, "collect"), "dump": os.path.join(ex, "dump_observation")}
 
 
 def write_package(dirname: str, p, arch, norm, cfg: Config, description: str, doc: str = ""):
@@ -82,6 +94,11 @@ def write_package(dirname: str, p, arch, norm, cfg: Config, description: str, do
 def collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int, seed0: int, out: str | None,
             duration_s: float, record_every: int) -> list[dict]:
     """Runs `cfg.jobs` collectors in parallel over disjoint seeds; returns per-episode results."""
+    return wait(start_collect(bins, cfg, package, act, split, episodes, seed0, out, duration_s, record_every))
+
+
+def start_collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int, seed0: int, out: str | None,
+                  duration_s: float, record_every: int):
     jobs = max(1, min(cfg.jobs, episodes))
     per = [episodes // jobs + (1 if j < episodes % jobs else 0) for j in range(jobs)]
     procs = []
@@ -92,20 +109,38 @@ def collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int
                "--episodes", str(per[j]), "--seed0", str(seed0 + 10000 * j), "--object0", str(7 * j),
                "--width", str(cfg.camera[0]), "--height", str(cfg.camera[1]),
                "--duration", str(duration_s), "--record-every", str(record_every)]
+        cmd += ["--expert", bins["expert"]]
         if out:
             cmd += ["--out", f"{out}/job{j}"]
-        procs.append(subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+        tag = f"{act}_{split}_{seed0}_job{j}"
+        so = open(os.path.join(bins["logs"], tag + ".jsonl"), "w")
+        se = open(os.path.join(bins["logs"], tag + ".err"), "w")
+        procs.append((subprocess.Popen(cmd, cwd=ROOT, stdout=so, stderr=se, text=True), so, se))
+    return procs
+
+
+def wait(procs) -> list[dict]:
     results = []
-    for j, pr in enumerate(procs):
-        so, se = pr.communicate()
+    for j, (pr, so, se) in enumerate(procs):
+        pr.wait()
+        so.close()
+        se.close()
         if pr.returncode != 0:
-            raise RuntimeError(f"collector failed ({pr.returncode}): {se.strip()[-2000:]}")
-        for line in so.splitlines():
+            with open(se.name) as f:
+                raise RuntimeError(f"collector failed ({pr.returncode}): {f.read().strip()[-2000:]}")
+        results += read_results(so.name, j)
+    return results
+
+
+def read_results(path: str, job: int = 0) -> list[dict]:
+    out = []
+    with open(path) as f:
+        for line in f:
             if line.startswith("{"):
                 r = json.loads(line)
-                r["job"] = j
-                results.append(r)
-    return results
+                r["job"] = job
+                out.append(r)
+    return out
 
 
 def load_rows(out: str, arch, only_success: bool):
@@ -295,11 +330,15 @@ the student never sees the privileged part state. Machine: 2 shared cores, other
 
 
 def evaluate(bins, cfg: Config, out: str) -> dict:
-    ev = {}
+    """All three splits at once (cfg.jobs collectors each); per-episode lines land in work/logs."""
+    ev, running = {}, {}
+    t0 = time.time()
     for split in ["train", "heldout_intra", "heldout_inter"]:
         log(f"eval {split}: {cfg.eval_episodes} episodes")
-        t0 = time.time()
-        rs = collect(bins, cfg, out, "student", split, cfg.eval_episodes, 0, None, cfg.eval_duration_s, 1)
+        running[split] = start_collect(bins, cfg, out, "student", split, cfg.eval_episodes, 0, None,
+                                       cfg.eval_duration_s, 1)
+    for split, procs in running.items():
+        rs = wait(procs)
         ev[split] = summarise(rs)
         ev[split]["wall_s"] = time.time() - t0
         ev[split]["results"] = rs
@@ -308,9 +347,9 @@ def evaluate(bins, cfg: Config, out: str) -> dict:
 
 
 def eval_only(cfg: Config, args, out: str):
-    bins = build() if not args.no_build else {
-        "collect": os.path.join(target_dir(), "release", "examples", "collect"),
-        "dump": os.path.join(target_dir(), "release", "examples", "dump_observation")}
+    work = os.path.join(out, ".work", f"eval_{os.getpid()}")
+    os.makedirs(os.path.dirname(work), exist_ok=True)
+    bins = binaries(work, not args.no_build)
     with open(os.path.join(out, "training.json")) as f:
         info = json.load(f)
     trained = Config(**{k: tuple(v) if isinstance(v, list) else v for k, v in info["config"].items()})
@@ -332,6 +371,8 @@ def main():
     ap.add_argument("--work", default=None, help="scratch directory for datasets (default OUT/.work)")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-build", action="store_true")
+    ap.add_argument("--reuse-demos", default=None,
+                    help="round-0 expert demonstrations recorded by an earlier run (its .work/r0) instead of collecting")
     ap.add_argument("--eval-only", action="store_true",
                     help="re-evaluate the package in OUT (episodes from --set eval_episodes=N) and rewrite its card")
     ap.add_argument("--set", action="append", default=[], help="override a Config field, e.g. --set expert_episodes=80")
@@ -351,9 +392,7 @@ def main():
         shutil.rmtree(work)
     os.makedirs(work)
     t_all = time.time()
-    bins = build() if not args.no_build else {
-        "collect": os.path.join(target_dir(), "release", "examples", "collect"),
-        "dump": os.path.join(target_dir(), "release", "examples", "dump_observation")}
+    bins = binaries(work, not args.no_build)
     rng = np.random.default_rng(cfg.seed)
     arch = S.Arch(points=cfg.points)
     p = S.init_params(arch, rng)
@@ -367,13 +406,19 @@ def main():
     t0 = time.time()
     # The expert acts at its own 30 Hz; states are recorded at the student's rate.
     every = max(1, round(30.0 / cfg.rate_hz))
-    res = collect(bins, cfg, pkg0, "expert", "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every)
+    if args.reuse_demos:
+        shutil.copytree(args.reuse_demos, f"{work}/r0")
+        res = [e for j in sorted(os.listdir(f"{work}/r0"))
+               for e in json.load(open(f"{work}/r0/{j}/meta.json"))["episodes"]]
+    else:
+        res = collect(bins, cfg, pkg0, "expert", "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every)
     data = load_rows(f"{work}/r0", arch, only_success=True)
     collect_s = time.time() - t0
     norm = S.Norm.fit(*data) if len(data[0]) else ident
     log(f"  {sum(r['success'] for r in res)}/{len(res)} expert successes, {len(data[0])} rows, {collect_s:.0f} s")
     t0 = time.time()
     tr = train(p, arch, norm, data, cfg.bc_epochs, cfg, rng)
+    S.save_checkpoint(os.path.join(work, "ckpt0.npz"), p, arch, norm)
     dt = time.time() - t0
     train_s += dt
     rounds.append({"name": "0 (BC)", "act": "expert", "episodes": len(res), "successes": sum(r["success"] for r in res),
@@ -394,6 +439,7 @@ def main():
             data = tuple(a[-cfg.max_rows:] for a in data)
         t0 = time.time()
         last = train(p, arch, norm, data, cfg.dagger_epochs, cfg, rng)
+        S.save_checkpoint(os.path.join(work, f"ckpt{r}.npz"), p, arch, norm)
         dt = time.time() - t0
         train_s += dt
         rounds.append({"name": f"{r} (DAgger)", "act": "student", "episodes": len(res),
@@ -413,7 +459,8 @@ def main():
     n_params = int(sum(v.size for v in p.values()))
     info = {
         "command": "python policies/student/pipeline.py" + (" --smoke" if args.smoke else "")
-                   + "".join(f" --set {s}" for s in args.set),
+                   + "".join(f" --set {s}" for s in args.set)
+                   + (f" --reuse-demos {args.reuse_demos}" if args.reuse_demos else ""),
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end",
         "config": asdict(cfg), "arch": {"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head)},
