@@ -143,6 +143,30 @@ def read_results(path: str, job: int = 0) -> list[dict]:
     return out
 
 
+TCP_POS = slice(14, 17)  # state fields: joint_pos_norm (7), joint_vel (7), tcp_pos (3), ...
+
+
+def relabel_one_step_ahead(rows: np.ndarray, arch) -> np.ndarray:
+    """Position label = the expert's target one student step later, relative to the TCP now.
+
+    The expert moves a carrot that the controller tracks within a few millimetres (the recorded
+    label target - TCP is 2-3 mm while pulling at 9 cm/s), so as a delta command at the student's
+    rate it would crawl. Rows of an episode are one student period apart, so the expert's target
+    at the next row (its TCP + its label, in the indicator-centred frame) is where the student
+    should send the TCP now. The last row of an episode keeps its own label."""
+    npt = arch.points * 6
+    st = rows[:, npt:npt + arch.state]
+    lab = rows[:, npt + arch.state:npt + arch.state + S.OUT_DIM]
+    ep = rows[:, -1]
+    carrot = st[:, TCP_POS] + lab[:, :3]
+    same = ep[1:] == ep[:-1]
+    new = lab.copy()
+    new[:-1][same, :3] = carrot[1:][same] - st[:-1][same, TCP_POS]
+    out = rows.copy()
+    out[:, npt + arch.state:npt + arch.state + S.OUT_DIM] = new
+    return out
+
+
 def load_rows(out: str, arch, only_success: bool):
     """Returns points (float16), state, label arrays from every job of one collection."""
     pts, st, y = [], [], []
@@ -161,7 +185,7 @@ def load_rows(out: str, arch, only_success: bool):
         ep = rows[:, -1].astype(np.int64)
         ok = {e["episode"] for e in meta["episodes"] if e["success"]}
         keep = np.isin(ep, list(ok)) if only_success else np.ones(len(rows), bool)
-        rows = rows[keep]
+        rows = relabel_one_step_ahead(rows[keep], arch)
         npt = arch.points * 6
         pts.append(rows[:, :npt].reshape(-1, arch.points, 6).astype(np.float16))
         st.append(rows[:, npt:npt + arch.state].copy())
