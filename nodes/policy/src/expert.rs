@@ -1,12 +1,16 @@
 //! The scripted part-canonicalised expert (PartManip's state-based teacher, as a script rather
 //! than a PPO policy). It reads the privileged part state (GAPart boxes of the handle and the
-//! drawer/door, the joint axis and position), expresses the TCP in the handle's canonical
-//! frame, and runs approach -> pre-grasp -> grasp -> close -> move along the joint -> release
-//! -> retreat. Output: the same TCP target + gripper width as a learned policy.
+//! drawer/door, the joint axis and position), expresses the grasp in the handle's canonical
+//! frame, and runs approach -> insert -> close -> move along the joint -> release -> retreat.
+//! Output: the same TCP target + gripper width as a learned policy.
 //!
 //! Handle box convention (GAPart canonical frame as the twin annotates it): x = outward normal
-//! of the front, y = the handle's long axis, z = x × y; the hand approaches along -x with the
-//! fingers closing along z.
+//! of the front, y = the handle's long axis, z = x × y; untilted, the hand approaches along -x
+//! with the fingers closing along z. A bar or lip can be pinched from any angle about its long
+//! axis, so the grasp may tilt about y; before each approach the expert picks the first tilt
+//! (and finger direction) for which the Panda's IK reaches the stand-off, the straight insert
+//! and the whole motion along the joint without a branch change, and approaches that stand-off
+//! in joint space (a Cartesian line from the ready pose crosses wrist singularities).
 
 use crate::obs::RobotState;
 use crate::PolicyError;
@@ -69,13 +73,19 @@ pub struct PartObservation {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ExpertConfig {
-    /// Pre-grasp stand-off in front of the handle (along the handle box x), metres.
+    /// Pre-grasp distance in front of the handle (along the approach), metres: the insert
+    /// slows down from here.
     pub pregrasp_m: f64,
+    /// The approach (in joint space when the reach check is on) ends this far out, then the
+    /// hand goes straight in.
+    pub standoff_m: f64,
     /// TCP depth behind the handle centre at the grasp (along -x), metres.
     pub grasp_depth_m: f64,
     pub approach_speed_m_s: f64,
     pub insert_speed_m_s: f64,
     pub turn_speed_rad_s: f64,
+    /// Fastest joint in the joint-space approach, rad/s.
+    pub joint_speed_rad_s: f64,
     /// Pre-grasp reached within this distance / angle.
     pub reach_tol_m: f64,
     pub reach_tol_rad: f64,
@@ -86,11 +96,17 @@ pub struct ExpertConfig {
     /// How far ahead of the part's current position the target leads while moving it.
     pub lead_m: f64,
     pub lead_rad: f64,
+    /// Speed of the moving target along the joint (m/s for drawers, rad/s for doors).
+    pub move_speed_m_s: f64,
+    pub move_speed_rad_s: f64,
+    /// The part held at the end for this long before releasing (so it does not coast back).
+    pub settle_s: f64,
     /// Motion beyond the task's target before releasing (m for drawers, rad for doors).
     pub overshoot_m: f64,
     pub overshoot_rad: f64,
-    /// While a door turns, the hand turns by this fraction of the door angle (the handle
-    /// pivots between the fingers; a rigid hand would run the wrist out of reach).
+    /// While a door turns, the hand turns by this fraction of the door angle: 1 keeps the
+    /// grasp rigid (the twin's grasp assist holds the handle), less lets the handle pivot
+    /// between the fingers (a friction grasp).
     pub door_hand_turn_ratio: f64,
     /// TCP farther than this from the grasp point while moving: the grasp slipped, re-grasp.
     pub slip_m: f64,
@@ -114,19 +130,24 @@ impl Default for ExpertConfig {
     fn default() -> Self {
         ExpertConfig {
             pregrasp_m: 0.10,
+            standoff_m: 0.16,
             grasp_depth_m: 0.0,
             approach_speed_m_s: 0.25,
             insert_speed_m_s: 0.08,
             turn_speed_rad_s: 1.2,
+            joint_speed_rad_s: 0.8,
             reach_tol_m: 0.01,
             reach_tol_rad: 0.08,
             phase_timeout_s: 4.0,
             close_s: 0.6,
             lead_m: 0.03,
             lead_rad: 0.12,
-            overshoot_m: 0.02,
+            move_speed_m_s: 0.12,
+            move_speed_rad_s: 0.4,
+            settle_s: 0.3,
+            overshoot_m: 0.03,
             overshoot_rad: 0.05,
-            door_hand_turn_ratio: 0.5,
+            door_hand_turn_ratio: 1.0,
             slip_m: 0.05,
             stall_s: 1.5,
             max_regrasps: 2,
@@ -143,15 +164,20 @@ impl ExpertConfig {
     pub fn validate(&self) -> Result<(), PolicyError> {
         let vals = [
             self.pregrasp_m,
+            self.standoff_m,
             self.approach_speed_m_s,
             self.insert_speed_m_s,
             self.turn_speed_rad_s,
+            self.joint_speed_rad_s,
             self.reach_tol_m,
             self.reach_tol_rad,
             self.phase_timeout_s,
             self.close_s,
             self.lead_m,
             self.lead_rad,
+            self.move_speed_m_s,
+            self.move_speed_rad_s,
+            self.settle_s,
             self.slip_m,
             self.stall_s,
             self.release_s,
@@ -210,6 +236,9 @@ pub struct GraspChoice {
     pub flip: f64,
     /// The reach check found a path for it (false: nothing passed, the fallback is used).
     pub reachable: bool,
+    /// Arm configuration at the stand-off pose the approach goes to (in joint space, so the
+    /// arm does not cross a singularity or change branch on the way); None: Cartesian.
+    pub q_standoff: Option<[f64; 7]>,
 }
 
 /// Episode memory, cleared by [`Expert::reset`].
@@ -227,9 +256,14 @@ struct Episode {
     /// Where the approach started and how far along it the carrot is (0..1): the carrot
     /// moves along the same interpolated path the reach check solved.
     approach_from: Isometry3<f64>,
+    approach_q_from: [f64; 7],
     approach_frac: f64,
     /// Last time the part moved by more than a few mm while moving it: (time, position).
     moved: (f64, f64),
+    /// Joint position the Move target is at (advances at the move speed, at most the lead
+    /// ahead of the part) and since when the part has been at the end.
+    carrot_q: f64,
+    at_end_since: Option<f64>,
 }
 
 /// The Panda's IK and self-collision model, to check candidate grasps for reach.
@@ -272,20 +306,63 @@ impl Reach {
 
     /// Solves `poses` in order, each seeded with the previous answer. Returns the joint travel,
     /// or None when one is unreachable or the arm would have to jump to another branch.
-    fn path(&self, q0: &[f64; 7], poses: &[Isometry3<f64>]) -> Option<f64> {
+    /// Distinct collision-free arm configurations reaching `pose`, from seeds around the
+    /// current one (as is, wrist rolled either way) and a forward-reaching posture aimed at it.
+    fn configurations(&self, pose: &Isometry3<f64>, q_now: &[f64; 7]) -> Vec<[f64; 7]> {
+        let p = pose.translation.vector;
+        let yaw = p.y.atan2(p.x);
+        let half = std::f64::consts::FRAC_PI_2;
+        let reach_fwd = [yaw, 0.2, 0.0, -2.0, 0.0, 2.2, std::f64::consts::FRAC_PI_4];
+        let mut seeds = vec![*q_now];
+        for base in [*q_now, reach_fwd] {
+            for roll in [0.0, half, -half] {
+                let mut s = base;
+                s[6] += roll;
+                seeds.push(s);
+            }
+        }
+        let accept = |q: &[f64; 7]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
+        let mut out: Vec<[f64; 7]> = vec![];
+        for (k, seed) in seeds.iter().enumerate() {
+            if let Ok(sol) = self.ik.solve_checked(pose, seed, 100 + k as u64, &accept) {
+                let distinct = out
+                    .iter()
+                    .all(|q| (0..7).map(|i| (q[i] - sol.q[i]).abs()).fold(0.0, f64::max) > 0.2);
+                if distinct {
+                    out.push(sol.q);
+                }
+            }
+        }
+        out
+    }
+
+    /// The TCP pose at `q`.
+    fn fk(&self, q: &[f64; 7]) -> Isometry3<f64> {
+        self.ik.arm().fk(q)
+    }
+
+    fn path(&self, q0: &[f64; 7], poses: &[Isometry3<f64>]) -> Result<f64, String> {
         let mut q = *q0;
         let mut travel = 0.0;
         for (k, p) in poses.iter().enumerate() {
             let accept = |q: &[f64; 7]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
-            let sol = self.ik.solve_checked(p, &q, k as u64 + 1, &accept).ok()?;
-            let jump = (0..7).map(|i| (sol.q[i] - q[i]).abs()).fold(0.0, f64::max);
+            let sol = self
+                .ik
+                .solve_checked(p, &q, k as u64 + 1, &accept)
+                .map_err(|e| format!("waypoint {k}: {e}"))?;
+            let (joint, jump) = (0..7)
+                .map(|i| (i, (sol.q[i] - q[i]).abs()))
+                .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
             if jump > 1.2 {
-                return None;
+                return Err(format!(
+                    "waypoint {k}: joint {} jumps {jump:.2} rad",
+                    joint + 1
+                ));
             }
             travel += jump;
             q = sol.q;
         }
-        Some(travel)
+        Ok(travel)
     }
 }
 
@@ -449,7 +526,31 @@ impl Expert {
     /// Picks the grasp: the first tilt (in the configured order) for which the arm reaches
     /// the approach, the grasp and the whole motion along the joint without changing branch;
     /// of its two finger directions the one with less joint travel.
-    fn choose_grasp(&self, robot: &RobotState, part: &PartObservation, q0: f64) -> GraspChoice {
+    /// The grasp the expert would choose now for an episode that started at joint position
+    /// `q0` (diagnostics; `step` calls it at each approach).
+    pub fn choose_grasp(&self, robot: &RobotState, part: &PartObservation, q0: f64) -> GraspChoice {
+        self.choose_grasp_noted(robot, part, q0, &mut None)
+    }
+
+    /// [`Self::choose_grasp`], and why each candidate tried was refused.
+    pub fn explain_grasp(
+        &self,
+        robot: &RobotState,
+        part: &PartObservation,
+        q0: f64,
+    ) -> (GraspChoice, Vec<String>) {
+        let mut notes = Some(vec![]);
+        let g = self.choose_grasp_noted(robot, part, q0, &mut notes);
+        (g, notes.unwrap_or_default())
+    }
+
+    fn choose_grasp_noted(
+        &self,
+        robot: &RobotState,
+        part: &PartObservation,
+        q0: f64,
+        notes: &mut Option<Vec<String>>,
+    ) -> GraspChoice {
         let c = &self.cfg;
         let nearest = |tilt: f64| {
             let a = grasp_in_handle(tilt, 1.0, c.grasp_depth_m);
@@ -470,35 +571,54 @@ impl Expert {
                 tilt_rad: tilt,
                 flip,
                 reachable: false,
+                q_standoff: None,
             }
         };
         let Some(reach) = &self.reach else {
             return fallback;
         };
         let remaining = self.remaining_motion(part, q0);
+        let q_now = robot.joints.q;
         for &tilt in &c.tilt_candidates_rad {
             let mut best: Option<(f64, GraspChoice)> = None;
             for flip in [1.0, -1.0] {
-                let g = GraspChoice {
-                    in_handle: grasp_in_handle(tilt, flip, c.grasp_depth_m),
+                let in_handle = grasp_in_handle(tilt, flip, c.grasp_depth_m);
+                let mut g = GraspChoice {
+                    in_handle,
                     tilt_rad: tilt,
                     flip,
                     reachable: true,
+                    q_standoff: None,
                 };
                 let grasp = self.grasp_at(part, &g, 0.0, part.joint.position);
-                let pre = Self::pregrasp(&grasp, c.pregrasp_m);
-                let mut poses: Vec<Isometry3<f64>> = (1..=8)
-                    .map(|k| lerp(&robot.tcp, &pre, k as f64 / 8.0))
+                let standoff = Self::pregrasp(&grasp, c.standoff_m);
+                // From the stand-off on, a straight line in and the motion along the joint.
+                let mut poses: Vec<Isometry3<f64>> = (1..=4)
+                    .map(|k| lerp(&standoff, &grasp, k as f64 / 4.0))
                     .collect();
-                poses.push(Self::pregrasp(&grasp, 0.5 * c.pregrasp_m));
-                poses.push(grasp);
                 for k in 1..=5 {
                     let dq = remaining * k as f64 / 5.0;
                     poses.push(self.grasp_at(part, &g, dq, part.joint.position));
                 }
-                if let Some(travel) = reach.path(&robot.joints.q, &poses) {
-                    if best.as_ref().is_none_or(|(t, _)| travel < *t) {
-                        best = Some((travel, g));
+                let mut why = String::from("no arm configuration at the stand-off");
+                for q_s in reach.configurations(&standoff, &q_now) {
+                    match reach.path(&q_s, &poses) {
+                        Ok(travel) => {
+                            let to = (0..7)
+                                .map(|i| (q_s[i] - q_now[i]).abs())
+                                .fold(0.0, f64::max);
+                            let cost = to + travel;
+                            if best.as_ref().is_none_or(|(t, _)| cost < *t) {
+                                g.q_standoff = Some(q_s);
+                                best = Some((cost, g));
+                            }
+                        }
+                        Err(w) => why = w,
+                    }
+                }
+                if best.as_ref().is_none_or(|(_, b)| b.flip != flip) {
+                    if let Some(n) = notes {
+                        n.push(format!("tilt {tilt:.2} flip {flip}: {why}"));
                     }
                 }
             }
@@ -547,8 +667,11 @@ impl Expert {
             retreat_from: None,
             grasp: None,
             approach_from: tcp,
+            approach_q_from: robot.joints.q,
             approach_frac: 0.0,
             moved: (now_s, part.joint.position),
+            carrot_q: part.joint.position,
+            at_end_since: None,
         });
         let dt = (now_s - ep.last_s).clamp(0.0, 0.1);
         ep.last_s = now_s;
@@ -559,6 +682,7 @@ impl Expert {
                 ep.grasp = Some(self.choose_grasp(robot, part, ep.q0));
                 self.phase = Phase::Approach { since_s: now_s };
                 ep.approach_from = tcp;
+                ep.approach_q_from = robot.joints.q;
                 ep.approach_frac = 0.0;
             }
         }
@@ -576,33 +700,50 @@ impl Expert {
             part.joint.position
         };
         let grasp = self.grasp_at(part, &g, 0.0, q_ref);
-        let pre = Self::pregrasp(&grasp, c.pregrasp_m);
         let (target, width) = match self.phase {
             Phase::Approach { since_s } => {
                 let since_s = if since_s.is_nan() { now_s } else { since_s };
                 let late = now_s - since_s > c.phase_timeout_s;
-                let (lp, lr) = dist(&ep.approach_from, &pre);
-                let total_s = (lp / c.approach_speed_m_s).max(lr / c.turn_speed_rad_s);
+                let standoff = Self::pregrasp(&grasp, c.standoff_m);
+                let joint_path = g.q_standoff.zip(self.reach.as_ref());
+                let (lp, lr) = dist(&ep.approach_from, &standoff);
+                let mut total_s = (lp / c.approach_speed_m_s).max(lr / c.turn_speed_rad_s);
+                if let Some((q_to, _)) = joint_path {
+                    let dq = (0..7)
+                        .map(|i| (q_to[i] - ep.approach_q_from[i]).abs())
+                        .fold(0.0, f64::max);
+                    total_s = total_s.max(dq / c.joint_speed_rad_s);
+                }
                 ep.approach_frac = if total_s > 1e-9 {
                     (ep.approach_frac + dt / total_s).min(1.0)
                 } else {
                     1.0
                 };
-                ep.carrot = lerp(&ep.approach_from, &pre, ep.approach_frac);
-                let (dp, dr) = dist(&tcp, &pre);
-                if (dp < c.reach_tol_m && dr < c.reach_tol_rad) || late {
+                ep.carrot = match joint_path {
+                    Some((q_to, reach)) => {
+                        let f = ep.approach_frac;
+                        let q: [f64; 7] = std::array::from_fn(|i| {
+                            ep.approach_q_from[i] + f * (q_to[i] - ep.approach_q_from[i])
+                        });
+                        reach.fk(&q)
+                    }
+                    None => lerp(&ep.approach_from, &standoff, ep.approach_frac),
+                };
+                let (dp, dr) = dist(&tcp, &standoff);
+                if (ep.approach_frac >= 1.0 && dp < c.reach_tol_m && dr < c.reach_tol_rad) || late {
                     self.phase = Phase::Insert { since_s: now_s };
                 }
                 (ep.carrot, open)
             }
             Phase::Insert { since_s } => {
                 let late = now_s - since_s > c.phase_timeout_s;
-                ep.carrot = step_toward(
-                    &ep.carrot,
-                    &grasp,
-                    c.insert_speed_m_s * dt,
-                    c.turn_speed_rad_s * dt,
-                );
+                // Fast to the pre-grasp, slow from there in.
+                let speed = if dist(&ep.carrot, &grasp).0 > c.pregrasp_m + 0.005 {
+                    c.approach_speed_m_s
+                } else {
+                    c.insert_speed_m_s
+                };
+                ep.carrot = step_toward(&ep.carrot, &grasp, speed * dt, c.turn_speed_rad_s * dt);
                 let (dp, _) = dist(&tcp, &grasp);
                 if dp < 0.5 * c.reach_tol_m || late {
                     self.phase = Phase::Close { since_s: now_s };
@@ -614,27 +755,37 @@ impl Expert {
                 if now_s - since_s >= c.close_s {
                     ep.q_grasp = part.joint.position;
                     ep.moved = (now_s, part.joint.position);
+                    ep.carrot_q = part.joint.position;
+                    ep.at_end_since = None;
                     self.phase = Phase::Move;
                 }
                 (ep.carrot, 0.0)
             }
             Phase::Move => {
+                let q = part.joint.position;
                 let remaining = self.remaining_motion(part, ep.q0);
+                let end_q = q + remaining;
                 let slipped = dist(&tcp, &grasp).0 > c.slip_m;
-                let room = if part.task.opens() {
-                    part.joint.upper - part.joint.position
+                let (tol, lead, speed) = if part.joint.revolute {
+                    (0.01, c.lead_rad, c.move_speed_rad_s)
                 } else {
-                    part.joint.position - part.joint.lower
+                    (0.004, c.lead_m, c.move_speed_m_s)
                 };
-                let done_tol = if part.joint.revolute { 0.005 } else { 0.002 };
-                if (part.joint.position - ep.moved.1).abs() > 0.5 * done_tol {
-                    ep.moved = (now_s, part.joint.position);
+                if (q - ep.moved.1).abs() > 0.5 * tol {
+                    ep.moved = (now_s, q);
                 }
-                // The part stopped short of the overshoot (a stop or contact before the
-                // joint limit) but past the task's target: done.
+                // Stopped short of the overshoot (a contact before the joint limit) but past
+                // the task's target: done; short of the target: re-grasp.
                 let stalled = now_s - ep.moved.0 > c.stall_s;
                 let past_target = self.progress(part, ep.q0) >= part.target_motion;
-                if remaining.abs() < done_tol || room < 0.005 || (stalled && past_target) {
+                if remaining.abs() < tol {
+                    ep.at_end_since.get_or_insert(now_s);
+                } else {
+                    ep.at_end_since = None;
+                }
+                // At the end and settled (the part no longer moving), so it stays there.
+                let settled = ep.at_end_since.is_some_and(|t| now_s - t >= c.settle_s);
+                if settled || (stalled && past_target) {
                     self.phase = Phase::Release { since_s: now_s };
                     (ep.carrot, open)
                 } else if slipped || stalled {
@@ -648,14 +799,21 @@ impl Expert {
                     ep.carrot = tcp;
                     (tcp, open)
                 } else {
-                    let sign = remaining.signum();
-                    // Lead past the end a little so the part does reach it.
-                    let lead = if part.joint.revolute {
-                        c.lead_rad.min(remaining.abs() + 0.01)
+                    // The target advances at the move speed toward the end, never more than
+                    // the lead ahead of the part (so a blocked part does not wind up the arm).
+                    let sign = if end_q >= ep.carrot_q { 1.0 } else { -1.0 };
+                    let mut cq = ep.carrot_q + sign * speed * dt;
+                    cq = if sign > 0.0 {
+                        cq.min(end_q).min(q + lead)
                     } else {
-                        c.lead_m.min(remaining.abs() + 0.005)
+                        cq.max(end_q).max(q - lead)
                     };
-                    let target = self.grasp_at(part, &g, sign * lead, ep.q_grasp);
+                    if ep.at_end_since.is_some() {
+                        // Hold the part where it is: no pull either way when it is let go.
+                        cq = q;
+                    }
+                    ep.carrot_q = cq;
+                    let target = self.grasp_at(part, &g, cq - q, ep.q_grasp);
                     ep.carrot = target;
                     (target, 0.0)
                 }
@@ -756,7 +914,11 @@ mod tests {
             handle0,
             q: q_start,
         };
-        let mut e = Expert::new(ExpertConfig::default());
+        // Perfect tracking: the phase logic alone (the reach check needs a real arm state).
+        let mut e = Expert::new(ExpertConfig {
+            plan_reach: false,
+            ..ExpertConfig::default()
+        });
         let mut tcp = Isometry3::from_parts(
             Translation3::new(0.3, 0.0, 0.5),
             UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0),

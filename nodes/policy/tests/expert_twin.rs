@@ -1,9 +1,6 @@
-//! The expert closed-loop in the twin core (World physics, friction grasp, ControllerCore IK +
-//! safety filter): one episode per task and split. The per-split success figure over many
-//! episodes comes from `examples/expert_eval.rs`.
-//!
-//! Asserted: the drawer tasks on `train` and `heldout_intra`. Doors and the `heldout_inter`
-//! families (line handles) do not reach the target yet; their results are printed.
+//! The expert closed-loop in the twin core (World physics with the grasp assist, ControllerCore
+//! IK + safety filter): one episode per task and split, each asserted. The per-split success
+//! figures over many episodes come from `examples/expert_eval.rs`.
 
 mod common;
 
@@ -31,8 +28,6 @@ fn expert_solves_each_task_on_each_split() {
                     None => continue,
                     Some(r) => {
                         n += 1;
-                        let asserted = task.part_kind() == twinloop_twin::objects::PartKind::Drawer
-                            && split != twinloop_twin::Split::HeldoutInter;
                         println!(
                             "{} {task:?} {}: success {} progress {:.3} ({})",
                             split.name(),
@@ -41,13 +36,13 @@ fn expert_solves_each_task_on_each_split() {
                             r.progress,
                             r.phase
                         );
-                        if asserted && !r.success {
+                        if !r.success {
                             failures.push(format!(
-                                "{} {task:?} {}: {:.3} ({})",
+                                "{} {task:?} {}: {} {:?}",
                                 split.name(),
                                 r.object_id,
-                                r.progress,
-                                r.phase
+                                r.why,
+                                r.holds
                             ));
                         }
                         break;

@@ -256,6 +256,14 @@ pub struct World {
     width_cmd: f64,
     mirror_q: Option<[f64; 9]>,
     grasp: Option<ImpulseJointHandle>,
+    /// Measured gripper width at the previous physics step (the assist waits for the fingers
+    /// to stop closing).
+    last_width: f64,
+    /// Width the fingers closed to when the grasp joint was made (held while it holds).
+    grasp_width: f64,
+    /// After a release, finger-object contacts come back once the hand has moved this far
+    /// from this position (the fingers clear of the part: a finger left inside it would kick it).
+    contacts_back_after: Option<(Vector3<f64>, f64)>,
     time_s: f64,
     steps: u64,
     residual_s: f64,
@@ -337,6 +345,9 @@ impl World {
             width_cmd: MAX_GRIPPER_WIDTH_M,
             mirror_q: None,
             grasp: None,
+            last_width: MAX_GRIPPER_WIDTH_M,
+            grasp_width: 0.0,
+            contacts_back_after: None,
             time_s: 0.0,
             steps: 0,
             residual_s: 0.0,
@@ -425,6 +436,8 @@ impl World {
         self.pw.gravity = Vector::new(0.0, 0.0, -9.81);
         self.pw.integration_parameters.dt = (1.0 / self.cfg.physics_hz) as f32;
         self.grasp = None;
+        self.last_width = MAX_GRIPPER_WIDTH_M;
+        self.contacts_back_after = None;
         self.time_s = 0.0;
         self.steps = 0;
         self.residual_s = 0.0;
@@ -680,7 +693,11 @@ impl World {
             // Twin mode drives the joints per step in `drive_mirror`.
             return;
         }
-        let half_w = (self.width_cmd / 2.0) as f32;
+        let half_w = if self.grasp.is_some() {
+            self.grasp_width / 2.0
+        } else {
+            self.width_cmd / 2.0
+        } as f32;
         for (bi, h) in robot.bodies.iter().enumerate() {
             let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(MultibodyJointHandle(h.0))
             else {
@@ -929,18 +946,38 @@ impl World {
     }
 
     /// Grasp assist: a fixed joint hand <-> part while both fingers touch the same handle and
-    /// the command squeezes (commanded width below the measured one); released on opening.
+    /// the command squeezes (commanded width below the measured one), made once the fingers
+    /// have stopped closing; released as soon as the command opens.
     fn update_grasp(&mut self) {
         let width = self.gripper_width();
         let squeezing = self.width_cmd + 0.002 < width;
+        // The fingers have come to rest on the handle (closing slower than 1 cm/s): locking
+        // while they still move would fight the finger motors through the joint.
+        let settled = (width - self.last_width).abs() * self.cfg.physics_hz < 0.01;
+        self.last_width = width;
+        if let Some((p, d)) = self.contacts_back_after {
+            let moved = self.hand_position().is_none_or(|h| (h - p).norm() >= d);
+            if moved || squeezing {
+                self.contacts_back_after = None;
+                self.set_finger_object_contacts(true);
+            }
+        }
         if let Some(g) = self.grasp {
             if !squeezing {
                 self.pw.remove_impulse_joint(g);
                 self.grasp = None;
+                // Contacts come back once the fingers have opened clear of the handle, so
+                // the opening does not kick the part.
+                if let Some(p) = self.hand_position() {
+                    self.contacts_back_after = Some((p, 0.03));
+                } else {
+                    self.set_finger_object_contacts(true);
+                }
+                self.configure_robot_motors();
             }
             return;
         }
-        if !squeezing {
+        if !(squeezing && settled) {
             return;
         }
         let Some(part_body) = self.both_fingers_touch() else {
@@ -954,13 +991,64 @@ impl World {
         let (Some(hand), Some(part)) = (self.pw.bodies.get(hb), self.pw.bodies.get(pb)) else {
             return;
         };
-        let rel = hand.position().inverse() * *part.position();
-        let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_FIXED_AXES)
-            .local_frame1(rel)
-            .local_frame2(Pose::IDENTITY)
-            .contacts_enabled(true)
-            .build();
+        let (hand_pose, part_pose) = (from_pose(hand.position()), from_pose(part.position()));
+        let revolute = ep
+            .object
+            .model
+            .bodies
+            .get(part_body)
+            .and_then(|b| b.joint.as_ref())
+            .is_some_and(|j| j.kind == JointKind::Revolute);
+        // No contacts between the hand and the part it holds: a palm touching the door
+        // panel would fight the joint (the fingers' contacts are off while it holds).
+        let joint = match (revolute, self.tcp_pose()) {
+            // A door: a ball joint at the TCP (the handle pivots between the fingers). A
+            // fixed joint there couples the light wrist to the door's swing and runs away.
+            (true, Some(tcp)) => {
+                let at = tcp.translation.vector;
+                let a1 = hand_pose.inverse() * Point3::from(at);
+                let a2 = part_pose.inverse() * Point3::from(at);
+                GenericJointBuilder::new(JointAxesMask::LOCKED_SPHERICAL_AXES)
+                    .local_anchor1(vec3(&a1.coords))
+                    .local_anchor2(vec3(&a2.coords))
+                    .contacts_enabled(false)
+                    .build()
+            }
+            _ => GenericJointBuilder::new(JointAxesMask::LOCKED_FIXED_AXES)
+                .local_frame1(to_pose(&(hand_pose.inverse() * part_pose)))
+                .local_frame2(Pose::IDENTITY)
+                .contacts_enabled(false)
+                .build(),
+        };
         self.grasp = Some(self.pw.insert_impulse_joint(hb, pb, joint));
+        // While the joint holds the part, the fingers' contacts with it would only fight the
+        // joint (a stiff loop through the light fingers that can run away on door arcs).
+        self.set_finger_object_contacts(false);
+        // The fingers stay where they closed on the handle (no squeeze into it).
+        self.grasp_width = width;
+        self.configure_robot_motors();
+    }
+
+    fn hand_position(&self) -> Option<Vector3<f64>> {
+        let r = self.robot.as_ref()?;
+        Some(self.body_pose(r, self.hand_body)?.translation.vector)
+    }
+
+    fn set_finger_object_contacts(&mut self, on: bool) {
+        let Some(robot) = &self.robot else { return };
+        let filter = if on {
+            GROUP_OBJECT | GROUP_TABLE
+        } else {
+            GROUP_TABLE
+        };
+        let groups = InteractionGroups::new(GROUP_ROBOT, filter, InteractionTestMode::And);
+        for (h, b, _) in &robot.colliders {
+            if self.finger_bodies.contains(b) {
+                if let Some(c) = self.pw.colliders.get_mut(*h) {
+                    c.set_collision_groups(groups);
+                }
+            }
+        }
     }
 
     fn body_name(&self, h: RigidBodyHandle) -> String {
@@ -1009,10 +1097,21 @@ impl World {
             if v.iter()
                 .any(|x| !x.is_finite() || x.abs() as f64 > self.cfg.max_joint_speed)
             {
+                let dof = v
+                    .iter()
+                    .map(|x| x.abs())
+                    .enumerate()
+                    .fold(
+                        (0, 0.0f32),
+                        |a, (i, x)| if x > a.1 || x.is_nan() { (i, x) } else { a },
+                    );
+                let root = mb.root().rigid_body_handle();
                 return Err(TwinError::BlowUp(format!(
-                    "joint runaway at step {} (max |qd| = {:.1})",
+                    "joint runaway at step {} (max |qd| = {:.1}, dof {} of the multibody rooted at {})",
                     self.steps,
-                    v.amax()
+                    v.amax(),
+                    dof.0,
+                    self.body_name(root)
                 )));
             }
         }

@@ -138,6 +138,7 @@ pub fn run_episode_with(
     let mut last_target = None;
     let mut last_hold = String::new();
     let mut policy_steps = 0usize;
+    let mut last_cmd = [0.0; 7];
     for k in 0..steps {
         let t = k as f64 * dt;
         let js = world.robot_joint_state();
@@ -158,6 +159,20 @@ pub fn run_episode_with(
                 indicator_m: Some(info.point_indicator_m),
                 part: Some(&part),
             };
+            if trace.every > 0 && k == 0 {
+                if let twinloop_policy::manifest::PolicyKind::Expert(cfg) =
+                    &runner.manifest().policy
+                {
+                    let e = twinloop_policy::expert::Expert::new(cfg.clone());
+                    if let Ok(robot) = runner.builder().robot(&obs, t) {
+                        let (g, notes) = e.explain_grasp(&robot, &part, part.joint.position);
+                        println!(
+                            "grasp: tilt {:.2} flip {} reachable {}; refused: {notes:#?}",
+                            g.tilt_rad, g.flip, g.reachable
+                        );
+                    }
+                }
+            }
             let a = runner.step(&obs, t).map_err(|e| e.to_string())?;
             let p = a.tcp_target.translation.vector;
             let r = a.tcp_target.rotation.coords;
@@ -180,6 +195,11 @@ pub fn run_episode_with(
                     a.gripper_width_m,
                     &last_hold,
                 );
+                println!(
+                    "        q   {:?}\n        cmd {:?}",
+                    q.map(|v| (v * 100.0).round() / 100.0),
+                    last_cmd.map(|v: f64| (v * 100.0).round() / 100.0)
+                );
             }
             policy_steps += 1;
         }
@@ -187,6 +207,7 @@ pub fn run_episode_with(
         match tick.arm {
             ArmTick::Command(p) => {
                 last_hold.clear();
+                last_cmd = p.positions;
                 world
                     .set_arm_command(&p.positions, &p.velocities)
                     .map_err(|e| e.to_string())?
@@ -273,8 +294,17 @@ fn print_trace(
         .map(|(a, b, depth)| format!("{}-{}:{:.3}", short(&a), short(&b), depth))
         .collect();
     let st = world.task_status();
+    let qd = world
+        .object_joint_state()
+        .velocity
+        .iter()
+        .fold(0.0f64, |a, v| if v.abs() > a.abs() { *v } else { a });
     println!(
-        "t={t:5.2} {phase:<8} tcp=({:.3},{:.3},{:.3}) tgt-tcp=({:+.3},{:+.3},{:+.3}) rot={:.2} handle-tcp=({:+.3},{:+.3},{:+.3}) q={:.3} prog={:.3} w={:.3}/{:.3} {hold} {}",
+        "t={t:5.2} {phase:<8} qd={qd:+.3} grasp={}",
+        world.grasp_active() as u8
+    );
+    println!(
+        "       tcp=({:.3},{:.3},{:.3}) tgt-tcp=({:+.3},{:+.3},{:+.3}) rot={:.2} handle-tcp=({:+.3},{:+.3},{:+.3}) q={:.3} prog={:.3} w={:.3}/{:.3} {hold} {}",
         tcp.translation.x,
         tcp.translation.y,
         tcp.translation.z,
