@@ -5,6 +5,7 @@ mod bag_node;
 mod controller;
 mod ddsbench;
 mod fusion_node;
+mod policy_node;
 mod probe;
 mod tfpub;
 mod topic;
@@ -35,6 +36,8 @@ enum Command {
     Twin(twin_node::TwinArgs),
     /// Record, play and inspect MCAP bags (like `ros2 bag`).
     Bag(bag_node::BagArgs),
+    /// The policy runner: cloud + joint states + indicator -> TCP target and gripper opening.
+    Policy(policy_node::PolicyArgs),
     /// Inspect topics in the ROS 2 graph (like `ros2 topic`).
     #[command(subcommand)]
     Topic(topic::TopicCommand),
@@ -68,6 +71,7 @@ fn main() {
         Command::Fusion(args) => fusion_node::run(args, ros_args),
         Command::Twin(args) => twin_node::run(args, ros_args),
         Command::Bag(args) => bag_node::run(args, ros_args),
+        Command::Policy(args) => policy_node::run(args, ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
         Command::TfStatic(args) => tfpub::run(args, ros_args),

@@ -7,7 +7,7 @@
 //! `twin` (the arm mirrors the real robot's joint states; commands only feed the tracking error).
 //! Rendering runs on its own thread so a slow frame never stalls the joint-state stream.
 
-mod msgs;
+pub(crate) mod msgs;
 
 use anyhow::{Context as _, Result};
 use clap::Args;
@@ -17,6 +17,7 @@ use std::time::{Duration, Instant};
 use twinloop_msgs::*;
 use twinloop_runtime::{qos, LogLevel, NodeConfig, Publisher, RosArgs, RosNode};
 use twinloop_twin::camera::{self, RenderPrimitive};
+use twinloop_twin::objects::JointType;
 use twinloop_twin::world::ARM_DOF;
 use twinloop_twin::{CameraConfig, EpisodeSpec, Intrinsics, Mode, Split, Task, World, WorldConfig};
 
@@ -235,15 +236,88 @@ fn spawn_renderer(
         })
 }
 
-/// Everything published per episode: camera poses on `/tf_static`, the point indicator.
+fn task_name(t: Task) -> &'static str {
+    match t {
+        Task::OpenDrawer => "open_drawer",
+        Task::CloseDrawer => "close_drawer",
+        Task::OpenDoor => "open_door",
+        Task::CloseDoor => "close_door",
+    }
+}
+
+/// The object's joints in `panda_link0`. Every generated joint's parent is the object's base
+/// link, which stays where the episode placed it, so these hold for the whole episode.
+fn joint_axes(world: &World) -> Vec<msgs::JointAxis> {
+    let (Some(ann), Some(pose)) = (world.annotation(), world.object_pose()) else {
+        return vec![];
+    };
+    ann.parts
+        .iter()
+        .filter_map(|p| p.joint.as_ref())
+        .map(|j| {
+            let axis = pose.rotation * nalgebra::Vector3::from(j.axis);
+            let origin = pose * nalgebra::Point3::from(j.origin_m);
+            let axis = axis.try_normalize(1e-12).unwrap_or(axis);
+            msgs::JointAxis {
+                name: j.name.clone(),
+                revolute: j.joint_type == JointType::Revolute,
+                origin_m: [origin.x, origin.y, origin.z],
+                axis: [axis.x, axis.y, axis.z],
+            }
+        })
+        .collect()
+}
+
+/// What `/twin/task` says about the current episode (None before the first episode).
+fn task_info(world: &World, cfg: &TwinNodeConfig, episode: u64) -> Option<msgs::TaskInfo> {
+    let ann = world.annotation()?;
+    let status = world.task_status()?;
+    let part = ann.part(&status.part)?;
+    let joint = part.joint.as_ref()?;
+    Some(msgs::TaskInfo {
+        episode,
+        object_id: ann.id.clone(),
+        split: cfg.split.name().into(),
+        object_index: cfg.object_index.max(0) as u64,
+        seed: cfg.seed.max(0) as u64,
+        task: task_name(status.task).into(),
+        target_part: part.name.clone(),
+        handle: ann
+            .handle_of(part)
+            .map(|h| h.name.clone())
+            .unwrap_or_default(),
+        joint: joint.name.clone(),
+        joint_type: match joint.joint_type {
+            JointType::Prismatic => "prismatic",
+            JointType::Revolute => "revolute",
+        }
+        .into(),
+        lower: joint.lower,
+        upper: joint.upper,
+        target_motion: status.target,
+    })
+}
+
+/// Everything published per episode: camera poses on `/tf_static`, the point indicator, the
+/// task description; the joint axes go out with every GAPart marker array.
 struct Latched {
     rig: Vec<CameraConfig>,
     tf_static: Publisher<TFMessage>,
     indicator: Publisher<PointStamped>,
+    task: Publisher<StringMsg>,
+    episode: u64,
+    joints: Vec<msgs::JointAxis>,
 }
 
 impl Latched {
     fn publish(&mut self, world: &World, cfg: &TwinNodeConfig, stamp_ns: i64) {
+        self.episode += 1;
+        self.joints = joint_axes(world);
+        if let Some(info) = task_info(world, cfg, self.episode) {
+            if let Ok(data) = serde_json::to_string(&info) {
+                let _ = self.task.publish(StringMsg { data });
+            }
+        }
         let target = world.point_indicator().unwrap_or([0.6, 0.0, 0.3]);
         self.rig = camera::default_rig(target, cfg.intrinsics());
         let _ = self
@@ -296,6 +370,9 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
         rig: vec![],
         tf_static: node.publisher::<TFMessage>("/tf_static", qos::latched())?,
         indicator: node.publisher::<PointStamped>("/twin/point_indicator", qos::latched())?,
+        task: node.publisher::<StringMsg>("/twin/task", qos::latched())?,
+        episode: 0,
+        joints: vec![],
     };
     let reset_srv = node.server::<Trigger>("~/reset")?;
 
@@ -478,11 +555,17 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
         if tf_every.due(sim_s) {
             let _ = tf_pub.publish(msgs::link_tf(now_ns, &world.link_poses()));
         }
-        if obj_every.due(sim_s) {
+        // Boxes go out with an object joint state of the same stamp, so a reader can carry
+        // them forward to a newer joint position (the boxes move rigidly with their joint).
+        let gaparts_due = gap_every.due(sim_s);
+        if obj_every.due(sim_s) || gaparts_due {
             let _ = obj_pub.publish(msgs::joint_state(now_ns, &world.object_joint_state()));
         }
-        if gap_every.due(sim_s) {
-            let _ = gaparts_pub.publish(msgs::gapart_markers(now_ns, &world.gapart_boxes()));
+        if gaparts_due {
+            let mut ma = msgs::gapart_markers(now_ns, &world.gapart_boxes());
+            ma.markers
+                .extend(msgs::joint_markers(now_ns, &latched.joints));
+            let _ = gaparts_pub.publish(ma);
         }
         if status_every.due(sim_s) {
             if let Some(s) = world.task_status() {

@@ -92,8 +92,8 @@ pub fn images(header: Header, f: &RgbdFrame) -> (Image, Image) {
 }
 
 /// The 12 edges of a box whose corner `k` has sign bit 0/1/2 along x/y/z: corner pairs that
-/// differ in exactly one bit.
-fn box_edges() -> impl Iterator<Item = (usize, usize)> {
+/// differ in exactly one bit. A box marker's LINE_LIST holds them in this order.
+pub fn box_edges() -> impl Iterator<Item = (usize, usize)> {
     (0..8usize).flat_map(|i| {
         [1usize, 2, 4]
             .into_iter()
@@ -144,6 +144,91 @@ pub fn gapart_markers(stamp_ns: i64, boxes: &[PartBox]) -> MarkerArray {
         })
         .collect();
     MarkerArray { markers }
+}
+
+/// One articulation axis in `panda_link0`: a point on the axis and the unit direction of
+/// positive (opening) motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointAxis {
+    pub name: String,
+    pub revolute: bool,
+    pub origin_m: [f64; 3],
+    pub axis: [f64; 3],
+}
+
+/// Length of the joint arrows on `/twin/gaparts` (display only: readers normalise).
+pub const JOINT_ARROW_M: f64 = 0.15;
+
+/// The object's joints as ARROW markers in namespace `joint`: `points` = [origin, origin +
+/// 0.15 m x axis], `text` = the joint name (as on `/twin/object_joint_states`).
+pub fn joint_markers(stamp_ns: i64, joints: &[JointAxis]) -> Vec<Marker> {
+    joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let pt = |s: f64| Point {
+                x: j.origin_m[0] + s * j.axis[0],
+                y: j.origin_m[1] + s * j.axis[1],
+                z: j.origin_m[2] + s * j.axis[2],
+            };
+            let color = if j.revolute {
+                [0.9, 0.2, 0.8]
+            } else {
+                [0.9, 0.3, 0.2]
+            };
+            Marker {
+                header: Header::new(stamp_ns, BASE_FRAME),
+                ns: "joint".into(),
+                id: i as i32,
+                type_: Marker::ARROW,
+                action: Marker::ADD,
+                pose: Pose::default(),
+                // ARROW with points: shaft diameter, head diameter, head length.
+                scale: Vector3 {
+                    x: 0.008,
+                    y: 0.016,
+                    z: 0.03,
+                },
+                color: ColorRGBA {
+                    r: color[0],
+                    g: color[1],
+                    b: color[2],
+                    a: 1.0,
+                },
+                points: vec![pt(0.0), pt(JOINT_ARROW_M)],
+                text: j.name.clone(),
+                ..Default::default()
+            }
+        })
+        .collect()
+}
+
+/// The episode on `/twin/task` (std_msgs/String, JSON, latched; republished at every reset):
+/// what the target part is and how its joint moves. Geometry is on `/twin/gaparts`, the joint
+/// position on `/twin/object_joint_states`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskInfo {
+    /// Counts resets since the twin started (a new value = a new episode).
+    pub episode: u64,
+    pub object_id: String,
+    pub split: String,
+    pub object_index: u64,
+    pub seed: u64,
+    /// open_drawer | close_drawer | open_door | close_door
+    pub task: String,
+    /// GAPart box names (marker `text` on `/twin/gaparts`).
+    pub target_part: String,
+    pub handle: String,
+    /// Joint name (on `/twin/object_joint_states` and the ARROW marker's `text`).
+    pub joint: String,
+    /// prismatic | revolute
+    pub joint_type: String,
+    /// Joint limits, m or rad; positive motion opens, 0 = closed.
+    pub lower: f64,
+    pub upper: f64,
+    /// Motion in the task direction that counts as success (m or rad).
+    pub target_motion: f64,
 }
 
 /// Positions of `names` in a message's name/value lists.

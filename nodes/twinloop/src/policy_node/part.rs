@@ -1,0 +1,453 @@
+//! The expert's privileged part state, rebuilt from the twin's topics:
+//! `/twin/task` (which part, handle and joint; limits; target motion), `/twin/gaparts` (box
+//! LINE_LISTs and joint ARROWs) and `/twin/object_joint_states` (joint positions).
+//!
+//! The boxes arrive at the twin's marker rate (10 Hz by default) but the expert re-reads the
+//! part every step, so each box snapshot is carried forward rigidly along its joint, from the
+//! joint position at the snapshot's stamp (the twin publishes an object joint state with the
+//! same stamp as every marker array) to the position at the step's `now`.
+
+use crate::twin_node::msgs::{box_edges, TaskInfo};
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use std::collections::VecDeque;
+use twinloop_msgs::{JointState, Marker, MarkerArray};
+use twinloop_policy::{ExpertTask, PartBox, PartJoint, PartObservation};
+use twinloop_twin::objects::PartFrame;
+
+/// Object joint positions kept for matching snapshots (50 Hz x 5 s).
+const JOINT_HISTORY: usize = 256;
+const SNAPSHOTS: usize = 4;
+
+#[derive(Debug, Clone, PartialEq)]
+struct NamedBox {
+    name: String,
+    part: PartBox,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct JointArrow {
+    name: String,
+    origin_m: Point3<f64>,
+    axis: Unit<Vector3<f64>>,
+}
+
+/// One `/twin/gaparts` message, parsed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    stamp_ns: i64,
+    boxes: Vec<NamedBox>,
+    joints: Vec<JointArrow>,
+}
+
+fn finite_point(p: &twinloop_msgs::Point) -> Option<[f64; 3]> {
+    [p.x, p.y, p.z]
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some([p.x, p.y, p.z])
+}
+
+/// The 8 corners back from a box LINE_LIST (edges in [`box_edges`] order).
+fn box_of(m: &Marker) -> Result<PartBox, String> {
+    if m.points.len() != 24 {
+        return Err(format!("{} points, a box has 24", m.points.len()));
+    }
+    let mut c = [[0.0; 3]; 8];
+    for (k, (a, b)) in box_edges().enumerate() {
+        let pa = m.points.get(2 * k).and_then(finite_point);
+        let pb = m.points.get(2 * k + 1).and_then(finite_point);
+        match (pa, pb) {
+            (Some(pa), Some(pb)) => {
+                c[a] = pa;
+                c[b] = pb;
+            }
+            _ => return Err("non-finite corner".into()),
+        }
+    }
+    let f = PartFrame::from_corners(&c).map_err(|e| e.to_string())?;
+    let finite = f.pose.translation.vector.iter().all(|v| v.is_finite())
+        && f.pose.rotation.coords.iter().all(|v| v.is_finite());
+    if !finite {
+        return Err("degenerate box".into());
+    }
+    Ok(PartBox {
+        pose: f.pose,
+        size_m: f.size_m,
+    })
+}
+
+fn arrow_of(m: &Marker) -> Result<JointArrow, String> {
+    let (Some(a), Some(b)) = (
+        m.points.first().and_then(finite_point),
+        m.points.get(1).and_then(finite_point),
+    ) else {
+        return Err("a joint arrow needs 2 finite points".into());
+    };
+    let (a, b) = (Point3::from(a), Point3::from(b));
+    let axis = Unit::try_new(b - a, 1e-9).ok_or("zero-length joint arrow")?;
+    Ok(JointArrow {
+        name: m.text.clone(),
+        origin_m: a,
+        axis,
+    })
+}
+
+/// Parses the box and joint markers (frame `panda_link0`); malformed markers are skipped and
+/// reported in the second value.
+pub fn parse_gaparts(ma: &MarkerArray) -> (Snapshot, Vec<String>) {
+    let mut snap = Snapshot {
+        stamp_ns: ma
+            .markers
+            .first()
+            .map(|m| m.header.stamp.as_nanos())
+            .unwrap_or(0),
+        boxes: vec![],
+        joints: vec![],
+    };
+    let mut bad = vec![];
+    for m in &ma.markers {
+        let frame = m.header.frame_id.trim_start_matches('/');
+        if !(frame.is_empty() || frame == twinloop_robot::panda::BASE_LINK) {
+            bad.push(format!("{} `{}`: frame {frame}", m.ns, m.text));
+            continue;
+        }
+        match (m.ns.as_str(), m.type_) {
+            ("joint", Marker::ARROW) => match arrow_of(m) {
+                Ok(j) => snap.joints.push(j),
+                Err(e) => bad.push(format!("joint `{}`: {e}", m.text)),
+            },
+            (_, Marker::LINE_LIST) => match box_of(m) {
+                Ok(b) => snap.boxes.push(NamedBox {
+                    name: m.text.clone(),
+                    part: b,
+                }),
+                Err(e) => bad.push(format!("{} `{}`: {e}", m.ns, m.text)),
+            },
+            _ => {}
+        }
+    }
+    (snap, bad)
+}
+
+fn expert_task(name: &str) -> Result<ExpertTask, String> {
+    match name {
+        "open_drawer" => Ok(ExpertTask::OpenDrawer),
+        "close_drawer" => Ok(ExpertTask::CloseDrawer),
+        "open_door" => Ok(ExpertTask::OpenDoor),
+        "close_door" => Ok(ExpertTask::CloseDoor),
+        _ => Err(format!("unknown task `{name}`")),
+    }
+}
+
+/// The validated `/twin/task`.
+#[derive(Debug, Clone, PartialEq)]
+struct Task {
+    info: TaskInfo,
+    task: ExpertTask,
+    revolute: bool,
+}
+
+/// Collects the twin's part topics and builds [`PartObservation`]s at a given `now`.
+#[derive(Debug, Default)]
+pub struct PartTracker {
+    task: Option<Task>,
+    snapshots: VecDeque<Snapshot>,
+    /// (stamp, position) of the task's joint, oldest first.
+    joint: VecDeque<(i64, f64)>,
+}
+
+impl PartTracker {
+    /// A new `/twin/task` JSON. Returns true when it starts a new episode.
+    pub fn on_task(&mut self, json: &str) -> Result<bool, String> {
+        let info: TaskInfo =
+            serde_json::from_str(json).map_err(|e| format!("/twin/task JSON: {e}"))?;
+        let task = expert_task(&info.task)?;
+        let revolute = match info.joint_type.as_str() {
+            "revolute" => true,
+            "prismatic" => false,
+            t => return Err(format!("unknown joint_type `{t}`")),
+        };
+        if ![info.lower, info.upper, info.target_motion]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            return Err("non-finite limits or target motion".into());
+        }
+        let new = self.task.as_ref().map(|t| &t.info) != Some(&info);
+        if new {
+            self.snapshots.clear();
+            self.joint.clear();
+        }
+        self.task = Some(Task {
+            info,
+            task,
+            revolute,
+        });
+        Ok(new)
+    }
+
+    pub fn on_gaparts(&mut self, ma: &MarkerArray) -> Vec<String> {
+        let (snap, bad) = parse_gaparts(ma);
+        if self
+            .snapshots
+            .back()
+            .is_some_and(|s| s.stamp_ns > snap.stamp_ns)
+        {
+            // Time went back (a restarted sim): older snapshots are from another run.
+            self.snapshots.clear();
+        }
+        self.snapshots.push_back(snap);
+        while self.snapshots.len() > SNAPSHOTS {
+            self.snapshots.pop_front();
+        }
+        bad
+    }
+
+    pub fn on_object_joints(&mut self, js: &JointState) -> Result<(), String> {
+        let Some(t) = &self.task else {
+            return Ok(());
+        };
+        let Some(k) = js.name.iter().position(|n| *n == t.info.joint) else {
+            return Err(format!(
+                "/twin/object_joint_states has no joint `{}`",
+                t.info.joint
+            ));
+        };
+        let q = *js
+            .position
+            .get(k)
+            .ok_or("object joint state: fewer positions than names")?;
+        if !q.is_finite() {
+            return Err(format!(
+                "object joint `{}` position is not finite",
+                t.info.joint
+            ));
+        }
+        let stamp = js.header.stamp.as_nanos();
+        if self.joint.back().is_some_and(|(s, _)| *s > stamp) {
+            self.joint.clear();
+        }
+        self.joint.push_back((stamp, q));
+        while self.joint.len() > JOINT_HISTORY {
+            self.joint.pop_front();
+        }
+        Ok(())
+    }
+
+    /// The part state at `now_ns` from the newest inputs stamped at or before it.
+    pub fn observation(&self, now_ns: i64) -> Result<PartObservation, String> {
+        let t = self.task.as_ref().ok_or("no /twin/task yet")?;
+        let &(stamp_ns, q) = self
+            .joint
+            .iter()
+            .rev()
+            .find(|(s, _)| *s <= now_ns)
+            .or(self.joint.front())
+            .ok_or("no object joint state yet")?;
+        let snap = self
+            .snapshots
+            .iter()
+            .rev()
+            .find(|s| s.stamp_ns <= now_ns && self.joint_at(s.stamp_ns).is_some())
+            .or_else(|| {
+                self.snapshots
+                    .iter()
+                    .rev()
+                    .find(|s| self.joint_at(s.stamp_ns).is_some())
+            })
+            .ok_or("no GAPart markers matching an object joint state yet")?;
+        let q_snap = self.joint_at(snap.stamp_ns).unwrap_or(q);
+        let find = |name: &str| {
+            snap.boxes
+                .iter()
+                .find(|b| b.name == name)
+                .map(|b| b.part)
+                .ok_or_else(|| format!("no GAPart box `{name}` on /twin/gaparts"))
+        };
+        let part = find(&t.info.target_part)?;
+        let handle = find(&t.info.handle)?;
+        let arrow = snap
+            .joints
+            .iter()
+            .find(|j| j.name == t.info.joint)
+            .ok_or_else(|| format!("no joint arrow `{}` on /twin/gaparts", t.info.joint))?;
+        let motion = joint_motion(t.revolute, arrow, q - q_snap);
+        let carry = |b: PartBox| PartBox {
+            pose: motion * b.pose,
+            size_m: b.size_m,
+        };
+        Ok(PartObservation {
+            stamp_s: stamp_ns as f64 * 1e-9,
+            task: t.task,
+            target_motion: t.info.target_motion,
+            handle: carry(handle),
+            part: carry(part),
+            joint: PartJoint {
+                revolute: t.revolute,
+                axis: arrow.axis,
+                origin_m: arrow.origin_m,
+                position: q,
+                lower: t.info.lower,
+                upper: t.info.upper,
+            },
+        })
+    }
+
+    /// The joint position stamped exactly `stamp_ns`.
+    fn joint_at(&self, stamp_ns: i64) -> Option<f64> {
+        self.joint
+            .iter()
+            .rev()
+            .find(|(s, _)| *s == stamp_ns)
+            .map(|(_, q)| *q)
+    }
+}
+
+/// The rigid motion of a part when its joint moves by `delta` (m or rad).
+fn joint_motion(revolute: bool, j: &JointArrow, delta: f64) -> Isometry3<f64> {
+    if revolute {
+        let o = Translation3::from(j.origin_m.coords);
+        o * Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_axis_angle(&j.axis, delta),
+        ) * o.inverse()
+    } else {
+        Isometry3::from_parts(
+            Translation3::from(j.axis.into_inner() * delta),
+            UnitQuaternion::identity(),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::twin_node::msgs::{gapart_markers, joint_markers, JointAxis};
+    use twinloop_msgs::Header;
+    use twinloop_twin::objects::PartKind;
+    use twinloop_twin::world::PartBox as TwinBox;
+
+    fn twin_box(name: &str, kind: PartKind, pose: Isometry3<f64>, size: Vector3<f64>) -> TwinBox {
+        let frame = PartFrame { pose, size_m: size };
+        TwinBox {
+            name: name.into(),
+            kind,
+            corners_base_m: frame.corners(),
+            frame,
+        }
+    }
+
+    fn task_json(joint_type: &str, task: &str) -> String {
+        serde_json::to_string(&TaskInfo {
+            episode: 1,
+            object_id: "obj".into(),
+            split: "train".into(),
+            object_index: 0,
+            seed: 0,
+            task: task.into(),
+            target_part: "door_0".into(),
+            handle: "handle_0".into(),
+            joint: "j0".into(),
+            joint_type: joint_type.into(),
+            lower: 0.0,
+            upper: 1.5,
+            target_motion: 0.53,
+        })
+        .unwrap()
+    }
+
+    fn joints(stamp_ns: i64, q: f64) -> JointState {
+        JointState {
+            header: Header::new(stamp_ns, ""),
+            name: vec!["j0".into()],
+            position: vec![q],
+            ..Default::default()
+        }
+    }
+
+    /// A door hinged on a vertical axis at (0.5, 0.2, 0.3): the box snapshot at q = 0.1 is
+    /// carried to q = 0.4 by rotating it 0.3 rad about the hinge.
+    #[test]
+    fn carries_boxes_along_a_revolute_joint() {
+        let mut tr = PartTracker::default();
+        assert!(tr.on_task(&task_json("revolute", "open_door")).unwrap());
+        assert!(!tr.on_task(&task_json("revolute", "open_door")).unwrap());
+        let hinge = Point3::new(0.5, 0.2, 0.3);
+        let axis = Vector3::z_axis();
+        let door_at = |q: f64| {
+            let r = UnitQuaternion::from_axis_angle(&axis, q);
+            let c = hinge + r * Vector3::new(0.0, -0.2, 0.0);
+            Isometry3::from_parts(Translation3::from(c.coords), r)
+        };
+        let handle_at = |q: f64| door_at(q) * Isometry3::translation(0.02, -0.15, 0.0);
+        let size = Vector3::new(0.02, 0.4, 0.5);
+        let mut ma = gapart_markers(
+            1_000,
+            &[
+                twin_box("door_0", PartKind::Door, door_at(0.1), size),
+                twin_box("handle_0", PartKind::Handle, handle_at(0.1), size * 0.2),
+            ],
+        );
+        ma.markers.extend(joint_markers(
+            1_000,
+            &[JointAxis {
+                name: "j0".into(),
+                revolute: true,
+                origin_m: hinge.coords.into(),
+                axis: axis.into_inner().into(),
+            }],
+        ));
+        assert!(tr.on_gaparts(&ma).is_empty());
+        tr.on_object_joints(&joints(1_000, 0.1)).unwrap();
+        tr.on_object_joints(&joints(2_000, 0.4)).unwrap();
+        let obs = tr.observation(2_500).unwrap();
+        assert_eq!(obs.task, ExpertTask::OpenDoor);
+        assert!((obs.joint.position - 0.4).abs() < 1e-12);
+        assert!((obs.stamp_s - 2e-6).abs() < 1e-15);
+        let want = handle_at(0.4);
+        assert!((obs.handle.pose.translation.vector - want.translation.vector).norm() < 1e-9);
+        assert!(obs.handle.pose.rotation.angle_to(&want.rotation) < 1e-9);
+        assert!((obs.part.size_m - size).norm() < 1e-9);
+        assert!((obs.joint.origin_m - hinge).norm() < 1e-12);
+        // At now = 1500 only the q = 0.1 sample is old enough: no motion applied.
+        let early = tr.observation(1_500).unwrap();
+        assert!(
+            (early.handle.pose.translation.vector - handle_at(0.1).translation.vector).norm()
+                < 1e-9
+        );
+    }
+
+    #[test]
+    fn rejects_bad_inputs_without_panicking() {
+        let mut tr = PartTracker::default();
+        assert!(tr.observation(0).is_err());
+        assert!(tr.on_task("{").is_err());
+        assert!(tr.on_task(&task_json("screw", "open_door")).is_err());
+        assert!(tr.on_task(&task_json("prismatic", "fly")).is_err());
+        tr.on_task(&task_json("prismatic", "open_drawer")).unwrap();
+        let mut nan = joints(1, f64::NAN);
+        assert!(tr.on_object_joints(&nan).is_err());
+        nan.position.clear();
+        assert!(tr.on_object_joints(&nan).is_err());
+        let mut ma = gapart_markers(
+            1,
+            &[twin_box(
+                "door_0",
+                PartKind::Door,
+                Isometry3::identity(),
+                Vector3::new(0.1, 0.1, 0.1),
+            )],
+        );
+        ma.markers[0].points[3].x = f64::NAN;
+        let mut short = ma.markers[0].clone();
+        short.points.truncate(5);
+        ma.markers.push(short);
+        ma.markers.push(Marker {
+            ns: "joint".into(),
+            type_: Marker::ARROW,
+            ..Default::default()
+        });
+        assert_eq!(tr.on_gaparts(&ma).len(), 3);
+        tr.on_object_joints(&joints(1, 0.0)).unwrap();
+        assert!(tr.observation(1).unwrap_err().contains("no GAPart box"));
+    }
+}
