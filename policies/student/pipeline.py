@@ -395,6 +395,8 @@ def main():
     ap.add_argument("--work", default=None, help="scratch directory for datasets (default OUT/.work)")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-build", action="store_true")
+    ap.add_argument("--bc-checkpoint", default=None,
+                    help="round-0 weights (ckpt0.npz of an earlier run on the same demos) instead of training them")
     ap.add_argument("--reuse-demos", default=None,
                     help="round-0 expert demonstrations recorded by an earlier run (its .work/r0) instead of collecting")
     ap.add_argument("--eval-only", action="store_true",
@@ -439,6 +441,9 @@ def main():
     data = load_rows(f"{work}/r0", arch, only_success=True)
     collect_s = time.time() - t0
     norm = S.Norm.fit(*data) if len(data[0]) else ident
+    if args.bc_checkpoint:
+        p, arch, norm = S.load_checkpoint(args.bc_checkpoint)
+        cfg.bc_epochs = 0
     log(f"  {sum(r['success'] for r in res)}/{len(res)} expert successes, {len(data[0])} rows, {collect_s:.0f} s")
     t0 = time.time()
     tr = train(p, arch, norm, data, cfg.bc_epochs, cfg, rng)
@@ -484,7 +489,8 @@ def main():
     info = {
         "command": "python policies/student/pipeline.py" + (" --smoke" if args.smoke else "")
                    + "".join(f" --set {s}" for s in args.set)
-                   + (f" --reuse-demos {args.reuse_demos}" if args.reuse_demos else ""),
+                   + (f" --reuse-demos {args.reuse_demos}" if args.reuse_demos else "")
+                   + (f" --bc-checkpoint {args.bc_checkpoint}" if args.bc_checkpoint else ""),
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end",
         "config": asdict(cfg), "arch": {"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head)},

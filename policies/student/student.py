@@ -23,6 +23,7 @@ import numpy as np
 
 LABEL = ["dx", "dy", "dz", "rx", "ry", "rz", "gripper_width_m"]
 OUT_DIM = len(LABEL)
+GRIPPER_OPEN_M = 0.08
 
 
 @dataclass
@@ -172,15 +173,19 @@ def folded(p: dict, arch: Arch, norm: Norm) -> dict:
     return {k: v.astype(np.float32) for k, v in q.items()}
 
 
-def predict_raw(p: dict, arch: Arch, norm: Norm, pts, st, batch: int = 256):
+def predict_raw(p: dict, arch: Arch, norm: Norm, pts, st, batch: int = 256, gripper_binary: bool = True):
+    """What the exported model outputs (for checks against onnxruntime)."""
     out = []
     for i in range(0, len(pts), batch):
         a, s = normalise(norm, pts[i:i + batch].astype(np.float32), st[i:i + batch])
         out.append(forward(p, arch, a, s) * norm.y_sd + norm.y_mu)
-    return np.concatenate(out) if out else np.zeros((0, OUT_DIM), np.float32)
+    y = np.concatenate(out) if out else np.zeros((0, OUT_DIM), np.float32)
+    if gripper_binary:
+        y[:, 6] = np.where(y[:, 6] > GRIPPER_OPEN_M / 2, GRIPPER_OPEN_M, 0.0)
+    return y
 
 
-def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = ""):
+def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = "", gripper_binary: bool = True):
     """Writes the folded network as `torch.onnx.export` would (names, opset 17, dynamic batch)."""
     import onnx
     from onnx import TensorProto, helper, numpy_helper
@@ -216,7 +221,7 @@ def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = ""):
         w = init(f"head.{idx}.weight", q[f"h{i}.w"].T)
         b = init(f"head.{idx}.bias", q[f"h{i}.b"])
         last = i == nh - 1
-        out = "action" if last else f"/head/head.{idx}/Gemm_output_0"
+        out = ("action" if not gripper_binary else "/head/raw") if last else f"/head/head.{idx}/Gemm_output_0"
         nodes.append(helper.make_node("Gemm", [x, w, b], [out], name=f"/head/head.{idx}/Gemm",
                                       alpha=1.0, beta=1.0, transB=1))
         x = out
@@ -224,6 +229,24 @@ def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = ""):
             out = f"/head/head.{idx + 1}/Relu_output_0"
             nodes.append(helper.make_node("Relu", [x], [out], name=f"/head/head.{idx + 1}/Relu"))
             x = out
+
+    if gripper_binary:
+        # The expert commands open or closed; a regressed width in between half-closes the hand
+        # on the way, so the width head becomes a step at mid-range.
+        inits.append(numpy_helper.from_array(np.array([0], np.int64), "/gripper/start"))
+        inits.append(numpy_helper.from_array(np.array([6], np.int64), "/gripper/split"))
+        inits.append(numpy_helper.from_array(np.array([OUT_DIM], np.int64), "/gripper/end"))
+        inits.append(numpy_helper.from_array(np.array([1], np.int64), "/gripper/axis"))
+        init("/gripper/threshold", np.array(GRIPPER_OPEN_M / 2, np.float32))
+        init("/gripper/open", np.array(GRIPPER_OPEN_M, np.float32))
+        init("/gripper/closed", np.array(0.0, np.float32))
+        nodes += [
+            helper.make_node("Slice", ["/head/raw", "/gripper/start", "/gripper/split", "/gripper/axis"], ["/gripper/pose"], name="/gripper/SlicePose"),
+            helper.make_node("Slice", ["/head/raw", "/gripper/split", "/gripper/end", "/gripper/axis"], ["/gripper/width"], name="/gripper/SliceWidth"),
+            helper.make_node("Greater", ["/gripper/width", "/gripper/threshold"], ["/gripper/is_open"], name="/gripper/Greater"),
+            helper.make_node("Where", ["/gripper/is_open", "/gripper/open", "/gripper/closed"], ["/gripper/step"], name="/gripper/Where"),
+            helper.make_node("Concat", ["/gripper/pose", "/gripper/step"], ["action"], name="/gripper/Concat", axis=1),
+        ]
 
     def io(name, *dims):
         return helper.make_tensor_value_info(name, TensorProto.FLOAT, ["batch_size", *dims])

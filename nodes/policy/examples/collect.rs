@@ -187,6 +187,7 @@ fn label(a: &Action, tcp: &Isometry3<f64>, scale: f64) -> [f32; LABEL_LEN] {
 struct EpisodeOut {
     object_id: String,
     success: bool,
+    blow_up: Option<String>,
     progress: f64,
     steps: usize,
     recorded: usize,
@@ -222,6 +223,7 @@ fn run_episode(
     let policy_every = (period / dt).round().max(1.0) as usize;
     let steps = (a.duration_s / dt).round() as usize;
     let (mut policy_steps, mut recorded) = (0usize, 0usize);
+    let mut blow_up = None;
     let mut t = 0.0;
     for k in 0..steps {
         t = k as f64 * dt;
@@ -297,7 +299,9 @@ fn run_episode(
         }
         let rep = world.step(dt);
         if let Some(b) = rep.blow_up {
-            return Err(format!("blow-up: {b}"));
+            // The twin resets the episode after a blow-up: it ends here, as a failure.
+            blow_up = Some(b.to_string());
+            break;
         }
         let st = world.task_status().ok_or("no status")?;
         if st.success || (!a.act_student && matches!(expert.expert_phase(), Some(Phase::Done))) {
@@ -307,7 +311,8 @@ fn run_episode(
     let st = world.task_status().ok_or("no status")?;
     Ok(Some(EpisodeOut {
         object_id: info.object_id,
-        success: st.success,
+        success: st.success && blow_up.is_none(),
+        blow_up,
         progress: st.progress,
         steps: policy_steps,
         recorded,
@@ -478,7 +483,7 @@ fn main() -> Result<(), String> {
         let j = serde_json::json!({
             "episode": e, "split": a.split.name(), "object_index": spec.object_index, "seed": spec.seed,
             "object_id": r.object_id, "success": r.success, "progress": r.progress,
-            "steps": r.steps, "recorded": r.recorded, "sim_s": r.sim_s,
+            "steps": r.steps, "recorded": r.recorded, "sim_s": r.sim_s, "blow_up": r.blow_up,
         });
         println!("{j}");
         episodes.push(j);
