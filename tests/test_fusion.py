@@ -2,7 +2,7 @@
 (tests/interop/scenario_fusion.py says what each checks)."""
 import pytest
 
-CASES = ["geometry", "bad_input", "silent", "tf", "self_filter"]
+CASES = ["geometry", "bad_input", "silent", "tf", "self_filter", "twin"]
 
 
 @pytest.mark.parametrize("case", CASES)

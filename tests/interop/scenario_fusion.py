@@ -2,7 +2,7 @@
 (realsense2_camera topics, aligned depth) looking at a known scene (tests/fusion/scene.py,
 rendered with numpy) and checks the fused /fusion/points against the scene geometry.
 
-    scenario_fusion.py CASE    CASE: geometry | bad_input | silent | tf | self_filter
+    scenario_fusion.py CASE    CASE: geometry | bad_input | silent | tf | self_filter | twin
 
 geometry:  extrinsics from the config fallback; every point within 2 mm of a scene surface,
            colors of points away from surface edges exactly their surface's paint, exactly
@@ -19,6 +19,12 @@ self_filter: /joint_states holds the arm with its hand frame 3 cm above the box 
            point lies under the hand, where the geometry case finds some.
 tf:        no fallback poses; `twinloop tf-static` publishes the three camera frames on
            /tf_static and the clouds are right (extrinsics from TF).
+twin:      the twin's own cameras (`twinloop twin`, camera_hz 5, extrinsics from its /tf_static)
+           feed `twinloop fusion` (self_filter on, the arm posed from the twin's /joint_states):
+           4096 points in panda_link0 inside the workspace box, above the table top, nearly all
+           on the cabinet body (train #1, box from its annotation and the front plane of the
+           drawer's GAPart box on /twin/gaparts), points within 3 mm of the cabinet front and
+           inside the handle's box, drawer and handle points in their paint's hue.
 """
 import json
 import os
@@ -38,6 +44,7 @@ from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
 from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
+from visualization_msgs.msg import MarkerArray  # noqa: E402
 
 import scene  # noqa: E402
 from peer import Proc, check, fail, spin_until  # noqa: E402
@@ -160,8 +167,116 @@ def check_cloud(msg, published_stamps, surfaces_needed=(0,)):
     return stamp, worst
 
 
+def box_corners(marker):
+    """The 8 corners of a GAPart LINE_LIST marker (edges (i, i|bit) in order, bits 0/1/2 =
+    box x/y/z; box x is the part's outward normal)."""
+    pts = [np.array([p.x, p.y, p.z]) for p in marker.points]
+    c, k = [None] * 8, 0
+    for i in range(8):
+        for b in (1, 2, 4):
+            if i & b == 0:
+                c[i], c[i | b] = pts[k], pts[k + 1]
+                k += 2
+    return np.array(c)
+
+
+def box_frame(c):
+    """(centre, unit axes as rows, half extents) of a box from its corners."""
+    axes = np.array([c[1] - c[0], c[2] - c[0], c[4] - c[0]])
+    half = np.linalg.norm(axes, axis=1) / 2
+    return c.mean(axis=0), axes / (2 * half[:, None]), half
+
+
+def in_box(xyz, frame, grow):
+    centre, axes, half = frame
+    return np.all(np.abs((xyz - centre) @ axes.T) <= half + grow, axis=1)
+
+
+def twin_case():
+    """The twin's cameras through `twinloop fusion` (see the module docstring)."""
+    twin = Proc("twin", "--ros-args", "-p", "camera_hz:=5.0", "-p", "split:=train", "-p", "object_index:=1",
+                "-p", "seed:=0", "-p", "task:=open_drawer")
+    fusion = Proc("fusion", "--ros-args", "-p", "self_filter:=true", "-p", "publish_timing:=true")
+    sink = Clouds()
+    parts, tasks = [], []
+    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=rclpy.qos.DurabilityPolicy.TRANSIENT_LOCAL)
+    sink.create_subscription(MarkerArray, "/twin/gaparts", parts.append, 10)
+    sink.create_subscription(String, "/twin/task", lambda m: tasks.append(json.loads(m.data)), latched)
+
+    def spin(cond, timeout, what):
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            if cond():
+                return
+            rclpy.spin_once(sink, timeout_sec=0.02)
+        fail(f"timed out after {timeout}s waiting for {what}\ntwin stderr: {twin.err[-15:]}\n"
+             f"fusion stderr: {fusion.err[-15:]}")
+
+    try:
+        twin.wait_for("twin (", timeout=60, stream="err")
+        fusion.wait_for("fusing 3 camera(s)", stream="err", timeout=20)
+        spin(lambda: tasks and parts, 30, "/twin/task and /twin/gaparts")
+        # Clouds of full sets only, after the self-filter has seen /joint_states.
+        spin(lambda: sum(t["cameras"] == NAMES for t in sink.timings) >= 4, 60, "4 fused sets of the twin's cameras")
+        task = tasks[-1]
+        ann = json.loads((ROOT / "assets" / "objects" / task["split"] / f"{task['object_id']}.json").read_text())
+        depth, width, height = ann["body_size_m"]
+        boxes = {m.text: box_frame(box_corners(m)) for m in parts[-1].markers if m.ns in ("drawer", "handle")}
+        check(task["target_part"] in boxes and task["handle"] in boxes, f"no GAPart boxes for {task} in {list(boxes)}")
+        # The drawer's front face (box +x) is the cabinet front plane while the drawer is shut.
+        d_centre, d_axes, d_half = boxes[task["target_part"]]
+        normal = d_axes[0]
+        front = d_centre + d_half[0] * normal
+        full = {t["stamp_ns"] for t in sink.timings if t["cameras"] == NAMES}
+        clouds = [m for _, m in sink.clouds if m.header.stamp.sec * 10**9 + m.header.stamp.nanosec in full][1:]
+        check(len(clouds) >= 3, f"only {len(clouds)} clouds of full sets")
+        lo, hi = np.array([-0.2, -0.8, 0.005]), np.array([1.4, 0.8, 1.5])
+        for m in clouds:
+            check(m.header.frame_id == "panda_link0", f"frame_id {m.header.frame_id!r}")
+            check(m.height * m.width == 4096 and len(m.data) == 4096 * m.point_step, f"{m.width} points")
+            xyz, rgb = scene.decode_cloud(m)
+            check(np.isfinite(xyz).all(), "non-finite points")
+            check(np.all((xyz >= lo - 1e-4) & (xyz <= hi + 1e-4)), "points outside the workspace box")
+            check(xyz[:, 2].min() >= -0.002, f"a point {-xyz[:, 2].min() * 1000:.1f} mm under the table top")
+            # The cabinet body: from the front plane back by its depth (the handle reaches out in
+            # front), its width about the drawer's centre line, from the table top to its height.
+            out = -(xyz - front) @ normal
+            side = (xyz - d_centre) @ d_axes[1]
+            body = (out >= -0.06) & (out <= depth + 0.01) & (np.abs(side) <= width / 2 + 0.01) & \
+                   (xyz[:, 2] <= height + 0.01)
+            check(body.mean() >= 0.98, f"only {body.mean():.1%} of the points are on the cabinet; others e.g. "
+                  f"{xyz[~body][:3].round(3).tolist()}")
+            on_front = (np.abs(out) < 0.003) & in_box(xyz, boxes[task["target_part"]], 0.003)
+            check(on_front.sum() >= 50, f"{on_front.sum()} points within 3 mm of the cabinet front")
+            handle = in_box(xyz, boxes[task["handle"]], 0.004)
+            check(handle.sum() >= 3, f"{handle.sum()} points on the handle")
+            # Paint (shaded by the headlight): drawer blue, handle yellow; nothing black.
+            col = rgb.astype(int)
+            check((col.sum(axis=1) > 30).all(), "black points (no color)")
+            front_only = on_front & ~in_box(xyz, boxes[task["handle"]], 0.02)
+            blue = (col[front_only, 2] > col[front_only, 0] + 40).mean()
+            check(blue >= 0.9, f"only {blue:.0%} of the drawer-front points are drawer blue")
+            yellow = (col[handle, 0] > col[handle, 2] + 40).mean()
+            check(yellow >= 0.5, f"only {yellow:.0%} of the handle points are handle yellow")
+        print(f"{len(clouds)} clouds of the twin's cameras; last: {body.mean():.1%} on the cabinet, {on_front.sum()} "
+              f"points on its front ({blue:.0%} drawer blue), {handle.sum()} on the handle ({yellow:.0%} yellow)")
+        check(fusion.stop() == 0, "fusion exited non-zero")
+        check(twin.stop() == 0, "twin exited non-zero")
+    except SystemExit:
+        print("twin log:\n" + "\n".join(twin.err[-15:]) + "\nfusion log:\n" + "\n".join(fusion.err[-15:]), flush=True)
+        fusion.stop()
+        twin.stop()
+        raise
+    print("OK fusion twin")
+    sink.destroy_node()
+    rclpy.shutdown()
+
+
 def main():
     rclpy.init()
+    if CASE == "twin":
+        return twin_case()
     cams, sink = Cameras(), Clouds()
     fallback = [v for n in NAMES for v in cams.cams[n].pose7()]
     args = ["fusion", "--ros-args", "-p", "publish_timing:=true", "-p", "log_interval_s:=1.0"]
