@@ -1,0 +1,878 @@
+//! `twinloop replay IN.mcap [-o OUT.mcap]`: a recorded bag's sensor streams through the fusion,
+//! policy and controller cores in one thread, without DDS, in bag order, on bag time.
+//!
+//! The live nodes' outputs depend on thread timing (fusion's approximate sync and its polling,
+//! the controller's wall-clock tick, when each message happens to arrive). Here every input is
+//! handled in the bag's order (log time), the cores' `now` is the message's log time, and the
+//! controller ticks at `rate_hz` on that same bag time (a tick at T sees every message logged at
+//! or before T). So the produced messages depend only on the bag's bytes: the same bag gives the
+//! same commands, bit for bit, every time.
+//!
+//! Produced, under the live topic names: `/fusion/points`, `/policy/target_pose`,
+//! `/policy/gripper_target`, `/panda_arm_controller/joint_trajectory`,
+//! `/panda_gripper/joint_trajectory`. The bag's own messages on those topics are not inputs;
+//! they are what the produced ones are compared with ("recorded"). With `-o` the output bag holds
+//! every other input message unchanged (same log times) plus the produced ones, so replaying
+//! the output bag must reproduce its recorded commands exactly (`--expect-recorded` fails
+//! otherwise). Commands recorded from the live nodes are not expected to be equal (their timing
+//! differs, and the joint states in the bag answer the live commands, not the replayed ones):
+//! for those the difference is reported.
+//!
+//! The node adapters' message handling is reused (the same source files as `twinloop fusion`
+//! and `twinloop policy`); what is not: the fusion node's "fuse only the newest of a burst"
+//! (each message is handled at once here, so there are no bursts) and the policy node's
+//! wall-clock "quiet driver" check.
+
+#[allow(dead_code)]
+#[path = "fusion_node/extrinsics.rs"]
+mod extrinsics;
+#[allow(dead_code)]
+#[path = "policy_node/inputs.rs"]
+mod inputs;
+#[allow(dead_code)]
+#[path = "policy_node/part.rs"]
+mod part;
+#[allow(dead_code)]
+#[path = "fusion_node/robot_shapes.rs"]
+mod robot_shapes;
+
+use anyhow::{bail, Context as _, Result};
+use clap::{ArgAction, Args};
+use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock};
+use part::PartTracker;
+use std::collections::{BTreeMap, HashMap, VecDeque};
+use std::path::{Path, PathBuf};
+use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
+use twinloop_fusion::{
+    validate_camera_info, validate_color, validate_depth, ApproxSync, CameraFrame, FusionConfig,
+    FusionPipeline, InputError, RawImage, RobotShape, SyncConfig, SyncEvent, BASE_FRAME,
+};
+use twinloop_msgs::*;
+use twinloop_policy::manifest::{InputSource, PolicyKind};
+use twinloop_policy::{CloudRef, Observation, PolicyRunner};
+use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore};
+use twinloop_runtime::tf::TfBuffer;
+use twinloop_runtime::RosArgs;
+
+const CLOUD: &str = "/fusion/points";
+const TARGET: &str = "/policy/target_pose";
+const GRIP_TARGET: &str = "/policy/gripper_target";
+const ARM_CMD: &str = "/panda_arm_controller/joint_trajectory";
+const GRIP_CMD: &str = "/panda_gripper/joint_trajectory";
+const PRODUCED: [&str; 5] = [CLOUD, TARGET, GRIP_TARGET, ARM_CMD, GRIP_CMD];
+const CAMERAS: [&str; 3] = ["top", "left", "right"];
+const PAIR_TOLERANCE_NS: i64 = 1_000_000;
+const PAIR_QUEUE: usize = 4;
+
+#[derive(Args)]
+pub struct ReplayArgs {
+    /// The recorded bag (MCAP): cameras (color, aligned depth, camera_info), /tf_static (/tf),
+    /// /joint_states, and for the expert /twin/task, /twin/gaparts, /twin/object_joint_states.
+    pub bag: PathBuf,
+    /// Write the input messages and the produced ones to this bag.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Policy package directory.
+    #[arg(long, default_value = "policies/expert")]
+    pub policy: String,
+    /// Fusion's self-filter (on in sim.yaml and twin.yaml).
+    #[arg(long, default_value_t = true, action = ArgAction::Set)]
+    pub self_filter: bool,
+    /// The policy's max_delay_s (log time minus the triggering stamp); 0: off.
+    #[arg(long, default_value_t = 1.0)]
+    pub max_delay_s: f64,
+    /// Controller parameters as YAML, as the node takes them (e.g. `{rate_hz: 100}`).
+    #[arg(long, default_value = "{}")]
+    pub controller: String,
+    /// Exit 1 unless the produced commands (and targets) equal those recorded in the bag byte
+    /// for byte, in order.
+    #[arg(long)]
+    pub expect_recorded: bool,
+}
+
+/// FNV-1a, 64 bit: a digest of the produced stream to compare runs by.
+#[derive(Clone, Copy)]
+struct Fnv(u64);
+
+impl Fnv {
+    fn new() -> Fnv {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+    fn eat(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.0 ^= u64::from(*b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+}
+
+/// The produced messages of one topic: (log time, CDR).
+#[derive(Default)]
+struct Stream {
+    msgs: Vec<(u64, Vec<u8>)>,
+}
+
+struct Out {
+    writer: Option<BagWriter>,
+    handles: HashMap<String, ChannelHandle>,
+    produced: BTreeMap<&'static str, Stream>,
+}
+
+impl Out {
+    fn emit<T: RosMessage>(&mut self, topic: &'static str, log_ns: i64, msg: &T) -> Result<()> {
+        let cdr = to_cdr(msg)?;
+        let t = log_ns.max(0) as u64;
+        if let Some(w) = self.writer.as_mut() {
+            let h = match self.handles.get(topic) {
+                Some(h) => *h,
+                None => {
+                    let schema = twinloop_msgs::schema::ros2msg_schema(T::TYPE_NAME)?;
+                    let h = w.add_topic(topic, T::TYPE_NAME, &schema, &[])?;
+                    self.handles.insert(topic.to_string(), h);
+                    h
+                }
+            };
+            w.write(h, t, t, &cdr)?;
+        }
+        self.produced.entry(topic).or_default().msgs.push((t, cdr));
+        Ok(())
+    }
+}
+
+/// A camera's validated color + depth pair, posed, waiting for the other cameras.
+struct Pending {
+    color: Image,
+    depth: Image,
+    info: CameraInfo,
+    base_t_optical: nalgebra::Isometry3<f64>,
+}
+
+fn raw(img: &Image) -> RawImage<'_> {
+    RawImage {
+        width: img.width,
+        height: img.height,
+        encoding: &img.encoding,
+        is_bigendian: img.is_bigendian,
+        step: img.step,
+        data: &img.data,
+        frame_id: img.header.frame_id.trim_start_matches('/'),
+    }
+}
+
+impl Pending {
+    fn frame(&self, stamp_ns: i64) -> Result<CameraFrame<'_>, InputError> {
+        let depth = validate_depth(&raw(&self.depth))?;
+        let color = validate_color(&raw(&self.color))?;
+        let frame = self.info.header.frame_id.trim_start_matches('/');
+        let k = validate_camera_info(self.info.width, self.info.height, &self.info.k, frame)?;
+        CameraFrame::with_info_frame(depth, color, k, frame, self.base_t_optical, stamp_ns)
+    }
+}
+
+#[derive(Default)]
+struct Camera {
+    info: Option<CameraInfo>,
+    colors: VecDeque<Image>,
+    depths: VecDeque<Image>,
+}
+
+fn stamp_ns(h: &Header) -> i64 {
+    h.stamp.as_nanos()
+}
+
+/// Oldest color/depth pair within tolerance, dropping every image older than it (as the node).
+fn take_pair(cam: &mut Camera) -> Option<(Image, Image)> {
+    let (ci, di) = cam.colors.iter().enumerate().find_map(|(ci, c)| {
+        let sc = stamp_ns(&c.header);
+        cam.depths
+            .iter()
+            .position(|d| (stamp_ns(&d.header) - sc).abs() <= PAIR_TOLERANCE_NS)
+            .map(|di| (ci, di))
+    })?;
+    cam.colors.drain(..ci);
+    cam.depths.drain(..di);
+    Some((cam.colors.pop_front()?, cam.depths.pop_front()?))
+}
+
+fn package_dir(p: &str) -> PathBuf {
+    let path = Path::new(p);
+    if path.is_relative() && !path.exists() {
+        let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(path);
+        if repo.exists() {
+            return repo;
+        }
+    }
+    path.to_path_buf()
+}
+
+struct Replay {
+    tfs: TfBuffer,
+    // fusion
+    cams: Vec<Camera>,
+    sync: ApproxSync<Pending>,
+    pipeline: FusionPipeline,
+    robot: Option<robot_shapes::RobotShapes>,
+    joints: HashMap<String, f64>,
+    joints_fresh: bool,
+    shapes: Vec<RobotShape>,
+    cloud_data: Vec<u8>,
+    // policy
+    runner: PolicyRunner,
+    expert: bool,
+    reads_points: bool,
+    names: JointNames,
+    clock: StepClock,
+    history: JointHistory,
+    cloud: CloudBuf,
+    have_cloud: bool,
+    parts: PartTracker,
+    indicator: Option<(PointStamped, [f64; 3])>,
+    max_delay_ns: i64,
+    // controller
+    core: ControllerCore,
+    period_ns: i64,
+    next_tick_ns: Option<i64>,
+    /// What was dropped or skipped, by kind.
+    problems: BTreeMap<String, u64>,
+    ticks: u64,
+    steps: u64,
+}
+
+impl Replay {
+    fn problem(&mut self, key: impl Into<String>) {
+        *self.problems.entry(key.into()).or_default() += 1;
+    }
+
+    /// Controller ticks strictly before `until_ns` (a tick at T follows every message logged at
+    /// or before T).
+    fn tick_until(&mut self, until_ns: i64, out: &mut Out) -> Result<()> {
+        let mut next = *self.next_tick_ns.get_or_insert(until_ns);
+        while next < until_ns {
+            self.tick(next, out)?;
+            next += self.period_ns;
+        }
+        self.next_tick_ns = Some(next);
+        Ok(())
+    }
+
+    fn tick(&mut self, now_ns: i64, out: &mut Out) -> Result<()> {
+        self.ticks += 1;
+        let tick = self.core.tick(now_ns as f64 * 1e-9);
+        let header = Header::new(now_ns, "");
+        let point = |tp: &twinloop_robot::TrajectoryPoint| JointTrajectoryPoint {
+            positions: tp.positions.to_vec(),
+            velocities: tp.velocities.to_vec(),
+            time_from_start: twinloop_msgs::Duration::from_secs_f64(tp.time_from_start_s),
+            ..Default::default()
+        };
+        let names = self.core.joint_names().to_vec();
+        match &tick.arm {
+            ArmTick::Command(tp) | ArmTick::Hold(tp, _) => {
+                if let ArmTick::Hold(_, r) = &tick.arm {
+                    self.problem(format!("controller holding: {}", reason_kind(r)));
+                }
+                out.emit(
+                    ARM_CMD,
+                    now_ns,
+                    &JointTrajectory {
+                        header: header.clone(),
+                        joint_names: names,
+                        points: vec![point(tp)],
+                    },
+                )?;
+            }
+            ArmTick::Nothing(_) => {}
+        }
+        if let Some(g) = tick.gripper {
+            let finger = g.finger_m;
+            out.emit(
+                GRIP_CMD,
+                now_ns,
+                &JointTrajectory {
+                    header,
+                    joint_names: self.core.finger_joint_names().to_vec(),
+                    points: vec![JointTrajectoryPoint {
+                        positions: vec![finger, finger],
+                        time_from_start: twinloop_msgs::Duration::from_secs_f64(0.1),
+                        ..Default::default()
+                    }],
+                },
+            )?;
+        }
+        Ok(())
+    }
+
+    fn on_message(&mut self, m: &BagMessage, out: &mut Out) -> Result<()> {
+        let now = m.log_time_ns as i64;
+        let topic: &str = &m.topic;
+        match topic {
+            "/tf" | "/tf_static" => {
+                let tf: TFMessage = from_cdr(&m.data)?;
+                if self.tfs.insert(&tf) > 0 {
+                    self.problem("tf: bad transforms dropped");
+                }
+            }
+            "/joint_states" => self.on_joint_state(from_cdr(&m.data)?, now, out)?,
+            "/twin/point_indicator" | "/clicked_point" => {
+                let p: PointStamped = from_cdr(&m.data)?;
+                self.on_indicator(p);
+            }
+            "/twin/task" if self.expert => {
+                let s: StringMsg = from_cdr(&m.data)?;
+                match self.parts.on_task(&s.data) {
+                    Ok(true) => self.runner.reset(),
+                    Ok(false) => {}
+                    Err(_) => self.problem("policy: task rejected"),
+                }
+            }
+            "/twin/gaparts" if self.expert => {
+                let ma: MarkerArray = from_cdr(&m.data)?;
+                if !self.parts.on_gaparts(&ma).is_empty() {
+                    self.problem("policy: GAPart markers skipped");
+                }
+            }
+            "/twin/object_joint_states" if self.expert => {
+                let js: JointState = from_cdr(&m.data)?;
+                if self.parts.on_object_joints(&js).is_err() {
+                    self.problem("policy: object joint state rejected");
+                }
+            }
+            _ => {
+                if let Some((ci, kind)) = camera_topic(topic) {
+                    self.on_camera(ci, kind, m, now, out)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn on_joint_state(&mut self, js: JointState, now: i64, out: &mut Out) -> Result<()> {
+        let now_s = now as f64 * 1e-9;
+        // fusion's self-filter
+        if js.name.len() == js.position.len() {
+            for (n, p) in js.name.iter().zip(&js.position) {
+                self.joints.insert(n.clone(), *p);
+            }
+            self.joints_fresh = true;
+        } else {
+            self.problem("fusion: joint_states dropped");
+        }
+        // controller
+        let header_ns = stamp_ns(&js.header);
+        let header_s = (header_ns != 0).then_some(header_ns as f64 * 1e-9);
+        if self
+            .core
+            .on_joint_state_sample(now_s, header_s, &js.name, &js.position)
+            .is_err()
+        {
+            self.problem("controller: joint_states rejected");
+        }
+        // policy
+        match joint_obs(&js, &self.names) {
+            Ok(j) => {
+                self.history.push(header_ns, j);
+                if !self.reads_points && self.clock.due(header_ns) {
+                    self.step(header_ns, now, out)?;
+                }
+            }
+            Err(_) => self.problem("policy: joint state rejected"),
+        }
+        Ok(())
+    }
+
+    fn on_indicator(&mut self, m: PointStamped) {
+        let p = [m.point.x, m.point.y, m.point.z];
+        let frame = m.header.frame_id.trim_start_matches('/');
+        let in_base = if !p.iter().all(|v| v.is_finite()) {
+            None
+        } else if frame.is_empty() || frame == BASE_FRAME {
+            Some(p)
+        } else {
+            self.tfs.lookup(BASE_FRAME, frame).ok().map(|t| {
+                let q = t * nalgebra::Point3::from(p);
+                [q.x, q.y, q.z]
+            })
+        };
+        let Some(p) = in_base else {
+            self.problem("policy: indicator rejected");
+            return;
+        };
+        if self.indicator.as_ref().is_none_or(|(old, _)| *old != m) {
+            if self.indicator.is_some() {
+                self.runner.reset();
+            }
+            self.indicator = Some((m, p));
+        }
+    }
+
+    fn on_camera(
+        &mut self,
+        ci: usize,
+        kind: CamTopic,
+        m: &BagMessage,
+        now: i64,
+        out: &mut Out,
+    ) -> Result<()> {
+        match kind {
+            CamTopic::Info => {
+                let info: CameraInfo = from_cdr(&m.data)?;
+                let frame = info.header.frame_id.trim_start_matches('/');
+                if validate_camera_info(info.width, info.height, &info.k, frame).is_ok() {
+                    self.cams[ci].info = Some(info);
+                } else {
+                    self.problem("fusion: camera_info dropped");
+                }
+                return Ok(());
+            }
+            CamTopic::Color | CamTopic::Depth => {
+                let img: Image = from_cdr(&m.data)?;
+                let ok = if kind == CamTopic::Depth {
+                    validate_depth(&raw(&img)).is_ok()
+                } else {
+                    validate_color(&raw(&img)).is_ok()
+                };
+                if !ok {
+                    self.problem("fusion: image dropped");
+                    return Ok(());
+                }
+                let q = if kind == CamTopic::Depth {
+                    &mut self.cams[ci].depths
+                } else {
+                    &mut self.cams[ci].colors
+                };
+                q.push_back(img);
+                if q.len() > PAIR_QUEUE {
+                    q.pop_front();
+                }
+            }
+        }
+        let mut events = Vec::new();
+        while let Some((color, depth)) = take_pair(&mut self.cams[ci]) {
+            let stamp = stamp_ns(&color.header);
+            let Some(info) = self.cams[ci].info.clone() else {
+                self.problem("fusion: pair without camera_info");
+                continue;
+            };
+            let frame_id = color.header.frame_id.trim_start_matches('/').to_string();
+            let Ok((base_t_optical, _)) =
+                extrinsics::resolve(&self.tfs, BASE_FRAME, &frame_id, None)
+            else {
+                self.problem("fusion: pair without extrinsics");
+                continue;
+            };
+            let pending = Pending {
+                color,
+                depth,
+                info,
+                base_t_optical,
+            };
+            if pending.frame(stamp).is_err() {
+                self.problem("fusion: inconsistent pair");
+                continue;
+            }
+            match self.sync.push(ci, stamp, pending, now) {
+                Ok(ev) => events.extend(ev),
+                Err(_) => self.problem("fusion: sync error"),
+            }
+        }
+        events.extend(self.sync.poll(now));
+        for ev in events {
+            if let SyncEvent::Set(set) = ev {
+                self.fuse(&set.frames, set.stamp_ns, now, out)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn fuse(
+        &mut self,
+        frames: &[(usize, i64, Pending)],
+        set_stamp: i64,
+        now: i64,
+        out: &mut Out,
+    ) -> Result<()> {
+        if let (Some(r), true) = (self.robot.as_mut(), self.joints_fresh) {
+            self.joints_fresh = false;
+            match r.posed(&self.joints) {
+                Ok(s) => self.shapes = s,
+                Err(_) => *self.problems.entry("fusion: self-filter".into()).or_default() += 1,
+            }
+        }
+        let frames: Vec<CameraFrame<'_>> = frames
+            .iter()
+            .filter_map(|(_, stamp, p)| p.frame(*stamp).ok())
+            .collect();
+        let shapes: &[RobotShape] = if self.robot.is_some() { &self.shapes } else { &[] };
+        let cloud = match self.pipeline.run(&frames, shapes) {
+            Ok(c) => c,
+            Err(_) => {
+                self.problem("fusion: no cloud for a set");
+                return Ok(());
+            }
+        };
+        let layout = cloud.pack_pointcloud2(&mut self.cloud_data);
+        let msg = PointCloud2 {
+            header: Header::new(set_stamp, BASE_FRAME),
+            height: layout.height,
+            width: layout.width,
+            fields: layout
+                .fields
+                .iter()
+                .map(|f| PointField {
+                    name: f.name.into(),
+                    offset: f.offset,
+                    datatype: f.datatype,
+                    count: f.count,
+                })
+                .collect(),
+            is_bigendian: layout.is_bigendian,
+            point_step: layout.point_step,
+            row_step: layout.row_step,
+            data: self.cloud_data.clone(),
+            is_dense: layout.is_dense,
+        };
+        out.emit(CLOUD, now, &msg)?;
+        if self.reads_points {
+            match self.cloud.fill(&msg, BASE_FRAME) {
+                Ok(()) => {
+                    self.have_cloud = true;
+                    if self.clock.due(self.cloud.stamp_ns) {
+                        self.step(self.cloud.stamp_ns, now, out)?;
+                    }
+                }
+                Err(_) => {
+                    self.have_cloud = false;
+                    self.problem("policy: cloud rejected");
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One policy step at `step_ns` (the triggering stamp), handled at log time `now`; its
+    /// target and gripper go to the controller at once.
+    fn step(&mut self, step_ns: i64, now: i64, out: &mut Out) -> Result<()> {
+        if self.max_delay_ns > 0 && now - step_ns > self.max_delay_ns {
+            self.problem("policy: trigger too late (max_delay_s)");
+            return Ok(());
+        }
+        let part_obs = if self.expert {
+            match self.parts.observation(step_ns) {
+                Ok(p) => Some(p),
+                Err(_) => {
+                    self.problem("policy: no part state");
+                    return Ok(());
+                }
+            }
+        } else {
+            None
+        };
+        let obs = Observation {
+            cloud: self.have_cloud.then_some(CloudRef {
+                stamp_s: self.cloud.stamp_s,
+                xyz_m: &self.cloud.xyz_m,
+                rgb: &self.cloud.rgb,
+            }),
+            joints: self.history.at(step_ns),
+            indicator_m: self.indicator.as_ref().map(|(_, p)| *p),
+            part: part_obs.as_ref(),
+        };
+        let action = match self.runner.step(&obs, step_ns as f64 * 1e-9) {
+            Ok(a) => a,
+            Err(e) => {
+                self.problem(format!("policy: no action ({})", first_word(&e.to_string())));
+                return Ok(());
+            }
+        };
+        let pose = Pose::from_isometry(&action.tcp_target);
+        let (p, o) = (pose.position, pose.orientation);
+        let values = [p.x, p.y, p.z, o.x, o.y, o.z, o.w, action.gripper_width_m];
+        if !values.iter().all(|v| v.is_finite()) {
+            self.problem("policy: non-finite action");
+            return Ok(());
+        }
+        self.steps += 1;
+        let target = PoseStamped {
+            header: Header::new(step_ns, BASE_FRAME),
+            pose,
+        };
+        out.emit(TARGET, now, &target)?;
+        out.emit(
+            GRIP_TARGET,
+            now,
+            &Float64 {
+                data: action.gripper_width_m,
+            },
+        )?;
+        // The controller gets what it would get over the wire.
+        let now_s = now as f64 * 1e-9;
+        match target.pose.to_isometry() {
+            Some(iso) => {
+                let (q, t) = (iso.rotation, iso.translation.vector);
+                let base = twinloop_robot::panda::BASE_LINK;
+                if self
+                    .core
+                    .on_target(now_s, base, [t.x, t.y, t.z], [q.i, q.j, q.k, q.w])
+                    .is_err()
+                {
+                    self.problem("controller: target rejected");
+                }
+            }
+            None => self.problem("controller: target quaternion"),
+        }
+        if self.core.on_gripper(action.gripper_width_m).is_err() {
+            self.problem("controller: gripper target rejected");
+        }
+        Ok(())
+    }
+}
+
+fn first_word(s: &str) -> String {
+    s.split([':', '(']).next().unwrap_or_default().trim().to_string()
+}
+
+fn reason_kind(r: &twinloop_robot::Reason) -> String {
+    format!("{r:?}")
+        .split([' ', '(', '{'])
+        .next()
+        .unwrap_or_default()
+        .to_string()
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum CamTopic {
+    Color,
+    Depth,
+    Info,
+}
+
+/// The fusion node's default topics: `/camera_{name}/color/image_raw`,
+/// `/camera_{name}/color/camera_info`, `/camera_{name}/aligned_depth_to_color/image_raw`.
+fn camera_topic(topic: &str) -> Option<(usize, CamTopic)> {
+    CAMERAS.iter().enumerate().find_map(|(i, name)| {
+        let rest = topic.strip_prefix(&format!("/camera_{name}/"))?;
+        let kind = match rest {
+            "color/image_raw" => CamTopic::Color,
+            "color/camera_info" => CamTopic::Info,
+            "aligned_depth_to_color/image_raw" => CamTopic::Depth,
+            _ => return None,
+        };
+        Some((i, kind))
+    })
+}
+
+/// Largest joint-position difference between each produced arm command and the recorded one
+/// nearest in header stamp.
+fn nearest_command_diff(produced: &[(u64, Vec<u8>)], recorded: &[(u64, Vec<u8>)]) -> Option<f64> {
+    let decode = |v: &[(u64, Vec<u8>)]| -> Vec<(i64, Vec<f64>)> {
+        v.iter()
+            .filter_map(|(_, b)| from_cdr::<JointTrajectory>(b).ok())
+            .filter_map(|m| Some((stamp_ns(&m.header), m.points.first()?.positions.clone())))
+            .collect()
+    };
+    let (p, r) = (decode(produced), decode(recorded));
+    if p.is_empty() || r.is_empty() {
+        return None;
+    }
+    let mut worst: f64 = 0.0;
+    for (s, q) in &p {
+        let i = r.partition_point(|(t, _)| t < s);
+        let near = [i.checked_sub(1), Some(i)]
+            .into_iter()
+            .flatten()
+            .filter_map(|k| r.get(k))
+            .min_by_key(|(t, _)| t.abs_diff(*s))?;
+        let d = q
+            .iter()
+            .zip(&near.1)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        worst = worst.max(d);
+    }
+    Some(worst)
+}
+
+pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
+    let reader =
+        BagReader::open(&args.bag).with_context(|| format!("opening {}", args.bag.display()))?;
+    // controller
+    let ccfg: ControllerConfig = serde_yaml::from_str(&args.controller)
+        .context("--controller: controller parameters as YAML")?;
+    let core = ControllerCore::new(ccfg.clone()).context("controller config")?;
+    // policy
+    let dir = package_dir(&args.policy);
+    let runner = PolicyRunner::load(&dir)
+        .map_err(|e| anyhow::anyhow!("{e}"))
+        .with_context(|| format!("policy package {}", dir.display()))?;
+    let manifest = runner.manifest().clone();
+    let (expert, reads_points) = match &manifest.policy {
+        PolicyKind::Expert(_) => (true, false),
+        PolicyKind::Onnx { inputs, .. } => (
+            false,
+            inputs
+                .iter()
+                .any(|i| matches!(i.source, InputSource::Points { .. })),
+        ),
+    };
+    // fusion
+    let robot = if args.self_filter {
+        let path = twinloop_robot::panda::urdf_path();
+        let model = twinloop_robot::UrdfModel::from_file(&path, &[])
+            .with_context(|| format!("self-filter URDF {}", path.display()))?;
+        Some(robot_shapes::RobotShapes::new(
+            &model,
+            BASE_FRAME,
+            twinloop_robot::panda::TCP_LINK,
+        )?)
+    } else {
+        None
+    };
+    let (t0, t1) = reader.time_bounds_ns();
+    let mut st = Replay {
+        tfs: TfBuffer::default(),
+        cams: CAMERAS.iter().map(|_| Camera::default()).collect(),
+        sync: ApproxSync::new(CAMERAS.len(), SyncConfig::default(), t0 as i64)?,
+        pipeline: FusionPipeline::new(FusionConfig::default())?,
+        robot,
+        joints: HashMap::new(),
+        joints_fresh: false,
+        shapes: vec![],
+        cloud_data: vec![],
+        runner,
+        expert,
+        reads_points,
+        names: JointNames::new(&ccfg.joint_prefix),
+        clock: StepClock::new(manifest.control_rate_hz),
+        history: JointHistory::default(),
+        cloud: CloudBuf::default(),
+        have_cloud: false,
+        parts: PartTracker::default(),
+        indicator: None,
+        max_delay_ns: (args.max_delay_s * 1e9) as i64,
+        core,
+        period_ns: ((1e9 / ccfg.rate_hz).round() as i64).max(1),
+        next_tick_ns: None,
+        problems: BTreeMap::new(),
+        ticks: 0,
+        steps: 0,
+    };
+
+    let mut writer = match &args.output {
+        Some(p) => Some(
+            BagWriter::create(p, WriterOptions::default())
+                .with_context(|| format!("creating {}", p.display()))?,
+        ),
+        None => None,
+    };
+    let mut handles = HashMap::new();
+    if let Some(w) = writer.as_mut() {
+        for t in reader.topics() {
+            if PRODUCED.contains(&t.topic.as_str()) {
+                continue;
+            }
+            let h = w.add_topic_with_qos_yaml(
+                &t.topic,
+                &t.type_name,
+                &t.schema_text,
+                t.qos_yaml.clone(),
+            )?;
+            handles.insert(t.topic.clone(), h);
+        }
+    }
+    let mut out = Out {
+        writer,
+        handles,
+        produced: BTreeMap::new(),
+    };
+    let mut recorded: BTreeMap<String, Vec<(u64, Vec<u8>)>> = BTreeMap::new();
+    let mut n_in = 0u64;
+    let mut last = t0 as i64;
+    for m in reader.messages(&ReadFilter::default())? {
+        let m = m?;
+        if PRODUCED.contains(&&*m.topic) {
+            recorded
+                .entry(m.topic.to_string())
+                .or_default()
+                .push((m.log_time_ns, m.data));
+            continue;
+        }
+        n_in += 1;
+        let now = m.log_time_ns as i64;
+        st.tick_until(now, &mut out)?;
+        if let (Some(w), Some(h)) = (out.writer.as_mut(), out.handles.get(&*m.topic)) {
+            w.write(*h, m.log_time_ns, m.publish_time_ns, &m.data)?;
+        }
+        st.on_message(&m, &mut out)
+            .with_context(|| format!("decoding a message of {}", m.topic))?;
+        last = now;
+    }
+    st.tick_until(last + 1, &mut out)?;
+    if let Some(w) = out.writer.take() {
+        w.finish()?;
+    }
+
+    println!(
+        "replay: {n_in} input messages over {:.2} s of bag time; {} policy steps, {} controller ticks",
+        t1.saturating_sub(t0) as f64 * 1e-9,
+        st.steps,
+        st.ticks
+    );
+    for (k, n) in &st.problems {
+        println!("  skipped: {k}: {n}");
+    }
+    let mut mismatch = vec![];
+    for topic in PRODUCED {
+        let empty = Stream::default();
+        let s = out.produced.get(topic).unwrap_or(&empty);
+        let mut d = Fnv::new();
+        for (t, b) in &s.msgs {
+            d.eat(&t.to_le_bytes());
+            d.eat(b);
+        }
+        println!(
+            "produced {topic}: {} messages, digest {:016x}",
+            s.msgs.len(),
+            d.0
+        );
+        let Some(rec) = recorded.get(topic) else {
+            println!("recorded {topic}: none in the bag");
+            mismatch.push(format!("{topic}: none recorded"));
+            continue;
+        };
+        let same_len = rec.len() == s.msgs.len();
+        let first_diff = rec
+            .iter()
+            .zip(&s.msgs)
+            .position(|((_, a), (_, b))| a != b)
+            .or((!same_len).then_some(rec.len().min(s.msgs.len())));
+        match first_diff {
+            None => println!(
+                "recorded {topic}: {} messages: identical to the produced ones, byte for byte",
+                rec.len()
+            ),
+            Some(i) => {
+                let near = if topic == ARM_CMD {
+                    nearest_command_diff(&s.msgs, rec)
+                        .map(|d| format!("; each produced command within {d:.4} rad of the recorded one nearest in stamp"))
+                        .unwrap_or_default()
+                } else {
+                    String::new()
+                };
+                println!(
+                    "recorded {topic}: {} messages: differ from the produced ones (first at #{i}){near}",
+                    rec.len()
+                );
+                mismatch.push(format!("{topic}: differs at #{i}"));
+            }
+        }
+    }
+    if args.expect_recorded && !mismatch.is_empty() {
+        bail!(
+            "the produced messages are not the recorded ones: {}",
+            mismatch.join(", ")
+        );
+    }
+    Ok(())
+}
