@@ -6,6 +6,9 @@ mod controller;
 mod ddsbench;
 mod fusion_node;
 mod policy_node;
+mod demo;
+mod eval;
+mod launch;
 mod probe;
 mod tfpub;
 mod topic;
@@ -52,6 +55,12 @@ enum Command {
     DdsBench(ddsbench::DdsBenchArgs),
     /// Publish one static transform on /tf_static (latched) until stopped.
     TfStatic(tfpub::TfStaticArgs),
+    /// Start the nodes of a YAML launch description (like `ros2 launch`).
+    Launch(launch::LaunchArgs),
+    /// The closed loop in one command: sim launch, N open_drawer episodes, summary, MCAP bag.
+    Demo(demo::DemoArgs),
+    /// Closed-loop success rate of a policy through the real nodes (95 % Wilson interval).
+    Eval(eval::EvalArgs),
 }
 
 fn main() {
@@ -64,7 +73,15 @@ fn main() {
         }
     };
     let cli = Cli::parse_from(std::iter::once("twinloop".to_string()).chain(rest));
-    let result = match cli.command {
+    if let Err(e) = run_command(cli.command, ros_args) {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}
+
+/// One subcommand (also what `twinloop launch --single-process` runs on a thread).
+fn run_command(command: Command, ros_args: RosArgs) -> anyhow::Result<()> {
+    match command {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
         Command::Controller => controller::run(ros_args),
@@ -75,9 +92,8 @@ fn main() {
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
         Command::TfStatic(args) => tfpub::run(args, ros_args),
-    };
-    if let Err(e) = result {
-        eprintln!("error: {e:#}");
-        std::process::exit(1);
+        Command::Launch(args) => launch::run(args, ros_args),
+        Command::Demo(args) => demo::run(args, ros_args),
+        Command::Eval(args) => eval::run(args, ros_args),
     }
 }

@@ -1,0 +1,63 @@
+# The closed loop in simulation (what `twinloop demo` starts):
+#   twinloop launch assets/launch/sim.yaml [policy:=policies/student] [record:=false] [bag:=bags/x.mcap]
+# The twin in sim mode publishes the robot, three RGB-D cameras and the GAPart boxes; fusion
+# turns the cameras into /fusion/points; the policy acts on them; the controller turns its
+# target poses into JointTrajectory commands that the twin executes; the recorder writes an
+# MCAP that Foxglove opens.
+description: "twin (sim) + fusion + policy + controller + bag recorder"
+args:
+  policy: policies/expert
+  split: heldout_intra
+  object_index: 0
+  seed: 0
+  task: open_drawer
+  camera_hz: 15
+  record: true
+  bag: bags/sim.mcap
+nodes:
+  - name: twin
+    command: twin
+    parameters:
+      mode: sim
+      split: "${split}"
+      object_index: "${object_index}"
+      seed: "${seed}"
+      task: "${task}"
+      camera_hz: "${camera_hz}"
+    required: true
+  - name: fusion
+    command: fusion
+    parameters: {self_filter: true}
+    restart: on-failure
+  - name: policy
+    command: policy
+    parameters: {policy: "${policy}"}
+    restart: on-failure
+  - name: controller
+    command: controller
+    restart: on-failure
+  - name: recorder
+    command: bag record
+    enabled: "${record}"
+    # The robot, the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
+    # the part indicator, task status and the commands: enough for Foxglove and for replay.
+    arguments:
+      - -o
+      - "${bag}"
+      - --compression
+      - zstd
+      - /tf
+      - /tf_static
+      - /joint_states
+      - /fusion/points
+      - /twin/gaparts
+      - /twin/point_indicator
+      - /twin/object_joint_states
+      - /twin/task_progress
+      - /twin/task_success
+      - /policy/target_pose
+      - /policy/gripper_target
+      - /panda_arm_controller/joint_trajectory
+      - /panda_gripper/joint_trajectory
+      - -e
+      - "^/camera_(top|left|right)/"

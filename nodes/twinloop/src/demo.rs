@@ -1,0 +1,490 @@
+//! `twinloop demo`: the closed loop in one command. Launches `assets/launch/sim.yaml` (twin in
+//! sim mode, fusion, the policy, the controller, an MCAP recorder), runs N open_drawer episodes
+//! on held-out objects through the real nodes, prints progress and a summary, stops everything
+//! and leaves the bag under `bags/`.
+//!
+//! The session machinery (launch in the background, the DDS cell, the episode loop) is shared
+//! with `twinloop eval`.
+
+pub mod cell;
+pub mod core;
+pub mod plan;
+
+use crate::launch::{run as launch_run, spec as launch_spec, ProcessMode};
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use std::collections::BTreeMap;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use twinloop_runtime::RosArgs;
+
+use self::core::{EpisodeResult, Event, LoopOptions, Outcome};
+
+/// The repository root (launch files, policies and objects are found from here when the
+/// working directory is elsewhere).
+pub fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// `path` as given if it exists, else under the repository root.
+pub fn find(path: &Path) -> PathBuf {
+    if path.exists() || path.is_absolute() {
+        return path.to_path_buf();
+    }
+    let in_repo = repo_root().join(path);
+    if in_repo.exists() {
+        in_repo
+    } else {
+        path.to_path_buf()
+    }
+}
+
+/// `expert`, `student` or a package directory -> the directory, plus a notice when the
+/// default student is missing and the expert stands in.
+pub fn resolve_policy(choice: Option<&str>) -> Result<(PathBuf, Option<String>)> {
+    let has_manifest = |d: &Path| d.join("policy.toml").is_file();
+    match choice {
+        None => {
+            let student = find(Path::new("policies/student"));
+            if has_manifest(&student) {
+                Ok((student, None))
+            } else {
+                Ok((
+                    find(Path::new("policies/expert")),
+                    Some(
+                        "policies/student has no policy.toml (not trained yet): using the scripted expert"
+                            .into(),
+                    ),
+                ))
+            }
+        }
+        Some("expert") => Ok((find(Path::new("policies/expert")), None)),
+        Some("student") => {
+            let d = find(Path::new("policies/student"));
+            if !has_manifest(&d) {
+                bail!("{} has no policy.toml: train the student first, or pass --policy expert", d.display());
+            }
+            Ok((d, None))
+        }
+        Some(dir) => {
+            let d = find(Path::new(dir));
+            if !has_manifest(&d) {
+                bail!("--policy {dir}: {} has no policy.toml", d.display());
+            }
+            Ok((d, None))
+        }
+    }
+}
+
+/// Whether the policy reads the fused cloud (else the cameras only feed the bag).
+pub fn policy_reads_points(dir: &Path) -> Result<(bool, f64)> {
+    let m = twinloop_policy::Manifest::from_dir(dir)
+        .map_err(|e| anyhow::anyhow!("policy {}: {e}", dir.display()))?;
+    let points = match &m.policy {
+        twinloop_policy::manifest::PolicyKind::Onnx { inputs, .. } => inputs.iter().any(|i| {
+            matches!(
+                i.source,
+                twinloop_policy::manifest::InputSource::Points { .. }
+            )
+        }),
+        twinloop_policy::manifest::PolicyKind::Expert(_) => false,
+    };
+    Ok((points, m.control_rate_hz))
+}
+
+/// A launch running on a background thread.
+pub struct Session {
+    stop: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+    pub state: cell::LaunchState,
+}
+
+pub struct SessionOptions {
+    pub launch_file: PathBuf,
+    pub overrides: BTreeMap<String, String>,
+    /// Every node line goes here; errors are echoed to stderr.
+    pub log_file: PathBuf,
+    pub verbose: bool,
+}
+
+impl Session {
+    pub fn start(opts: &SessionOptions) -> Result<Session> {
+        let spec = launch_spec::load(&opts.launch_file, &opts.overrides)?;
+        if let Some(dir) = opts.log_file.parent() {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        let log = std::fs::File::create(&opts.log_file)
+            .with_context(|| format!("creating {}", opts.log_file.display()))?;
+        let log = Mutex::new(std::io::BufWriter::new(log));
+        let verbose = opts.verbose;
+        let sink: launch_run::LogSink = Arc::new(move |name, line, _err| {
+            {
+                let mut f = log.lock().unwrap_or_else(|e| e.into_inner());
+                let _ = writeln!(f, "[{name}] {line}");
+                let _ = f.flush();
+            }
+            if verbose || name == "launch" || line.contains("[ERROR]") || line.contains("[FATAL]")
+            {
+                eprintln!("  [{name}] {line}");
+            }
+        });
+        let run_opts = launch_run::RunOptions {
+            exe: crate::launch::current_exe()?,
+            sink,
+            mode: ProcessMode::Separate,
+        };
+        let stop = Arc::new(AtomicBool::new(false));
+        let state: cell::LaunchState = Arc::default();
+        let (stop2, state2) = (Arc::clone(&stop), Arc::clone(&state));
+        let thread = std::thread::Builder::new()
+            .name("launch".into())
+            .spawn(move || {
+                let code = launch_run::run(&spec, &run_opts, &stop2);
+                *state2.lock().unwrap_or_else(|e| e.into_inner()) = Some(code);
+            })
+            .context("launch thread")?;
+        Ok(Session {
+            stop,
+            thread: Some(thread),
+            state,
+        })
+    }
+
+    /// Stops every node (SIGINT, then SIGTERM/SIGKILL after the grace) and waits.
+    pub fn stop(&mut self) -> Option<i32> {
+        self.stop.store(true, Ordering::SeqCst);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+        *self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+/// What both `demo` and `eval` run.
+pub struct RunConfig {
+    pub launch_file: PathBuf,
+    pub overrides: BTreeMap<String, String>,
+    pub log_file: PathBuf,
+    pub verbose: bool,
+    pub plans: Vec<core::EpisodePlan>,
+    pub loop_opts: LoopOptions,
+    pub startup_timeout_s: f64,
+}
+
+pub struct RunOutcome {
+    pub results: Vec<EpisodeResult>,
+    pub latency_ms: Vec<f64>,
+    pub launch_code: Option<i32>,
+    pub wall_s: f64,
+    /// Set when the loop never started.
+    pub startup_error: Option<String>,
+}
+
+pub fn run_session(cfg: &RunConfig, report: &mut dyn FnMut(Event)) -> Result<RunOutcome> {
+    let t0 = std::time::Instant::now();
+    let mut session = Session::start(&SessionOptions {
+        launch_file: cfg.launch_file.clone(),
+        overrides: cfg.overrides.clone(),
+        log_file: cfg.log_file.clone(),
+        verbose: cfg.verbose,
+    })?;
+    let mut dds = cell::DdsCell::new(&cell::CellNames::default(), Arc::clone(&session.state))?;
+    eprintln!("waiting for the loop to run (policy targets and controller commands) ...");
+    let startup = dds.wait_until_running(cfg.startup_timeout_s);
+    let mut results = vec![];
+    let mut startup_error = None;
+    match startup {
+        Ok(()) => {
+            eprintln!(
+                "loop running after {:.1} s",
+                t0.elapsed().as_secs_f64()
+            );
+            results = core::run_episodes(&mut dds, &cfg.plans, &cfg.loop_opts, report);
+        }
+        Err(e) => startup_error = Some(e),
+    }
+    let latency_ms = std::mem::take(&mut dds.latency_ms);
+    drop(dds);
+    eprintln!("stopping the nodes ...");
+    let launch_code = session.stop();
+    Ok(RunOutcome {
+        results,
+        latency_ms,
+        launch_code,
+        wall_s: t0.elapsed().as_secs_f64(),
+        startup_error,
+    })
+}
+
+/// `YYYYmmdd_HHMMSS` in UTC, for file names.
+pub fn utc_stamp() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs() as i64)
+        .unwrap_or(0);
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Civil date from days since 1970-01-01 (Howard Hinnant's algorithm).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!(
+        "{y:04}{m:02}{d:02}_{:02}{:02}{:02}",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
+}
+
+/// Prints the episode loop's events as progress lines.
+pub fn print_event(e: Event, unit: &str) {
+    match e {
+        Event::Starting { index, count, plan } => println!(
+            "[{}/{count}] {} ({}), placement seed {}: resetting the twin",
+            index + 1,
+            plan.object_id,
+            plan.family,
+            plan.seed
+        ),
+        Event::Reset(msg) => println!("        {msg}"),
+        Event::Progress {
+            index,
+            elapsed_s,
+            progress,
+        } => println!(
+            "[{}]     {elapsed_s:5.1} s  progress {progress:.3} {unit}",
+            index + 1
+        ),
+        Event::Finished { index, result } => println!(
+            "[{}] {} in {:.1} s (best progress {:.3} {unit})",
+            index + 1,
+            outcome_text(&result.outcome),
+            result.time_s,
+            result.max_progress
+        ),
+    }
+}
+
+pub fn outcome_text(o: &Outcome) -> String {
+    match o {
+        Outcome::Success => "SUCCESS".into(),
+        Outcome::Timeout => "timeout".into(),
+        Outcome::Error(e) => format!("error: {e}"),
+        Outcome::Interrupted => "interrupted".into(),
+    }
+}
+
+pub fn latency_line(samples: &[f64]) -> String {
+    match (
+        core::percentile(samples, 50.0),
+        core::percentile(samples, 99.0),
+        core::percentile(samples, 100.0),
+    ) {
+        (Some(p50), Some(p99), Some(max)) => format!(
+            "p50 {p50:.1} ms, p99 {p99:.1} ms, max {max:.1} ms over {} policy steps",
+            samples.len()
+        ),
+        _ => "no samples (no policy target arrived)".into(),
+    }
+}
+
+#[derive(Args)]
+pub struct DemoArgs {
+    /// Episodes to run.
+    #[arg(long, default_value_t = 5)]
+    episodes: usize,
+    /// `expert`, `student` or a policy package directory [default: the shipped student when
+    /// policies/student/policy.toml exists, else the expert].
+    #[arg(long)]
+    policy: Option<String>,
+    #[arg(long, default_value = "heldout_intra")]
+    split: String,
+    #[arg(long, default_value = "open_drawer")]
+    task: String,
+    /// Picks the objects and their placements (episode i gets placement seed SEED + i).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[arg(long = "episode-timeout-s", default_value_t = 40.0)]
+    episode_timeout_s: f64,
+    /// Camera rate of the twin (3 x 640x480 RGB-D).
+    #[arg(long = "camera-hz", default_value_t = 15.0)]
+    camera_hz: f64,
+    /// Directory for the MCAP bag and the node log.
+    #[arg(long = "bag-dir", default_value = "bags")]
+    bag_dir: PathBuf,
+    /// Do not record a bag.
+    #[arg(long = "no-bag")]
+    no_bag: bool,
+    #[arg(long, default_value = "assets/launch/sim.yaml")]
+    launch: PathBuf,
+    /// Show every node's log lines (they always go to the log file).
+    #[arg(long, short)]
+    verbose: bool,
+}
+
+pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
+    if args.episodes == 0 {
+        bail!("--episodes must be at least 1");
+    }
+    if !(args.episode_timeout_s.is_finite() && args.episode_timeout_s > 0.0) {
+        bail!("--episode-timeout-s must be > 0");
+    }
+    if !(args.camera_hz.is_finite() && (0.0..=120.0).contains(&args.camera_hz)) {
+        bail!("--camera-hz must be in [0, 120]");
+    }
+    let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
+    let (policy_dir, notice) = resolve_policy(args.policy.as_deref())?;
+    if let Some(n) = notice {
+        println!("note: {n}");
+    }
+    let assets = twinloop_twin::objects::default_assets_dir();
+    let plans = plan::plan_episodes(&assets, split, task, args.episodes, args.seed)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    let stamp = utc_stamp();
+    let bag = args.bag_dir.join(format!("demo_{stamp}.mcap"));
+    let log_file = args.bag_dir.join(format!("demo_{stamp}.log"));
+    let first = plans.first().context("no episode planned")?;
+    let mut overrides: BTreeMap<String, String> = [
+        ("policy", policy_dir.display().to_string()),
+        ("split", first.split.clone()),
+        ("object_index", first.object_index.to_string()),
+        ("seed", first.seed.to_string()),
+        ("task", first.task.clone()),
+        ("camera_hz", format!("{}", args.camera_hz)),
+        ("record", (!args.no_bag).to_string()),
+        ("bag", bag.display().to_string()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    let launch_file = find(&args.launch);
+    // A custom launch file may declare fewer arguments: pass only those it has.
+    let declared = launch_spec::declared_args(&launch_file)?;
+    overrides.retain(|k, _| declared.contains(k));
+    let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
+        "rad"
+    } else {
+        "m"
+    };
+    println!(
+        "twinloop demo: {} x {} on {} with policy {}",
+        plans.len(),
+        args.task,
+        args.split,
+        policy_dir.display()
+    );
+    println!(
+        "  nodes from {}; node logs in {}{}",
+        launch_file.display(),
+        log_file.display(),
+        if args.no_bag {
+            String::new()
+        } else {
+            format!("; bag {}", bag.display())
+        }
+    );
+    let cfg = RunConfig {
+        launch_file,
+        overrides,
+        log_file: log_file.clone(),
+        verbose: args.verbose,
+        plans,
+        loop_opts: LoopOptions {
+            episode_timeout_s: args.episode_timeout_s,
+            progress_every_s: 2.0,
+            poll_s: 0.05,
+        },
+        startup_timeout_s: 90.0,
+    };
+    let out = run_session(&cfg, &mut |e| print_event(e, unit))?;
+    println!();
+    println!("Summary ({} policy, {:.0} s wall)", policy_dir.display(), out.wall_s);
+    if let Some(e) = &out.startup_error {
+        println!("  the loop never ran: {e}");
+        println!("  node log: {}", log_file.display());
+        bail!("demo failed to start");
+    }
+    println!(
+        "  {:<3} {:<20} {:<16} {:<12} {:>7} {:>10}",
+        "#", "object", "family", "result", "time", "progress"
+    );
+    for (i, r) in out.results.iter().enumerate() {
+        println!(
+            "  {:<3} {:<20} {:<16} {:<12} {:>5.1} s {:>8.3} {unit}",
+            i + 1,
+            r.plan.object_id,
+            r.plan.family,
+            outcome_text(&r.outcome)
+                .split(':')
+                .next()
+                .unwrap_or_default(),
+            r.time_s,
+            r.max_progress
+        );
+    }
+    let t = core::overall(&out.results);
+    let ended: Vec<f64> = out
+        .results
+        .iter()
+        .filter(|r| matches!(r.outcome, Outcome::Success))
+        .map(|r| r.time_s)
+        .collect();
+    println!(
+        "  success {}/{} ({:.0} %); time to success mean {}",
+        t.successes,
+        t.trials,
+        100.0 * t.rate(),
+        if ended.is_empty() {
+            "-".to_string()
+        } else {
+            format!("{:.1} s", ended.iter().sum::<f64>() / ended.len() as f64)
+        }
+    );
+    println!(
+        "  loop latency (sensor stamp -> policy target received): {}",
+        latency_line(&out.latency_ms)
+    );
+    match out.launch_code {
+        Some(0) => println!("  all nodes stopped cleanly"),
+        Some(c) => println!("  nodes stopped, launch exit code {c} (see {})", log_file.display()),
+        None => println!("  the launch did not report an exit code"),
+    }
+    if !args.no_bag {
+        match twinloop_bag::BagReader::open(&bag) {
+            Ok(reader) => {
+                let info = reader.info();
+                println!(
+                    "  bag {}: {:.1} MB, {} messages on {} topics (open it in Foxglove; `twinloop bag info {}`)",
+                    bag.display(),
+                    info.size_bytes as f64 / 1e6,
+                    info.message_count,
+                    info.topics.len(),
+                    bag.display()
+                );
+            }
+            Err(e) => println!("  bag {}: not readable: {e}", bag.display()),
+        }
+    }
+    let failed = out
+        .results
+        .iter()
+        .any(|r| matches!(r.outcome, Outcome::Error(_) | Outcome::Interrupted));
+    if failed || out.results.len() < cfg.plans.len() {
+        std::process::exit(1);
+    }
+    Ok(())
+}

@@ -1,0 +1,258 @@
+//! The DDS side of the episode loop: a small node that sets the twin's episode parameters
+//! (rcl_interfaces/SetParameters), calls `/twin/reset` and the policy's `~/reset`
+//! (std_srvs/Trigger), reads `/twin/task_success` + `/twin/task_progress`, and measures the
+//! loop latency from the policy's target stamps (the stamp of the sensor data it acted on).
+
+use super::core::{Cell, EpisodePlan, Status};
+use ros2_client::parameters::raw;
+use ros2_client::rcl_interfaces::{SetParametersRequest, SetParametersResponse};
+use ros2_client::{Client, Name, ServiceMapping, ServiceTypeName};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use twinloop_msgs::*;
+use twinloop_runtime::{qos, RosArgs, RosNode, Subscription};
+
+/// Node names the cell talks to.
+#[derive(Clone, Debug)]
+pub struct CellNames {
+    pub twin: String,
+    pub policy: String,
+}
+
+impl Default for CellNames {
+    fn default() -> Self {
+        CellNames {
+            twin: "/twin".into(),
+            policy: "/policy".into(),
+        }
+    }
+}
+
+/// How the launch is doing: `Some(code)` once it ended.
+pub type LaunchState = Arc<Mutex<Option<i32>>>;
+
+pub struct DdsCell {
+    node: RosNode<()>,
+    t0: Instant,
+    set_params: Client<SetParametersRequest, SetParametersResponse>,
+    twin_reset: Client<TriggerRequest, TriggerResponse>,
+    policy_reset: Client<TriggerRequest, TriggerResponse>,
+    success: Subscription<Bool>,
+    progress: Subscription<Float64>,
+    targets: Subscription<PoseStamped>,
+    arm: Subscription<JointTrajectory>,
+    launch: LaunchState,
+    /// Loop latency samples (ms): sensor stamp -> policy target received, since the loop ran.
+    pub latency_ms: Vec<f64>,
+    pub targets_seen: usize,
+    pub commands_seen: usize,
+    pub service_timeout_s: f64,
+}
+
+fn string_param(name: &str, v: &str) -> raw::Parameter {
+    raw::Parameter {
+        name: name.into(),
+        value: ros2_client::ParameterValue::String(v.into()).into(),
+    }
+}
+
+fn int_param(name: &str, v: i64) -> raw::Parameter {
+    raw::Parameter {
+        name: name.into(),
+        value: ros2_client::ParameterValue::Integer(v).into(),
+    }
+}
+
+impl DdsCell {
+    pub fn new(names: &CellNames, launch: LaunchState) -> anyhow::Result<DdsCell> {
+        let (args, _) = RosArgs::parse(["--ros-args", "-r", "__node:=twinloop_demo"])?;
+        let mut node: RosNode<()> = RosNode::new("twinloop_demo", args, ())?;
+        // The parameter services of ros2-client (what the twin serves): reliable, keep last 1.
+        let service_qos = ros2_client::QosProfile::publisher_default()
+            .history(ros2_client::qos::History::KeepLast { depth: 1 });
+        let set_name = Name::new(&names.twin, "set_parameters")
+            .map_err(|e| anyhow::anyhow!("bad twin node name {}: {e:?}", names.twin))?;
+        let set_params = node
+            .ros_node()
+            .create_client(
+                ServiceMapping::Enhanced,
+                &set_name,
+                &ServiceTypeName::new("rcl_interfaces", "SetParameters"),
+                service_qos.clone(),
+                service_qos,
+            )
+            .map_err(|e| anyhow::anyhow!("SetParameters client: {e:?}"))?;
+        let twin_reset = node.client::<Trigger>(&format!("{}/reset", names.twin))?;
+        let policy_reset = node.client::<Trigger>(&format!("{}/reset", names.policy))?;
+        let success = node.subscription::<Bool>("/twin/task_success", qos::reliable())?;
+        let progress = node.subscription::<Float64>("/twin/task_progress", qos::reliable())?;
+        let targets = node.subscription::<PoseStamped>("/policy/target_pose", qos::reliable())?;
+        let arm = node.subscription::<JointTrajectory>(
+            "/panda_arm_controller/joint_trajectory",
+            qos::reliable(),
+        )?;
+        Ok(DdsCell {
+            node,
+            t0: Instant::now(),
+            set_params,
+            twin_reset,
+            policy_reset,
+            success,
+            progress,
+            targets,
+            arm,
+            launch,
+            latency_ms: vec![],
+            targets_seen: 0,
+            commands_seen: 0,
+            service_timeout_s: 30.0,
+        })
+    }
+
+    pub fn ok(&self) -> bool {
+        self.node.ok() && self.launch_code().is_none()
+    }
+
+    fn launch_code(&self) -> Option<i32> {
+        *self.launch.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn drain_loop_topics(&mut self) {
+        let now = self.node.now_ns();
+        while let Ok(Some((m, _))) = self.targets.take() {
+            self.targets_seen += 1;
+            let stamp = m.header.stamp.as_nanos();
+            if stamp > 0 {
+                let ms = (now - stamp) as f64 * 1e-6;
+                if ms.is_finite() && (0.0..60_000.0).contains(&ms) {
+                    self.latency_ms.push(ms);
+                }
+            }
+        }
+        while let Ok(Some(_)) = self.arm.take() {
+            self.commands_seen += 1;
+        }
+    }
+
+    /// Waits until the loop runs end to end (policy targets and controller commands seen).
+    pub fn wait_until_running(&mut self, timeout_s: f64) -> Result<(), String> {
+        let until = Instant::now() + Duration::from_secs_f64(timeout_s);
+        while Instant::now() < until {
+            self.drain_loop_topics();
+            if self.targets_seen > 0 && self.commands_seen > 0 {
+                self.latency_ms.clear();
+                return Ok(());
+            }
+            if !self.wait(0.1) {
+                return Err(self
+                    .failure()
+                    .unwrap_or_else(|| "stopped while starting".into()));
+            }
+        }
+        Err(format!(
+            "the loop did not start within {timeout_s:.0} s: {} policy targets on /policy/target_pose, {} controller commands on /panda_arm_controller/joint_trajectory (see the node log)",
+            self.targets_seen, self.commands_seen
+        ))
+    }
+
+    /// Sends until answered (a request sent before the server was discovered is lost), at
+    /// most once a second.
+    fn call<Req: Clone + ros2_client::Message + 'static, Resp: ros2_client::Message + 'static>(
+        node: &RosNode<()>,
+        client: &Client<Req, Resp>,
+        req: Req,
+        what: &str,
+        timeout_s: f64,
+    ) -> Result<Resp, String> {
+        let until = Instant::now() + Duration::from_secs_f64(timeout_s);
+        let mut ids = Vec::new();
+        let mut next_send = Instant::now();
+        while node.ok() && Instant::now() < until {
+            if Instant::now() >= next_send {
+                if let Ok(id) = client.send_request(req.clone()) {
+                    ids.push(id);
+                }
+                next_send = Instant::now() + Duration::from_secs(1);
+            }
+            while let Ok(Some((id, resp))) = client.receive_response() {
+                if ids.contains(&id) {
+                    return Ok(resp);
+                }
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        Err(format!("{what}: no answer within {timeout_s:.0} s"))
+    }
+}
+
+impl Cell for DdsCell {
+    fn now_s(&self) -> f64 {
+        self.t0.elapsed().as_secs_f64()
+    }
+
+    fn start_episode(&mut self, ep: &EpisodePlan) -> Result<String, String> {
+        let t = self.service_timeout_s;
+        let req = SetParametersRequest {
+            parameter: vec![
+                string_param("split", &ep.split),
+                int_param("object_index", ep.object_index as i64),
+                int_param("seed", ep.seed.min(i64::MAX as u64) as i64),
+                string_param("task", &ep.task),
+            ],
+        };
+        let resp = Self::call(&self.node, &self.set_params, req, "twin set_parameters", t)?;
+        for r in &resp.results {
+            if !r.successful {
+                return Err(format!("twin rejected the episode parameters: {}", r.reason));
+            }
+        }
+        let r = Self::call(
+            &self.node,
+            &self.twin_reset,
+            TriggerRequest::default(),
+            "twin reset",
+            t,
+        )?;
+        if !r.success {
+            return Err(r.message);
+        }
+        // The policy also resets on the twin's new point indicator; the call makes it
+        // certain. A policy without the service only costs this short wait.
+        let _ = Self::call(
+            &self.node,
+            &self.policy_reset,
+            TriggerRequest::default(),
+            "policy reset",
+            3.0,
+        );
+        Ok(r.message)
+    }
+
+    fn poll_status(&mut self) -> Vec<Status> {
+        self.drain_loop_topics();
+        let mut out = vec![];
+        while let Ok(Some((m, _))) = self.success.take() {
+            out.push(Status {
+                success: Some(m.data),
+                progress: None,
+            });
+        }
+        while let Ok(Some((m, _))) = self.progress.take() {
+            out.push(Status {
+                success: None,
+                progress: Some(m.data),
+            });
+        }
+        out
+    }
+
+    fn wait(&mut self, dt_s: f64) -> bool {
+        std::thread::sleep(Duration::from_secs_f64(dt_s.max(0.0)));
+        self.ok()
+    }
+
+    fn failure(&mut self) -> Option<String> {
+        self.launch_code()
+            .map(|c| format!("the launch stopped (exit code {c}); see the node log"))
+    }
+}

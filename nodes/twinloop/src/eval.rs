@@ -1,0 +1,323 @@
+//! `twinloop eval`: closed-loop episodes through the real nodes (twin -> fusion -> policy ->
+//! controller, the demo's machinery without the recorder); prints the success rate with a 95 %
+//! Wilson interval, per object family, and writes a summary JSON.
+
+use crate::demo::core::{self, EpisodeResult, LoopOptions, Outcome, Tally};
+use crate::demo::{self, plan, RunConfig};
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use twinloop_runtime::RosArgs;
+
+#[derive(Args)]
+pub struct EvalArgs {
+    /// `expert`, `student` or a policy package directory.
+    #[arg(long)]
+    policy: String,
+    #[arg(long, default_value = "open_drawer")]
+    task: String,
+    #[arg(long, default_value = "heldout_inter")]
+    split: String,
+    #[arg(long, default_value_t = 20)]
+    episodes: usize,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Write the summary here (JSON).
+    #[arg(long)]
+    json: Option<PathBuf>,
+    #[arg(long = "episode-timeout-s", default_value_t = 40.0)]
+    episode_timeout_s: f64,
+    /// Camera rate [default: the policy's control rate when it reads the fused cloud, else 0:
+    /// cameras off, since the expert reads only the part state].
+    #[arg(long = "camera-hz")]
+    camera_hz: Option<f64>,
+    #[arg(long, default_value = "assets/launch/sim.yaml")]
+    launch: PathBuf,
+    /// Node logs.
+    #[arg(long = "log", default_value = "bags/eval.log")]
+    log: PathBuf,
+    #[arg(long, short)]
+    verbose: bool,
+}
+
+fn json_str(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn json_num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.6}")
+    } else {
+        "null".into()
+    }
+}
+
+fn tally_json(t: &Tally) -> String {
+    let (lo, hi) = t.interval95();
+    format!(
+        "{{\"successes\":{},\"episodes\":{},\"rate\":{},\"ci95\":[{},{}]}}",
+        t.successes,
+        t.trials,
+        json_num(t.rate()),
+        json_num(lo),
+        json_num(hi)
+    )
+}
+
+pub struct SummaryInput<'a> {
+    pub policy: &'a str,
+    pub task: &'a str,
+    pub split: &'a str,
+    pub seed: u64,
+    pub camera_hz: f64,
+    pub results: &'a [EpisodeResult],
+    pub latency_ms: &'a [f64],
+    pub wall_s: f64,
+}
+
+pub fn summary_json(s: &SummaryInput) -> String {
+    let overall = core::overall(s.results);
+    let families = core::by_family(s.results);
+    let mut out = String::from("{");
+    let _ = write!(
+        out,
+        "\"policy\":{},\"task\":{},\"split\":{},\"seed\":{},\"camera_hz\":{},\"wall_s\":{},",
+        json_str(s.policy),
+        json_str(s.task),
+        json_str(s.split),
+        s.seed,
+        json_num(s.camera_hz),
+        json_num(s.wall_s)
+    );
+    let _ = write!(out, "\"overall\":{},\"families\":{{", tally_json(&overall));
+    let fam: Vec<String> = families
+        .iter()
+        .map(|(f, t)| format!("{}:{}", json_str(f), tally_json(t)))
+        .collect();
+    out.push_str(&fam.join(","));
+    out.push_str("},");
+    let lat = |q| core::percentile(s.latency_ms, q).map_or("null".into(), json_num);
+    let _ = write!(
+        out,
+        "\"loop_latency_ms\":{{\"p50\":{},\"p99\":{},\"samples\":{}}},\"episodes\":[",
+        lat(50.0),
+        lat(99.0),
+        s.latency_ms.len()
+    );
+    let eps: Vec<String> = s
+        .results
+        .iter()
+        .map(|r| {
+            let (outcome, error) = match &r.outcome {
+                Outcome::Success => ("success", None),
+                Outcome::Timeout => ("timeout", None),
+                Outcome::Error(e) => ("error", Some(e.as_str())),
+                Outcome::Interrupted => ("interrupted", None),
+            };
+            format!(
+                "{{\"object\":{},\"object_index\":{},\"family\":{},\"seed\":{},\"outcome\":{},\"time_s\":{},\"max_progress\":{}{}}}",
+                json_str(&r.plan.object_id),
+                r.plan.object_index,
+                json_str(&r.plan.family),
+                r.plan.seed,
+                json_str(outcome),
+                json_num(r.time_s),
+                json_num(r.max_progress),
+                error.map(|e| format!(",\"error\":{}", json_str(e))).unwrap_or_default()
+            )
+        })
+        .collect();
+    out.push_str(&eps.join(","));
+    out.push_str("]}");
+    out
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1} %", 100.0 * x)
+}
+
+pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
+    if args.episodes == 0 {
+        bail!("--episodes must be at least 1");
+    }
+    if !(args.episode_timeout_s.is_finite() && args.episode_timeout_s > 0.0) {
+        bail!("--episode-timeout-s must be > 0");
+    }
+    let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
+    let (policy_dir, _) = demo::resolve_policy(Some(&args.policy))?;
+    let (reads_points, control_hz) = demo::policy_reads_points(&policy_dir)?;
+    let camera_hz = match args.camera_hz {
+        Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
+        Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
+        None if reads_points => control_hz.min(120.0),
+        None => 0.0,
+    };
+    let assets = twinloop_twin::objects::default_assets_dir();
+    let plans = plan::plan_episodes(&assets, split, task, args.episodes, args.seed)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    let first = plans.first().context("no episode planned")?;
+    let launch_file = demo::find(&args.launch);
+    let mut overrides: BTreeMap<String, String> = [
+        ("policy", policy_dir.display().to_string()),
+        ("split", first.split.clone()),
+        ("object_index", first.object_index.to_string()),
+        ("seed", first.seed.to_string()),
+        ("task", first.task.clone()),
+        ("camera_hz", format!("{camera_hz}")),
+        ("record", "false".to_string()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    let declared = crate::launch::spec::declared_args(&launch_file)?;
+    overrides.retain(|k, _| declared.contains(k));
+    let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
+        "rad"
+    } else {
+        "m"
+    };
+    println!(
+        "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}",
+        plans.len(),
+        args.task,
+        args.split,
+        policy_dir.display(),
+        args.seed,
+        if camera_hz > 0.0 {
+            format!("{camera_hz} Hz")
+        } else {
+            "off (the policy reads no points)".into()
+        }
+    );
+    let cfg = RunConfig {
+        launch_file,
+        overrides,
+        log_file: args.log.clone(),
+        verbose: args.verbose,
+        plans,
+        loop_opts: LoopOptions {
+            episode_timeout_s: args.episode_timeout_s,
+            progress_every_s: 10.0,
+            poll_s: 0.05,
+        },
+        startup_timeout_s: 90.0,
+    };
+    let out = demo::run_session(&cfg, &mut |e| demo::print_event(e, unit))?;
+    if let Some(e) = &out.startup_error {
+        bail!("the loop never ran: {e} (node log {})", args.log.display());
+    }
+    let overall = core::overall(&out.results);
+    let (lo, hi) = overall.interval95();
+    println!();
+    println!(
+        "success {}/{} = {} (95 % Wilson interval {} - {}) on {} {}, policy {}",
+        overall.successes,
+        overall.trials,
+        pct(overall.rate()),
+        pct(lo),
+        pct(hi),
+        args.split,
+        args.task,
+        policy_dir.display()
+    );
+    for (family, t) in core::by_family(&out.results) {
+        let (lo, hi) = t.interval95();
+        println!(
+            "  {family:<18} {}/{} = {} ({} - {})",
+            t.successes,
+            t.trials,
+            pct(t.rate()),
+            pct(lo),
+            pct(hi)
+        );
+    }
+    println!(
+        "loop latency (sensor stamp -> policy target received): {}",
+        demo::latency_line(&out.latency_ms)
+    );
+    let json = summary_json(&SummaryInput {
+        policy: &policy_dir.display().to_string(),
+        task: &args.task,
+        split: &args.split,
+        seed: args.seed,
+        camera_hz,
+        results: &out.results,
+        latency_ms: &out.latency_ms,
+        wall_s: out.wall_s,
+    });
+    if let Some(path) = &args.json {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(path, json + "\n").with_context(|| format!("writing {}", path.display()))?;
+        println!("summary: {}", path.display());
+    }
+    if out.results.len() < cfg.plans.len() {
+        std::process::exit(1);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_json_is_valid_and_complete() {
+        let plan = |f: &str| core::EpisodePlan {
+            split: "heldout_inter".into(),
+            object_index: 3,
+            seed: 1,
+            task: "open_drawer".into(),
+            object_id: "heldout_inter_003".into(),
+            family: f.into(),
+        };
+        let results = vec![
+            EpisodeResult {
+                plan: plan("drawer_line"),
+                outcome: Outcome::Success,
+                time_s: 9.5,
+                max_progress: 0.21,
+            },
+            EpisodeResult {
+                plan: plan("door_over_drawer"),
+                outcome: Outcome::Error("reset \"failed\"\n".into()),
+                time_s: 0.0,
+                max_progress: f64::NAN,
+            },
+        ];
+        let j = summary_json(&SummaryInput {
+            policy: "policies/expert",
+            task: "open_drawer",
+            split: "heldout_inter",
+            seed: 1,
+            camera_hz: 0.0,
+            results: &results,
+            latency_ms: &[1.0, 2.0],
+            wall_s: 12.0,
+        });
+        let v: serde_yaml::Value = serde_yaml::from_str(&j).expect("JSON is YAML");
+        assert_eq!(v["overall"]["successes"].as_u64(), Some(1));
+        assert_eq!(v["overall"]["episodes"].as_u64(), Some(1));
+        assert_eq!(v["families"]["drawer_line"]["episodes"].as_u64(), Some(1));
+        assert_eq!(v["episodes"][1]["error"].as_str(), Some("reset \"failed\"\n"));
+        assert!(v["episodes"][1]["max_progress"].is_null());
+        assert_eq!(v["loop_latency_ms"]["samples"].as_u64(), Some(2));
+    }
+}

@@ -1,0 +1,141 @@
+"""End-to-end latency of the sim loop over DDS, multi-process (issue 7 item 6): camera frame
+stamp -> JointTrajectory published, p50/p99, missed control periods, CPU per node.
+
+Run in a private netns from the repository root (tests/e2e/bench.sh does this):
+    bash tests/netns.sh .venv/bin/python tests/e2e/latency.py [SECONDS] [POLICY] [CAMERA_HZ]
+
+It launches assets/launch/sim.yaml (twin with three 640x480 RGB-D cameras, fusion, policy,
+controller; no recorder) and listens with rclpy:
+- /policy/target_pose: its stamp is the stamp of the data the policy stepped on (the fused
+  cloud's = the camera frames', for a policy that reads points);
+- /panda_arm_controller/joint_trajectory: the first command that arrives after target k is the
+  one carrying it; latency = its arrival - target k's stamp (arrival in this peer, so the figure
+  includes one DDS hop to rclpy);
+- missed control periods: gaps between commands longer than 1.5 controller periods.
+CPU per node: utime + stime from /proc over the window, as % of one core.
+"""
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import rclpy
+from rclpy.node import Node
+from geometry_msgs.msg import PoseStamped
+from trajectory_msgs.msg import JointTrajectory
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BIN = os.environ.get("TWINLOOP_BIN", os.path.join(ROOT, "target/release/twinloop"))
+seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
+policy = sys.argv[2] if len(sys.argv) > 2 else (
+    "policies/student" if os.path.exists(os.path.join(ROOT, "policies/student/policy.toml")) else "policies/expert")
+camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
+CONTROL_HZ = 100.0  # the controller's default rate_hz
+TICK = os.sysconf("SC_CLK_TCK")
+
+launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
+                           f"camera_hz:={camera_hz}", "record:=false"],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
+log = []
+threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
+
+
+def node_pids():
+    """node name -> pid of the launch's children (from their `__node:=` argument)."""
+    out = {}
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open(f"/proc/{d}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            if ppid != launch.pid:
+                continue
+            with open(f"/proc/{d}/cmdline", "rb") as f:
+                argv = [a.decode() for a in f.read().split(b"\0")]
+            name = next((a.split(":=", 1)[1] for a in argv if a.startswith("__node:=")), argv[0])
+            out[name] = int(d)
+        except (OSError, ValueError, IndexError):
+            pass
+    return out
+
+
+def cpu_ticks(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return int(fields[11]) + int(fields[12])
+
+
+rclpy.init()
+node = Node("e2e_latency")
+targets = []   # (arrival s, stamp s)
+commands = []  # arrival s
+node.create_subscription(PoseStamped, "/policy/target_pose",
+                         lambda m: targets.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
+node.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory",
+                         lambda m: commands.append(time.time()), 100)
+
+t0 = time.time()
+while time.time() - t0 < 90 and not (targets and commands):
+    rclpy.spin_once(node, timeout_sec=0.05)
+if not (targets and commands):
+    launch.terminate()
+    print("".join(log[-60:]))
+    sys.exit(f"the loop did not start (targets {len(targets)}, commands {len(commands)})")
+# Warm-up, then the measured window.
+t_warm = time.time()
+while time.time() - t_warm < 5:
+    rclpy.spin_once(node, timeout_sec=0.01)
+targets.clear()
+commands.clear()
+pids = node_pids()
+cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
+w0 = time.time()
+while time.time() - w0 < seconds:
+    rclpy.spin_once(node, timeout_sec=0.005)
+wall = time.time() - w0
+cpu = {}
+for n, p in pids.items():
+    try:
+        cpu[n] = 100.0 * (cpu_ticks(p) - cpu0[n]) / TICK / wall
+    except OSError:
+        cpu[n] = None
+launch.send_signal(2)
+launch.wait(30)
+
+
+def pct(v, q):
+    if not v:
+        return None
+    v = sorted(v)
+    return v[min(len(v) - 1, max(0, int(round(q / 100 * len(v) + 0.5)) - 1))]
+
+
+lat, ci = [], 0
+for arrival, stamp in targets:
+    while ci < len(commands) and commands[ci] < arrival:
+        ci += 1
+    if ci < len(commands):
+        lat.append((commands[ci] - stamp) * 1e3)
+gaps = [b - a for a, b in zip(commands, commands[1:])]
+missed = sum(1 for g in gaps if g > 1.5 / CONTROL_HZ)
+target_gaps = [b[0] - a[0] for a, b in zip(targets, targets[1:])]
+result = {
+    "policy": policy,
+    "camera_hz": float(camera_hz),
+    "seconds": round(wall, 1),
+    "policy_steps": len(targets),
+    "policy_rate_hz": round(len(targets) / wall, 2),
+    "camera_stamp_to_command_ms": {"p50": pct(lat, 50), "p99": pct(lat, 99), "max": max(lat) if lat else None,
+                                   "samples": len(lat)},
+    "commands": len(commands),
+    "command_rate_hz": round(len(commands) / wall, 1),
+    "missed_control_periods": missed,
+    "longest_command_gap_ms": round(max(gaps) * 1e3, 1) if gaps else None,
+    "longest_policy_gap_ms": round(max(target_gaps) * 1e3, 1) if target_gaps else None,
+    "cpu_percent_of_one_core": {n: (round(c, 1) if c is not None else None) for n, c in sorted(cpu.items())},
+    "load_average": os.getloadavg(),
+}
+print(json.dumps(result, indent=1))
