@@ -39,7 +39,7 @@ nodes:
   - name: recorder
     command: bag record
     enabled: "${record}"
-    # The robot, the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
+    # The robot (URDF on /robot_description from the demo, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
     # the part indicator, task status and the commands: enough for Foxglove and for replay.
     arguments:
       - -o
@@ -48,6 +48,7 @@ nodes:
       - zstd
       - /tf
       - /tf_static
+      - /robot_description
       - /joint_states
       - /fusion/points
       - /twin/gaparts

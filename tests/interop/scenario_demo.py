@@ -46,6 +46,7 @@ with open(files[0], "rb") as f:
 want = {
     "/tf": "tf2_msgs/msg/TFMessage",
     "/tf_static": "tf2_msgs/msg/TFMessage",
+    "/robot_description": "std_msgs/msg/String",
     "/joint_states": "sensor_msgs/msg/JointState",
     "/camera_top/color/image_raw": "sensor_msgs/msg/Image",
     "/camera_left/color/image_raw": "sensor_msgs/msg/Image",
