@@ -4,7 +4,13 @@
 //! rate, through the core's IK and safety filter.
 //!
 //! Staleness is judged by arrival time on this node's clock, so clock offsets between the robot
-//! PC and this one cannot make fresh data look old (or old data fresh).
+//! PC and this one cannot make fresh data look old (or old data fresh); the header stamp only
+//! tells the divergence monitor whether a sample is new (a frozen driver repeats it).
+//!
+//! `~/status` (std_msgs/String, latched) says what the controller is doing: `commanding`,
+//! `holding: WHY`, `idle: WHY`, `disabled`, or `halted: WHY` after the divergence monitor
+//! (`divergence.enabled`) stopped commanding; a halt is also logged once at ERROR and lasts until
+//! `~/enable` is called with `true`.
 
 use anyhow::{Context as _, Result};
 use nalgebra::Isometry3;
@@ -34,6 +40,19 @@ pub struct Topics {
     pub arm_command: String,
     /// trajectory_msgs/JointTrajectory for the finger joints.
     pub gripper_command: String,
+}
+
+/// What `~/status` says for a tick; the first part (before `:`) is the state.
+fn status_of(arm: &ArmTick) -> String {
+    match arm {
+        ArmTick::Command(_) => "commanding".into(),
+        ArmTick::Hold(_, reason) => format!("holding: {reason}"),
+        ArmTick::Nothing(Reason::Disabled) => "disabled".into(),
+        ArmTick::Nothing(Reason::Halted(h)) => {
+            format!("halted: {h}; call ~/enable with true to resume")
+        }
+        ArmTick::Nothing(reason) => format!("idle: {reason}"),
+    }
 }
 
 impl Default for Topics {
@@ -135,6 +154,10 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let arm_pub = node.publisher::<JointTrajectory>(&t.arm_command, qos::command())?;
     let grip_pub = node.publisher::<JointTrajectory>(&t.gripper_command, qos::command())?;
     let enable = node.server::<SetBool>("~/enable")?;
+    let status_pub = node.publisher::<StringMsg>("~/status", qos::latched())?;
+    let mut status_key = String::new();
+    let mut status_at = Instant::now();
+    let mut was_halted = false;
     let mut tfs = TfBuffer::default();
     let mut limiter = LogLimiter::new(2.0);
     let period = Duration::from_secs_f64(1.0 / cfg.core.rate_hz);
@@ -158,7 +181,10 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             tfs.insert(&m);
         }
         while let Ok(Some((js, _))) = joint_states.take() {
-            if let Err(e) = core.on_joint_state(now, &js.name, &js.position) {
+            let h = &js.header.stamp;
+            let header_ns = i64::from(h.sec) * 1_000_000_000 + i64::from(h.nanosec);
+            let header_s = (header_ns != 0).then(|| secs(header_ns));
+            if let Err(e) = core.on_joint_state_sample(now, header_s, &js.name, &js.position) {
                 warn("joint_states", format!("joint_states: {e}"));
             }
         }
@@ -186,11 +212,14 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             }
         }
         while let Ok(Some((id, req))) = enable.receive_request() {
+            let cleared = req.data && core.halted().is_some();
             core.set_enabled(req.data);
-            let msg = if req.data {
-                "commanding enabled"
-            } else {
-                "commanding disabled"
+            let msg = match (req.data, cleared) {
+                (true, true) => {
+                    "commanding enabled: divergence halt cleared, resuming from the measured position"
+                }
+                (true, false) => "commanding enabled",
+                _ => "commanding disabled",
             };
             node.log.info(msg);
             let _ = enable.send_response(
@@ -203,6 +232,17 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         }
 
         let tick = core.tick(now);
+        if let (false, ArmTick::Nothing(reason @ Reason::Halted(_))) = (was_halted, &tick.arm) {
+            node.log.error(&reason.to_string());
+        }
+        was_halted = core.halted().is_some();
+        let status = status_of(&tick.arm);
+        let key = status.split(':').next().unwrap_or_default();
+        if key != status_key || status_at.elapsed() >= Duration::from_secs(1) {
+            status_key = key.to_string();
+            status_at = Instant::now();
+            let _ = status_pub.publish(StringMsg { data: status });
+        }
         let header = Header::new(now_ns, "");
         let point = |tp: &twinloop_robot::TrajectoryPoint| JointTrajectoryPoint {
             positions: tp.positions.to_vec(),

@@ -10,6 +10,7 @@ mod demo;
 mod eval;
 mod launch;
 mod probe;
+mod replay;
 mod tfpub;
 mod topic;
 mod twin_node;
@@ -61,6 +62,8 @@ enum Command {
     Demo(demo::DemoArgs),
     /// Closed-loop success rate of a policy through the real nodes (95 % Wilson interval).
     Eval(eval::EvalArgs),
+    /// A bag through the fusion, policy and controller cores on bag time (deterministic).
+    Replay(replay::ReplayArgs),
 }
 
 fn main() {
@@ -95,5 +98,6 @@ fn run_command(command: Command, ros_args: RosArgs) -> anyhow::Result<()> {
         Command::Launch(args) => launch::run(args, ros_args),
         Command::Demo(args) => demo::run(args, ros_args),
         Command::Eval(args) => eval::run(args, ros_args),
+        Command::Replay(args) => replay::run(args, ros_args),
     }
 }

@@ -81,7 +81,7 @@ pub struct ReplayArgs {
     /// The policy's max_delay_s (log time minus the triggering stamp); 0: off.
     #[arg(long, default_value_t = 1.0)]
     pub max_delay_s: f64,
-    /// Controller parameters as YAML, as the node takes them (e.g. `{rate_hz: 100}`).
+    /// Controller parameters as JSON, named as the node's (e.g. `{"rate_hz": 100}`).
     #[arg(long, default_value = "{}")]
     pub controller: String,
     /// Exit 1 unless the produced commands (and targets) equal those recorded in the bag byte
@@ -698,8 +698,8 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
     let reader =
         BagReader::open(&args.bag).with_context(|| format!("opening {}", args.bag.display()))?;
     // controller
-    let ccfg: ControllerConfig = serde_yaml::from_str(&args.controller)
-        .context("--controller: controller parameters as YAML")?;
+    let ccfg: ControllerConfig = serde_json::from_str(&args.controller)
+        .context("--controller: controller parameters as JSON")?;
     let core = ControllerCore::new(ccfg.clone()).context("controller config")?;
     // policy
     let dir = package_dir(&args.policy);

@@ -1,0 +1,82 @@
+# Twin deployment on a real Panda (PartManip section 5.4):
+#   twinloop launch assets/launch/twin.yaml [policy:=policies/student] [object_index:=3] ...
+# Run it beside franka_ros2 (same ROS_DOMAIN_ID): the robot's bringup publishes /joint_states
+# and runs a joint_trajectory_controller named panda_arm_controller.
+#
+# The twin runs in twin mode: its arm mirrors the robot's /joint_states (read through the
+# remap of its `real_joint_states_topic`), the cabinet stays simulated and is moved by the
+# mirrored arm, and its three cameras render that scene. The twin's own joint states go to
+# /twin/joint_states and its link transforms to /twin/tf, so that the robot's /joint_states and
+# robot_state_publisher's /tf have one source each. Fusion fuses the twin's cameras, the policy
+# acts on the cloud, and the controller sends JointTrajectory to the robot's
+# /panda_arm_controller/joint_trajectory (the twin reads the same commands for its tracking
+# error on /twin/tracking_error).
+#
+# The controller's divergence monitor is on: when the robot's state is stale or frozen, or the
+# robot stops following, it stops commanding, logs why at ERROR and on /controller/status, and
+# stays stopped until `ros2 service call /controller/enable std_srvs/srv/SetBool "{data: true}"`.
+# The controller has no restart: a controller that died must not come back by itself.
+#
+# Two machines (the policy's GPU box beside the robot PC): on the robot host
+#   twinloop launch assets/launch/twin.yaml compute_host:=false with_policy:=false
+# and on the compute host, same ROS_DOMAIN_ID,
+#   twinloop launch assets/launch/twin.yaml robot_host:=false
+# (DDS discovery by multicast; cameras and clouds cross the link).
+#
+# The gripper command goes out as trajectory_msgs/JointTrajectory on /panda_gripper/joint_trajectory
+# (finger joints); franka_gripper takes actions (~/move, ~/grasp), so a real cell needs a
+# bridge from that topic to them.
+description: "twin deployment: twin (mirroring the real robot) + fusion + policy + controller -> real arm"
+args:
+  policy: policies/expert
+  # The cabinet in front of the real robot, as the twin's episode (split, index, seed, task).
+  split: heldout_intra
+  object_index: 0
+  seed: 0
+  task: open_drawer
+  camera_hz: 15
+  # false: leave the policy out and publish /policy/target_pose yourself (teleoperation, tests).
+  with_policy: true
+  # The divergence monitor's window: the arm may trail the commands by this long (s).
+  divergence_lag_s: 0.25
+  # Which half runs here: twin + controller (robot host), fusion + policy (compute host).
+  robot_host: true
+  compute_host: true
+nodes:
+  - name: twin
+    command: twin
+    enabled: "${robot_host}"
+    parameters:
+      mode: twin
+      split: "${split}"
+      object_index: "${object_index}"
+      seed: "${seed}"
+      task: "${task}"
+      camera_hz: "${camera_hz}"
+      real_joint_states_topic: /robot/joint_states
+      # The mirrored fingers only touch the handle (the real fingers stop on it): hold the part
+      # while both touch it and the command squeezes.
+      world: {grasp_assist: true}
+    remap:
+      /robot/joint_states: /joint_states
+      /joint_states: /twin/joint_states
+      /tf: /twin/tf
+    restart: on-failure
+    required: true
+  - name: fusion
+    command: fusion
+    enabled: "${compute_host}"
+    parameters: {self_filter: true}
+    restart: on-failure
+  - name: policy
+    command: policy
+    enabled: "${with_policy}"
+    parameters: {policy: "${policy}"}
+    restart: on-failure
+  - name: controller
+    command: controller
+    enabled: "${robot_host}"
+    parameters:
+      divergence: {enabled: true, stale_s: 0.5, max_error_rad: 0.1, for_s: 0.3, lag_s: "${divergence_lag_s}"}
+    restart: never
+    required: true
