@@ -11,7 +11,13 @@ controller; no recorder) and listens with rclpy:
 - /panda_arm_controller/joint_trajectory: the first command that arrives after target k is the
   one carrying it; latency = its arrival - target k's stamp (arrival in this peer, so the figure
   includes one DDS hop to rclpy);
-- missed control periods: gaps between commands longer than 1.5 controller periods.
+- missed control periods: gaps between commands longer than 1.5 controller periods;
+- /fusion/points: arrival - stamp (camera set stamp -> fused cloud received), and the policy's
+  own step time from /policy/latency, to show where the time goes.
+The default policy is the trained student when policies/student/policy.toml exists, else the
+random-weight PointNet fixture (tests/policy/fixtures/pointnet: the student's shapes, 4096 x 6
+points + state), so the measured path runs through the cameras and fusion; the scripted expert
+steps on /joint_states and would bypass them.
 CPU per node: utime + stime from /proc over the window, as % of one core.
 """
 import json
@@ -24,13 +30,17 @@ import time
 import rclpy
 from rclpy.node import Node
 from geometry_msgs.msg import PoseStamped
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BIN = os.environ.get("TWINLOOP_BIN", os.path.join(ROOT, "target/release/twinloop"))
 seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
 policy = sys.argv[2] if len(sys.argv) > 2 else (
-    "policies/student" if os.path.exists(os.path.join(ROOT, "policies/student/policy.toml")) else "policies/expert")
+    "policies/student" if os.path.exists(os.path.join(ROOT, "policies/student/policy.toml"))
+    else "tests/policy/fixtures/pointnet")
 camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
 CONTROL_HZ = 100.0  # the controller's default rate_hz
 TICK = os.sysconf("SC_CLK_TCK")
@@ -72,10 +82,16 @@ rclpy.init()
 node = Node("e2e_latency")
 targets = []   # (arrival s, stamp s)
 commands = []  # arrival s
+clouds = []    # (arrival s, stamp s)
+steps_ms = []  # the policy's own step time
 node.create_subscription(PoseStamped, "/policy/target_pose",
                          lambda m: targets.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
 node.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory",
                          lambda m: commands.append(time.time()), 100)
+node.create_subscription(PointCloud2, "/fusion/points",
+                         lambda m: clouds.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)),
+                         QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
+node.create_subscription(String, "/policy/latency", lambda m: steps_ms.append(json.loads(m.data).get("step_ms")), 100)
 
 t0 = time.time()
 while time.time() - t0 < 90 and not (targets and commands):
@@ -90,6 +106,8 @@ while time.time() - t_warm < 5:
     rclpy.spin_once(node, timeout_sec=0.01)
 targets.clear()
 commands.clear()
+clouds.clear()
+steps_ms.clear()
 pids = node_pids()
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
@@ -122,6 +140,9 @@ for arrival, stamp in targets:
 gaps = [b - a for a, b in zip(commands, commands[1:])]
 missed = sum(1 for g in gaps if g > 1.5 / CONTROL_HZ)
 target_gaps = [b[0] - a[0] for a, b in zip(targets, targets[1:])]
+cloud_ms = [(a - st) * 1e3 for a, st in clouds]
+steps_ms = [x for x in steps_ms if isinstance(x, (int, float))]
+target_ms = [(a - st) * 1e3 for a, st in targets]
 result = {
     "policy": policy,
     "camera_hz": float(camera_hz),
@@ -130,6 +151,10 @@ result = {
     "policy_rate_hz": round(len(targets) / wall, 2),
     "camera_stamp_to_command_ms": {"p50": pct(lat, 50), "p99": pct(lat, 99), "max": max(lat) if lat else None,
                                    "samples": len(lat)},
+    "camera_stamp_to_cloud_received_ms": {"p50": pct(cloud_ms, 50), "p99": pct(cloud_ms, 99),
+                                          "samples": len(cloud_ms), "rate_hz": round(len(cloud_ms) / wall, 2)},
+    "stamp_to_policy_target_received_ms": {"p50": pct(target_ms, 50), "p99": pct(target_ms, 99)},
+    "policy_step_ms": {"p50": pct(steps_ms, 50), "p99": pct(steps_ms, 99), "samples": len(steps_ms)},
     "commands": len(commands),
     "command_rate_hz": round(len(commands) / wall, 1),
     "missed_control_periods": missed,
