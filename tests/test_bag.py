@@ -12,9 +12,10 @@ def test_bag_play_python_written_files(scenario):
     assert "OK bag play" in out, out
 
 
-def test_bag_record_small_load_loses_nothing(scenario):
-    # One camera pair + 1 kHz joint states for 5 s: the cheap CI version of the 60 s figure.
-    out = scenario("scenario_bag_load.py", "5", "1", "zstd", timeout=180)
+def test_bag_record_twin_camera_load_loses_nothing(scenario):
+    # The twin's three 640x480 color + depth cameras at 30 Hz and 1 kHz joint states, with the
+    # twin's QoS (reliable keep-last-10), for 10 s: the CI version of the 60 s README figure.
+    out = scenario("scenario_bag_load.py", "10", "3", "zstd", timeout=240)
     assert "OK recorded all" in out, out
 
 

@@ -170,6 +170,53 @@ def cmd_count(path):
     return {"mcap": counts, "rosbags": rb, "rosbags_start": start, "rosbags_end": end}
 
 
+# Keys rosbag2's BagMetadata YAML decoder (rosbag2_storage/yaml.hpp) requires at version 8.
+ROSBAG2_V8_KEYS = {
+    "version": int, "storage_identifier": str, "duration": dict, "starting_time": dict,
+    "message_count": int, "topics_with_message_count": list, "relative_file_paths": list,
+    "compression_format": str, "compression_mode": str, "files": list, "custom_data": dict,
+    "ros_distro": str,
+}
+ROSBAG2_TOPIC_KEYS = ("name", "type", "serialization_format", "offered_qos_profiles", "type_description_hash")
+
+
+def cmd_rosbag2_metadata(path):
+    """The `rosbag2` metadata record's serialized_metadata: checked against what rosbag2's
+    decoder requires, then used as metadata.yaml of a rosbag2 directory that rosbags opens."""
+    import shutil
+    import tempfile
+
+    import yaml
+    from mcap.reader import make_reader
+    from rosbags.rosbag2 import Reader
+
+    with open(path, "rb") as f:
+        records = [m.metadata for m in make_reader(f).iter_metadata() if m.name == "rosbag2"]
+    assert len(records) == 1, records
+    meta = yaml.safe_load(records[0]["serialized_metadata"])
+    problems = [k for k, ty in ROSBAG2_V8_KEYS.items() if not isinstance(meta.get(k), ty)]
+    for t in meta.get("topics_with_message_count", []):
+        tm = t.get("topic_metadata", {})
+        problems += [f"topic {tm.get('name')}: {k}" for k in ROSBAG2_TOPIC_KEYS if not isinstance(tm.get(k), str)]
+        if not isinstance(t.get("message_count"), int):
+            problems.append(f"topic {tm.get('name')}: message_count")
+    for fi in meta.get("files", []):
+        problems += [f"files: {k}" for k in ("path", "starting_time", "duration", "message_count") if k not in fi]
+    with tempfile.TemporaryDirectory() as d:
+        shutil.copy(path, Path(d) / Path(path).name)
+        (Path(d) / "metadata.yaml").write_text(yaml.safe_dump({"rosbag2_bagfile_information": meta}))
+        with Reader(d) as r:
+            listed = {c.topic: c.msgcount for c in r.connections}
+            qos = {c.topic: [[q.reliability.name, q.durability.name] for q in c.ext.offered_qos_profiles] for c in r.connections}
+            read = {}
+            for c, _, _ in r.messages():
+                read[c.topic] = read.get(c.topic, 0) + 1
+            start, end = r.start_time, r.end_time
+    return {"meta": meta, "problems": problems, "ros_distro": records[0].get("ROS_DISTRO"),
+            "rosbags_listed": listed, "rosbags_read": read, "rosbags_qos": qos,
+            "rosbags_start": start, "rosbags_end": end}
+
+
 if __name__ == "__main__":
     cmd, *args = sys.argv[1:]
     result = globals()["cmd_" + cmd.replace("-", "_")](*args)

@@ -2,7 +2,7 @@
 rgb8 + 16UC1 at 30 Hz, 1 kHz JointState) -> `twinloop bag record` -> published vs recorded per
 topic, counted in the file with PyPI mcap.
 
-usage: scenario_bag_load.py SECONDS CAMERAS COMPRESSION [OUT_DIR] [--kill]
+usage: scenario_bag_load.py SECONDS CAMERAS COMPRESSION [OUT_DIR] [--kill] [--best-effort]
 With --kill the recorder is SIGKILLed halfway and `bag recover` must give back a complete file."""
 import json
 import os
@@ -23,9 +23,20 @@ out = out_dir / "load.mcap"
 if out.exists():
     out.unlink()
 
+
+
+def udp_rcvbuf_errors():
+    """Datagrams this netns dropped because a socket's receive buffer was full."""
+    lines = [l.split() for l in open("/proc/net/snmp") if l.startswith("Udp:")]
+    return int(dict(zip(lines[0][1:], lines[1][1:]))["RcvbufErrors"])
+
+
+drops_before = udp_rcvbuf_errors()
 topics = [f"/cam{i}/{k}/image_raw" for i in range(cameras) for k in ("color", "depth")] + ["/joint_states"]
 rec = Proc("bag", "record", "-o", str(out), "--compression", compression, *topics)
-load = Proc("bag", "load-pub", "--seconds", str(seconds), "--cameras", str(cameras))
+# The twin's QoS (reliable keep-last-10) unless --best-effort (a sensor_data camera driver).
+load = Proc("bag", "load-pub", "--seconds", str(seconds), "--cameras", str(cameras),
+            *(["--best-effort"] if "--best-effort" in sys.argv else []))
 for t in topics:
     rec.wait_for(f"Subscribed to topic '{t}'", timeout=30)
 if kill:
@@ -59,6 +70,8 @@ with open(out, "rb") as f:
     for _, ch, _ in make_reader(f).iter_messages():
         recorded[ch.topic] = recorded.get(ch.topic, 0) + 1
 size = os.path.getsize(out)
+udp_drops = udp_rcvbuf_errors() - drops_before
+print(f"UDP datagrams dropped for a full receive buffer: {udp_drops}")
 print("topic, published, recorded, lost")
 lost_total = 0
 for t in topics:
@@ -67,6 +80,6 @@ for t in topics:
     print(f"{t}, {sent.get(t, 0)}, {recorded.get(t, 0)}, {lost}")
 print("\n".join(l for l in rec.err if "recording:" in l)[-400:])
 print("\n".join(rec.out[-3:]))
-print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'file_bytes': size})}")
+print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size})}")
 check(lost_total == 0, f"{lost_total} messages lost")
 print(f"OK recorded all {sum(recorded.values())} messages")

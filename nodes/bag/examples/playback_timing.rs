@@ -18,6 +18,25 @@ fn wait(clock: &Instant, wait_ns: u64, spin_ns: u64) {
     }
 }
 
+/// Linux wakes a sleeping thread up to its timer slack (50 us by default) late, to batch
+/// wake-ups; 1 ns asks for the exact time. Returns whether it took.
+fn set_timer_slack_ns(ns: u64) -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        const PR_SET_TIMERSLACK: std::ffi::c_int = 29;
+        extern "C" {
+            fn prctl(option: std::ffi::c_int, ...) -> std::ffi::c_int;
+        }
+        // SAFETY: PR_SET_TIMERSLACK takes one unsigned long and only affects this thread.
+        unsafe { prctl(PR_SET_TIMERSLACK, ns as std::ffi::c_ulong) == 0 }
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        let _ = ns;
+        false
+    }
+}
+
 fn percentile(sorted: &[u64], p: f64) -> f64 {
     let i = ((sorted.len() as f64 - 1.0) * p).round() as usize;
     sorted.get(i).copied().unwrap_or(0) as f64 / 1000.0
@@ -31,7 +50,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .into_iter()
         .map(|(_, t)| t)
         .collect();
-    for (name, spin_ns) in [("sleep", 0u64), ("sleep+spin 200us", 200_000)] {
+    for (name, spin_ns, slack_ns) in [
+        ("sleep", 0u64, 50_000u64),
+        ("sleep, timer slack 1 ns", 0, 1),
+        ("sleep+spin 200us", 200_000, 50_000),
+    ] {
+        set_timer_slack_ns(slack_ns);
         let clock = Instant::now();
         let now = || clock.elapsed().as_nanos() as u64;
         let settings = PlaybackSettings {

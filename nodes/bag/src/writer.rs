@@ -46,9 +46,11 @@ pub struct WriterOptions {
     pub split_max_bytes: Option<u64>,
     /// Start a new file once a message's log time is this far past the file's first message.
     pub split_max_duration_ns: Option<u64>,
-    /// If set, a `rosbag2` metadata record with only `ROS_DISTRO` (what Humble writes). The
-    /// Jazzy `serialized_metadata` is never written: it needs type hashes we do not have, and
-    /// rosbag2 requires it complete if present.
+    /// If set, a `rosbag2` metadata record per file with `ROS_DISTRO` (what Humble reads) and
+    /// `serialized_metadata`, the complete bag metadata YAML that Jazzy and later read. It is
+    /// written as metadata version 8 (Iron's layout: integer QoS enums, which every distro
+    /// parses; version 9 would need string enums, which Humble cannot read), with empty type
+    /// description hashes (we do not compute RIHS01 hashes; rosbag2 reads them as optional).
     pub ros_distro: Option<String>,
 }
 
@@ -140,6 +142,10 @@ struct OpenFile {
     channel_ids: Vec<u16>,
     first_log_time_ns: Option<u64>,
     message_count: u64,
+    /// Messages per topic in this file, indexed like `BagWriter::topics`.
+    topic_counts: Vec<u64>,
+    /// Smallest and largest log time in this file.
+    log_time_range_ns: Option<(u64, u64)>,
 }
 
 /// What a finished bag consists of.
@@ -224,9 +230,11 @@ impl BagWriter {
             path,
             mcap,
             size,
+            topic_counts: vec![0; channel_ids.len()],
             channel_ids,
             first_log_time_ns: None,
             message_count: 0,
+            log_time_range_ns: None,
         });
         Ok(())
     }
@@ -296,7 +304,10 @@ impl BagWriter {
         };
         if let Some(cur) = self.current.as_mut() {
             match add_channel(&mut cur.mcap, &def) {
-                Ok(id) => cur.channel_ids.push(id),
+                Ok(id) => {
+                    cur.channel_ids.push(id);
+                    cur.topic_counts.push(0);
+                }
                 Err(e) => {
                     let e = BagError::write_mcap(&cur.path, e);
                     return Err(self.fail(e));
@@ -347,6 +358,13 @@ impl BagWriter {
         }
         cur.first_log_time_ns.get_or_insert(log_time_ns);
         cur.message_count += 1;
+        if let Some(n) = cur.topic_counts.get_mut(channel.0) {
+            *n += 1;
+        }
+        cur.log_time_range_ns = Some(match cur.log_time_range_ns {
+            Some((lo, hi)) => (lo.min(log_time_ns), hi.max(log_time_ns)),
+            None => (log_time_ns, log_time_ns),
+        });
         self.message_count += 1;
         Ok(())
     }
@@ -371,7 +389,7 @@ impl BagWriter {
 
     fn rotate(&mut self) -> Result<(), BagError> {
         if let Some(cur) = self.current.take() {
-            finish_file(cur, self.options.ros_distro.as_deref())?;
+            finish_file(cur, &self.topics, self.options.ros_distro.as_deref())?;
         }
         self.open_next()
     }
@@ -398,7 +416,7 @@ impl BagWriter {
     pub fn finish(mut self) -> Result<WrittenBag, BagError> {
         self.check_usable()?;
         if let Some(cur) = self.current.take() {
-            finish_file(cur, self.options.ros_distro.as_deref())?;
+            finish_file(cur, &self.topics, self.options.ros_distro.as_deref())?;
         }
         Ok(WrittenBag {
             files: std::mem::take(&mut self.files),
@@ -411,7 +429,7 @@ impl Drop for BagWriter {
     fn drop(&mut self) {
         if let Some(cur) = self.current.take() {
             if self.failure.is_none() {
-                let _ = finish_file(cur, self.options.ros_distro.as_deref());
+                let _ = finish_file(cur, &self.topics, self.options.ros_distro.as_deref());
             }
         }
     }
@@ -424,12 +442,129 @@ fn add_channel(mcap: &mut mcap::Writer<SizedFile>, t: &TopicDef) -> mcap::McapRe
     mcap.add_channel(schema_id, &t.topic, "cdr", &metadata)
 }
 
-fn finish_file(mut f: OpenFile, ros_distro: Option<&str>) -> Result<(), BagError> {
+/// rosbag2's `BagMetadata` as its YAML encoder lays it out (rosbag2_storage/yaml.hpp), for
+/// metadata version 8: every key that version's decoder requires.
+#[derive(serde::Serialize)]
+struct Rosbag2Metadata<'a> {
+    version: u32,
+    storage_identifier: &'static str,
+    duration: Nanoseconds,
+    starting_time: SinceEpoch,
+    message_count: u64,
+    topics_with_message_count: Vec<Rosbag2TopicInfo<'a>>,
+    compression_format: &'static str,
+    compression_mode: &'static str,
+    relative_file_paths: Vec<String>,
+    files: Vec<Rosbag2FileInfo>,
+    custom_data: BTreeMap<String, String>,
+    ros_distro: &'a str,
+}
+
+#[derive(serde::Serialize)]
+struct Nanoseconds {
+    nanoseconds: u64,
+}
+
+#[derive(serde::Serialize)]
+struct SinceEpoch {
+    nanoseconds_since_epoch: u64,
+}
+
+#[derive(serde::Serialize)]
+struct Rosbag2TopicInfo<'a> {
+    topic_metadata: Rosbag2Topic<'a>,
+    message_count: u64,
+}
+
+#[derive(serde::Serialize)]
+struct Rosbag2Topic<'a> {
+    name: &'a str,
+    #[serde(rename = "type")]
+    type_name: &'a str,
+    serialization_format: &'static str,
+    offered_qos_profiles: &'a str,
+    type_description_hash: &'static str,
+}
+
+#[derive(serde::Serialize)]
+struct Rosbag2FileInfo {
+    path: String,
+    starting_time: SinceEpoch,
+    duration: Nanoseconds,
+    message_count: u64,
+}
+
+/// The `serialized_metadata` YAML describing one finished file.
+fn serialized_metadata(f: &OpenFile, topics: &[TopicDef], ros_distro: &str) -> String {
+    let (start, end) = f.log_time_range_ns.unwrap_or((0, 0));
+    let name = f
+        .path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let duration = end - start;
+    let meta = Rosbag2Metadata {
+        version: 8,
+        storage_identifier: "mcap",
+        duration: Nanoseconds {
+            nanoseconds: duration,
+        },
+        starting_time: SinceEpoch {
+            nanoseconds_since_epoch: start,
+        },
+        message_count: f.message_count,
+        topics_with_message_count: topics
+            .iter()
+            .zip(&f.topic_counts)
+            .map(|(t, &n)| Rosbag2TopicInfo {
+                topic_metadata: Rosbag2Topic {
+                    name: &t.topic,
+                    type_name: &t.type_name,
+                    serialization_format: "cdr",
+                    offered_qos_profiles: &t.qos_yaml,
+                    type_description_hash: "",
+                },
+                message_count: n,
+            })
+            .collect(),
+        // rosbag2's own (file or message) compression; MCAP chunk compression is not it.
+        compression_format: "",
+        compression_mode: "",
+        relative_file_paths: vec![name.clone()],
+        files: vec![Rosbag2FileInfo {
+            path: name,
+            starting_time: SinceEpoch {
+                nanoseconds_since_epoch: start,
+            },
+            duration: Nanoseconds {
+                nanoseconds: duration,
+            },
+            message_count: f.message_count,
+        }],
+        custom_data: BTreeMap::new(),
+        ros_distro,
+    };
+    // Serializing plain strings and integers cannot fail; an empty string would only make
+    // rosbag2 fall back to the summary, which it reads anyway.
+    serde_yaml::to_string(&meta).unwrap_or_default()
+}
+
+fn finish_file(
+    mut f: OpenFile,
+    topics: &[TopicDef],
+    ros_distro: Option<&str>,
+) -> Result<(), BagError> {
     let path = f.path.clone();
     if let Some(distro) = ros_distro {
         let metadata = mcap::records::Metadata {
             name: "rosbag2".into(),
-            metadata: BTreeMap::from([("ROS_DISTRO".to_string(), distro.to_string())]),
+            metadata: BTreeMap::from([
+                ("ROS_DISTRO".to_string(), distro.to_string()),
+                (
+                    "serialized_metadata".to_string(),
+                    serialized_metadata(&f, topics, distro),
+                ),
+            ]),
         };
         f.mcap
             .write_metadata(&metadata)

@@ -249,3 +249,99 @@ fn info_counts_agree_with_python_readers() {
         assert!(text.contains("| Serialization Format: cdr"), "{text}");
     }
 }
+
+#[test]
+fn serialized_metadata_is_complete_for_rosbag2_and_read_by_rosbags() {
+    let dir = scratch("serialized-metadata");
+    let path = dir.join("meta.mcap");
+    let p = peer(&["payloads", "2"]);
+    let mut w = BagWriter::create(
+        &path,
+        WriterOptions {
+            compression: Compression::Zstd,
+            ros_distro: Some("kilted".into()),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let mut handles = std::collections::HashMap::new();
+    for m in p["messages"].as_array().unwrap() {
+        let topic = m["topic"].as_str().unwrap();
+        let ty = m["type"].as_str().unwrap();
+        let h = *handles.entry(topic.to_string()).or_insert_with(|| {
+            let qos = if topic == "/chatter" {
+                QosProfile::latched()
+            } else {
+                QosProfile::default()
+            };
+            w.add_topic(topic, ty, p["schemas"][ty].as_str().unwrap(), &[qos])
+                .unwrap()
+        });
+        w.write(
+            h,
+            m["log_time"].as_u64().unwrap(),
+            m["publish_time"].as_u64().unwrap(),
+            &hex(m["cdr"].as_str().unwrap()),
+        )
+        .unwrap();
+    }
+    // A topic without messages is listed too, with count 0.
+    w.add_topic(
+        "/unused",
+        "std_msgs/msg/String",
+        p["schemas"]["std_msgs/msg/String"].as_str().unwrap(),
+        &[QosProfile::default()],
+    )
+    .unwrap();
+    w.finish().unwrap();
+
+    let info = BagReader::open(&path).unwrap().info();
+    let out = peer(&["rosbag2-metadata", path.to_str().unwrap()]);
+    assert_eq!(out["problems"], serde_json::json!([]), "{out}");
+    let meta = &out["meta"];
+    assert_eq!(meta["version"], 8);
+    assert_eq!(meta["storage_identifier"], "mcap");
+    assert_eq!(meta["ros_distro"], "kilted");
+    assert_eq!(out["ros_distro"], "kilted");
+    // MCAP chunk compression is not rosbag2's file/message compression.
+    assert_eq!(meta["compression_format"], "");
+    assert_eq!(meta["compression_mode"], "");
+    assert_eq!(
+        meta["relative_file_paths"],
+        serde_json::json!(["meta.mcap"])
+    );
+    assert_eq!(meta["message_count"].as_u64(), Some(info.message_count));
+    assert_eq!(
+        meta["starting_time"]["nanoseconds_since_epoch"].as_u64(),
+        Some(info.start_ns)
+    );
+    assert_eq!(
+        meta["duration"]["nanoseconds"].as_u64(),
+        Some(info.end_ns - info.start_ns)
+    );
+    assert_eq!(
+        meta["files"][0]["message_count"].as_u64(),
+        Some(info.message_count)
+    );
+    let listed = out["rosbags_listed"].as_object().unwrap();
+    // Our reader lists the channel without messages too.
+    assert_eq!(
+        listed.len(),
+        info.topics.len(),
+        "{listed:?} vs {:?}",
+        info.topics
+    );
+    assert_eq!(listed["/unused"], 0);
+    for t in &info.topics {
+        assert_eq!(listed[&t.topic].as_u64(), Some(t.count), "{}", t.topic);
+        let read = out["rosbags_read"][&t.topic].as_u64().unwrap_or(0);
+        assert_eq!(read, t.count, "{}", t.topic);
+    }
+    // Integer QoS enums at version 8, read back as the profiles we wrote.
+    assert_eq!(
+        out["rosbags_qos"]["/chatter"],
+        serde_json::json!([["RELIABLE", "TRANSIENT_LOCAL"]])
+    );
+    assert_eq!(out["rosbags_start"].as_u64(), Some(info.start_ns));
+    assert_eq!(out["rosbags_end"].as_u64(), Some(info.end_ns + 1));
+}

@@ -24,6 +24,14 @@
 //!   overflows. That is a receiver-side setting: the rclpy side needs the Fast DDS profile in
 //!   tests/fastdds_profile.xml (4 MiB socket buffers) and the kernel must allow it
 //!   (`net.core.rmem_max`). Our own sockets ask for [`SOCKET_BUFFER_BYTES`].
+//! * **Rust -> Rust, reliable, 140 MB/s of images (`bag record`), reception stalls for good.**
+//!   The kernel clamps SO_RCVBUF to `net.core.rmem_max` (often 208 KiB, 4 MiB here), about one
+//!   camera burst. Once datagrams overflow it, reliable repair starts, and RustDDS's assembler
+//!   turns a repaired fragment that arrives after its sample completed into a stale buffer
+//!   (same flaw as above); past 128 of them no fragmented sample of that writer completes.
+//!   So the receive buffers must not overflow: a process allowed to (CAP_NET_ADMIN, e.g. root
+//!   or a test's netns) sets [`FORCED_RECEIVE_BUFFER_BYTES`] with SO_RCVBUFFORCE, above
+//!   `rmem_max`; others need `rmem_max` raised (see [`MIN_USEFUL_RMEM_MAX_BYTES`]).
 
 use rustdds::{DomainParticipant, DomainParticipantBuilder};
 use std::net::UdpSocket;
@@ -32,6 +40,12 @@ use std::time::{Duration, Instant};
 /// SO_RCVBUF / SO_SNDBUF asked for on every RustDDS socket: room for several 900 KB images.
 /// Linux clamps it to net.core.rmem_max / wmem_max.
 pub const SOCKET_BUFFER_BYTES: usize = 8 * 1024 * 1024;
+
+/// SO_RCVBUFFORCE asked for on the participant's UDP sockets when the process may exceed
+/// `net.core.rmem_max`: 32 MiB is about 230 ms of the twin's 140 MB/s camera load, so a
+/// receiving process descheduled for that long loses nothing. Memory is only used while
+/// datagrams wait.
+pub const FORCED_RECEIVE_BUFFER_BYTES: usize = 32 * 1024 * 1024;
 
 /// Below this kernel ceiling, a burst of one or two images overflows our receive sockets.
 pub const MIN_USEFUL_RMEM_MAX_BYTES: usize = 4 * 1024 * 1024;
@@ -110,13 +124,16 @@ pub fn participant(
             }
         }
     };
+    let sockets_before = udp_sockets::open_fds();
     let dp = DomainParticipantBuilder::new(domain_id)
         .socket_receive_buffer_size(SOCKET_BUFFER_BYTES)
         .socket_send_buffer_size(SOCKET_BUFFER_BYTES)
         .build()?;
     drop(guard);
+    // The participant's sockets are the UDP sockets that appeared during build().
+    let forced = udp_sockets::force_receive_buffers(&sockets_before, FORCED_RECEIVE_BUFFER_BYTES);
     if let Some(max) = sysctl_bytes("/proc/sys/net/core/rmem_max") {
-        if max < MIN_USEFUL_RMEM_MAX_BYTES {
+        if max < MIN_USEFUL_RMEM_MAX_BYTES && !forced {
             report.warnings.push(format!(
                 "net.core.rmem_max is {max} bytes: UDP receive buffers are clamped to it and \
                  large messages (images) will be lost; raise it with \
@@ -125,6 +142,105 @@ pub fn participant(
         }
     }
     Ok((dp, report))
+}
+
+/// Raising the receive buffers of the participant's sockets past `net.core.rmem_max`.
+#[cfg(all(
+    target_os = "linux",
+    not(any(target_arch = "mips", target_arch = "mips64"))
+))]
+mod udp_sockets {
+    use std::collections::BTreeSet;
+    use std::ffi::{c_int, c_void};
+
+    const SOL_SOCKET: c_int = 1;
+    const SO_TYPE: c_int = 3;
+    const SO_PROTOCOL: c_int = 38;
+    #[cfg(test)]
+    pub const SO_RCVBUF: c_int = 8;
+    const SO_RCVBUFFORCE: c_int = 33;
+    const SOCK_DGRAM: c_int = 2;
+    const IPPROTO_UDP: c_int = 17;
+
+    extern "C" {
+        fn getsockopt(
+            fd: c_int,
+            level: c_int,
+            name: c_int,
+            val: *mut c_void,
+            len: *mut u32,
+        ) -> c_int;
+        fn setsockopt(fd: c_int, level: c_int, name: c_int, val: *const c_void, len: u32) -> c_int;
+    }
+
+    /// The process's open file descriptors.
+    pub fn open_fds() -> BTreeSet<c_int> {
+        std::fs::read_dir("/proc/self/fd")
+            .map(|dir| {
+                dir.filter_map(|e| e.ok()?.file_name().to_str()?.parse().ok())
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    pub fn int_option(fd: c_int, name: c_int) -> Option<c_int> {
+        let mut v: c_int = 0;
+        let mut len = std::mem::size_of::<c_int>() as u32;
+        // SAFETY: v and len are valid for writes of the sizes given; a closed or non-socket fd
+        // only makes the call fail.
+        let rc = unsafe {
+            getsockopt(
+                fd,
+                SOL_SOCKET,
+                name,
+                (&mut v as *mut c_int).cast(),
+                &mut len,
+            )
+        };
+        (rc == 0).then_some(v)
+    }
+
+    /// SO_RCVBUFFORCE on every UDP socket opened since `before`; true if it took on all of
+    /// them (false without CAP_NET_ADMIN, or with no new socket).
+    pub fn force_receive_buffers(before: &BTreeSet<c_int>, bytes: usize) -> bool {
+        let v = c_int::try_from(bytes).unwrap_or(c_int::MAX);
+        let mut any = false;
+        for fd in open_fds().difference(before).copied() {
+            if int_option(fd, SO_TYPE) != Some(SOCK_DGRAM)
+                || int_option(fd, SO_PROTOCOL) != Some(IPPROTO_UDP)
+            {
+                continue;
+            }
+            // SAFETY: v outlives the call and its size is passed.
+            let rc = unsafe {
+                setsockopt(
+                    fd,
+                    SOL_SOCKET,
+                    SO_RCVBUFFORCE,
+                    (&v as *const c_int).cast(),
+                    std::mem::size_of::<c_int>() as u32,
+                )
+            };
+            if rc != 0 {
+                return false;
+            }
+            any = true;
+        }
+        any
+    }
+}
+
+#[cfg(not(all(
+    target_os = "linux",
+    not(any(target_arch = "mips", target_arch = "mips64"))
+)))]
+mod udp_sockets {
+    pub fn open_fds() -> std::collections::BTreeSet<i32> {
+        Default::default()
+    }
+    pub fn force_receive_buffers(_: &std::collections::BTreeSet<i32>, _: usize) -> bool {
+        false
+    }
 }
 
 #[cfg(test)]
@@ -137,6 +253,24 @@ mod tests {
         assert_eq!(user_multicast_port(1), Some(7651));
         assert_eq!(user_multicast_port(232), Some(65401));
         assert_eq!(user_multicast_port(u16::MAX), None);
+    }
+
+    #[test]
+    #[cfg(target_os = "linux")]
+    fn forced_receive_buffer_applies_to_new_udp_sockets_only() {
+        use std::os::fd::AsRawFd;
+        let before = udp_sockets::open_fds();
+        let s = UdpSocket::bind(("127.0.0.1", 0)).expect("bind");
+        // Succeeds only with CAP_NET_ADMIN in the initial namespace; then the kernel reports
+        // twice the size asked for, above any rmem_max clamp.
+        if udp_sockets::force_receive_buffers(&before, 16 << 20) {
+            let got = udp_sockets::int_option(s.as_raw_fd(), udp_sockets::SO_RCVBUF);
+            assert!(got.is_some_and(|b| b >= 32 << 20), "{got:?}");
+        }
+        assert!(!udp_sockets::force_receive_buffers(
+            &udp_sockets::open_fds(),
+            1 << 20
+        ));
     }
 
     #[test]

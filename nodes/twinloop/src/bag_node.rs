@@ -60,6 +60,12 @@ impl From<CompressionArg> for Compression {
 }
 
 pub fn run(args: BagArgs, ros: RosArgs) -> Result<()> {
+    if matches!(
+        args.command,
+        BagCommand::Record(_) | BagCommand::Play(_) | BagCommand::LoadPub(_)
+    ) {
+        keep_freed_memory();
+    }
     match args.command {
         BagCommand::Record(a) => record::run(a, ros),
         BagCommand::Play(a) => play::run(a, ros),
@@ -123,6 +129,27 @@ pub fn run(args: BagArgs, ros: RosArgs) -> Result<()> {
             Ok(())
         }
         BagCommand::LoadPub(a) => load::run(a, ros),
+    }
+}
+
+/// Every received image passes through several fresh ~1 MB buffers (RustDDS's datagram chunks
+/// and fragment assembly, the payload copy). glibc serves those from mmap or trims them back to
+/// the OS on free, so each one is page-faulted and zeroed again: 40 % of the DDS receive
+/// thread's time at the camera load (perf). Keeping freed memory in the heap removes that.
+fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        const M_TRIM_THRESHOLD: std::ffi::c_int = -1;
+        const M_MMAP_THRESHOLD: std::ffi::c_int = -3;
+        extern "C" {
+            fn mallopt(param: std::ffi::c_int, value: std::ffi::c_int) -> std::ffi::c_int;
+        }
+        // SAFETY: mallopt only changes allocator tuning; both values are in glibc's range
+        // (the mmap threshold's maximum is 32 MiB on 64-bit).
+        unsafe {
+            mallopt(M_MMAP_THRESHOLD, 32 << 20);
+            mallopt(M_TRIM_THRESHOLD, 512 << 20);
+        }
     }
 }
 

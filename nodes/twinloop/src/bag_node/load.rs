@@ -19,9 +19,13 @@ pub struct LoadArgs {
     camera_hz: f64,
     #[arg(long = "joint-hz", default_value_t = 1000.0)]
     joint_hz: f64,
-    /// Reliable writer history depth (a slow reader makes older samples drop beyond it).
-    #[arg(long, default_value_t = 1000)]
+    /// Writer history depth; the default is the twin's (its presets: cameras
+    /// `reliable_stream`, joints `command`, both reliable keep-last-10).
+    #[arg(long, default_value_t = 10)]
     depth: usize,
+    /// Offer best effort instead of the twin's reliable QoS (like a `sensor_data` camera driver).
+    #[arg(long = "best-effort")]
+    best_effort: bool,
     /// Wait at most this long for every topic to have a subscriber.
     #[arg(long = "discovery-timeout", default_value_t = 20.0)]
     discovery_timeout_s: f64,
@@ -54,16 +58,24 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
         bail!("rates and duration must be positive");
     }
     let mut node: RosNode<()> = RosNode::new("twinloop_bag_load", ros, ())?;
-    let q = qos::reliable().history(ros2_client::qos::History::KeepLast { depth: args.depth });
+    let history = ros2_client::qos::History::KeepLast {
+        depth: args.depth.max(1),
+    };
+    let (mut cam_qos, mut joint_qos) = (qos::reliable_stream(), qos::command());
+    if args.best_effort {
+        cam_qos = qos::sensor();
+        joint_qos = qos::sensor();
+    }
+    let (cam_qos, joint_qos) = (cam_qos.history(history), joint_qos.history(history));
     let mut cams: Vec<(String, Publisher<Image>, Image, u64)> = Vec::new();
     for i in 0..args.cameras {
         for (kind, enc, bpp) in [("color", "rgb8", 3), ("depth", "16UC1", 2)] {
             let topic = format!("/cam{i}/{kind}/image_raw");
-            let p = node.publisher::<Image>(&topic, q.clone())?;
+            let p = node.publisher::<Image>(&topic, cam_qos.clone())?;
             cams.push((topic, p, image(enc, bpp, &format!("cam{i}_{kind}")), 0));
         }
     }
-    let joints = node.publisher::<JointState>("/joint_states", q.clone())?;
+    let joints = node.publisher::<JointState>("/joint_states", joint_qos)?;
     let (mut joint_count, mut joint_ticks) = (0u64, 0u64);
     println!("READY");
     let deadline = Instant::now() + Duration::from_secs_f64(args.discovery_timeout_s);
