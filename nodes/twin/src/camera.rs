@@ -242,6 +242,18 @@ pub fn render(
     threads: usize,
     noise_seed: u64,
 ) -> Result<RgbdFrame, TwinError> {
+    render_with(cam, scene, threads, noise_seed, |c, ty, rgb, depth| c.band(ty, rgb, depth))
+}
+
+type BandFn = fn(&Ctx<'_>, usize, &mut [u8], &mut [u16]);
+
+fn render_with(
+    cam: &CameraConfig,
+    scene: &[RenderPrimitive],
+    threads: usize,
+    noise_seed: u64,
+    band: BandFn,
+) -> Result<RgbdFrame, TwinError> {
     cam.validate()?;
     let k = cam.intrinsics;
     let (w, h) = (k.width_px as usize, k.height_px as usize);
@@ -354,12 +366,12 @@ pub fn render(
             let ctx = &ctx;
             s.spawn(move || {
                 for (ty, c, d) in work {
-                    ctx.band(ty, c, d);
+                    band(ctx, ty, c, d);
                 }
             });
         }
         for (ty, c, d) in first.into_iter().flatten() {
-            ctx.band(ty, c, d);
+            band(&ctx, ty, c, d);
         }
     });
     if let Some(n) = cam.noise {
@@ -383,22 +395,132 @@ struct Ctx<'a> {
     far: f32,
 }
 
+/// Per-tile hit buffers, rows of `TILE` pixels (columns past the image edge are computed and
+/// ignored, so every row loop has the same fixed, vectorisable length).
+struct TileHits {
+    best: [[f32; TILE]; TILE],
+    id: [[u32; TILE]; TILE],
+    /// Box hits: `2 * axis + (d[axis] > 0)`, the face normal is -/+ that axis; `NORMAL_STORED`:
+    /// the normal is in `normal`.
+    face: [[u32; TILE]; TILE],
+    normal: [[[f32; 3]; TILE]; TILE],
+}
+
+const NORMAL_STORED: u32 = 6;
+
+impl TileHits {
+    fn new() -> Box<TileHits> {
+        Box::new(TileHits {
+            best: [[f32::INFINITY; TILE]; TILE],
+            id: [[u32::MAX; TILE]; TILE],
+            face: [[0; TILE]; TILE],
+            normal: [[[0.0; 3]; TILE]; TILE],
+        })
+    }
+
+    #[inline]
+    fn normal(&self, r: usize, c: usize) -> [f32; 3] {
+        let f = self.face[r][c];
+        if f >= NORMAL_STORED {
+            return self.normal[r][c];
+        }
+        let mut n = [0.0; 3];
+        n[(f >> 1) as usize] = if f & 1 == 1 { -1.0 } else { 1.0 };
+        n
+    }
+}
+
+/// Slab test of one box against every pixel of a tile, branch-free so that the column loop
+/// vectorises: per pixel the nearest positive entry `tmin` wins if it beats the tile's best.
+/// Same operations, in the same order, as a per-pixel scalar slab test (bit-identical).
+#[inline(always)]
+fn box_tile(
+    p: &Prepared,
+    h: [f32; 3],
+    pi: u32,
+    as_: &[f32; TILE],
+    bs: &[f32],
+    hits: &mut TileHits,
+) {
+    let m = &p.rot;
+    let o = p.origin;
+    let lo = [-h[0] - o[0], -h[1] - o[1], -h[2] - o[2]];
+    let hi = [h[0] - o[0], h[1] - o[1], h[2] - o[2]];
+    // Camera ray (a, b, 1) in the shape frame is (m0 a + m1 b) + m2 per row of m: the a and b
+    // products are shared along rows and columns.
+    let ma: [[f32; TILE]; 3] = std::array::from_fn(|i| std::array::from_fn(|c| m[i][0] * as_[c]));
+    for (r, &b) in bs.iter().enumerate().take(TILE) {
+        let mb = [m[0][1] * b, m[1][1] * b, m[2][1] * b];
+        let best = &mut hits.best[r];
+        let id = &mut hits.id[r];
+        let face = &mut hits.face[r];
+        for c in 0..TILE {
+            let d = [
+                ma[0][c] + mb[0] + m[0][2],
+                ma[1][c] + mb[1] + m[1][2],
+                ma[2][c] + mb[2] + m[2][2],
+            ];
+            let mut tn = [0.0f32; 3];
+            let mut tf = [0.0f32; 3];
+            for i in 0..3 {
+                let inv = 1.0 / d[i];
+                let t0 = lo[i] * inv;
+                let t1 = hi[i] * inv;
+                tn[i] = t0.min(t1);
+                tf[i] = t0.max(t1);
+            }
+            let tmin = tn[0].max(tn[1]).max(tn[2]);
+            let tmax = tf[0].min(tf[1]).min(tf[2]);
+            let hit = (tmin <= tmax) & (tmin > 0.0) & (tmin < best[c]);
+            // The entry face: the axis whose slab is entered last (first on ties).
+            let x_last = (tn[0] >= tn[1]) & (tn[0] >= tn[2]);
+            let y_last = tn[1] >= tn[2];
+            let f = if x_last {
+                (d[0] > 0.0) as u32
+            } else if y_last {
+                2 + (d[1] > 0.0) as u32
+            } else {
+                4 + (d[2] > 0.0) as u32
+            };
+            best[c] = if hit { tmin } else { best[c] };
+            id[c] = if hit { pi } else { id[c] };
+            face[c] = if hit { f } else { face[c] };
+        }
+    }
+}
+
 impl Ctx<'_> {
-    /// Render one band of tile rows. Primitive-major per tile: each candidate is tested
-    /// against all pixels of the tile in one loop (same shape type, predictable branches),
-    /// keeping the nearest hit per pixel; candidates are sorted by their nearest possible
-    /// depth, so the loop stops once no pixel can get closer.
+    /// Render one band of tile rows (AVX2 where the CPU has it: the same IEEE operations, so
+    /// the same image, just more pixels per instruction).
     fn band(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked above).
+            unsafe { self.band_avx2(ty, rgb, depth) };
+            return;
+        }
+        self.band_impl(ty, rgb, depth)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn band_avx2(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
+        self.band_impl(ty, rgb, depth)
+    }
+
+    /// Primitive-major per tile: each candidate is tested against all pixels of the tile in
+    /// one loop, keeping the nearest hit per pixel; candidates are sorted by their nearest
+    /// possible depth, so the loop stops once no pixel can get closer.
+    #[inline(always)]
+    fn band_impl(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
         let (fx, fy, cx, cy) = (
             self.k.fx_px as f32,
             self.k.fy_px as f32,
             self.k.cx_px as f32,
             self.k.cy_px as f32,
         );
-        let rows = depth.len() / self.w;
-        let mut best = [f32::INFINITY; TILE * TILE];
-        let mut hit_id = [u32::MAX; TILE * TILE];
-        let mut normal = [[0.0f32; 3]; TILE * TILE];
+        let rows = (depth.len() / self.w).min(TILE);
+        let mut hits = TileHits::new();
         let bs: Vec<f32> = (0..rows)
             .map(|r| ((ty * TILE + r) as f32 + 0.5 - cy) / fy)
             .collect();
@@ -410,10 +532,11 @@ impl Ctx<'_> {
                 .unwrap_or(&[]);
             let x0 = tx * TILE;
             let tw = (x0 + TILE).min(self.w).saturating_sub(x0);
-            let n = tw * rows;
-            let as_: Vec<f32> = (0..tw).map(|c| ((x0 + c) as f32 + 0.5 - cx) / fx).collect();
-            best[..n].fill(f32::INFINITY);
-            hit_id[..n].fill(u32::MAX);
+            let as_: [f32; TILE] = std::array::from_fn(|c| ((x0 + c) as f32 + 0.5 - cx) / fx);
+            for r in 0..rows {
+                hits.best[r] = [f32::INFINITY; TILE];
+                hits.id[r] = [u32::MAX; TILE];
+            }
             let mut tile_far = f32::INFINITY;
             for &pi in list {
                 let Some(p) = self.prepared.get(pi as usize) else {
@@ -423,65 +546,35 @@ impl Ctx<'_> {
                     break;
                 }
                 if let RayShape::Box(h) = p.shape {
-                    // Branch-free slab test (most of the scene is boxes).
-                    let o = p.origin;
-                    for (r, &b) in bs.iter().enumerate() {
-                        for (c, &a) in as_.iter().enumerate() {
-                            let k = r * tw + c;
-                            let d = p.dir(a, b);
-                            let mut tn = [0.0f32; 3];
-                            let mut tf = [0.0f32; 3];
-                            for i in 0..3 {
-                                let inv = 1.0 / d[i];
-                                let t0 = (-h[i] - o[i]) * inv;
-                                let t1 = (h[i] - o[i]) * inv;
-                                tn[i] = t0.min(t1);
-                                tf[i] = t0.max(t1);
-                            }
-                            let tmin = tn[0].max(tn[1]).max(tn[2]);
-                            let tmax = tf[0].min(tf[1]).min(tf[2]);
-                            if tmin <= tmax && tmin > 0.0 && tmin < best[k] {
-                                let axis = if tn[0] >= tn[1] && tn[0] >= tn[2] {
-                                    0
-                                } else if tn[1] >= tn[2] {
-                                    1
-                                } else {
-                                    2
-                                };
-                                let mut nrm = [0.0; 3];
-                                nrm[axis] = if d[axis] > 0.0 { -1.0 } else { 1.0 };
-                                best[k] = tmin;
-                                hit_id[k] = pi;
-                                normal[k] = nrm;
-                            }
-                        }
-                    }
+                    box_tile(p, h, pi, &as_, &bs, &mut hits);
                 } else {
                     for (r, &b) in bs.iter().enumerate() {
-                        for (c, &a) in as_.iter().enumerate() {
-                            let k = r * tw + c;
+                        for (c, &a) in as_.iter().enumerate().take(tw) {
                             let d = p.dir(a, b);
                             if let Some((t, nrm)) = ray_hit(&p.shape, p.origin, d) {
-                                if t < best[k] {
-                                    best[k] = t;
-                                    hit_id[k] = pi;
-                                    normal[k] = nrm;
+                                if t < hits.best[r][c] {
+                                    hits.best[r][c] = t;
+                                    hits.id[r][c] = pi;
+                                    hits.face[r][c] = NORMAL_STORED;
+                                    hits.normal[r][c] = nrm;
                                 }
                             }
                         }
                     }
                 }
-                tile_far = best[..n].iter().fold(0.0f32, |m, x| m.max(*x));
+                tile_far = hits.best[..rows]
+                    .iter()
+                    .flat_map(|row| &row[..tw])
+                    .fold(0.0f32, |m, x| m.max(*x));
             }
             for (r, &b) in bs.iter().enumerate() {
-                for (c, &a) in as_.iter().enumerate() {
-                    let k = r * tw + c;
+                for (c, &a) in as_.iter().enumerate().take(tw) {
                     let i = r * self.w + x0 + c;
-                    let (d, color) = match self.prepared.get(hit_id[k] as usize) {
+                    let (d, color) = match self.prepared.get(hits.id[r][c] as usize) {
                         Some(p) => {
-                            let z = best[k];
+                            let z = hits.best[r][c];
                             // Headlight shading: brightness from the angle between normal and ray.
-                            let (nv, dv) = (normal[k], p.dir(a, b));
+                            let (nv, dv) = (hits.normal(r, c), p.dir(a, b));
                             let nn = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2])
                                 .sqrt()
                                 .max(1e-12);
@@ -549,6 +642,255 @@ pub fn deproject(k: &Intrinsics, u: u32, v: u32, depth_mm: u16) -> Option<Point3
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    impl Ctx<'_> {
+        /// The scalar tile loop the renderer had before its vectorised box kernel (commit
+        /// dc442af): the oracle that the image stays bit-identical.
+        fn band_reference(&self, ty: usize, rgb: &mut [u8], depth: &mut [u16]) {
+            let (fx, fy, cx, cy) = (
+                self.k.fx_px as f32,
+                self.k.fy_px as f32,
+                self.k.cx_px as f32,
+                self.k.cy_px as f32,
+            );
+            let rows = depth.len() / self.w;
+            let mut best = [f32::INFINITY; TILE * TILE];
+            let mut hit_id = [u32::MAX; TILE * TILE];
+            let mut normal = [[0.0f32; 3]; TILE * TILE];
+            let bs: Vec<f32> = (0..rows)
+                .map(|r| ((ty * TILE + r) as f32 + 0.5 - cy) / fy)
+                .collect();
+            for tx in 0..self.tiles_x {
+                let list = self
+                    .tiles
+                    .get(ty * self.tiles_x + tx)
+                    .map(|l| l.as_slice())
+                    .unwrap_or(&[]);
+                let x0 = tx * TILE;
+                let tw = (x0 + TILE).min(self.w).saturating_sub(x0);
+                let n = tw * rows;
+                let as_: Vec<f32> = (0..tw).map(|c| ((x0 + c) as f32 + 0.5 - cx) / fx).collect();
+                best[..n].fill(f32::INFINITY);
+                hit_id[..n].fill(u32::MAX);
+                let mut tile_far = f32::INFINITY;
+                for &pi in list {
+                    let Some(p) = self.prepared.get(pi as usize) else {
+                        continue;
+                    };
+                    if p.z_min >= tile_far {
+                        break;
+                    }
+                    if let RayShape::Box(h) = p.shape {
+                        // Branch-free slab test (most of the scene is boxes).
+                        let o = p.origin;
+                        for (r, &b) in bs.iter().enumerate() {
+                            for (c, &a) in as_.iter().enumerate() {
+                                let k = r * tw + c;
+                                let d = p.dir(a, b);
+                                let mut tn = [0.0f32; 3];
+                                let mut tf = [0.0f32; 3];
+                                for i in 0..3 {
+                                    let inv = 1.0 / d[i];
+                                    let t0 = (-h[i] - o[i]) * inv;
+                                    let t1 = (h[i] - o[i]) * inv;
+                                    tn[i] = t0.min(t1);
+                                    tf[i] = t0.max(t1);
+                                }
+                                let tmin = tn[0].max(tn[1]).max(tn[2]);
+                                let tmax = tf[0].min(tf[1]).min(tf[2]);
+                                if tmin <= tmax && tmin > 0.0 && tmin < best[k] {
+                                    let axis = if tn[0] >= tn[1] && tn[0] >= tn[2] {
+                                        0
+                                    } else if tn[1] >= tn[2] {
+                                        1
+                                    } else {
+                                        2
+                                    };
+                                    let mut nrm = [0.0; 3];
+                                    nrm[axis] = if d[axis] > 0.0 { -1.0 } else { 1.0 };
+                                    best[k] = tmin;
+                                    hit_id[k] = pi;
+                                    normal[k] = nrm;
+                                }
+                            }
+                        }
+                    } else {
+                        for (r, &b) in bs.iter().enumerate() {
+                            for (c, &a) in as_.iter().enumerate() {
+                                let k = r * tw + c;
+                                let d = p.dir(a, b);
+                                if let Some((t, nrm)) = ray_hit(&p.shape, p.origin, d) {
+                                    if t < best[k] {
+                                        best[k] = t;
+                                        hit_id[k] = pi;
+                                        normal[k] = nrm;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    tile_far = best[..n].iter().fold(0.0f32, |m, x| m.max(*x));
+                }
+                for (r, &b) in bs.iter().enumerate() {
+                    for (c, &a) in as_.iter().enumerate() {
+                        let k = r * tw + c;
+                        let i = r * self.w + x0 + c;
+                        let (d, color) = match self.prepared.get(hit_id[k] as usize) {
+                            Some(p) => {
+                                let z = best[k];
+                                // Headlight shading: brightness from the angle between normal and ray.
+                                let (nv, dv) = (normal[k], p.dir(a, b));
+                                let nn = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2])
+                                    .sqrt()
+                                    .max(1e-12);
+                                let dn = (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2])
+                                    .sqrt()
+                                    .max(1e-12);
+                                let cos = ((nv[0] * dv[0] + nv[1] * dv[1] + nv[2] * dv[2])
+                                    / (nn * dn))
+                                    .abs();
+                                let shade = 0.45 + 0.55 * cos;
+                                let color = p.color.map(|x| (x * shade).min(255.0) as u8);
+                                // +0.5 then truncate: f32::round is a libm call without SSE4.1.
+                                let mm = if z >= self.near && z <= self.far {
+                                    (z * 1000.0 + 0.5).min(65535.0) as u16
+                                } else {
+                                    0
+                                };
+                                (mm, color)
+                            }
+                            None => (0, BACKGROUND),
+                        };
+                        if let (Some(dp), Some(px)) =
+                            (depth.get_mut(i), rgb.get_mut(3 * i..3 * i + 3))
+                        {
+                            *dp = d;
+                            px.copy_from_slice(&color);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Every pixel as the reference loop gives it, on the twin's real scenes (objects of each
+    /// split, the arm at rest and moved) and on random primitives of every kind at an odd
+    /// resolution (partial edge tiles, shapes crossing the near plane).
+    #[test]
+    fn image_is_bit_identical_to_the_scalar_reference() {
+        use crate::objects::Split;
+        use crate::world::{EpisodeSpec, Task, World, WorldConfig};
+        let reference: BandFn = |c, ty, rgb, depth| c.band_reference(ty, rgb, depth);
+        let same = |cam: &CameraConfig, scene: &[RenderPrimitive], what: &str| {
+            let a = render(cam, scene, 2, 3).unwrap();
+            let b = render_with(cam, scene, 1, 3, reference).unwrap();
+            let diff = a
+                .depth_mm
+                .iter()
+                .zip(&b.depth_mm)
+                .filter(|(x, y)| x != y)
+                .count();
+            assert!(
+                a == b,
+                "{what}, camera {}: {diff} depth pixels differ",
+                cam.name
+            );
+        };
+        let mut w = World::with_default_robot(WorldConfig::default()).unwrap();
+        for (i, split) in Split::ALL.iter().enumerate() {
+            for object_index in [i, 7 + i] {
+                // Whichever task the object has (some have only doors).
+                let spec = |task| EpisodeSpec {
+                    split: *split,
+                    object_index,
+                    seed: i as u64,
+                    task,
+                };
+                let info = w
+                    .reset(spec(Task::OpenDrawer))
+                    .or_else(|_| w.reset(spec(Task::OpenDoor)))
+                    .unwrap();
+                let size = if object_index == 0 {
+                    (640, 480)
+                } else {
+                    (320, 240)
+                };
+                let rig = default_rig(
+                    info.point_indicator_m,
+                    Intrinsics::realsense(size.0, size.1),
+                );
+                let scene = w.render_scene();
+                for cam in &rig {
+                    same(cam, &scene, &format!("{} #{object_index}", split.name()));
+                }
+                if object_index == i {
+                    // Arm moved towards the object, fingers closed.
+                    w.set_arm_command(&[0.3, 0.4, -0.2, -1.8, 0.2, 2.2, 0.5], &[])
+                        .unwrap();
+                    w.set_gripper(0.0).unwrap();
+                    w.step(0.5);
+                    let scene = w.render_scene();
+                    for cam in &rig {
+                        same(
+                            cam,
+                            &scene,
+                            &format!("{} #{object_index} arm moved", split.name()),
+                        );
+                    }
+                }
+            }
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let mut scene = vec![];
+        for i in 0..60 {
+            let pose = Isometry3::new(
+                Vector3::new(
+                    rng.random_range(-0.6..0.6),
+                    rng.random_range(-0.6..0.6),
+                    rng.random_range(-0.2..1.1),
+                ),
+                Vector3::new(
+                    rng.random_range(-3.0..3.0),
+                    rng.random_range(-3.0..3.0),
+                    rng.random_range(-3.0..3.0),
+                ),
+            );
+            let (r, l) = (rng.random_range(0.01..0.15), rng.random_range(0.01..0.2));
+            let shape = match i % 4 {
+                0 => Shape::Box {
+                    half_m: Vector3::new(r, l, rng.random_range(0.01..0.3)),
+                },
+                1 => Shape::Sphere { radius_m: r },
+                2 => Shape::Cylinder {
+                    radius_m: r,
+                    half_len_m: l,
+                },
+                _ => Shape::Capsule {
+                    radius_m: r,
+                    half_len_m: l,
+                },
+            };
+            scene.push(RenderPrimitive {
+                pose,
+                shape,
+                color: [(i * 4) as u8, 100, 200],
+            });
+        }
+        let k = Intrinsics::realsense(203, 157);
+        for (n, eye) in [[0.0, 0.0, 1.2], [0.9, 0.5, 0.6], [0.1, 0.1, 0.3]]
+            .iter()
+            .enumerate()
+        {
+            let cam = CameraConfig::looking_at(
+                &format!("random{n}"),
+                k,
+                *eye,
+                [0.0, 0.0, 0.2],
+                [1.0, 0.0, 0.0],
+            );
+            same(&cam, &scene, "random primitives");
+        }
+    }
 
     #[test]
     fn plane_depth_is_exact_and_projection_matches() {
