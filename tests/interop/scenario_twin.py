@@ -1,6 +1,6 @@
 """`twinloop twin` through DDS, checked by rclpy.
 
-    scenario_twin.py CASE     CASE: streams | reset | clock | twin | drawer
+    scenario_twin.py CASE     CASE: streams | reset | clock | twin | drawer | door | twin_push
 
 streams: cameras (realsense2_camera topics, sizes, encodings, frames, camera_info, depth that
          lands on the scene), /tf_static optical frames, /joint_states names and rate (by stamps),
@@ -13,7 +13,16 @@ twin:    mode twin: the arm mirrors an rclpy /robot/joint_states; tracking error
 drawer:  `twinloop twin` + `twinloop controller`; this script computes TCP targets from the
          handle box on /twin/gaparts (pre-grasp in front, grasp, close, pull 0.25 m along the
          drawer axis) and waits for /twin/task_success.
+door:    the same for a revolute door (heldout_intra #6, open_door): the hinge comes from the
+         `joint` ARROW marker on /twin/gaparts named by /twin/task; after the grasp the TCP
+         follows the arc about the hinge (the hand turning by half the door angle, as the handle
+         pivots between the fingers) until /twin/task_success.
+twin_push: mode twin on close_drawer (the drawer starts open): an rclpy stand-in robot follows
+         the controller's JointTrajectory (rate-limited) and publishes /robot/joint_states; the
+         twin mirrors it, so TCP targets sent to the controller push the open drawer closed
+         through the mirrored arm; the object joint must move.
 """
+import json
 import math
 import sys
 import time
@@ -26,7 +35,8 @@ from rcl_interfaces.srv import SetParameters
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import CameraInfo, Image, JointState
-from std_msgs.msg import Bool, Float64
+from std_msgs.msg import Bool, Float64, String
+from trajectory_msgs.msg import JointTrajectory
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
@@ -59,6 +69,16 @@ def quat_to_mat(x, y, z, w):
         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
     ])
+
+
+def slerp(q0, q1, f):
+    """Unit quaternions (x, y, z, w), same hemisphere."""
+    d = float(np.clip(np.dot(q0, q1), -1.0, 1.0))
+    if d > 0.9995:
+        q = q0 + f * (q1 - q0)
+        return q / np.linalg.norm(q)
+    th = math.acos(d)
+    return (math.sin((1 - f) * th) * q0 + math.sin(f * th) * q1) / math.sin(th)
 
 
 def mat_to_quat(m):
@@ -104,6 +124,7 @@ class Peer(Node):
         keep("/twin/task_progress", Float64, 10)
         keep("/twin/tracking_error", JointState, 10)
         keep("/twin/real_state_stale", Bool, 10)
+        keep("/twin/task", String, LATCHED)
 
     def last(self, topic):
         lst = self.msgs[topic]
@@ -150,6 +171,21 @@ def handle_box(peer):
     handles = [m for m in ma.markers if m.ns == "handle"]
     check(handles, f"no handle box in /twin/gaparts: {[m.ns for m in ma.markers]}")
     return handles[0]
+
+
+def joint_arrow(peer, name):
+    """(origin, unit axis) of the joint's ARROW marker on /twin/gaparts."""
+    ma = peer.wait("/twin/gaparts")
+    arrows = [m for m in ma.markers if m.ns == "joint" and m.text == name]
+    check(arrows, f"no joint arrow {name} in /twin/gaparts: {[(m.ns, m.text) for m in ma.markers]}")
+    a, b = [np.array([p.x, p.y, p.z]) for p in arrows[0].points[:2]]
+    return a, (b - a) / np.linalg.norm(b - a)
+
+
+def rot(axis, angle):
+    """Rotation matrix about a unit axis (Rodrigues)."""
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
 
 
 def corners(marker):
@@ -233,7 +269,16 @@ def case_streams(peer, twin):
     ma = peer.wait("/twin/gaparts")
     check(len(ma.markers) >= 2, f"{len(ma.markers)} GAPart markers")
     for m in ma.markers:
-        check(m.type == 5 and len(m.points) == 24 and m.header.frame_id == "panda_link0", f"marker {m.ns} {m.type} {len(m.points)}")
+        if m.ns == "joint":
+            check(m.type == 0 and len(m.points) == 2 and m.text in oj.name, f"joint arrow {m.text} {m.type} {len(m.points)}")
+        else:
+            check(m.type == 5 and len(m.points) == 24 and m.header.frame_id == "panda_link0", f"marker {m.ns} {m.type} {len(m.points)}")
+    task = json.loads(peer.wait("/twin/task").data)
+    check(task["task"] == "open_drawer" and task["joint_type"] == "prismatic" and task["joint"] in oj.name,
+          f"/twin/task {task}")
+    check({task["target_part"], task["handle"]} <= {m.text for m in ma.markers}, f"/twin/task parts {task} not on /twin/gaparts")
+    hinge = joint_arrow(peer, task["joint"])
+    check(abs(np.linalg.norm(hinge[1]) - 1) < 1e-6, f"joint axis {hinge}")
     hb = corners(handle_box(peer))
     check(np.linalg.norm(np.mean(hb, axis=0) - p_ind) < 0.05, f"handle centre {np.mean(hb, axis=0)} far from indicator {p_ind}")
     check(peer.wait("/twin/task_success").data is False, "task success at the start")
@@ -289,59 +334,186 @@ def case_clock(peer, twin):
     check(abs(js - clocks[-1]) < 0.5, f"/joint_states stamped {js}, /clock at {clocks[-1]}")
 
 
-def case_drawer(peer, twin):
-    ctl = Proc("controller")
-    target_pub = peer.create_publisher(PoseStamped, "/policy/target_pose", 10)
-    grip_pub = peer.create_publisher(Float64, "/policy/gripper_target", 10)
-    peer.wait("/joint_states", count=5)
+class TcpDriver:
+    """Sends TCP targets and a gripper opening to `twinloop controller` at 50 Hz."""
+
+    def __init__(self, peer, ctl):
+        self.peer, self.ctl = peer, ctl
+        self.target_pub = peer.create_publisher(PoseStamped, "/policy/target_pose", 10)
+        self.grip_pub = peer.create_publisher(Float64, "/policy/gripper_target", 10)
+        self.pos, self.R, self.grip = None, None, 0.08
+        peer.create_timer(0.02, self.send)
+
+    def send(self):
+        if self.pos is None:
+            return
+        m = PoseStamped()
+        m.header.frame_id = "panda_link0"
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = map(float, self.pos)
+        o = m.pose.orientation
+        o.x, o.y, o.z, o.w = map(float, mat_to_quat(self.R))
+        self.target_pub.publish(m)
+        self.grip_pub.publish(Float64(data=float(self.grip)))
+
+    def err(self):
+        return np.linalg.norm(np.array(self.peer.tcp()[0]) - self.pos)
+
+    def go(self, pos, tol, timeout, what, speed_m_s=0.15, turn_rad_s=0.6):
+        """Glide the target from the current TCP pose (position straight, rotation by slerp)
+        so no joint jumps far ahead of the arm, then wait until the TCP is within `tol`."""
+        p0, q0 = np.array(self.peer.tcp()[0]), np.array(self.peer.tcp()[1])
+        q1 = np.array(mat_to_quat(self.R))
+        if np.dot(q0, q1) < 0:
+            q1 = -q1
+        turn = 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
+        R1 = self.R
+        steps = max(1, int(max(np.linalg.norm(np.array(pos) - p0) / speed_m_s, turn / turn_rad_s) / 0.05))
+        for k in range(1, steps + 1):
+            f = k / steps
+            self.pos = p0 + f * (np.array(pos) - p0)
+            q = slerp(q0, q1, f)
+            self.R = quat_to_mat(*q)
+            self.peer.spin_for(0.05)
+        self.R = R1
+        self.pos = np.array(pos)
+        spin_until(self.peer, lambda: self.err() < tol, timeout, f"TCP at {what} (error {self.err():.3f} m); controller:\n"
+                   + "\n".join(self.ctl.err[-10:]))
+
+
+def grasp_frame(peer):
+    """Handle centre, box axes, and the TCP rotation that grasps it: TCP z along -box x,
+    fingers closing along box z; of the two such frames the one nearer the current hand."""
     c = corners(handle_box(peer))
     centre = np.mean(c, axis=0)
     bx, by, bz = [(c[b] - c[0]) / np.linalg.norm(c[b] - c[0]) for b in (1, 2, 4)]
-    # TCP z approaches along -box x, fingers close along box z; of the two such frames take
-    # the one nearer the current hand orientation (less wrist turning).
     R_now = quat_to_mat(*peer.tcp()[1])
     cands = [np.column_stack([-by, bz, -bx]), np.column_stack([by, -bz, -bx])]
     R = min(cands, key=lambda m: np.arccos(np.clip((np.trace(R_now.T @ m) - 1) / 2, -1, 1)))
-    quat = mat_to_quat(R)
+    return centre, bx, R
 
-    state = {"pos": centre + 0.10 * bx, "grip": 0.08}
 
-    def send():
-        m = PoseStamped()
-        m.header.frame_id = "panda_link0"
-        m.pose.position.x, m.pose.position.y, m.pose.position.z = map(float, state["pos"])
-        o = m.pose.orientation
-        o.x, o.y, o.z, o.w = map(float, quat)
-        target_pub.publish(m)
-        grip_pub.publish(Float64(data=float(state["grip"])))
-
-    peer.create_timer(0.02, send)
-
-    def tcp_err():
-        return np.linalg.norm(np.array(peer.tcp()[0]) - state["pos"])
-
-    def go(pos, tol, timeout, what):
-        state["pos"] = np.array(pos)
-        spin_until(peer, lambda: tcp_err() < tol, timeout, f"TCP at {what} (error {tcp_err():.3f} m); controller:\n"
-                   + "\n".join(ctl.err[-10:]))
-
-    go(centre + 0.10 * bx, 0.01, 40, "pre-grasp")
-    go(centre + 0.06 * bx, 0.01, 20, "pre-grasp 6 cm")
-    go(centre, 0.008, 20, "grasp")
+def grasp(peer, drv, centre, out, R):
+    """Approach the handle centre from `out` (unit vector away from the part), fingers open,
+    then close them."""
+    drv.R, drv.grip = R, 0.08
+    drv.go(centre + 0.10 * out, 0.01, 40, "pre-grasp")
+    drv.go(centre + 0.06 * out, 0.01, 20, "pre-grasp 6 cm")
+    drv.go(centre, 0.008, 20, "grasp")
     peer.spin_for(0.5)
-    state["grip"] = 0.0
+    drv.grip = 0.0
     peer.spin_for(1.5)
     fingers = dict(zip(peer.last("/joint_states").name, peer.last("/joint_states").position))
     width = fingers["panda_finger_joint1"] + fingers["panda_finger_joint2"]
     check(width > 0.005, f"fingers closed on nothing (width {width:.4f} m)")
+
+
+def wait_success(peer, what):
+    spin_until(peer, lambda: peer.last("/twin/task_success").data, 10,
+               f"/twin/task_success (progress {peer.last('/twin/task_progress').data:.3f})")
+    print(f"{what}: progress {peer.last('/twin/task_progress').data:.3f}", flush=True)
+
+
+def case_drawer(peer, twin):
+    ctl = Proc("controller")
+    drv = TcpDriver(peer, ctl)
+    peer.wait("/joint_states", count=5)
+    centre, bx, R = grasp_frame(peer)
+    grasp(peer, drv, centre, bx, R)
     for k in range(1, 51):  # pull 0.25 m along the drawer axis at 5 cm/s
-        state["pos"] = centre + bx * (0.25 * k / 50)
+        drv.pos = centre + bx * (0.25 * k / 50)
         peer.spin_for(0.1)
         if peer.last("/twin/task_success").data:
             break
-    spin_until(peer, lambda: peer.last("/twin/task_success").data, 10,
-               f"/twin/task_success (progress {peer.last('/twin/task_progress').data:.3f} m)")
-    print(f"drawer opened: progress {peer.last('/twin/task_progress').data:.3f} m", flush=True)
+    wait_success(peer, "drawer opened")
+    ctl.stop()
+
+
+def case_door(peer, twin):
+    ctl = Proc("controller")
+    drv = TcpDriver(peer, ctl)
+    peer.wait("/joint_states", count=5)
+    task = json.loads(peer.wait("/twin/task").data)
+    check(task["joint_type"] == "revolute", f"not a door: {task}")
+    origin, axis = joint_arrow(peer, task["joint"])
+    c = corners(handle_box(peer))
+    centre = np.mean(c, axis=0)
+    bx, by, bz = [(c[b] - c[0]) / np.linalg.norm(c[b] - c[0]) for b in (1, 2, 4)]
+    # This door's handle sits where the arm reaches it, and turns with it through the whole
+    # opening, only with the hand tilted 0.6 rad about the handle's long axis (the same grasp
+    # the expert's reach check picks for it), approaching along the tilted TCP z.
+    R = rot(by, 0.6) @ np.column_stack([-by, bz, -bx])
+    grasp(peer, drv, centre, -R[:, 2], R)
+    def door_angle():
+        m = peer.last("/twin/object_joint_states")
+        return dict(zip(m.name, m.position))[task["joint"]]
+
+    # Along the arc at about 0.16 rad/s, up to 0.8 rad, never more than 0.15 rad ahead of the
+    # door (on a loaded machine the physics falls behind real time and the hand lags).
+    a, deadline = 0.0, time.monotonic() + 40.0
+    while a < 0.8 and not peer.last("/twin/task_success").data and time.monotonic() < deadline:
+        if a - door_angle() < 0.15:
+            a = min(a + 0.011, 0.8)
+        drv.pos = origin + rot(axis, a) @ (centre - origin)
+        drv.R = rot(axis, a) @ R
+        peer.spin_for(0.067)
+    if not peer.last("/twin/task_success").data:
+        print(f"door at {door_angle():.3f} rad, commanded {a:.2f} rad, TCP error {drv.err():.3f} m; controller:\n" + "\n".join(ctl.err[-10:]), flush=True)
+    wait_success(peer, f"door opened (commanded {a:.2f} rad, door {door_angle():.3f} rad)")
+    ctl.stop()
+
+
+class StandInRobot:
+    """A stand-in for the real arm: follows the controller's JointTrajectory at a limited joint
+    speed and publishes /robot/joint_states at 100 Hz (fingers closed)."""
+
+    def __init__(self, peer, speed_rad_s=0.8):
+        self.peer, self.speed = peer, speed_rad_s
+        self.q = np.array([0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4])
+        self.cmd = self.q.copy()
+        self.commands = 0
+        self.pub = peer.create_publisher(JointState, "/robot/joint_states", 10)
+        peer.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory", self.on_cmd, 10)
+        peer.create_timer(0.01, self.tick)
+
+    def on_cmd(self, m):
+        if m.points:
+            pos = dict(zip(m.joint_names, m.points[-1].positions))
+            self.cmd = np.array([pos.get(n, v) for n, v in zip(FRANKA[:7], self.cmd)])
+            self.commands += 1
+
+    def tick(self):
+        step = np.clip(self.cmd - self.q, -self.speed * 0.01, self.speed * 0.01)
+        self.q = self.q + step
+        m = JointState(name=FRANKA, position=[float(v) for v in self.q] + [0.0, 0.0])
+        m.header.stamp = self.peer.get_clock().now().to_msg()
+        self.pub.publish(m)
+
+
+def case_twin_push(peer, twin):
+    robot = StandInRobot(peer)
+    peer.wait("/joint_states", count=5)
+    oj = peer.wait("/twin/object_joint_states")
+    task = json.loads(peer.wait("/twin/task").data)
+    check(task["task"] == "close_drawer", f"task {task}")
+    k = list(oj.name).index(task["joint"])
+    q0 = oj.position[k]
+    check(q0 > 0.15, f"drawer not open at the start: {q0:.3f} m")
+    ctl = Proc("controller")
+    drv = TcpDriver(peer, ctl)
+    centre, bx, R = grasp_frame(peer)
+    drv.R, drv.grip = R, 0.0
+    drv.go(centre + 0.06 * bx, 0.015, 60, "in front of the handle")
+    check(robot.commands > 0, "the stand-in robot got no JointTrajectory")
+    for i in range(1, 41):  # push 0.2 m along -drawer axis at 5 cm/s
+        drv.pos = centre + 0.06 * bx - bx * (0.26 * i / 40)
+        peer.spin_for(0.1)
+    peer.spin_for(1.0)
+    q = dict(zip(peer.last("/twin/object_joint_states").name, peer.last("/twin/object_joint_states").position))[task["joint"]]
+    err = peer.last("/twin/tracking_error")
+    check(q0 - q > 0.08, f"the mirrored arm did not push the drawer: {q0:.3f} -> {q:.3f} m")
+    check(peer.last("/twin/real_state_stale").data is False, "real state flagged stale while streaming")
+    print(f"mirrored push: drawer {q0:.3f} -> {q:.3f} m; tracking error max "
+          f"{max(abs(v) for v in err.position) if err else float('nan'):.3f} rad", flush=True)
     ctl.stop()
 
 
@@ -354,11 +526,19 @@ def main():
         args += ["-p", "publish_clock:=true", "-p", "camera_hz:=0.0"]
     if CASE == "drawer":
         args += ["-p", "camera_hz:=0.0", "-p", "object_index:=1", "-p", "seed:=0"]
+    if CASE == "door":
+        args += ["-p", "camera_hz:=0.0", "-p", "world.grasp_assist:=true", "-p", "split:=heldout_intra", "-p", "object_index:=6", "-p", "seed:=0",
+                 "-p", "task:=open_door"]
+    if CASE == "twin_push":
+        args += ["-p", "mode:=twin", "-p", "camera_hz:=0.0", "-p", "object_index:=1", "-p", "seed:=0",
+                 "-p", "task:=close_drawer"]
     twin = Proc(*args)
     peer = Peer()
     try:
         twin.wait_for("twin (", timeout=60, stream="err")
-        {"streams": case_streams, "reset": case_reset, "clock": case_clock, "twin": case_twin, "drawer": case_drawer}[CASE](peer, twin)
+        cases = {"streams": case_streams, "reset": case_reset, "clock": case_clock, "twin": case_twin,
+                 "drawer": case_drawer, "door": case_door, "twin_push": case_twin_push}
+        cases[CASE](peer, twin)
     except SystemExit:
         print("twin log:\n" + "\n".join(twin.err[-20:]), flush=True)
         raise

@@ -86,7 +86,12 @@ impl Default for TwinNodeConfig {
             gripper_command_topic: "/panda_gripper/joint_trajectory".into(),
             real_joint_states_topic: "/robot/joint_states".into(),
             stale_after_s: 0.2,
-            world: WorldConfig::default(),
+            // The grasp assist on, as the expert and the student are evaluated (doors slip
+            // out of a friction-only grasp partway through the arc).
+            world: WorldConfig {
+                grasp_assist: true,
+                ..WorldConfig::default()
+            },
         }
     }
 }
