@@ -6,6 +6,7 @@ usage: scenario_bag_load.py SECONDS CAMERAS COMPRESSION [OUT_DIR] [--kill] [--be
 With --kill the recorder is SIGKILLed halfway and `bag recover` must give back a complete file."""
 import json
 import os
+import subprocess
 import signal
 import sys
 import tempfile
@@ -57,6 +58,11 @@ if kill:
     sys.exit(0)
 
 sent_line = load.wait_for("SENT ", timeout=seconds + 60)
+# load-pub lingers a few seconds for reliable repairs, then exits by itself.
+try:
+    load.p.wait(timeout=30)
+except subprocess.TimeoutExpired:
+    pass
 check(load.stop(timeout=10) == 0, f"load-pub failed:\n{load.output()}")
 time.sleep(1.0)
 check(rec.stop(signal.SIGINT, timeout=60) == 0, f"recorder failed:\n{rec.output()}")

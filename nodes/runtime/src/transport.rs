@@ -47,6 +47,25 @@ pub const SOCKET_BUFFER_BYTES: usize = 8 * 1024 * 1024;
 /// datagrams wait.
 pub const FORCED_RECEIVE_BUFFER_BYTES: usize = 32 * 1024 * 1024;
 
+/// What participants built after [`set_forced_receive_buffer_bytes`] ask for instead of
+/// [`FORCED_RECEIVE_BUFFER_BYTES`] (0: the default).
+static FORCED_RECEIVE_BUFFER_OVERRIDE: std::sync::atomic::AtomicUsize =
+    std::sync::atomic::AtomicUsize::new(0);
+
+/// Sets the SO_RCVBUFFORCE size of participants created from now on, for a process that must
+/// ride out long stalls at a high data rate (`bag record` on a loaded machine). The memory is
+/// only taken while datagrams wait, but a stalled process can then hold that much per socket.
+pub fn set_forced_receive_buffer_bytes(bytes: usize) {
+    FORCED_RECEIVE_BUFFER_OVERRIDE.store(bytes, std::sync::atomic::Ordering::Relaxed);
+}
+
+fn forced_receive_buffer_bytes() -> usize {
+    match FORCED_RECEIVE_BUFFER_OVERRIDE.load(std::sync::atomic::Ordering::Relaxed) {
+        0 => FORCED_RECEIVE_BUFFER_BYTES,
+        n => n,
+    }
+}
+
 /// Below this kernel ceiling, a burst of one or two images overflows our receive sockets.
 pub const MIN_USEFUL_RMEM_MAX_BYTES: usize = 4 * 1024 * 1024;
 
@@ -131,7 +150,7 @@ pub fn participant(
         .build()?;
     drop(guard);
     // The participant's sockets are the UDP sockets that appeared during build().
-    let forced = udp_sockets::force_receive_buffers(&sockets_before, FORCED_RECEIVE_BUFFER_BYTES);
+    let forced = udp_sockets::force_receive_buffers(&sockets_before, forced_receive_buffer_bytes());
     if let Some(max) = sysctl_bytes("/proc/sys/net/core/rmem_max") {
         if max < MIN_USEFUL_RMEM_MAX_BYTES && !forced {
             report.warnings.push(format!(

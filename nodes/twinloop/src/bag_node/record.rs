@@ -53,6 +53,11 @@ pub struct RecordArgs {
     /// Include hidden topics with --all / --regex.
     #[arg(long)]
     include_hidden_topics: bool,
+    /// UDP receive buffer per DDS socket in MiB, set past `net.core.rmem_max` where the process
+    /// may (CAP_NET_ADMIN): at 140 MB/s of images, 128 MiB (the kernel doubles it) rides out a
+    /// 1.8 s stall of this process; an overflow costs repairs, and RustDDS can then stall.
+    #[arg(long = "receive-buffer-mib", default_value_t = 128)]
+    receive_buffer_mib: usize,
 }
 
 /// Which discovered topics to record.
@@ -138,6 +143,9 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         bail!("say what to record: topic names, --all or --regex RE");
     }
     let user_defs = user_definitions(&args.schemas)?;
+    twinloop_runtime::transport::set_forced_receive_buffer_bytes(
+        args.receive_buffer_mib.clamp(1, 1024) << 20,
+    );
     let node: RosNode<()> = RosNode::new("twinloop_bag_recorder", ros, ())?;
     let selection = TopicSelection {
         names: args.topics.iter().map(|t| node.resolve(t)).collect(),
@@ -268,6 +276,37 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         }
         if got == 0 {
             std::thread::sleep(Duration::from_micros(500));
+        }
+    }
+    // What arrived before the stop request is recorded too: take until the subscriptions stay
+    // empty (bounded, in case a publisher keeps sending).
+    if failure.is_none() {
+        let drain_end = Instant::now() + Duration::from_secs(2);
+        let mut quiet_since = Instant::now();
+        'drain: while Instant::now() < drain_end {
+            let mut got = 0usize;
+            for r in recorded.values_mut() {
+                while let Some(msg) = r.sub.take()? {
+                    let log_ns = wall_ns();
+                    let pub_ns = msg
+                        .source_time_ns
+                        .and_then(|t| u64::try_from(t).ok())
+                        .unwrap_or(log_ns);
+                    if let Err(e) = queue.write(r.handle, log_ns, pub_ns, msg.payload) {
+                        failure = Some(e);
+                        break 'drain;
+                    }
+                    r.count += 1;
+                    got += 1;
+                }
+            }
+            if got > 0 {
+                quiet_since = Instant::now();
+            } else if quiet_since.elapsed() > Duration::from_millis(100) {
+                break;
+            } else {
+                std::thread::sleep(Duration::from_millis(5));
+            }
         }
     }
     let peak = queue.stats().peak_queued_bytes;
