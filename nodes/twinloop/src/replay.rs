@@ -497,14 +497,23 @@ impl Replay {
             self.joints_fresh = false;
             match r.posed(&self.joints) {
                 Ok(s) => self.shapes = s,
-                Err(_) => *self.problems.entry("fusion: self-filter".into()).or_default() += 1,
+                Err(_) => {
+                    *self
+                        .problems
+                        .entry("fusion: self-filter".into())
+                        .or_default() += 1
+                }
             }
         }
         let frames: Vec<CameraFrame<'_>> = frames
             .iter()
             .filter_map(|(_, stamp, p)| p.frame(*stamp).ok())
             .collect();
-        let shapes: &[RobotShape] = if self.robot.is_some() { &self.shapes } else { &[] };
+        let shapes: &[RobotShape] = if self.robot.is_some() {
+            &self.shapes
+        } else {
+            &[]
+        };
         let cloud = match self.pipeline.run(&frames, shapes) {
             Ok(c) => c,
             Err(_) => {
@@ -582,7 +591,10 @@ impl Replay {
         let action = match self.runner.step(&obs, step_ns as f64 * 1e-9) {
             Ok(a) => a,
             Err(e) => {
-                self.problem(format!("policy: no action ({})", first_word(&e.to_string())));
+                self.problem(format!(
+                    "policy: no action ({})",
+                    first_word(&e.to_string())
+                ));
                 return Ok(());
             }
         };
@@ -630,7 +642,11 @@ impl Replay {
 }
 
 fn first_word(s: &str) -> String {
-    s.split([':', '(']).next().unwrap_or_default().trim().to_string()
+    s.split([':', '('])
+        .next()
+        .unwrap_or_default()
+        .trim()
+        .to_string()
 }
 
 fn reason_kind(r: &twinloop_robot::Reason) -> String {
@@ -875,4 +891,54 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_topics_are_the_fusion_nodes_defaults() {
+        assert_eq!(
+            camera_topic("/camera_left/color/image_raw").map(|(i, _)| i),
+            Some(1)
+        );
+        assert!(matches!(
+            camera_topic("/camera_right/aligned_depth_to_color/image_raw"),
+            Some((2, CamTopic::Depth))
+        ));
+        assert!(matches!(
+            camera_topic("/camera_top/color/camera_info"),
+            Some((0, CamTopic::Info))
+        ));
+        assert!(camera_topic("/camera_top/aligned_depth_to_color/camera_info").is_none());
+        assert!(camera_topic("/camera_back/color/image_raw").is_none());
+    }
+
+    #[test]
+    fn digest_is_fnv1a_64() {
+        let mut d = Fnv::new();
+        d.eat(b"a");
+        assert_eq!(d.0, 0xaf63_dc4c_8601_ec8c);
+    }
+
+    #[test]
+    fn live_commands_are_compared_by_nearest_stamp() {
+        let cmd = |stamp_ns: i64, q: f64| {
+            let m = JointTrajectory {
+                header: Header::new(stamp_ns, ""),
+                joint_names: vec!["j".into()],
+                points: vec![JointTrajectoryPoint {
+                    positions: vec![q],
+                    ..Default::default()
+                }],
+            };
+            (stamp_ns as u64, to_cdr(&m).unwrap())
+        };
+        let produced = [cmd(10, 1.0), cmd(20, 2.0)];
+        let recorded = [cmd(9, 1.25), cmd(22, 2.5), cmd(100, 9.0)];
+        let d = nearest_command_diff(&produced, &recorded).unwrap();
+        assert!((d - 0.5).abs() < 1e-12, "{d}");
+        assert!(nearest_command_diff(&produced, &[]).is_none());
+    }
 }
