@@ -49,6 +49,10 @@ class Config:
     jobs: int = 2
     seed: int = 0
     max_rows: int = 60000
+    # State fields the network must not read (their first-layer weights are held at zero, so the
+    # exported graph ignores them). Joint velocities let behavior cloning copy the expert's
+    # momentum ("copycat"): at rest the student predicted a near-zero step and never started.
+    ignore_state: str = "joint_vel"
 
     @staticmethod
     def smoke() -> "Config":
@@ -144,6 +148,23 @@ def read_results(path: str, job: int = 0) -> list[dict]:
 
 
 TCP_POS = slice(14, 17)  # state fields: joint_pos_norm (7), joint_vel (7), tcp_pos (3), ...
+STATE_FIELDS = {"joint_pos_norm": slice(0, 7), "joint_vel": slice(7, 14), "tcp_pos": slice(14, 17),
+                "tcp_rot6d": slice(17, 23), "gripper_width": slice(23, 24)}
+
+
+def state_mask(cfg: "Config", arch) -> np.ndarray:
+    """1 for the state inputs the network reads, 0 for the ignored fields."""
+    m = np.ones(arch.state, np.float32)
+    for f in filter(None, (x.strip() for x in cfg.ignore_state.split(","))):
+        m[STATE_FIELDS[f]] = 0.0
+    return m
+
+
+def apply_state_mask(p, arch, mask: np.ndarray, g=None):
+    c3 = arch.conv[-1]
+    for d in (p, g):
+        if d is not None:
+            d["h0.w"][c3:] *= mask[:, None]
 
 
 def relabel_one_step_ahead(rows: np.ndarray, arch) -> np.ndarray:
@@ -202,6 +223,8 @@ def train(p, arch, norm, data, epochs: int, cfg: Config, rng) -> dict:
     if n == 0 or epochs == 0:
         return {"samples": n, "steps": 0, "loss": None}
     opt = S.Adam(p, cfg.lr)
+    mask = state_mask(cfg, arch)
+    apply_state_mask(p, arch, mask)
     steps_per_epoch = max(1, n // cfg.batch)
     total = epochs * steps_per_epoch
     yn = ((y - norm.y_mu) / norm.y_sd).astype(np.float32)
@@ -218,7 +241,9 @@ def train(p, arch, norm, data, epochs: int, cfg: Config, rng) -> dict:
             err = out - yn[idx]
             run.append(float((err ** 2).mean()))
             lr = cfg.lr * (0.1 + 0.9 * 0.5 * (1 + np.cos(np.pi * k / total)))
-            opt.step(p, S.backward(p, arch, cache, 2.0 * err / err.size), lr)
+            g = S.backward(p, arch, cache, 2.0 * err / err.size)
+            apply_state_mask(p, arch, mask, g)
+            opt.step(p, g, lr)
             k += 1
         losses.append(float(np.mean(run)))
         log(f"  epoch {ep + 1}/{epochs}: loss {losses[-1]:.4f} ({n} samples)")
@@ -313,7 +338,8 @@ round(s) (the student acts through tract, the expert labels the states it visits
   {4096 // a['points']}th of the fused 4096-point cloud, xyz centred on the point indicator,
   rgb / 255) and the robot state (normalised joint positions, joint velocities, TCP position
   relative to the indicator, TCP rotation 6-D, gripper width). The indicator enters through the
-  centring (`origin = "indicator"`).
+  centring (`origin = "indicator"`). State fields the network ignores (first-layer weights held
+  at zero in training, so the graph reads but does not use them): {cfg.ignore_state or "none"}.
 - **Output**: TCP target as a delta from the current TCP (position in m, rotation axis-angle),
   gripper width; clipped by the manifest (10 cm / 0.5 rad per step). Control rate {cfg.rate_hz} Hz.
 - **Observation pipeline during training**: the twin's three cameras (PartManip rig around the
@@ -401,6 +427,8 @@ def main():
                     help="round-0 expert demonstrations recorded by an earlier run (its .work/r0) instead of collecting")
     ap.add_argument("--eval-only", action="store_true",
                     help="re-evaluate the package in OUT (episodes from --set eval_episodes=N) and rewrite its card")
+    ap.add_argument("--card-only", action="store_true",
+                    help="rewrite OUT/MODEL_CARD.md from OUT/training.json (no runs)")
     ap.add_argument("--set", action="append", default=[], help="override a Config field, e.g. --set expert_episodes=80")
     args = ap.parse_args()
     cfg = Config.smoke() if args.smoke else Config()
@@ -413,6 +441,13 @@ def main():
     out = os.path.abspath(args.out)
     if args.eval_only:
         return eval_only(cfg, args, out)
+    if args.card_only:
+        with open(os.path.join(out, "training.json")) as f:
+            info = json.load(f)
+        trained = Config(**{k: tuple(v) if isinstance(v, list) else v for k, v in info["config"].items()})
+        with open(os.path.join(out, "MODEL_CARD.md"), "w") as f:
+            f.write(model_card(trained, info))
+        return
     work = os.path.abspath(args.work or os.path.join(out, ".work"))
     if os.path.exists(work):
         shutil.rmtree(work)
@@ -422,6 +457,7 @@ def main():
     rng = np.random.default_rng(cfg.seed)
     arch = S.Arch(points=cfg.points)
     p = S.init_params(arch, rng)
+    apply_state_mask(p, arch, state_mask(cfg, arch))
     ident = S.Norm(np.zeros(6, np.float32), np.ones(6, np.float32), np.zeros(arch.state, np.float32),
                    np.ones(arch.state, np.float32), np.zeros(S.OUT_DIM, np.float32), np.full(S.OUT_DIM, 0.01, np.float32))
     pkg0 = os.path.join(work, "pkg0")
