@@ -319,9 +319,10 @@ pub struct DemoArgs {
     seed: u64,
     #[arg(long = "episode-timeout-s", default_value_t = 40.0)]
     episode_timeout_s: f64,
-    /// Camera rate of the twin (3 x 640x480 RGB-D).
-    #[arg(long = "camera-hz", default_value_t = 15.0)]
-    camera_hz: f64,
+    /// Camera rate of the twin (3 x 640x480 RGB-D) [default: the policy's control rate when it
+    /// reads the fused cloud (it steps on each cloud), else 15 Hz for the bag].
+    #[arg(long = "camera-hz")]
+    camera_hz: Option<f64>,
     /// Directory for the MCAP bag and the node log.
     #[arg(long = "bag-dir", default_value = "bags")]
     bag_dir: PathBuf,
@@ -342,15 +343,19 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     if !(args.episode_timeout_s.is_finite() && args.episode_timeout_s > 0.0) {
         bail!("--episode-timeout-s must be > 0");
     }
-    if !(args.camera_hz.is_finite() && (0.0..=120.0).contains(&args.camera_hz)) {
-        bail!("--camera-hz must be in [0, 120]");
-    }
     let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
     let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
     let (policy_dir, notice) = resolve_policy(args.policy.as_deref())?;
     if let Some(n) = notice {
         println!("note: {n}");
     }
+    let (reads_points, control_hz) = policy_reads_points(&policy_dir)?;
+    let camera_hz = match args.camera_hz {
+        Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
+        Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
+        None if reads_points => control_hz.clamp(1.0, 120.0),
+        None => 15.0,
+    };
     let assets = twinloop_twin::objects::default_assets_dir();
     let plans = plan::plan_episodes(&assets, split, task, args.episodes, args.seed)
         .map_err(|e| anyhow::anyhow!(e))?;
@@ -364,7 +369,7 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
         ("object_index", first.object_index.to_string()),
         ("seed", first.seed.to_string()),
         ("task", first.task.clone()),
-        ("camera_hz", format!("{}", args.camera_hz)),
+        ("camera_hz", format!("{camera_hz}")),
         ("record", (!args.no_bag).to_string()),
         ("bag", bag.display().to_string()),
     ]
