@@ -2,7 +2,8 @@
 #   twinloop launch assets/launch/replay.yaml bag:=bags/demo_....mcap [policy:=policies/student]
 # The bag supplies the robot state, TF, cameras and the twin's part topics; its recorded
 # policy and controller outputs are left out so the live nodes' commands are the only ones
-# (remapped under /replay so they cannot reach a robot).
+# (remapped under /replay so they cannot reach a robot). The player publishes /clock and the
+# nodes run on it (use_sim_time), so the recorded stamps are fresh to them.
 description: "bag play + fusion + policy + controller"
 args:
   bag: null
@@ -18,12 +19,15 @@ nodes:
       - "${rate}"
       - --delay
       - "2"
+      - --clock
+      - "100"
       - --topics
       - /tf
       - /tf_static
       - /joint_states
       - /twin/gaparts
       - /twin/point_indicator
+      - /twin/task
       - /twin/object_joint_states
       - /camera_top/color/image_raw
       - /camera_top/color/camera_info
@@ -39,16 +43,17 @@ nodes:
       - /camera_right/aligned_depth_to_color/camera_info
   - name: fusion
     command: fusion
-    parameters: {self_filter: true}
+    parameters: {self_filter: true, use_sim_time: true}
     restart: on-failure
   - name: policy
     command: policy
-    parameters: {policy: "${policy}"}
+    parameters: {policy: "${policy}", use_sim_time: true}
     remap: {/policy/target_pose: /replay/policy/target_pose, /policy/gripper_target: /replay/policy/gripper_target}
     restart: on-failure
   - name: controller
     command: controller
     parameters:
+      use_sim_time: true
       topics:
         target_pose: /replay/policy/target_pose
         gripper_target: /replay/policy/gripper_target

@@ -53,6 +53,7 @@ nodes:
       - /fusion/points
       - /twin/gaparts
       - /twin/point_indicator
+      - /twin/task
       - /twin/object_joint_states
       - /twin/task_progress
       - /twin/task_success
