@@ -36,7 +36,9 @@ drops_before = udp_rcvbuf_errors()
 topics = [f"/cam{i}/{k}/image_raw" for i in range(cameras) for k in ("color", "depth")] + ["/joint_states"]
 rec = Proc("bag", "record", "-o", str(out), "--compression", compression, *topics)
 # The twin's QoS (reliable keep-last-10) unless --best-effort (a sensor_data camera driver).
-load = Proc("bag", "load-pub", "--seconds", str(seconds), "--cameras", str(cameras),
+# --linger: the publisher stays for reliable repairs while the recorder catches up (on a loaded
+# 2-core machine it lags by up to a few seconds; it is stopped only after the publisher).
+load = Proc("bag", "load-pub", "--seconds", str(seconds), "--cameras", str(cameras), "--linger", "12",
             *(["--best-effort"] if "--best-effort" in sys.argv else []))
 for t in topics:
     rec.wait_for(f"Subscribed to topic '{t}'", timeout=30)

@@ -26,6 +26,9 @@ pub struct LoadArgs {
     /// Offer best effort instead of the twin's reliable QoS (like a `sensor_data` camera driver).
     #[arg(long = "best-effort")]
     best_effort: bool,
+    /// Seconds to stay after the last message so reliable repairs reach a reader that lags.
+    #[arg(long, default_value_t = 3.0)]
+    linger: f64,
     /// Wait at most this long for every topic to have a subscriber.
     #[arg(long = "discovery-timeout", default_value_t = 20.0)]
     discovery_timeout_s: f64,
@@ -149,6 +152,6 @@ pub fn run(args: LoadArgs, ros: RosArgs) -> Result<()> {
     );
     println!("SENT {{{}}}", parts.join(", "));
     // Let the reliable writers finish retransmissions before the participant goes away.
-    node.sleep_until(Instant::now() + Duration::from_secs(3));
+    node.sleep_until(Instant::now() + Duration::from_secs_f64(args.linger.clamp(0.0, 3600.0)));
     Ok(())
 }
