@@ -239,6 +239,8 @@ pub struct GraspChoice {
     /// Arm configuration at the stand-off pose the approach goes to (in joint space, so the
     /// arm does not cross a singularity or change branch on the way); None: Cartesian.
     pub q_standoff: Option<[f64; 7]>,
+    /// How far out along the approach the stand-off is, metres.
+    pub standoff_m: f64,
 }
 
 /// Episode memory, cleared by [`Expert::reset`].
@@ -572,6 +574,7 @@ impl Expert {
                 flip,
                 reachable: false,
                 q_standoff: None,
+                standoff_m: c.standoff_m,
             }
         };
         let Some(reach) = &self.reach else {
@@ -589,31 +592,42 @@ impl Expert {
                     flip,
                     reachable: true,
                     q_standoff: None,
+                    standoff_m: c.standoff_m,
                 };
                 let grasp = self.grasp_at(part, &g, 0.0, part.joint.position);
-                let standoff = Self::pregrasp(&grasp, c.standoff_m);
-                // From the stand-off on, a straight line in and the motion along the joint.
-                let mut poses: Vec<Isometry3<f64>> = (1..=4)
-                    .map(|k| lerp(&standoff, &grasp, k as f64 / 4.0))
-                    .collect();
-                for k in 1..=5 {
-                    let dq = remaining * k as f64 / 5.0;
-                    poses.push(self.grasp_at(part, &g, dq, part.joint.position));
-                }
                 let mut why = String::from("no arm configuration at the stand-off");
-                for q_s in reach.configurations(&standoff, &q_now) {
-                    match reach.path(&q_s, &poses) {
-                        Ok(travel) => {
-                            let to = (0..7)
-                                .map(|i| (q_s[i] - q_now[i]).abs())
-                                .fold(0.0, f64::max);
-                            let cost = to + travel;
-                            if best.as_ref().is_none_or(|(t, _)| cost < *t) {
-                                g.q_standoff = Some(q_s);
-                                best = Some((cost, g));
+                // Nearer stand-offs when the far one is out of reach (a low handle close to
+                // the base).
+                for standoff_m in [c.standoff_m, c.pregrasp_m, 0.5 * c.pregrasp_m] {
+                    let standoff = Self::pregrasp(&grasp, standoff_m);
+                    // From the stand-off on, a straight line in and the motion along the joint.
+                    let mut poses: Vec<Isometry3<f64>> = (1..=4)
+                        .map(|k| lerp(&standoff, &grasp, k as f64 / 4.0))
+                        .collect();
+                    for k in 1..=5 {
+                        let dq = remaining * k as f64 / 5.0;
+                        poses.push(self.grasp_at(part, &g, dq, part.joint.position));
+                    }
+                    let mut found = false;
+                    for q_s in reach.configurations(&standoff, &q_now) {
+                        match reach.path(&q_s, &poses) {
+                            Ok(travel) => {
+                                found = true;
+                                let to = (0..7)
+                                    .map(|i| (q_s[i] - q_now[i]).abs())
+                                    .fold(0.0, f64::max);
+                                let cost = to + travel;
+                                if best.as_ref().is_none_or(|(t, _)| cost < *t) {
+                                    g.q_standoff = Some(q_s);
+                                    g.standoff_m = standoff_m;
+                                    best = Some((cost, g));
+                                }
                             }
+                            Err(w) => why = w,
                         }
-                        Err(w) => why = w,
+                    }
+                    if found {
+                        break;
                     }
                 }
                 if best.as_ref().is_none_or(|(_, b)| b.flip != flip) {
@@ -704,7 +718,7 @@ impl Expert {
             Phase::Approach { since_s } => {
                 let since_s = if since_s.is_nan() { now_s } else { since_s };
                 let late = now_s - since_s > c.phase_timeout_s;
-                let standoff = Self::pregrasp(&grasp, c.standoff_m);
+                let standoff = Self::pregrasp(&grasp, g.standoff_m);
                 let joint_path = g.q_standoff.zip(self.reach.as_ref());
                 let (lp, lr) = dist(&ep.approach_from, &standoff);
                 let mut total_s = (lp / c.approach_speed_m_s).max(lr / c.turn_speed_rad_s);
