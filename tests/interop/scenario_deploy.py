@@ -775,7 +775,7 @@ def main():
     try:
         {"loop": case_loop, "halt": case_halt, "replay": case_replay, "two_hosts": case_two_hosts, "drawer": case_drawer,
          "determinism": case_determinism}[CASE](peer)
-    except SystemExit:
+    except BaseException:  # a failed check, or a bug in this script: never leave children behind
         print(logs(), flush=True)
         stop_all()
         raise
