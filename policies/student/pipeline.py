@@ -83,7 +83,10 @@ def binaries(work: str, do_build: bool) -> dict:
 
 
 def build():
-    cmd = ["cargo", "build", "--release", "-p", "twinloop-policy", "--example", "collect", "--example", "dump_observation"]
+    # --workspace: the features unified over the whole workspace, as `cargo test --release
+    # --workspace` builds them; `-p twinloop-policy` alone resolves other features and rebuilds
+    # tract and friends (minutes on 2 cores).
+    cmd = ["cargo", "build", "--release", "--workspace", "--example", "collect", "--example", "dump_observation"]
     log(" ".join(cmd))
     subprocess.run(cmd, cwd=ROOT, check=True)
 
