@@ -242,7 +242,9 @@ pub fn render(
     threads: usize,
     noise_seed: u64,
 ) -> Result<RgbdFrame, TwinError> {
-    render_with(cam, scene, threads, noise_seed, |c, ty, rgb, depth| c.band(ty, rgb, depth))
+    render_with(cam, scene, threads, noise_seed, |c, ty, rgb, depth| {
+        c.band(ty, rgb, depth)
+    })
 }
 
 type BandFn = fn(&Ctx<'_>, usize, &mut [u8], &mut [u16]);

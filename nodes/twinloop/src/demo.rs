@@ -64,7 +64,10 @@ pub fn resolve_policy(choice: Option<&str>) -> Result<(PathBuf, Option<String>)>
         Some("student") => {
             let d = find(Path::new("policies/student"));
             if !has_manifest(&d) {
-                bail!("{} has no policy.toml: train the student first, or pass --policy expert", d.display());
+                bail!(
+                    "{} has no policy.toml: train the student first, or pass --policy expert",
+                    d.display()
+                );
             }
             Ok((d, None))
         }
@@ -125,8 +128,7 @@ impl Session {
                 let _ = writeln!(f, "[{name}] {line}");
                 let _ = f.flush();
             }
-            if verbose || name == "launch" || line.contains("[ERROR]") || line.contains("[FATAL]")
-            {
+            if verbose || name == "launch" || line.contains("[ERROR]") || line.contains("[FATAL]") {
                 eprintln!("  [{name}] {line}");
             }
         });
@@ -203,10 +205,7 @@ pub fn run_session(cfg: &RunConfig, report: &mut dyn FnMut(Event)) -> Result<Run
     let mut startup_error = None;
     match startup {
         Ok(()) => {
-            eprintln!(
-                "loop running after {:.1} s",
-                t0.elapsed().as_secs_f64()
-            );
+            eprintln!("loop running after {:.1} s", t0.elapsed().as_secs_f64());
             results = core::run_episodes(&mut dds, &cfg.plans, &cfg.loop_opts, report);
         }
         Err(e) => startup_error = Some(e),
@@ -417,7 +416,11 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     };
     let out = run_session(&cfg, &mut |e| print_event(e, unit))?;
     println!();
-    println!("Summary ({} policy, {:.0} s wall)", policy_dir.display(), out.wall_s);
+    println!(
+        "Summary ({} policy, {:.0} s wall)",
+        policy_dir.display(),
+        out.wall_s
+    );
     if let Some(e) = &out.startup_error {
         println!("  the loop never ran: {e}");
         println!("  node log: {}", log_file.display());
@@ -465,7 +468,10 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     );
     match out.launch_code {
         Some(0) => println!("  all nodes stopped cleanly"),
-        Some(c) => println!("  nodes stopped, launch exit code {c} (see {})", log_file.display()),
+        Some(c) => println!(
+            "  nodes stopped, launch exit code {c} (see {})",
+            log_file.display()
+        ),
         None => println!("  the launch did not report an exit code"),
     }
     if !args.no_bag {

@@ -316,7 +316,10 @@ mod tests {
         assert_eq!(v["overall"]["successes"].as_u64(), Some(1));
         assert_eq!(v["overall"]["episodes"].as_u64(), Some(1));
         assert_eq!(v["families"]["drawer_line"]["episodes"].as_u64(), Some(1));
-        assert_eq!(v["episodes"][1]["error"].as_str(), Some("reset \"failed\"\n"));
+        assert_eq!(
+            v["episodes"][1]["error"].as_str(),
+            Some("reset \"failed\"\n")
+        );
         assert!(v["episodes"][1]["max_progress"].is_null());
         assert_eq!(v["loop_latency_ms"]["samples"].as_u64(), Some(2));
     }

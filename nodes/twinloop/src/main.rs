@@ -4,11 +4,11 @@
 mod bag_node;
 mod controller;
 mod ddsbench;
-mod fusion_node;
-mod policy_node;
 mod demo;
 mod eval;
+mod fusion_node;
 mod launch;
+mod policy_node;
 mod probe;
 mod replay;
 mod tfpub;

@@ -224,7 +224,10 @@ impl Cell for DdsCell {
         let resp = Self::call(&self.node, &self.set_params, req, "twin set_parameters", t)?;
         for r in &resp.results {
             if !r.successful {
-                return Err(format!("twin rejected the episode parameters: {}", r.reason));
+                return Err(format!(
+                    "twin rejected the episode parameters: {}",
+                    r.reason
+                ));
             }
         }
         let r = Self::call(

@@ -341,7 +341,11 @@ mod tests {
             t: 0.0,
             reset_at: 0.0,
             episodes: vec![
-                Ok(vec![(0.5, st(false, 0.0)), (2.0, st(false, 0.1)), (3.0, st(true, 0.21))]),
+                Ok(vec![
+                    (0.5, st(false, 0.0)),
+                    (2.0, st(false, 0.1)),
+                    (3.0, st(true, 0.21)),
+                ]),
                 Ok(vec![(0.5, st(false, 0.0)), (1.0, st(false, 0.05))]),
                 Err("no such object".into()),
             ],
@@ -419,7 +423,10 @@ mod tests {
     fn wilson_matches_known_values() {
         // 8/10 at 95 %: (0.490, 0.943) (Wilson 1927 / standard tables).
         let (lo, hi) = wilson(8, 10, 1.96);
-        assert!((lo - 0.4902).abs() < 1e-3 && (hi - 0.9433).abs() < 1e-3, "{lo} {hi}");
+        assert!(
+            (lo - 0.4902).abs() < 1e-3 && (hi - 0.9433).abs() < 1e-3,
+            "{lo} {hi}"
+        );
         let (lo, hi) = wilson(0, 5, 1.96);
         assert_eq!(lo, 0.0);
         assert!((hi - 0.4345).abs() < 1e-3, "{hi}");

@@ -86,9 +86,9 @@ impl Unit for ChildUnit {
                     }
                 }
                 match (st.code(), st.signal()) {
-                (Some(c), _) => Exit::Code(c),
-                (None, Some(s)) => Exit::Signal(s),
-                (None, None) => Exit::Code(1),
+                    (Some(c), _) => Exit::Code(c),
+                    (None, Some(s)) => Exit::Signal(s),
+                    (None, None) => Exit::Code(1),
                 }
             }),
             Ok(None) => None,
@@ -267,8 +267,7 @@ pub fn run(spec: &LaunchSpec, opts: &RunOptions, stop: &AtomicBool) -> i32 {
                     let Some(node) = spec.nodes.get(i) else {
                         continue;
                     };
-                    let unit: std::io::Result<Box<dyn Unit>> = if needs_process(node, opts.mode)
-                    {
+                    let unit: std::io::Result<Box<dyn Unit>> = if needs_process(node, opts.mode) {
                         spawn_process(node, opts).map(|u| Box::new(u) as Box<dyn Unit>)
                     } else {
                         spawn_thread(node, Arc::clone(&opts.sink))

@@ -324,8 +324,7 @@ pub fn parse(
         }
         let program = match (&n.command, &n.exec) {
             (Some(c), None) => {
-                let words: Vec<String> =
-                    sub(c)?.split_whitespace().map(String::from).collect();
+                let words: Vec<String> = sub(c)?.split_whitespace().map(String::from).collect();
                 if words.is_empty() {
                     return Err(node_err("`command` is empty".into()));
                 }
@@ -345,12 +344,15 @@ pub fn parse(
             }
             (None, None) => {
                 return Err(node_err(
-                    "needs `command` (a twinloop subcommand) or `exec: [program, args...]`"
-                        .into(),
+                    "needs `command` (a twinloop subcommand) or `exec: [program, args...]`".into(),
                 ))
             }
         };
-        let mut argv = n.arguments.iter().map(|a| sub(a)).collect::<Result<Vec<_>, _>>()?;
+        let mut argv = n
+            .arguments
+            .iter()
+            .map(|a| sub(a))
+            .collect::<Result<Vec<_>, _>>()?;
         let mut ros = vec!["-r".to_string(), format!("__node:={name}")];
         if let Some(ns) = &n.namespace {
             let ns = sub(ns)?;
@@ -549,7 +551,11 @@ mod tests {
 
     fn parse_str(text: &str, over: &[&str]) -> Result<LaunchSpec, LaunchError> {
         let over: Vec<String> = over.iter().map(|s| s.to_string()).collect();
-        parse(text, Path::new("/tmp/x/test.yaml"), &parse_overrides(&over)?)
+        parse(
+            text,
+            Path::new("/tmp/x/test.yaml"),
+            &parse_overrides(&over)?,
+        )
     }
 
     const SIM: &str = r#"
@@ -585,7 +591,10 @@ nodes:
         assert_eq!(twin.restart, Restart::OnFailure);
         assert!(twin.required);
         let a = twin.args.join(" ");
-        assert!(a.starts_with("--ros-args -r __node:=twin -r __ns:=/sim"), "{a}");
+        assert!(
+            a.starts_with("--ros-args -r __node:=twin -r __ns:=/sim"),
+            "{a}"
+        );
         assert!(a.contains("-p camera_hz:=15"), "{a}");
         assert!(a.contains("-p world.joint_prefix:=fr3_"), "{a}");
         assert!(a.contains("-r /a:=/b"), "{a}");
@@ -610,7 +619,10 @@ nodes:
         };
         assert_eq!(value("camera_hz"), Some(ParamValue::Integer(15)));
         assert_eq!(value("flag"), Some(ParamValue::String("true".into())));
-        assert_eq!(value("split"), Some(ParamValue::String("heldout_inter".into())));
+        assert_eq!(
+            value("split"),
+            Some(ParamValue::String("heldout_inter".into()))
+        );
         assert_eq!(value("v"), Some(ParamValue::DoubleArray(vec![1.0, 2.5])));
     }
 
@@ -632,10 +644,16 @@ nodes:
         let e = err("nodes: [{name: a, command: twin, restart: sometimes}]", &[]);
         assert!(e.contains("unknown variant `sometimes`"), "{e}");
         let e = err("nodes: [{name: a}]", &[]);
-        assert!(e.contains("node `a`") && e.contains("needs `command`"), "{e}");
+        assert!(
+            e.contains("node `a`") && e.contains("needs `command`"),
+            "{e}"
+        );
         let e = err("nodes: [{name: a, command: twin, exec: [x]}]", &[]);
         assert!(e.contains("not both"), "{e}");
-        let e = err("nodes: [{name: a, command: twin}, {name: a, command: fusion}]", &[]);
+        let e = err(
+            "nodes: [{name: a, command: twin}, {name: a, command: fusion}]",
+            &[],
+        );
         assert!(e.contains("two nodes have this name"), "{e}");
         let e = err("nodes: [{name: 1a, command: twin}]", &[]);
         assert!(e.contains("ROS name"), "{e}");
@@ -649,9 +667,15 @@ nodes:
         assert!(e.contains("requires it: pass `p:=VALUE`"), "{e}");
         let e = err("nodes: []", &[]);
         assert!(e.contains("nothing to launch"), "{e}");
-        let e = err("nodes: [{name: a, command: twin, params_file: missing.yaml}]", &[]);
+        let e = err(
+            "nodes: [{name: a, command: twin, params_file: missing.yaml}]",
+            &[],
+        );
         assert!(e.contains("/tmp/x/missing.yaml does not exist"), "{e}");
-        let e = err("nodes: [{name: a, command: twin, parameters: {x: null}}]", &[]);
+        let e = err(
+            "nodes: [{name: a, command: twin, parameters: {x: null}}]",
+            &[],
+        );
         assert!(e.contains("parameter `x`"), "{e}");
         let e = err("nodes: [{name: a, command: twin, enabled: maybe}]", &[]);
         assert!(e.contains("enabled must be true or false"), "{e}");

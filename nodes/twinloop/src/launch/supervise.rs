@@ -237,12 +237,19 @@ impl Supervisor {
                 "still running after {:.1} s: {}; sending {}",
                 self.grace_s,
                 names.join(", "),
-                if sig == Sig::Kill { "SIGKILL" } else { "SIGTERM" }
+                if sig == Sig::Kill {
+                    "SIGKILL"
+                } else {
+                    "SIGTERM"
+                }
             ))];
             out.extend(running.into_iter().map(|i| Action::Signal(i, sig)));
             return out;
         }
-        running.into_iter().map(|i| Action::Signal(i, sig)).collect()
+        running
+            .into_iter()
+            .map(|i| Action::Signal(i, sig))
+            .collect()
     }
 
     /// Due restarts and shutdown escalation.
@@ -377,7 +384,11 @@ mod tests {
         s.exited(1, Exit::Code(0), 1.5);
         assert!(signals(&s.tick(5.9)).is_empty());
         assert_eq!(signals(&s.tick(6.0)), vec![(0, Sig::Term)]);
-        assert_eq!(signals(&s.stop(6.5)), vec![(0, Sig::Kill)], "second request");
+        assert_eq!(
+            signals(&s.stop(6.5)),
+            vec![(0, Sig::Kill)],
+            "second request"
+        );
         s.exited(0, Exit::Signal(9), 6.6);
         assert_eq!(s.finished(), Some(1), "had to kill");
 
