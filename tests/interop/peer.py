@@ -70,7 +70,7 @@ def spin_until(node, cond, timeout=10.0, what="condition"):
         if cond():
             return time.time() - t0
         rclpy.spin_once(node, timeout_sec=0.05)
-    fail(f"timed out after {timeout}s waiting for {what}")
+    fail(f"timed out after {timeout}s waiting for {what() if callable(what) else what}")
 
 
 def run_cli(*args, timeout=30):

@@ -373,13 +373,18 @@ elif CASE == "midmotion":
         robot.target = ("panda_link0", [1.5, 0.0, 0.5], [1.0, 0.0, 0.0, 0.0]) if what == "unreachable" else None
         t0 = time.monotonic()
         robot.spin_for(1.2)
-        worst = check_limits()
+        t_end = time.monotonic()  # before the checks: they take a while on a slow machine
         last = robot.cmds[-1]
+        worst = check_limits()
         check(max(map(abs, last[1].points[0].velocities)) == 0.0, f"{what}: still moving after 1.2 s: {last[1].points[0]}")
         if what == "timeout":
-            check(time.monotonic() - last[0] > 0.5, f"timeout: commands went on {last[0] - t0:.2f} s after the policy stopped")
+            check(t_end - last[0] > 0.5, f"timeout: commands went on {last[0] - t0:.2f} s after the policy stopped")
         else:
-            check(time.monotonic() - last[0] < 0.1, "unreachable: the last safe command was not kept")
+            # Holding means commanding on: at 100 Hz, commands all through the last 0.3 s.
+            held = [t for t, _ in robot.cmds if t > t_end - 0.3]
+            check(len(held) >= 10 and t_end - last[0] < 0.1,
+                  f"unreachable: the last safe command was not kept ({len(held)} commands in the last 0.3 s, "
+                  f"the last {t_end - last[0]:.3f} s before the end)")
         print(f"{what} at {v:.2f} rad/s: stopped within limits (worst acc/jerk {worst['acc']:.3f}/{worst['jerk']:.3f} of limit), "
               f"last command {last[0] - t0:.2f} s after")
         robot.target = ("panda_link0", *FK.tcp_pose(READY))

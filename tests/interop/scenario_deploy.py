@@ -135,6 +135,17 @@ def logs():
     return "\n".join(c.tail() for c in CHILDREN)
 
 
+def dump_logs(stacks=False):
+    """Every line of every child into $DEPLOY_LOG_DIR/NAME.log, where set (for a post-mortem)."""
+    if os.environ.get("DEPLOY_LOG_DIR"):
+        for c in CHILDREN:
+            if stacks and c.p.poll() is None and "twinloop" in " ".join(c.argv):
+                r = subprocess.run(["gdb", "-p", str(c.p.pid), "-batch", "-ex", "thread apply all bt"],
+                                   capture_output=True, text=True, timeout=120)
+                (Path(os.environ["DEPLOY_LOG_DIR"]) / f"{c.name}.stacks").write_text(r.stdout + r.stderr)
+            (Path(os.environ["DEPLOY_LOG_DIR"]) / f"{c.name}.log").write_text("\n".join(c.lines()) + "\n")
+
+
 def fail_with_logs(msg):
     fail(f"{msg}\n{logs()}")
 
@@ -258,14 +269,22 @@ class Checker(Node):
     def since(self, topic, t0):
         return [m for t, m in self.msgs[topic] if t >= t0]
 
+    def graph(self, topic):
+        """What this peer's DDS has discovered of `topic`'s writers, and what it has received."""
+        pubs = [f"{p.node_name} ({p.qos_profile.reliability.name.lower()})" for p in self.get_publishers_info_by_topic(topic)]
+        got = {t: len(v) for t, v in self.msgs.items() if v}
+        return f"{topic} publishers seen here: {pubs or 'none'}; messages received so far: {got}; nodes: {self.get_node_names()}"
+
     def wait(self, topic, count=1, timeout=30.0):
-        spin_until(self, lambda: len(self.msgs[topic]) >= count, timeout, f"{count} message(s) on {topic}\n{logs()}")
+        spin_until(self, lambda: len(self.msgs[topic]) >= count, timeout,
+                   lambda: f"{count} message(s) on {topic}\n{self.graph(topic)}\n{logs()}")
         return self.last(topic)
 
     def fresh(self, topic, count=1, timeout=30.0):
         """Waits for `count` messages that arrive from now on."""
         t0 = time.monotonic()
-        spin_until(self, lambda: len(self.since(topic, t0)) >= count, timeout, f"{count} new message(s) on {topic}\n{logs()}")
+        spin_until(self, lambda: len(self.since(topic, t0)) >= count, timeout,
+                   lambda: f"{count} new message(s) on {topic}\n{self.graph(topic)}\n{logs()}")
         return self.last(topic)
 
     def spin_for(self, seconds):
@@ -320,21 +339,56 @@ def reach(peer, q_goal, tol_m=0.004, timeout=25.0):
     return err()
 
 
-def deployment(overrides, prefix_for=lambda name: (), standin_args=()):
-    """Starts the stand-in and twin.yaml's nodes; waits until the controller commands."""
+def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None, attempts=3):
+    """Starts the stand-in and twin.yaml's nodes. With `peer`, waits until the whole graph talks
+    (the twin's mirror, the cloud, the controller's status, the twin following the robot) and
+    starts everything again if it does not: under CPU load RustDDS 0.15 sometimes never delivers
+    one participant's endpoint announcements to a Fast DDS peer (seen about once in 15 starts of
+    this deployment on a loaded 2-core machine; README, known issues). Each retry is printed."""
     nodes = launch_nodes(TEST_ARGS + overrides)
     check(set(nodes) >= {"twin", "fusion", "controller"}, f"twin.yaml nodes: {sorted(nodes)}")
-    robot = standin(*standin_args, prefix=prefix_for("standin"))
-    # The controller too: on a robot PC it runs with priority; starved here it can see a fresh
-    # joint state as stale (its tick runs before its DDS thread delivers) and halt.
-    boost = ["nice", "-n", "-10"] if os.geteuid() == 0 else []
-    procs = {name: start(name, [*(boost if name == "controller" else []), *argv], prefix_for(name))
-             for name, argv in nodes.items()}
-    return robot, procs, nodes
+    for attempt in range(1, attempts + 1):
+        robot = standin(*standin_args, prefix=prefix_for("standin"))
+        # The controller too: on a robot PC it runs with priority; starved here it can see a fresh
+        # joint state as stale (its tick runs before its DDS thread delivers) and halt.
+        boost = ["nice", "-n", "-10"] if os.geteuid() == 0 else []
+        procs = {name: start(name, [*(boost if name == "controller" else []), *argv], prefix_for(name))
+                 for name, argv in nodes.items()}
+        if peer is None or graph_ready(peer, timeout=30):
+            return robot, procs, nodes
+        if attempt == attempts:
+            fail_with_logs(f"the deployment's graph did not form in {attempts} starts: {missing(peer)}")
+        print(f"RETRY deployment (start {attempt} of {attempts}): {missing(peer)}", flush=True)
+        stop_all()
+        CHILDREN.clear()
+        for lst in peer.msgs.values():
+            lst.clear()
+        peer.spin_for(1.0)
+
+
+def missing(peer):
+    stale = peer.last("/twin/real_state_stale")
+    want = {"/twin/joint_states": peer.msgs["/twin/joint_states"], "/fusion/points": peer.msgs["/fusion/points"],
+            "/controller/status": peer.msgs["/controller/status"], "/joint_states": peer.msgs["/joint_states"]}
+    gone = [t for t, v in want.items() if not v]
+    if stale is None or stale.data:
+        gone.append("/twin/real_state_stale false")
+    return f"nothing yet from {gone}; {peer.graph('/twin/joint_states')}"
+
+
+def graph_ready(peer, timeout):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        stale = peer.last("/twin/real_state_stale")
+        if all(peer.msgs[t] for t in ("/twin/joint_states", "/fusion/points", "/controller/status", "/joint_states")) \
+                and stale is not None and stale.data is False:
+            return True
+        rclpy.spin_once(peer, timeout_sec=0.05)
+    return False
 
 
 def case_loop(peer):
-    robot, procs, nodes = deployment(["with_policy:=false"])
+    robot, procs, nodes = deployment(["with_policy:=false"], peer=peer)
     twin_cmd = " ".join(nodes["twin"])
     for want in ("mode:=twin", "/robot/joint_states:=/joint_states", "/joint_states:=/twin/joint_states"):
         check(want in twin_cmd, f"twin command lacks `{want}`: {twin_cmd}")
@@ -376,7 +430,7 @@ def case_loop(peer):
 
 
 def case_halt(peer):
-    robot, procs, _ = deployment(["with_policy:=false"])
+    robot, procs, _ = deployment(["with_policy:=false"], peer=peer)
     ctl = procs["controller"]
     peer.wait("/twin/joint_states", timeout=60)
     reach(peer, np.array(READY))
@@ -777,9 +831,12 @@ def main():
          "determinism": case_determinism}[CASE](peer)
     except BaseException:  # a failed check, or a bug in this script: never leave children behind
         print(logs(), flush=True)
+        dump_logs(stacks=True)
         stop_all()
+        dump_logs()
         raise
     codes = {c.name: c.stop() for c in reversed(CHILDREN)}
+    dump_logs()
     check(all(c == 0 for c in codes.values()), f"exit codes {codes}\n{logs()}")
     print(f"OK deploy {CASE}", flush=True)
 

@@ -4,6 +4,7 @@
 
 pub mod args;
 pub mod graph;
+pub mod liblog;
 pub mod names;
 pub mod node;
 pub mod params;

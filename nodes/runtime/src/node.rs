@@ -226,6 +226,7 @@ impl<C: NodeConfig> RosNode<C> {
 
     pub fn new(default_name: &str, args: RosArgs, defaults: C) -> Result<Self, RuntimeError> {
         let _ = shutdown_flag();
+        crate::liblog::init_from_env();
         let name = args
             .node_name_override(default_name)
             .unwrap_or(default_name)
