@@ -339,12 +339,14 @@ def reach(peer, q_goal, tol_m=0.004, timeout=25.0):
     return err()
 
 
-def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None, attempts=3):
+def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None,
+               attempts=int(os.environ.get("DEPLOY_ATTEMPTS", "3"))):
     """Starts the stand-in and twin.yaml's nodes. With `peer`, waits until the whole graph talks
     (the twin's mirror, the cloud, the controller's status, the twin following the robot) and
-    starts everything again if it does not: under CPU load RustDDS 0.15 sometimes never delivers
-    one participant's endpoint announcements to a Fast DDS peer (seen about once in 15 starts of
-    this deployment on a loaded 2-core machine; README, known issues). Each retry is printed."""
+    starts everything again if it does not: under CPU load, RustDDS 0.15 and Fast DDS sometimes
+    finish endpoint discovery in one direction only (about once in 8 to 20 starts of this
+    deployment on a loaded 2-core machine; README, known issues). Each retry is printed.
+    DEPLOY_ATTEMPTS and DEPLOY_GRAPH_TIMEOUT_S change the policy (1 attempt: see the failure)."""
     nodes = launch_nodes(TEST_ARGS + overrides)
     check(set(nodes) >= {"twin", "fusion", "controller"}, f"twin.yaml nodes: {sorted(nodes)}")
     for attempt in range(1, attempts + 1):
@@ -354,7 +356,7 @@ def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None
         boost = ["nice", "-n", "-10"] if os.geteuid() == 0 else []
         procs = {name: start(name, [*(boost if name == "controller" else []), *argv], prefix_for(name))
                  for name, argv in nodes.items()}
-        if peer is None or graph_ready(peer, timeout=30):
+        if peer is None or graph_ready(peer, timeout=float(os.environ.get("DEPLOY_GRAPH_TIMEOUT_S", "30"))):
             return robot, procs, nodes
         if attempt == attempts:
             fail_with_logs(f"the deployment's graph did not form in {attempts} starts: {missing(peer)}")
@@ -382,6 +384,7 @@ def graph_ready(peer, timeout):
         stale = peer.last("/twin/real_state_stale")
         if all(peer.msgs[t] for t in ("/twin/joint_states", "/fusion/points", "/controller/status", "/joint_states")) \
                 and stale is not None and stale.data is False:
+            print(f"graph formed in {time.monotonic() - t0:.1f} s", flush=True)
             return True
         rclpy.spin_once(peer, timeout_sec=0.05)
     return False
