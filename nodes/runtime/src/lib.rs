@@ -15,7 +15,8 @@ pub mod transport;
 
 pub use args::{LogLevel, RosArgs};
 pub use node::{
-    domain_id_from_env, request_shutdown, shared_context, Logger, RosNode, RuntimeError,
+    domain_id_from_env, request_shutdown, shared_context, shutdown_requested, Logger, RosNode,
+    RuntimeError,
 };
 pub use params::{NodeConfig, ParamBinding, ParamValue};
 pub use ros2_client::{Publisher, Subscription};

@@ -51,6 +51,11 @@ pub fn request_shutdown() {
     shutdown_flag().store(true, Ordering::SeqCst);
 }
 
+/// True once SIGINT/SIGTERM came (or [`request_shutdown`] was called).
+pub fn shutdown_requested() -> bool {
+    shutdown_flag().load(Ordering::SeqCst)
+}
+
 /// Reads `ROS_DOMAIN_ID` (default 0), as rcl does.
 pub fn domain_id_from_env() -> Result<u16, RuntimeError> {
     match std::env::var("ROS_DOMAIN_ID") {

@@ -494,6 +494,9 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
         .results
         .iter()
         .any(|r| matches!(r.outcome, Outcome::Error(_) | Outcome::Interrupted));
+    if twinloop_runtime::shutdown_requested() {
+        std::process::exit(130); // stopped by Ctrl-C: the shell's 128 + SIGINT
+    }
     if failed || out.results.len() < cfg.plans.len() {
         std::process::exit(1);
     }

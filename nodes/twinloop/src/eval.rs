@@ -268,6 +268,9 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         std::fs::write(path, json + "\n").with_context(|| format!("writing {}", path.display()))?;
         println!("summary: {}", path.display());
     }
+    if twinloop_runtime::shutdown_requested() {
+        std::process::exit(130); // stopped by Ctrl-C: the shell's 128 + SIGINT
+    }
     if out.results.len() < cfg.plans.len() {
         std::process::exit(1);
     }

@@ -6,8 +6,8 @@
 //! color and depth of one camera are paired by stamp, the pair's optical frame is posed from TF
 //! (or the camera's configured fallback pose), and the cameras are synchronized approximately.
 
-mod extrinsics;
-mod robot_shapes;
+pub(crate) mod extrinsics;
+pub(crate) mod robot_shapes;
 
 use anyhow::{Context as _, Result};
 use clap::Args;

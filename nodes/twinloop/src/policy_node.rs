@@ -10,8 +10,8 @@
 //! So the outputs depend only on the messages (a replayed bag gives the same commands), and
 //! under `use_sim_time` everything follows the sim's stamps.
 
-mod inputs;
-mod part;
+pub(crate) mod inputs;
+pub(crate) mod part;
 
 use anyhow::{Context as _, Result};
 use clap::Args;

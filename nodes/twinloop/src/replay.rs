@@ -18,24 +18,13 @@
 //! differs, and the joint states in the bag answer the live commands, not the replayed ones):
 //! for those the difference is reported.
 //!
-//! The node adapters' message handling is reused (the same source files as `twinloop fusion`
-//! and `twinloop policy`); what is not: the fusion node's "fuse only the newest of a burst"
+//! The node adapters' message handling is reused (their `extrinsics`, `robot_shapes`, `inputs`
+//! and `part` modules); what is not: the fusion node's "fuse only the newest of a burst"
 //! (each message is handled at once here, so there are no bursts) and the policy node's
 //! wall-clock "quiet driver" check.
 
-#[allow(dead_code)]
-#[path = "fusion_node/extrinsics.rs"]
-mod extrinsics;
-#[allow(dead_code)]
-#[path = "policy_node/inputs.rs"]
-mod inputs;
-#[allow(dead_code)]
-#[path = "policy_node/part.rs"]
-mod part;
-#[allow(dead_code)]
-#[path = "fusion_node/robot_shapes.rs"]
-mod robot_shapes;
-
+use crate::fusion_node::{extrinsics, robot_shapes};
+use crate::policy_node::{inputs, part};
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
 use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock};
