@@ -278,18 +278,24 @@ mod tests {
     #[cfg(target_os = "linux")]
     fn forced_receive_buffer_applies_to_new_udp_sockets_only() {
         use std::os::fd::AsRawFd;
-        let before = udp_sockets::open_fds();
-        let s = UdpSocket::bind(("127.0.0.1", 0)).expect("bind");
+        // Other tests open sockets in parallel threads: the sets are built around this test's
+        // own sockets, so what they do cannot change the outcome here.
+        let new = UdpSocket::bind(("127.0.0.1", 0)).expect("bind");
+        let mut before = udp_sockets::open_fds();
+        before.remove(&new.as_raw_fd());
         // Succeeds only with CAP_NET_ADMIN in the initial namespace; then the kernel reports
         // twice the size asked for, above any rmem_max clamp.
         if udp_sockets::force_receive_buffers(&before, 16 << 20) {
-            let got = udp_sockets::int_option(s.as_raw_fd(), udp_sockets::SO_RCVBUF);
+            let got = udp_sockets::int_option(new.as_raw_fd(), udp_sockets::SO_RCVBUF);
             assert!(got.is_some_and(|b| b >= 32 << 20), "{got:?}");
         }
-        assert!(!udp_sockets::force_receive_buffers(
-            &udp_sockets::open_fds(),
-            1 << 20
-        ));
+        let old = UdpSocket::bind(("127.0.0.1", 0)).expect("bind");
+        let default = udp_sockets::int_option(old.as_raw_fd(), udp_sockets::SO_RCVBUF);
+        udp_sockets::force_receive_buffers(&udp_sockets::open_fds(), 1 << 20);
+        assert_eq!(
+            udp_sockets::int_option(old.as_raw_fd(), udp_sockets::SO_RCVBUF),
+            default
+        );
     }
 
     #[test]
