@@ -22,10 +22,11 @@ def test_student_pipeline_smoke(tmp_path):
         assert (out / f).is_file(), f
     manifest = tomllib.loads((out / "policy.toml").read_text())
     assert manifest["policy"]["kind"] == "onnx"
-    assert manifest["output"]["pose"] == "delta"
+    assert manifest["output"]["pose"] == "absolute" and manifest["output"]["rotation"] == "rot6d"
     info = json.loads((out / "training.json").read_text())
-    # Round 0 recorded expert demonstrations, round 1 student states labelled by the expert.
-    assert [r["act"] for r in info["rounds"]] == ["expert", "student"]
+    # Round 0 recorded demonstrations acting on the expert's goals, round 1 student states
+    # labelled by the expert.
+    assert [r["act"] for r in info["rounds"]] == ["goal", "student"]
     assert info["rounds"][1]["rows_kept"] > 0
     assert info["checks"]["tract_vs_onnxruntime_max_abs"] <= 1e-4 * max(1.0, info["checks"]["output_scale"])
     assert info["checks"]["numpy_vs_onnxruntime_max_abs"] < 1e-3

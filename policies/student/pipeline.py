@@ -33,14 +33,14 @@ import student as S  # noqa: E402
 @dataclass
 class Config:
     task: str = "open_drawer"
-    expert_episodes: int = 100
-    dagger_rounds: int = 2
+    expert_episodes: int = 150
+    dagger_rounds: int = 3
     dagger_episodes: int = 30
-    bc_epochs: int = 10
-    dagger_epochs: int = 5
+    bc_epochs: int = 60
+    dagger_epochs: int = 15
     eval_episodes: int = 100
-    duration_s: float = 14.0
-    eval_duration_s: float = 12.0
+    duration_s: float = 20.0
+    eval_duration_s: float = 20.0
     camera: tuple = (320, 240)
     points: int = 256
     rate_hz: float = 10.0
@@ -53,6 +53,24 @@ class Config:
     # exported graph ignores them). Joint velocities let behavior cloning copy the expert's
     # momentum ("copycat"): at rest the student predicted a near-zero step and never started.
     ignore_state: str = "joint_vel"
+    # Output: "absolute" target in the indicator frame, or "delta" from the TCP (see student.Arch).
+    pose: str = "absolute"
+    # Labels: "goal" = the end pose of the expert's current phase (stand-off, grasp, end of the
+    # pull), a waypoint that does not move with the TCP; "carrot" = the expert's moving target
+    # one student period ahead. Carrot labels sit within millimetres of the TCP, so a network
+    # that reads the TCP learns to copy it ("copycat"; 1/30 after BC), and as deltas they
+    # integrate every bias into drift (5/30). Acting on the clipped goal itself ("goal" demos)
+    # solved 12/12 train, 20/20 heldout_intra at 20 s.
+    label: str = "goal"
+    # Round 0's actor: "goal" (the expert's goal, clipped as the student's output is: the
+    # demonstrations visit the states a good student will) or "expert" (its own carrot at 30 Hz).
+    demo_act: str = "goal"
+    # The expert's finger direction preference (ExpertConfig::prefer_fingers_along, base frame),
+    # "" for its default (less joint travel). The hand is symmetric, so either direction grasps,
+    # but labels that pick one by the arm's history are a two-mode target that regression
+    # averages into a rotation 180 degrees off half the time. Goal-acting with "fingers down"
+    # solved 20/20 on each split at 20 s (with "up": 15/20, 14/20, 14/20).
+    expert_fingers: str = "0,-0.3,-1"
 
     @staticmethod
     def smoke() -> "Config":
@@ -68,7 +86,7 @@ def target_dir() -> str:
     return os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
 
 
-def binaries(work: str, do_build: bool) -> dict:
+def binaries(work: str, do_build: bool, cfg: "Config | None" = None) -> dict:
     """The collector and dump binaries, built now, and a snapshot of the expert package taken at
     the same moment (the expert's code and manifest change together while it is improved)."""
     if do_build:
@@ -76,6 +94,14 @@ def binaries(work: str, do_build: bool) -> dict:
     ex = os.path.join(target_dir(), "release", "examples")
     expert = os.path.join(work, "expert")
     shutil.copytree(os.path.join(ROOT, "policies", "expert"), expert)
+    if cfg is not None and cfg.expert_fingers:
+        u = ", ".join(str(float(x)) for x in cfg.expert_fingers.split(","))
+        path = os.path.join(expert, "policy.toml")
+        with open(path) as f:
+            text = f.read()
+        assert '\nkind = "expert"\n' in text, "policies/expert/policy.toml: no kind = \"expert\" line"
+        with open(path, "w") as f:
+            f.write(text.replace('\nkind = "expert"\n', f'\nkind = "expert"\nprefer_fingers_along = [{u}]\n', 1))
     logs = os.path.join(work, "logs")
     os.makedirs(logs, exist_ok=True)
     return {"collect": os.path.join(ex, "collect"), "dump": os.path.join(ex, "dump_observation"),
@@ -115,7 +141,7 @@ def start_collect(bins, cfg: Config, package: str, act: str, split: str, episode
         cmd = [bins["collect"], "--student", package, "--act", act, "--split", split, "--task", cfg.task,
                "--episodes", str(per[j]), "--seed0", str(seed0 + 10000 * j), "--object0", str(7 * j),
                "--width", str(cfg.camera[0]), "--height", str(cfg.camera[1]),
-               "--duration", str(duration_s), "--record-every", str(record_every)]
+               "--duration", str(duration_s), "--record-every", str(record_every), "--label", cfg.label]
         cmd += ["--expert", bins["expert"]]
         if out:
             cmd += ["--out", f"{out}/job{j}"]
@@ -151,6 +177,7 @@ def read_results(path: str, job: int = 0) -> list[dict]:
 
 
 TCP_POS = slice(14, 17)  # state fields: joint_pos_norm (7), joint_vel (7), tcp_pos (3), ...
+TCP_ROT6D = slice(17, 23)
 STATE_FIELDS = {"joint_pos_norm": slice(0, 7), "joint_vel": slice(7, 14), "tcp_pos": slice(14, 17),
                 "tcp_rot6d": slice(17, 23), "gripper_width": slice(23, 24)}
 
@@ -191,7 +218,61 @@ def relabel_one_step_ahead(rows: np.ndarray, arch) -> np.ndarray:
     return out
 
 
-def load_rows(out: str, arch, only_success: bool):
+def clip_labels(y: np.ndarray, lim: np.ndarray) -> np.ndarray:
+    """Pose labels bounded per component by `lim` (the demonstrations' 99th percentile of |label|).
+
+    On states the student drifted into, the expert's target can be 10 cm away (the manifest's
+    step clip): a valid correction, but squared errors that large outweigh every demonstration
+    row (the loss went 0.16 -> 3.5 after one unclipped round). Clipping keeps the direction and
+    bounds each row's weight; the gripper width is left as it is."""
+    out = y.copy()
+    out[:, :6] = np.clip(out[:, :6], -lim[:6], lim[:6])
+    return out
+
+
+def label_limits(y: np.ndarray) -> np.ndarray:
+    return np.percentile(np.abs(y), 99, axis=0).astype(np.float32)
+
+
+def rot6d_matrix(r6: np.ndarray) -> np.ndarray:
+    """(N, 6) first two columns -> (N, 3, 3) rotation matrices (Gram-Schmidt, as the runner decodes)."""
+    a = r6[:, :3] / np.linalg.norm(r6[:, :3], axis=1, keepdims=True)
+    b = r6[:, 3:] - a * (a * r6[:, 3:]).sum(1, keepdims=True)
+    b /= np.linalg.norm(b, axis=1, keepdims=True)
+    return np.stack([a, b, np.cross(a, b)], axis=2)
+
+
+def axis_angle_matrix(v: np.ndarray) -> np.ndarray:
+    """(N, 3) scaled axes -> (N, 3, 3) (Rodrigues)."""
+    th = np.linalg.norm(v, axis=1)
+    k = v / np.maximum(th, 1e-12)[:, None]
+    kx = np.zeros((len(v), 3, 3))
+    kx[:, 0, 1], kx[:, 0, 2], kx[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    kx -= kx.transpose(0, 2, 1)
+    s, c = np.sin(th)[:, None, None], np.cos(th)[:, None, None]
+    return np.eye(3)[None] + s * kx + (1 - c) * (kx @ kx)
+
+
+def absolute_labels(rows: np.ndarray, arch, ahead: bool = True) -> np.ndarray:
+    """The recorded delta labels as absolute targets: position in the observation frame (the
+    state's TCP position + the delta), rotation (delta applied on the left of the state's TCP
+    rotation) as 6-D, width; each row's target replaced by the next row's (one student period
+    ahead, as `relabel_one_step_ahead` does for deltas)."""
+    npt = arch.points * 6
+    st = rows[:, npt:npt + arch.state].astype(np.float64)
+    lab = rows[:, npt + arch.state:npt + arch.state + S.OUT_DIM].astype(np.float64)
+    ep = rows[:, -1]
+    rot = axis_angle_matrix(lab[:, 3:6]) @ rot6d_matrix(st[:, TCP_ROT6D])
+    y = np.concatenate([st[:, TCP_POS] + lab[:, :3], rot[:, :, 0], rot[:, :, 1], lab[:, 6:7]], axis=1)
+    if not ahead:
+        return y.astype(np.float32)
+    same = ep[1:] == ep[:-1]
+    nxt = y.copy()
+    nxt[:-1][same, :9] = y[1:][same, :9]
+    return nxt.astype(np.float32)
+
+
+def load_rows(out: str, arch, only_success: bool, label: str = "carrot"):
     """Returns points (float16), state, label arrays from every job of one collection."""
     pts, st, y = [], [], []
     for job in sorted(os.listdir(out)):
@@ -209,14 +290,18 @@ def load_rows(out: str, arch, only_success: bool):
         ep = rows[:, -1].astype(np.int64)
         ok = {e["episode"] for e in meta["episodes"] if e["success"]}
         keep = np.isin(ep, list(ok)) if only_success else np.ones(len(rows), bool)
-        rows = relabel_one_step_ahead(rows[keep], arch)
+        rows = rows[keep]
         npt = arch.points * 6
+        if arch.pose == "absolute":
+            y.append(absolute_labels(rows, arch, ahead=label == "carrot"))
+        else:
+            rows = relabel_one_step_ahead(rows, arch)
+            y.append(rows[:, npt + arch.state:npt + arch.state + S.OUT_DIM].copy())
         pts.append(rows[:, :npt].reshape(-1, arch.points, 6).astype(np.float16))
         st.append(rows[:, npt:npt + arch.state].copy())
-        y.append(rows[:, npt + arch.state:npt + arch.state + S.OUT_DIM].copy())
     if not pts:
         return (np.zeros((0, arch.points, 6), np.float16), np.zeros((0, arch.state), np.float32),
-                np.zeros((0, S.OUT_DIM), np.float32))
+                np.zeros((0, arch.out), np.float32))
     return np.concatenate(pts), np.concatenate(st), np.concatenate(y)
 
 
@@ -316,6 +401,30 @@ def check_runtimes(bins, package: str, p, arch, norm, data) -> dict:
     return res
 
 
+LABEL_TEXT = {
+    "goal": "the end pose and width of the expert's current phase (stand-off, grasp, end of the pull), a waypoint",
+    "carrot": "the expert's moving target one student period ahead",
+}
+DEMO_TEXT = {
+    "goal": "the expert's goal, clipped as the student's output is clipped, at the student's rate",
+    "expert": "the expert's own moving target at 30 Hz",
+}
+OUTPUT_TEXT = {
+    "delta": "TCP target as a delta from the current TCP (position in m, rotation axis-angle), gripper width",
+    "absolute": "the TCP target itself (position in m relative to the indicator, rotation 6-D in panda_link0), gripper width",
+}
+
+
+def selection_text(sel) -> str:
+    if not sel:
+        return "Shipped: the policy after the last round."
+    by = ", ".join(f"after {'BC' if k == '0' else f'round {k}'}: {v}/{sel['episodes']}"
+                   for k, v in sel["train_successes_by_rounds_trained"].items())
+    k = sel["selected_rounds_trained"]
+    return (f"Shipped: the policy after {'BC (round 0)' if k == 0 else f'DAgger round {k}'}, the one that solved most "
+            f"train episodes when it acted ({by}; held-out splits not used).")
+
+
 def model_card(cfg: Config, info: dict) -> str:
     ev = info["eval"]
     rows = "\n".join(
@@ -333,7 +442,7 @@ Made by `{info['command']}` ({info['date']}; {info['machine']}).
 ## What it is
 
 A PointNet-style network (shared per-point MLP {' -> '.join(map(str, [6, *a['conv']]))}, max-pool, head
-{' -> '.join(map(str, [a['conv'][-1] + a['state'], *a['head'], 7]))} with ReLU), {info['params']} parameters,
+{' -> '.join(map(str, [a['conv'][-1] + a['state'], *a['head'], 10 if a.get('pose') == 'absolute' else 7]))} with ReLU), {info['params']} parameters,
 trained by behavior cloning on the scripted expert (`policies/expert`) and {cfg.dagger_rounds} DAgger
 round(s) (the student acts through tract, the expert labels the states it visits).
 
@@ -343,8 +452,9 @@ round(s) (the student acts through tract, the expert labels the states it visits
   relative to the indicator, TCP rotation 6-D, gripper width). The indicator enters through the
   centring (`origin = "indicator"`). State fields the network ignores (first-layer weights held
   at zero in training, so the graph reads but does not use them): {cfg.ignore_state or "none"}.
-- **Output**: TCP target as a delta from the current TCP (position in m, rotation axis-angle),
-  gripper width; clipped by the manifest (10 cm / 0.5 rad per step). Control rate {cfg.rate_hz} Hz.
+- **Output**: {OUTPUT_TEXT[cfg.pose]}; clipped by the manifest (10 cm / 0.5 rad per step
+  from the current TCP). Labels: {LABEL_TEXT[cfg.label]}. Control rate {cfg.rate_hz} Hz.
+- **Round 0** acted with {DEMO_TEXT[cfg.demo_act]}.
 - **Observation pipeline during training**: the twin's three cameras (PartManip rig around the
   indicator) rendered at {cfg.camera[0]}x{cfg.camera[1]} (the fused clouds stay close to 640x480's, see
   below), fused by `twinloop_fusion` with the fusion node's default config.
@@ -354,6 +464,8 @@ round(s) (the student acts through tract, the expert labels the states it visits
 | round | acting | episodes | rows kept | collection | training |
 |---|---|---|---|---|---|
 {rounds}
+
+{selection_text(info.get('selection'))}
 
 Dataset: {info['rows_total']} labelled steps in total ({info['dataset_mb']:.0f} MB as recorded float32).
 Training: numpy (hand-written backprop, Adam, cosine learning rate), {info['train_s']:.0f} s in total;
@@ -402,10 +514,10 @@ def evaluate(bins, cfg: Config, out: str) -> dict:
 def eval_only(cfg: Config, args, out: str):
     work = os.path.join(out, ".work", f"eval_{os.getpid()}")
     os.makedirs(os.path.dirname(work), exist_ok=True)
-    bins = binaries(work, not args.no_build)
     with open(os.path.join(out, "training.json")) as f:
         info = json.load(f)
     trained = Config(**{k: tuple(v) if isinstance(v, list) else v for k, v in info["config"].items()})
+    bins = binaries(work, not args.no_build, trained)
     trained.eval_episodes, trained.eval_duration_s, trained.jobs = cfg.eval_episodes, cfg.eval_duration_s, cfg.jobs
     ev = evaluate(bins, trained, out)
     info["eval"] = {k: {kk: vv for kk, vv in v.items() if kk != "results"} for k, v in ev.items()}
@@ -456,30 +568,38 @@ def main():
         shutil.rmtree(work)
     os.makedirs(work)
     t_all = time.time()
-    bins = binaries(work, not args.no_build)
+    bins = binaries(work, not args.no_build, cfg)
     rng = np.random.default_rng(cfg.seed)
-    arch = S.Arch(points=cfg.points)
+    arch = S.Arch(points=cfg.points, pose=cfg.pose)
     p = S.init_params(arch, rng)
     apply_state_mask(p, arch, state_mask(cfg, arch))
     ident = S.Norm(np.zeros(6, np.float32), np.ones(6, np.float32), np.zeros(arch.state, np.float32),
-                   np.ones(arch.state, np.float32), np.zeros(S.OUT_DIM, np.float32), np.full(S.OUT_DIM, 0.01, np.float32))
+                   np.ones(arch.state, np.float32), np.zeros(arch.out, np.float32), np.full(arch.out, 0.01, np.float32))
     pkg0 = os.path.join(work, "pkg0")
     write_package(pkg0, p, arch, ident, cfg, "untrained: builds the inputs for round 0")
 
     rounds, train_s = [], 0.0
-    log(f"round 0: {cfg.expert_episodes} expert episodes on train")
+    log(f"round 0: {cfg.expert_episodes} expert ({cfg.demo_act}) episodes on train")
     t0 = time.time()
-    # The expert acts at its own 30 Hz; states are recorded at the student's rate.
-    every = max(1, round(30.0 / cfg.rate_hz))
+    # The expert acts at its own 30 Hz, its goal at the student's rate; states are recorded at
+    # the student's rate.
+    every = 1 if cfg.demo_act == "goal" else max(1, round(30.0 / cfg.rate_hz))
     if args.reuse_demos:
         shutil.copytree(args.reuse_demos, f"{work}/r0")
         res = [e for j in sorted(os.listdir(f"{work}/r0"))
                for e in json.load(open(f"{work}/r0/{j}/meta.json"))["episodes"]]
     else:
-        res = collect(bins, cfg, pkg0, "expert", "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every)
-    data = load_rows(f"{work}/r0", arch, only_success=True)
+        res = collect(bins, cfg, pkg0, cfg.demo_act, "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every)
+    data = load_rows(f"{work}/r0", arch, only_success=True, label=cfg.label)
     collect_s = time.time() - t0
     norm = S.Norm.fit(*data) if len(data[0]) else ident
+    if arch.pose == "absolute":
+        # Fixed output scales: the targets' spread over a whole approach (~15 cm) would make a
+        # 1 cm miss at the handle nearly free in the loss.
+        # The width gets the same weight as 1 cm: closing at the handle is a handful of rows per
+        # demonstration, and the first BC student (data scale) never closed (8/30).
+        norm.y_sd[:3], norm.y_sd[3:9], norm.y_sd[9] = 0.01, 0.05, 0.01
+    limits = label_limits(data[2]) if len(data[0]) else np.full(arch.out, 0.1, np.float32)
     if args.bc_checkpoint:
         p, arch, norm = S.load_checkpoint(args.bc_checkpoint)
         cfg.bc_epochs = 0
@@ -489,9 +609,11 @@ def main():
     S.save_checkpoint(os.path.join(work, "ckpt0.npz"), p, arch, norm)
     dt = time.time() - t0
     train_s += dt
-    rounds.append({"name": "0 (BC)", "act": "expert", "episodes": len(res), "successes": sum(r["success"] for r in res),
+    rounds.append({"name": "0 (BC)", "act": cfg.demo_act, "episodes": len(res), "successes": sum(r["success"] for r in res),
                    "rows_kept": len(data[0]), "collect_s": collect_s, "train_s": dt})
     last = tr
+    # (train-split successes, rounds trained, weights) of every policy that acted in a round.
+    candidates = []
     for r in range(1, cfg.dagger_rounds + 1):
         pkg = os.path.join(work, f"pkg{r}")
         write_package(pkg, p, arch, norm, cfg, f"DAgger round {r} policy")
@@ -499,9 +621,12 @@ def main():
         t0 = time.time()
         res = collect(bins, cfg, pkg, "student", "train", cfg.dagger_episodes, 100000 + 1000 * r, f"{work}/r{r}",
                       cfg.duration_s, 1)
-        new = load_rows(f"{work}/r{r}", arch, only_success=False)
+        new = load_rows(f"{work}/r{r}", arch, only_success=False, label=cfg.label)
+        if arch.pose == "delta":
+            new = (new[0], new[1], clip_labels(new[2], limits))
         collect_s = time.time() - t0
         log(f"  student {sum(x['success'] for x in res)}/{len(res)} successes, {len(new[0])} new rows, {collect_s:.0f} s")
+        candidates.append((sum(x["success"] for x in res), r - 1, {k: v.copy() for k, v in p.items()}))
         data = tuple(np.concatenate([a, b]) for a, b in zip(data, new))
         if len(data[0]) > cfg.max_rows:  # keep the newest rows within the memory budget
             data = tuple(a[-cfg.max_rows:] for a in data)
@@ -513,6 +638,24 @@ def main():
         rounds.append({"name": f"{r} (DAgger)", "act": "student", "episodes": len(res),
                        "successes": sum(x["success"] for x in res), "rows_kept": len(new[0]),
                        "collect_s": collect_s, "train_s": dt})
+
+    selection = None
+    if cfg.dagger_rounds:
+        # The last round's policy acts too; then the one that solved most train episodes is
+        # kept (ties: more rounds). The expert labels a student's states from its own phase
+        # memory, which can lag the student (a "back to the stand-off" label at the handle), so
+        # a DAgger round can make the student worse; selection on train keeps the held-out
+        # splits for the evaluation alone.
+        pkg = os.path.join(work, f"pkg{cfg.dagger_rounds + 1}")
+        write_package(pkg, p, arch, norm, cfg, "last DAgger round policy")
+        res = collect(bins, cfg, pkg, "student", "train", cfg.dagger_episodes, 100000 + 1000 * (cfg.dagger_rounds + 1),
+                      None, cfg.duration_s, 1)
+        candidates.append((sum(x["success"] for x in res), cfg.dagger_rounds, p))
+        best = max(candidates, key=lambda c: (c[0], c[1]))
+        p = best[2]
+        selection = {"train_successes_by_rounds_trained": {str(c[1]): c[0] for c in candidates},
+                     "episodes": cfg.dagger_episodes, "selected_rounds_trained": best[1]}
+        log(f"selection on train ({cfg.dagger_episodes} episodes each): {selection}")
 
     os.makedirs(out, exist_ok=True)
     desc = (f"PointNet BC + {cfg.dagger_rounds} DAgger rounds on the scripted expert, {cfg.task}; "
@@ -532,11 +675,13 @@ def main():
                    + (f" --bc-checkpoint {args.bc_checkpoint}" if args.bc_checkpoint else ""),
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end",
-        "config": asdict(cfg), "arch": {"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head)},
+        "config": asdict(cfg), "arch": {"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head),
+                 "pose": arch.pose},
         "params": n_params, "rounds": rounds, "rows_total": rows_total,
         "dataset_mb": rows_total * (arch.points * 6 + arch.state + S.OUT_DIM + 1) * 4 / 1e6,
         "train_s": train_s, "total_s": time.time() - t_all,
         "final_loss": None if not last.get("loss") else round(last["loss"][-1], 4),
+        "selection": selection,
         "checks": checks, "eval": {k: {kk: vv for kk, vv in v.items() if kk != "results"} for k, v in ev.items()},
     }
     with open(os.path.join(out, "MODEL_CARD.md"), "w") as f:

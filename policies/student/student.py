@@ -21,8 +21,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+# What the collector records per step: the expert's target as a delta from the TCP.
 LABEL = ["dx", "dy", "dz", "rx", "ry", "rz", "gripper_width_m"]
 OUT_DIM = len(LABEL)
+# What an `absolute` network outputs: the target in the indicator-centred frame, its rotation as
+# the first two columns of the matrix (6-D, continuous), and the width.
+ABS_LABEL = ["x", "y", "z", "r00", "r10", "r20", "r01", "r11", "r21", "gripper_width_m"]
 GRIPPER_OPEN_M = 0.08
 
 
@@ -32,6 +36,13 @@ class Arch:
     state: int = 24
     conv: tuple = (32, 64, 128)
     head: tuple = (256, 128)
+    # "delta": a step from the current TCP (axis-angle); "absolute": the target itself. Absolute
+    # targets do not integrate a bias step after step, so small errors do not compound into drift.
+    pose: str = "delta"
+
+    @property
+    def out(self) -> int:
+        return len(ABS_LABEL) if self.pose == "absolute" else OUT_DIM
 
 
 @dataclass
@@ -63,7 +74,7 @@ def init_params(arch: Arch, rng: np.random.Generator) -> dict:
     for i in range(len(dims) - 1):
         p[f"c{i}.w"] = (rng.standard_normal((dims[i], dims[i + 1])) * np.sqrt(2.0 / dims[i])).astype(np.float32)
         p[f"c{i}.b"] = np.zeros(dims[i + 1], np.float32)
-    hd = [arch.conv[-1] + arch.state, *arch.head, OUT_DIM]
+    hd = [arch.conv[-1] + arch.state, *arch.head, arch.out]
     for i in range(len(hd) - 1):
         scale = np.sqrt(2.0 / hd[i]) if i < len(hd) - 2 else 0.1 / np.sqrt(hd[i])
         p[f"h{i}.w"] = (rng.standard_normal((hd[i], hd[i + 1])) * scale).astype(np.float32)
@@ -179,9 +190,9 @@ def predict_raw(p: dict, arch: Arch, norm: Norm, pts, st, batch: int = 256, grip
     for i in range(0, len(pts), batch):
         a, s = normalise(norm, pts[i:i + batch].astype(np.float32), st[i:i + batch])
         out.append(forward(p, arch, a, s) * norm.y_sd + norm.y_mu)
-    y = np.concatenate(out) if out else np.zeros((0, OUT_DIM), np.float32)
+    y = np.concatenate(out) if out else np.zeros((0, arch.out), np.float32)
     if gripper_binary:
-        y[:, 6] = np.where(y[:, 6] > GRIPPER_OPEN_M / 2, GRIPPER_OPEN_M, 0.0)
+        y[:, -1] = np.where(y[:, -1] > GRIPPER_OPEN_M / 2, GRIPPER_OPEN_M, 0.0)
     return y
 
 
@@ -234,8 +245,8 @@ def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = "", gripp
         # The expert commands open or closed; a regressed width in between half-closes the hand
         # on the way, so the width head becomes a step at mid-range.
         inits.append(numpy_helper.from_array(np.array([0], np.int64), "/gripper/start"))
-        inits.append(numpy_helper.from_array(np.array([6], np.int64), "/gripper/split"))
-        inits.append(numpy_helper.from_array(np.array([OUT_DIM], np.int64), "/gripper/end"))
+        inits.append(numpy_helper.from_array(np.array([arch.out - 1], np.int64), "/gripper/split"))
+        inits.append(numpy_helper.from_array(np.array([arch.out], np.int64), "/gripper/end"))
         inits.append(numpy_helper.from_array(np.array([1], np.int64), "/gripper/axis"))
         init("/gripper/threshold", np.array(GRIPPER_OPEN_M / 2, np.float32))
         init("/gripper/open", np.array(GRIPPER_OPEN_M, np.float32))
@@ -253,12 +264,27 @@ def export_onnx(p: dict, arch: Arch, norm: Norm, path: str, doc: str = "", gripp
 
     graph = helper.make_graph(nodes, "main_graph",
                               [io("points", arch.points, 6), io("state", arch.state)],
-                              [io("action", OUT_DIM)], inits)
+                              [io("action", arch.out)], inits)
     model = helper.make_model(graph, producer_name="pytorch", producer_version="2.5.1",
                               opset_imports=[helper.make_opsetid("", 17)], doc_string=doc)
     model.ir_version = 8
     onnx.checker.check_model(model)
     onnx.save(model, path)
+
+
+OUTPUT_SECTION = {
+    "delta": """# Delta from the current TCP: position (m), rotation (axis-angle, applied on the left), width (m).
+[output]
+pose = "delta"
+rotation = "axis_angle"
+""",
+    "absolute": """# The TCP target: position (m) in the observation frame (centred on the indicator), rotation in
+# panda_link0 as the first two matrix columns (6-D), width (m).
+[output]
+pose = "absolute"
+rotation = "rot6d"
+""",
+}
 
 
 def manifest_toml(arch: Arch, rate_hz: float, description: str) -> str:
@@ -295,13 +321,9 @@ source = {{ kind = "state", fields = ["joint_pos_norm", "joint_vel", "tcp_pos", 
 [policy.output]
 name = "action"
 dtype = "f32"
-shape = [1, {OUT_DIM}]
+shape = [1, {arch.out}]
 
-# Delta from the current TCP: position (m), rotation (axis-angle, applied on the left), width (m).
-[output]
-pose = "delta"
-rotation = "axis_angle"
-gripper = "width"
+{OUTPUT_SECTION[arch.pose]}gripper = "width"
 
 [output.clip]
 position_min_m = [0.1, -0.6, 0.0]
@@ -315,13 +337,14 @@ gripper_max_m = 0.08
 
 def save_checkpoint(path: str, p: dict, arch: Arch, norm: Norm):
     np.savez(path, **{f"p/{k}": v for k, v in p.items()}, **{f"n/{k}": getattr(norm, k) for k in norm.__dataclass_fields__},
-             arch=json.dumps({"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head)}))
+             arch=json.dumps({"points": arch.points, "state": arch.state, "conv": list(arch.conv), "head": list(arch.head),
+                              "pose": arch.pose}))
 
 
 def load_checkpoint(path: str):
     z = np.load(path)
     a = json.loads(str(z["arch"]))
-    arch = Arch(a["points"], a["state"], tuple(a["conv"]), tuple(a["head"]))
+    arch = Arch(a["points"], a["state"], tuple(a["conv"]), tuple(a["head"]), a.get("pose", "delta"))
     p = {k[2:]: z[k] for k in z.files if k.startswith("p/")}
     norm = Norm(**{k[2:]: z[k] for k in z.files if k.startswith("n/")})
     return p, arch, norm

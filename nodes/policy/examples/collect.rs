@@ -7,7 +7,8 @@
 //! for its action in the same state (the label). Either the expert or the student acts.
 //!
 //! ```text
-//! collect --student DIR [--expert DIR] [--act expert|student] [--split S] [--task T]
+//! collect --student DIR [--expert DIR] [--act expert|student|goal] [--label carrot|goal]
+//!         [--split S] [--task T]
 //!         [--episodes N] [--seed0 S] [--object0 K] [--out DIR] [--width W --height H]
 //!         [--duration S] [--record-every K] [--render-threads T] [--stats]
 //! ```
@@ -27,6 +28,7 @@ use twinloop_fusion::{
     validate_camera_info, validate_color, validate_depth, CameraFrame, Cloud, FusionConfig,
     FusionPipeline, RawImage,
 };
+use twinloop_policy::action::clip;
 use twinloop_policy::manifest::PolicyKind;
 use twinloop_policy::{Action, CloudRef, JointObs, Observation, Phase, PolicyRunner};
 use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore};
@@ -40,6 +42,11 @@ struct Args {
     student: String,
     expert: String,
     act_student: bool,
+    /// Act with the expert's phase goal, clipped as the student's manifest clips its output and
+    /// at the student's rate: what a perfect waypoint student would do.
+    act_goal: bool,
+    /// Label with the expert's phase goal instead of its carrot.
+    label_goal: bool,
     split: Split,
     task: Task,
     episodes: usize,
@@ -59,6 +66,8 @@ fn parse_args() -> Result<Args, String> {
         student: String::new(),
         expert: common::expert_dir().to_string_lossy().into_owned(),
         act_student: false,
+        act_goal: false,
+        label_goal: false,
         split: Split::Train,
         task: Task::OpenDrawer,
         episodes: 10,
@@ -85,10 +94,18 @@ fn parse_args() -> Result<Args, String> {
             "--student" => a.student = v.clone(),
             "--expert" => a.expert = v.clone(),
             "--act" => {
-                a.act_student = match v.as_str() {
-                    "student" => true,
-                    "expert" => false,
-                    _ => return Err(format!("--act is expert or student, got {v:?}")),
+                (a.act_student, a.act_goal) = match v.as_str() {
+                    "student" => (true, false),
+                    "expert" => (false, false),
+                    "goal" => (false, true),
+                    _ => return Err(format!("--act is expert, student or goal, got {v:?}")),
+                }
+            }
+            "--label" => {
+                a.label_goal = match v.as_str() {
+                    "goal" => true,
+                    "carrot" => false,
+                    _ => return Err(format!("--label is carrot or goal, got {v:?}")),
                 }
             }
             "--split" => a.split = Split::parse(v).map_err(|e| e.to_string())?,
@@ -215,7 +232,7 @@ fn run_episode(
     let mut ctl = ControllerCore::new(ControllerConfig::default()).map_err(|e| e.to_string())?;
     let scale = student.manifest().observation.position_scale;
     let dt = 0.01;
-    let period = if a.act_student {
+    let period = if a.act_student || a.act_goal {
         student.period_s()
     } else {
         expert.period_s()
@@ -257,14 +274,24 @@ fn run_episode(
                 part: Some(&part),
             };
             let expert_action = expert.step(&obs, t).map_err(|e| e.to_string())?;
+            let tcp = student
+                .builder()
+                .robot(&obs, t)
+                .map_err(|e| e.to_string())?
+                .tcp;
+            // The goal is recorded as it is (constant through a phase); acting on it clips it.
+            let goal = match expert.expert_goal() {
+                Some((tcp_target, gripper_width_m)) => Action {
+                    tcp_target,
+                    gripper_width_m,
+                    clipped: false,
+                },
+                None => expert_action,
+            };
             if record {
-                let tcp = student
-                    .builder()
-                    .robot(&obs, t)
-                    .map_err(|e| e.to_string())?
-                    .tcp;
                 let inputs = student.build_inputs(&obs, t).map_err(|e| e.to_string())?;
-                let lab = label(&expert_action, &tcp, scale);
+                let target = if a.label_goal { &goal } else { &expert_action };
+                let lab = label(target, &tcp, scale);
                 if let Some(w) = rows.as_mut() {
                     let mut row: Vec<f32> = inputs.into_iter().flat_map(|(_, _, v)| v).collect();
                     row.extend_from_slice(&lab);
@@ -276,6 +303,9 @@ fn run_episode(
             }
             let act = if a.act_student {
                 student.step(&obs, t).map_err(|e| e.to_string())?
+            } else if a.act_goal {
+                let c = &student.manifest().output.clip;
+                clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
             } else {
                 expert_action
             };
@@ -304,7 +334,8 @@ fn run_episode(
             break;
         }
         let st = world.task_status().ok_or("no status")?;
-        if st.success || (!a.act_student && matches!(expert.expert_phase(), Some(Phase::Done))) {
+        let acting_expert = !a.act_student && !a.act_goal;
+        if st.success || (acting_expert && matches!(expert.expert_phase(), Some(Phase::Done))) {
             break;
         }
     }
@@ -494,7 +525,7 @@ fn main() -> Result<(), String> {
     let n = episodes.len();
     let wall_s = wall.elapsed().as_secs_f64();
     let summary = serde_json::json!({
-        "split": a.split.name(), "task": format!("{:?}", a.task), "act": if a.act_student {"student"} else {"expert"},
+        "split": a.split.name(), "task": format!("{:?}", a.task), "act": if a.act_student {"student"} else if a.act_goal {"goal"} else {"expert"},
         "episodes": n, "successes": ok, "success_rate": ok as f64 / n.max(1) as f64, "wall_s": wall_s,
     });
     eprintln!("{summary}");

@@ -124,6 +124,11 @@ pub struct ExpertConfig {
     /// Check candidate grasps with the Panda's IK (joint limits, self-collision) before the
     /// approach; off: tilt 0, the finger direction nearer the current hand.
     pub plan_reach: bool,
+    /// Prefer the finger direction (TCP y) that points along this base-frame vector, and take
+    /// the other only when it is out of reach. None: the one with less joint travel. The two
+    /// directions are the same grasp for the symmetric hand, but a student that regresses the
+    /// rotation needs one of them, chosen by what it sees rather than by the arm's history.
+    pub prefer_fingers_along: Option<[f64; 3]>,
 }
 
 impl Default for ExpertConfig {
@@ -156,6 +161,7 @@ impl Default for ExpertConfig {
             open_width_m: 0.08,
             tilt_candidates_rad: vec![0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9],
             plan_reach: true,
+            prefer_fingers_along: None,
         }
     }
 }
@@ -373,6 +379,7 @@ pub struct Expert {
     cfg: ExpertConfig,
     phase: Phase,
     ep: Option<Episode>,
+    goal: Option<(Isometry3<f64>, f64)>,
     reach: Option<Arc<Reach>>,
 }
 
@@ -454,6 +461,7 @@ impl Expert {
             cfg,
             phase: Phase::Approach { since_s: f64::NAN },
             ep: None,
+            goal: None,
             reach,
         }
     }
@@ -461,6 +469,14 @@ impl Expert {
     pub fn reset(&mut self) {
         self.phase = Phase::Approach { since_s: f64::NAN };
         self.ep = None;
+        self.goal = None;
+    }
+
+    /// The end pose and gripper width of the phase the expert is in after its last step (the
+    /// stand-off, the grasp, the end of the joint motion, ...), which the carrot moves toward.
+    /// Students learn it as a waypoint: it does not depend on where the TCP is on the way.
+    pub fn goal(&self) -> Option<(Isometry3<f64>, f64)> {
+        self.goal
     }
 
     pub fn phase(&self) -> Phase {
@@ -554,11 +570,25 @@ impl Expert {
         notes: &mut Option<Vec<String>>,
     ) -> GraspChoice {
         let c = &self.cfg;
+        // The finger direction to try first at a tilt (+1 or -1), if there is a preference.
+        let preferred = |tilt: f64| {
+            c.prefer_fingers_along.map(|u| {
+                let r = (part.handle.pose * grasp_in_handle(tilt, 1.0, c.grasp_depth_m)).rotation;
+                if (r * Vector3::y()).dot(&Vector3::from(u)) >= 0.0 {
+                    1.0
+                } else {
+                    -1.0
+                }
+            })
+        };
         let nearest = |tilt: f64| {
             let a = grasp_in_handle(tilt, 1.0, c.grasp_depth_m);
             let b = grasp_in_handle(tilt, -1.0, c.grasp_depth_m);
             let ra = (part.handle.pose * a).rotation;
             let rb = (part.handle.pose * b).rotation;
+            if let Some(f) = preferred(tilt) {
+                return if f > 0.0 { (a, 1.0) } else { (b, -1.0) };
+            }
             if ra.angle_to(&robot.tcp.rotation) <= rb.angle_to(&robot.tcp.rotation) {
                 (a, 1.0)
             } else {
@@ -584,7 +614,11 @@ impl Expert {
         let q_now = robot.joints.q;
         for &tilt in &c.tilt_candidates_rad {
             let mut best: Option<(f64, GraspChoice)> = None;
-            for flip in [1.0, -1.0] {
+            let first = preferred(tilt);
+            for flip in [first.unwrap_or(1.0), -first.unwrap_or(1.0)] {
+                if first.is_some() && best.is_some() {
+                    break; // the preferred direction is reachable
+                }
                 let in_handle = grasp_in_handle(tilt, flip, c.grasp_depth_m);
                 let mut g = GraspChoice {
                     in_handle,
@@ -744,8 +778,27 @@ impl Expert {
                     None => lerp(&ep.approach_from, &standoff, ep.approach_frac),
                 };
                 let (dp, dr) = dist(&tcp, &standoff);
-                if (ep.approach_frac >= 1.0 && dp < c.reach_tol_m && dr < c.reach_tol_rad) || late {
+                // Already on the way in, between the stand-off and the grasp (a student that
+                // went straight for the handle, or a hand placed there): insert from here. The
+                // expert's own approach gets there only at the stand-off.
+                let on_line = {
+                    let (a, b) = (standoff.translation.vector, grasp.translation.vector);
+                    let ab = b - a;
+                    let f = (tcp.translation.vector - a).dot(&ab) / ab.norm_squared().max(1e-12);
+                    // A quarter of the way in at least: near the stand-off the usual check
+                    // (tighter, at the end of the approach path) decides.
+                    (0.25..=1.0).contains(&f)
+                        && (tcp.translation.vector - (a + ab * f)).norm() < 2.0 * c.reach_tol_m
+                        && tcp.rotation.angle_to(&grasp.rotation) < 3.0 * c.reach_tol_rad
+                };
+                if (ep.approach_frac >= 1.0 && dp < c.reach_tol_m && dr < c.reach_tol_rad)
+                    || late
+                    || on_line
+                {
                     self.phase = Phase::Insert { since_s: now_s };
+                    if on_line {
+                        ep.carrot = tcp;
+                    }
                 }
                 (ep.carrot, open)
             }
@@ -855,6 +908,22 @@ impl Expert {
             }
             Phase::Done => (ep.carrot, open),
         };
+        // Where the phase the expert is now in goes, as opposed to the carrot moving there.
+        self.goal = Some(match self.phase {
+            Phase::Approach { .. } => (Self::pregrasp(&grasp, g.standoff_m), open),
+            Phase::Insert { .. } => (grasp, open),
+            Phase::Close { .. } => (grasp, 0.0),
+            Phase::Move if ep.at_end_since.is_some() => (target, 0.0),
+            Phase::Move => {
+                let remaining = self.remaining_motion(part, ep.q0);
+                (self.grasp_at(part, &g, remaining, ep.q_grasp), 0.0)
+            }
+            Phase::Retreat => {
+                let from = ep.retreat_from.unwrap_or(tcp);
+                (from * Translation3::new(0.0, 0.0, -c.retreat_m), open)
+            }
+            Phase::Release { .. } | Phase::Done => (ep.carrot, open),
+        });
         self.ep = Some(ep);
         Ok((target, width))
     }
@@ -982,6 +1051,69 @@ mod tests {
             }
         }
         (sim.q, e.phase())
+    }
+
+    #[test]
+    fn finger_preference_picks_the_direction_and_goal_is_the_standoff() {
+        // A drawer handle facing the robot, long axis along y: the fingers close along z.
+        let (hx, hy) = (-Vector3::x(), Vector3::y());
+        let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+            Matrix3::from_columns(&[hx, hy, hx.cross(&hy)]),
+        ));
+        let pose = Isometry3::from_parts(Translation3::new(0.55, -0.1, 0.35), rot);
+        let part = PartObservation {
+            stamp_s: 0.0,
+            task: ExpertTask::OpenDrawer,
+            target_motion: 0.2,
+            handle: PartBox {
+                pose,
+                size_m: Vector3::new(0.02, 0.1, 0.02),
+            },
+            part: PartBox {
+                pose,
+                size_m: Vector3::new(0.02, 0.4, 0.3),
+            },
+            joint: PartJoint {
+                revolute: false,
+                axis: Unit::new_normalize(hx),
+                origin_m: Point3::new(0.6, 0.2, 0.35),
+                position: 0.0,
+                lower: 0.0,
+                upper: 0.4,
+            },
+        };
+        let robot = RobotState {
+            joints: JointObs {
+                stamp_s: 0.0,
+                q: [0.0; 7],
+                qd: [0.0; 7],
+                gripper_width_m: 0.08,
+            },
+            tcp: Isometry3::from_parts(
+                Translation3::new(0.3, 0.0, 0.5),
+                UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0),
+            ),
+        };
+        for u in [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]] {
+            let mut e = Expert::new(ExpertConfig {
+                plan_reach: false,
+                prefer_fingers_along: Some(u),
+                ..ExpertConfig::default()
+            });
+            let (carrot, _) = e.step(&robot, &part, 0.0).expect("step");
+            let g = e.grasp_choice().expect("grasp chosen");
+            let fingers = (pose * g.in_handle).rotation * Vector3::y();
+            assert!(
+                fingers.dot(&Vector3::from(u)) > 0.9,
+                "{u:?}: fingers {fingers:?}"
+            );
+            // The goal is the stand-off in front of the handle, not the carrot near the hand.
+            let (goal, width) = e.goal().expect("goal");
+            let standoff = pose * g.in_handle * Translation3::new(0.0, 0.0, -g.standoff_m);
+            assert!((goal.translation.vector - standoff.translation.vector).norm() < 1e-9);
+            assert!((goal.translation.vector - carrot.translation.vector).norm() > 0.05);
+            assert_eq!(width, 0.08);
+        }
     }
 
     #[test]

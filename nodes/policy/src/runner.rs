@@ -134,6 +134,14 @@ impl PolicyRunner {
         }
     }
 
+    /// The expert's current phase goal (pose, width), if this is the expert.
+    pub fn expert_goal(&self) -> Option<(nalgebra::Isometry3<f64>, f64)> {
+        match &self.engine {
+            Engine::Expert(e) => e.goal(),
+            Engine::Onnx(_) => None,
+        }
+    }
+
     /// The input tensors `step` would feed for `obs` at `now_s`: (name, shape, values) in the
     /// model's input order. Training scripts and the dump example use this to get identical
     /// tensors. Empty for the expert.
