@@ -9,6 +9,9 @@ args:
   bag: null
   policy: policies/expert
   rate: 1.0
+  # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
+  # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
+  self_filter: true
 nodes:
   - name: player
     command: bag play
@@ -43,7 +46,7 @@ nodes:
       - /camera_right/aligned_depth_to_color/camera_info
   - name: fusion
     command: fusion
-    parameters: {self_filter: true, use_sim_time: true}
+    parameters: {self_filter: "${self_filter}", use_sim_time: true}
     restart: on-failure
   - name: policy
     command: policy

@@ -12,6 +12,9 @@ args:
   seed: 0
   task: open_drawer
   camera_hz: 15
+  # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
+  # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
+  self_filter: true
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -27,7 +30,7 @@ nodes:
     required: true
   - name: fusion
     command: fusion
-    parameters: {self_filter: true}
+    parameters: {self_filter: "${self_filter}"}
     restart: on-failure
   - name: policy
     command: policy

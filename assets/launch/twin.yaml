@@ -35,6 +35,9 @@ args:
   seed: 0
   task: open_drawer
   camera_hz: 15
+  # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
+  # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
+  self_filter: true
   # false: leave the policy out and publish /policy/target_pose yourself (teleoperation, tests).
   with_policy: true
   # The divergence monitor's window: the arm may trail the commands by this long (s).
@@ -66,7 +69,7 @@ nodes:
   - name: fusion
     command: fusion
     enabled: "${compute_host}"
-    parameters: {self_filter: true}
+    parameters: {self_filter: "${self_filter}"}
     restart: on-failure
   - name: policy
     command: policy

@@ -310,7 +310,8 @@ name = "points"
 dtype = "f32"
 shape = [1, {arch.points}, 6]
 # The fused 4096-point cloud, every {4096 // arch.points}th point (the fusion core's farthest-point order).
-source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride" }}
+# The collector fuses without the self-filter, so the arm and hand stay in the cloud.
+source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride", robot = "kept" }}
 
 [[policy.inputs]]
 name = "state"

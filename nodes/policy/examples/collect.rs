@@ -10,7 +10,7 @@
 //! collect --student DIR [--expert DIR] [--act expert|student|goal] [--label carrot|goal]
 //!         [--split S] [--task T]
 //!         [--episodes N] [--seed0 S] [--object0 K] [--out DIR] [--width W --height H]
-//!         [--duration S] [--record-every K] [--render-threads T] [--stats]
+//!         [--duration S] [--record-every K] [--render-threads T] [--latency-ms L] [--stats]
 //! ```
 //!
 //! `--out DIR` writes `DIR/steps.f32` (one row per recorded step: the inputs in model order,
@@ -58,6 +58,9 @@ struct Args {
     duration_s: f64,
     record_every: usize,
     render_threads: usize,
+    /// Sense-to-act latency: the cloud is rendered at a policy tick, and the policy decides
+    /// (joints read, expert labels, target sent) this much sim time later, as in the nodes.
+    latency_s: f64,
     stats: bool,
 }
 
@@ -79,6 +82,7 @@ fn parse_args() -> Result<Args, String> {
         duration_s: 14.0,
         record_every: 1,
         render_threads: 1,
+        latency_s: 0.0,
         stats: false,
     };
     let argv: Vec<String> = std::env::args().skip(1).collect();
@@ -118,6 +122,9 @@ fn parse_args() -> Result<Args, String> {
             "--height" => a.height = v.parse().map_err(|_| num("--height"))?,
             "--duration" => a.duration_s = v.parse().map_err(|_| num("--duration"))?,
             "--record-every" => a.record_every = v.parse().map_err(|_| num("--record-every"))?,
+            "--latency-ms" => {
+                a.latency_s = v.parse::<f64>().map_err(|_| num("--latency-ms"))? / 1e3
+            }
             "--render-threads" => {
                 a.render_threads = v.parse().map_err(|_| num("--render-threads"))?
             }
@@ -129,6 +136,9 @@ fn parse_args() -> Result<Args, String> {
     }
     if a.record_every == 0 || a.render_threads == 0 || a.width == 0 || a.height == 0 {
         return Err("--record-every, --render-threads, --width, --height must be >= 1".into());
+    }
+    if !(a.latency_s.is_finite() && a.latency_s >= 0.0) {
+        return Err("--latency-ms must be >= 0".into());
     }
     Ok(a)
 }
@@ -242,14 +252,33 @@ fn run_episode(
     let (mut policy_steps, mut recorded) = (0usize, 0usize);
     let mut blow_up = None;
     let mut t = 0.0;
+    let latency_steps = (a.latency_s / dt).round() as usize;
+    if latency_steps >= policy_every {
+        return Err(format!(
+            "--latency-ms {} must be shorter than the policy period {period} s",
+            a.latency_s * 1e3
+        ));
+    }
+    // The cloud sensed at the last policy tick and the step at which the policy decides on it.
+    type Sensed = Option<(Vec<[f32; 3]>, Vec<[u8; 3]>)>;
+    let mut pending: Option<(usize, f64, Sensed)> = None;
     for k in 0..steps {
         t = k as f64 * dt;
         let js = world.robot_joint_state();
         ctl.on_joint_state(t, &js.names, &js.position)
             .map_err(|e| e.to_string())?;
+        let record = rows.is_some() && policy_steps % a.record_every == 0;
+        let need_cloud = a.act_student || record;
         if k % policy_every == 0 {
-            let record = rows.is_some() && policy_steps % a.record_every == 0;
-            let need_cloud = a.act_student || record;
+            let cloud = if need_cloud {
+                let c = eyes.cloud(world, (t * 1e9) as i64)?;
+                Some((c.points.clone(), c.colors.clone()))
+            } else {
+                None
+            };
+            pending = Some((k + latency_steps, t, cloud));
+        }
+        if let Some((_, sensed_s, cloud)) = pending.take_if(|(due, _, _)| *due == k) {
             let joints = JointObs {
                 stamp_s: t,
                 q: std::array::from_fn(|i| js.position[i]),
@@ -257,15 +286,9 @@ fn run_episode(
                 gripper_width_m: world.gripper_width(),
             };
             let part = common::part_observation(world, t).ok_or("no part state")?;
-            let cloud = if need_cloud {
-                let c = eyes.cloud(world, (t * 1e9) as i64)?;
-                Some((c.points.clone(), c.colors.clone()))
-            } else {
-                None
-            };
             let obs = Observation {
                 cloud: cloud.as_ref().map(|(xyz, rgb)| CloudRef {
-                    stamp_s: t,
+                    stamp_s: sensed_s,
                     xyz_m: xyz,
                     rgb,
                 }),

@@ -130,6 +130,17 @@ pub enum Resample {
     Stride,
 }
 
+/// Whether the fused cloud the model was trained on holds the robot's own points. The fusion
+/// node's `self_filter` decides it; `twinloop demo` and `eval` set it from this.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RobotPoints {
+    /// The arm and hand stay in the cloud (`self_filter` off).
+    Kept,
+    /// The self-filter removed them (`self_filter` on).
+    Removed,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StateField {
@@ -171,6 +182,9 @@ pub enum InputSource {
         channels: Vec<Channel>,
         layout: PointLayout,
         resample: Resample,
+        /// Absent: the model does not care (the launch file's default applies).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        robot: Option<RobotPoints>,
     },
     State {
         fields: Vec<StateField>,
@@ -284,6 +298,25 @@ impl Manifest {
             toml::from_str(text).map_err(|e| PolicyError::Manifest(format!("{e}")))?;
         m.validate()?;
         Ok(m)
+    }
+
+    /// The point-cloud input, if the policy reads one.
+    pub fn points_input(&self) -> Option<&InputSource> {
+        match &self.policy {
+            PolicyKind::Onnx { inputs, .. } => inputs
+                .iter()
+                .map(|i| &i.source)
+                .find(|s| matches!(s, InputSource::Points { .. })),
+            PolicyKind::Expert(_) => None,
+        }
+    }
+
+    /// What the model wants of the fusion's self-filter (None: no preference or no cloud).
+    pub fn robot_points(&self) -> Option<RobotPoints> {
+        match self.points_input() {
+            Some(InputSource::Points { robot, .. }) => *robot,
+            _ => None,
+        }
     }
 
     pub fn from_dir(dir: &Path) -> Result<Manifest, PolicyError> {

@@ -185,6 +185,7 @@ impl ObservationBuilder {
                 channels,
                 layout,
                 resample,
+                ..
             } => {
                 let cloud = obs
                     .cloud

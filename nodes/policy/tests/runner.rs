@@ -126,6 +126,34 @@ fn manifest_mismatches_fail_with_clear_messages() {
 }
 
 #[test]
+fn the_points_input_says_whether_the_robot_stays_in_the_cloud() {
+    use twinloop_policy::manifest::RobotPoints;
+    let with = |v: &'static str| {
+        move |m: String| {
+            m.replace(
+                "resample = \"stride\"",
+                &format!("resample = \"stride\", robot = {v}"),
+            )
+        }
+    };
+    let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
+    assert_eq!(r.manifest().robot_points(), None);
+    for (v, want) in [
+        ("\"kept\"", RobotPoints::Kept),
+        ("\"removed\"", RobotPoints::Removed),
+    ] {
+        let r = PolicyRunner::load(package_with(with(v), "robot")).expect("loads");
+        assert_eq!(r.manifest().robot_points(), Some(want));
+    }
+    let e = load_err(with("\"filtered\""), "robotbad");
+    assert!(e.contains("filtered") && e.contains("kept"), "{e}");
+    // The shipped student was trained on clouds that keep the arm.
+    let student = workspace().join("policies/student");
+    let m = twinloop_policy::Manifest::from_dir(&student).expect("student manifest");
+    assert_eq!(m.robot_points(), Some(RobotPoints::Kept));
+}
+
+#[test]
 fn missing_stale_and_bad_inputs_are_typed_errors() {
     let mut r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     let s = Synthetic::new(2, 4096);

@@ -82,19 +82,23 @@ pub fn resolve_policy(choice: Option<&str>) -> Result<(PathBuf, Option<String>)>
 }
 
 /// Whether the policy reads the fused cloud (else the cameras only feed the bag).
-pub fn policy_reads_points(dir: &Path) -> Result<(bool, f64)> {
+pub struct PolicyNeeds {
+    pub reads_points: bool,
+    pub control_hz: f64,
+    /// The fusion's `self_filter` the model was trained with (None: the launch file's default).
+    pub self_filter: Option<bool>,
+}
+
+pub fn policy_needs(dir: &Path) -> Result<PolicyNeeds> {
     let m = twinloop_policy::Manifest::from_dir(dir)
         .map_err(|e| anyhow::anyhow!("policy {}: {e}", dir.display()))?;
-    let points = match &m.policy {
-        twinloop_policy::manifest::PolicyKind::Onnx { inputs, .. } => inputs.iter().any(|i| {
-            matches!(
-                i.source,
-                twinloop_policy::manifest::InputSource::Points { .. }
-            )
-        }),
-        twinloop_policy::manifest::PolicyKind::Expert(_) => false,
-    };
-    Ok((points, m.control_rate_hz))
+    Ok(PolicyNeeds {
+        reads_points: m.points_input().is_some(),
+        control_hz: m.control_rate_hz,
+        self_filter: m
+            .robot_points()
+            .map(|r| r == twinloop_policy::manifest::RobotPoints::Removed),
+    })
 }
 
 /// A launch running on a background thread.
@@ -348,11 +352,11 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     if let Some(n) = notice {
         println!("note: {n}");
     }
-    let (reads_points, control_hz) = policy_reads_points(&policy_dir)?;
+    let needs = policy_needs(&policy_dir)?;
     let camera_hz = match args.camera_hz {
         Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
         Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
-        None if reads_points => control_hz.clamp(1.0, 120.0),
+        None if needs.reads_points => needs.control_hz.clamp(1.0, 120.0),
         None => 15.0,
     };
     let assets = twinloop_twin::objects::default_assets_dir();
@@ -375,6 +379,10 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))
     .collect();
+    // The cloud as the model was trained on it: with or without the robot's own points.
+    if let Some(on) = needs.self_filter {
+        overrides.insert("self_filter".into(), on.to_string());
+    }
     let launch_file = find(&args.launch);
     // A custom launch file may declare fewer arguments: pass only those it has.
     let declared = launch_spec::declared_args(&launch_file)?;

@@ -161,11 +161,11 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
     let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
     let (policy_dir, _) = demo::resolve_policy(Some(&args.policy))?;
-    let (reads_points, control_hz) = demo::policy_reads_points(&policy_dir)?;
+    let needs = demo::policy_needs(&policy_dir)?;
     let camera_hz = match args.camera_hz {
         Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
         Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
-        None if reads_points => control_hz.min(120.0),
+        None if needs.reads_points => needs.control_hz.min(120.0),
         None => 0.0,
     };
     let assets = twinloop_twin::objects::default_assets_dir();
@@ -185,6 +185,10 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))
     .collect();
+    // The cloud as the model was trained on it: with or without the robot's own points.
+    if let Some(on) = needs.self_filter {
+        overrides.insert("self_filter".into(), on.to_string());
+    }
     let declared = crate::launch::spec::declared_args(&launch_file)?;
     overrides.retain(|k, _| declared.contains(k));
     let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
@@ -193,7 +197,7 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         "m"
     };
     println!(
-        "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}",
+        "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}{}",
         plans.len(),
         args.task,
         args.split,
@@ -203,6 +207,11 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
             format!("{camera_hz} Hz")
         } else {
             "off (the policy reads no points)".into()
+        },
+        match needs.self_filter {
+            Some(true) => ", fusion self-filter on (the policy's manifest)",
+            Some(false) => ", fusion self-filter off: the policy sees the arm (its manifest)",
+            None => "",
         }
     );
     let cfg = RunConfig {

@@ -64,9 +64,10 @@ pub struct ReplayArgs {
     /// Policy package directory.
     #[arg(long, default_value = "policies/expert")]
     pub policy: String,
-    /// Fusion's self-filter (on in sim.yaml and twin.yaml).
-    #[arg(long, default_value_t = true, action = ArgAction::Set)]
-    pub self_filter: bool,
+    /// Fusion's self-filter [default: as the policy's manifest asks (`robot` on its points
+    /// input), else on, as in sim.yaml and twin.yaml].
+    #[arg(long, action = ArgAction::Set)]
+    pub self_filter: Option<bool>,
     /// The policy's max_delay_s (log time minus the triggering stamp); 0: off.
     #[arg(long, default_value_t = 1.0)]
     pub max_delay_s: f64,
@@ -722,7 +723,10 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         ),
     };
     // fusion
-    let robot = if args.self_filter {
+    let self_filter = args
+        .self_filter
+        .unwrap_or(manifest.robot_points() != Some(twinloop_policy::manifest::RobotPoints::Kept));
+    let robot = if self_filter {
         let path = twinloop_robot::panda::urdf_path();
         let model = twinloop_robot::UrdfModel::from_file(&path, &[])
             .with_context(|| format!("self-filter URDF {}", path.display()))?;
