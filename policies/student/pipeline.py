@@ -33,7 +33,7 @@ import student as S  # noqa: E402
 @dataclass
 class Config:
     task: str = "open_drawer"
-    expert_episodes: int = 150
+    expert_episodes: int = 300
     dagger_rounds: int = 3
     dagger_episodes: int = 30
     bc_epochs: int = 60
@@ -197,6 +197,15 @@ def apply_state_mask(p, arch, mask: np.ndarray, g=None):
             d["h0.w"][c3:] *= mask[:, None]
 
 
+def one_row_ahead(v: np.ndarray, ep: np.ndarray) -> np.ndarray:
+    """Each row's values replaced by the next row's of the same episode (one student period
+    later); an episode's last row keeps its own."""
+    same = ep[1:] == ep[:-1]
+    out = v.copy()
+    out[:-1][same] = v[1:][same]
+    return out
+
+
 def relabel_one_step_ahead(rows: np.ndarray, arch) -> np.ndarray:
     """Position label = the expert's target one student step later, relative to the TCP now.
 
@@ -209,10 +218,8 @@ def relabel_one_step_ahead(rows: np.ndarray, arch) -> np.ndarray:
     st = rows[:, npt:npt + arch.state]
     lab = rows[:, npt + arch.state:npt + arch.state + S.OUT_DIM]
     ep = rows[:, -1]
-    carrot = st[:, TCP_POS] + lab[:, :3]
-    same = ep[1:] == ep[:-1]
     new = lab.copy()
-    new[:-1][same, :3] = carrot[1:][same] - st[:-1][same, TCP_POS]
+    new[:, :3] = one_row_ahead(st[:, TCP_POS] + lab[:, :3], ep) - st[:, TCP_POS]
     out = rows.copy()
     out[:, npt + arch.state:npt + arch.state + S.OUT_DIM] = new
     return out
@@ -264,12 +271,9 @@ def absolute_labels(rows: np.ndarray, arch, ahead: bool = True) -> np.ndarray:
     ep = rows[:, -1]
     rot = axis_angle_matrix(lab[:, 3:6]) @ rot6d_matrix(st[:, TCP_ROT6D])
     y = np.concatenate([st[:, TCP_POS] + lab[:, :3], rot[:, :, 0], rot[:, :, 1], lab[:, 6:7]], axis=1)
-    if not ahead:
-        return y.astype(np.float32)
-    same = ep[1:] == ep[:-1]
-    nxt = y.copy()
-    nxt[:-1][same, :9] = y[1:][same, :9]
-    return nxt.astype(np.float32)
+    if ahead:
+        y[:, :9] = one_row_ahead(y[:, :9], ep)
+    return y.astype(np.float32)
 
 
 def load_rows(out: str, arch, only_success: bool, label: str = "carrot"):

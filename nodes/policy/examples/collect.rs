@@ -38,13 +38,30 @@ use twinloop_twin::{EpisodeSpec, Split, Task, World};
 
 const LABEL_LEN: usize = 7;
 
+/// Who moves the arm.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Acting {
+    Expert,
+    Student,
+    /// The expert's phase goal, clipped as the student's manifest clips its output and at the
+    /// student's rate: what a perfect waypoint student would do.
+    Goal,
+}
+
+impl Acting {
+    fn name(self) -> &'static str {
+        match self {
+            Acting::Expert => "expert",
+            Acting::Student => "student",
+            Acting::Goal => "goal",
+        }
+    }
+}
+
 struct Args {
     student: String,
     expert: String,
-    act_student: bool,
-    /// Act with the expert's phase goal, clipped as the student's manifest clips its output and
-    /// at the student's rate: what a perfect waypoint student would do.
-    act_goal: bool,
+    acting: Acting,
     /// Label with the expert's phase goal instead of its carrot.
     label_goal: bool,
     split: Split,
@@ -68,8 +85,7 @@ fn parse_args() -> Result<Args, String> {
     let mut a = Args {
         student: String::new(),
         expert: common::expert_dir().to_string_lossy().into_owned(),
-        act_student: false,
-        act_goal: false,
+        acting: Acting::Expert,
         label_goal: false,
         split: Split::Train,
         task: Task::OpenDrawer,
@@ -98,10 +114,10 @@ fn parse_args() -> Result<Args, String> {
             "--student" => a.student = v.clone(),
             "--expert" => a.expert = v.clone(),
             "--act" => {
-                (a.act_student, a.act_goal) = match v.as_str() {
-                    "student" => (true, false),
-                    "expert" => (false, false),
-                    "goal" => (false, true),
+                a.acting = match v.as_str() {
+                    "student" => Acting::Student,
+                    "expert" => Acting::Expert,
+                    "goal" => Acting::Goal,
                     _ => return Err(format!("--act is expert, student or goal, got {v:?}")),
                 }
             }
@@ -242,10 +258,9 @@ fn run_episode(
     let mut ctl = ControllerCore::new(ControllerConfig::default()).map_err(|e| e.to_string())?;
     let scale = student.manifest().observation.position_scale;
     let dt = 0.01;
-    let period = if a.act_student || a.act_goal {
-        student.period_s()
-    } else {
-        expert.period_s()
+    let period = match a.acting {
+        Acting::Expert => expert.period_s(),
+        Acting::Student | Acting::Goal => student.period_s(),
     };
     let policy_every = (period / dt).round().max(1.0) as usize;
     let steps = (a.duration_s / dt).round() as usize;
@@ -268,7 +283,7 @@ fn run_episode(
         ctl.on_joint_state(t, &js.names, &js.position)
             .map_err(|e| e.to_string())?;
         let record = rows.is_some() && policy_steps % a.record_every == 0;
-        let need_cloud = a.act_student || record;
+        let need_cloud = a.acting == Acting::Student || record;
         if k % policy_every == 0 {
             let cloud = if need_cloud {
                 let c = eyes.cloud(world, (t * 1e9) as i64)?;
@@ -324,13 +339,13 @@ fn run_episode(
                 }
                 recorded += 1;
             }
-            let act = if a.act_student {
-                student.step(&obs, t).map_err(|e| e.to_string())?
-            } else if a.act_goal {
-                let c = &student.manifest().output.clip;
-                clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
-            } else {
-                expert_action
+            let act = match a.acting {
+                Acting::Student => student.step(&obs, t).map_err(|e| e.to_string())?,
+                Acting::Goal => {
+                    let c = &student.manifest().output.clip;
+                    clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
+                }
+                Acting::Expert => expert_action,
             };
             policy_steps += 1;
             let p = act.tcp_target.translation.vector;
@@ -357,7 +372,7 @@ fn run_episode(
             break;
         }
         let st = world.task_status().ok_or("no status")?;
-        let acting_expert = !a.act_student && !a.act_goal;
+        let acting_expert = a.acting == Acting::Expert;
         if st.success || (acting_expert && matches!(expert.expert_phase(), Some(Phase::Done))) {
             break;
         }
@@ -548,7 +563,7 @@ fn main() -> Result<(), String> {
     let n = episodes.len();
     let wall_s = wall.elapsed().as_secs_f64();
     let summary = serde_json::json!({
-        "split": a.split.name(), "task": format!("{:?}", a.task), "act": if a.act_student {"student"} else if a.act_goal {"goal"} else {"expert"},
+        "split": a.split.name(), "task": format!("{:?}", a.task), "act": a.acting.name(),
         "episodes": n, "successes": ok, "success_rate": ok as f64 / n.max(1) as f64, "wall_s": wall_s,
     });
     eprintln!("{summary}");
