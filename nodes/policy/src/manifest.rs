@@ -319,6 +319,11 @@ impl Manifest {
         }
     }
 
+    /// The fusion `self_filter` the model was trained with (None: no preference or no cloud).
+    pub fn self_filter(&self) -> Option<bool> {
+        self.robot_points().map(|r| r == RobotPoints::Removed)
+    }
+
     pub fn from_dir(dir: &Path) -> Result<Manifest, PolicyError> {
         let path = dir.join(MANIFEST_FILE);
         let text = std::fs::read_to_string(&path)

@@ -95,9 +95,7 @@ pub fn policy_needs(dir: &Path) -> Result<PolicyNeeds> {
     Ok(PolicyNeeds {
         reads_points: m.points_input().is_some(),
         control_hz: m.control_rate_hz,
-        self_filter: m
-            .robot_points()
-            .map(|r| r == twinloop_policy::manifest::RobotPoints::Removed),
+        self_filter: m.self_filter(),
     })
 }
 

@@ -723,9 +723,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         ),
     };
     // fusion
-    let self_filter = args
-        .self_filter
-        .unwrap_or(manifest.robot_points() != Some(twinloop_policy::manifest::RobotPoints::Kept));
+    let self_filter = args.self_filter.or(manifest.self_filter()).unwrap_or(true);
     let robot = if self_filter {
         let path = twinloop_robot::panda::urdf_path();
         let model = twinloop_robot::UrdfModel::from_file(&path, &[])
