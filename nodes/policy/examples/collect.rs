@@ -11,12 +11,15 @@
 //!         [--split S] [--task T]
 //!         [--episodes N] [--seed0 S] [--object0 K] [--out DIR] [--width W --height H]
 //!         [--duration S] [--record-every K] [--render-threads T] [--latency-ms L] [--stats]
+//!         [--trace]
 //! ```
 //!
 //! `--out DIR` writes `DIR/steps.f32` (one row per recorded step: the inputs in model order,
 //! then the label `[delta position (3, obs scale), delta rotation axis-angle (3), gripper
 //! width (1)]`, then the episode index) and `DIR/meta.json` (row layout, episodes). Without
 //! `--out` it only evaluates. One JSON line per episode on stdout, a summary at the end.
+//! `--trace` prints one JSON line per policy step on stderr (TCP, the acting target and the
+//! expert's goal relative to the indicator, widths, the expert's phase): where an episode went wrong.
 //! `--stats` instead compares fused-cloud statistics at `--width x --height` against 640x480.
 
 #[path = "../tests/common/mod.rs"]
@@ -79,6 +82,7 @@ struct Args {
     /// (joints read, expert labels, target sent) this much sim time later, as in the nodes.
     latency_s: f64,
     stats: bool,
+    trace: bool,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -100,12 +104,14 @@ fn parse_args() -> Result<Args, String> {
         render_threads: 1,
         latency_s: 0.0,
         stats: false,
+        trace: false,
     };
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let mut it = argv.iter();
     while let Some(k) = it.next() {
-        if k == "--stats" {
-            a.stats = true;
+        if k == "--stats" || k == "--trace" {
+            a.stats |= k == "--stats";
+            a.trace |= k == "--trace";
             continue;
         }
         let v = it.next().ok_or(format!("{k} needs a value"))?;
@@ -348,6 +354,29 @@ fn run_episode(
                 Acting::Expert => expert_action,
             };
             policy_steps += 1;
+            if a.trace {
+                let ind = nalgebra::Vector3::from(info.point_indicator_m);
+                let rel = |v: nalgebra::Vector3<f64>| {
+                    let d = v - ind;
+                    [d.x, d.y, d.z].map(|x| (x * 1e4).round() / 10.0)
+                };
+                eprintln!(
+                    "{}",
+                    serde_json::json!({
+                        "t": (t * 100.0).round() / 100.0,
+                        "tcp_mm": rel(tcp.translation.vector),
+                        "act_mm": rel(act.tcp_target.translation.vector),
+                        "goal_mm": rel(goal.tcp_target.translation.vector),
+                        "act_deg_from_goal": (act.tcp_target.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
+                        "tcp_deg_from_goal": (tcp.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
+                        "width_mm": (world.gripper_width() * 1e3).round(),
+                        "act_width_mm": (act.gripper_width_m * 1e3).round(),
+                        "goal_width_mm": (goal.gripper_width_m * 1e3).round(),
+                        "phase": format!("{:?}", expert.expert_phase()),
+                        "progress": world.task_status().map(|s| (s.progress * 1e3).round() / 1e3),
+                    })
+                );
+            }
             let p = act.tcp_target.translation.vector;
             let r = act.tcp_target.rotation.coords;
             ctl.on_target(t, "panda_link0", [p.x, p.y, p.z], [r.x, r.y, r.z, r.w])
