@@ -640,11 +640,14 @@ def replay(bag, out, *extra):
 
 
 def case_determinism(peer):
-    """4a: a live sim episode (twin cameras at 160x120, expert policy, controller) recorded with
-    `twinloop bag record`; `twinloop replay` runs its cameras, joint states and part topics
-    through the fusion, policy and controller cores on bag time: twice from the live bag (the
-    same commands bit for bit), and once from its own output bag with --expect-recorded (the
-    commands recorded there are reproduced byte for byte)."""
+    """4a: a live sim episode (twin cameras at 160x120, fusion with the self-filter, expert
+    policy, controller) recorded with `twinloop bag record`; `twinloop replay` runs its cameras,
+    joint states and part topics through the fusion, policy and controller cores on bag time:
+    twice from the live bag (the same commands bit for bit), and once from its own output bag
+    with --expect-recorded (the commands recorded there are reproduced byte for byte). Against
+    the live recording: every live cloud the replay fused at the same stamp is the live one byte
+    for byte (the self-filter poses the arm by stamp, so the cloud depends on the messages
+    alone); the live targets and commands are reported."""
     tmp = Path(tempfile.mkdtemp(prefix="deploy_determinism_"))
     live = tmp / "live.mcap"
     twin = start("twin", [BIN, "twin", "--ros-args", "-p", "camera_hz:=5.0", "-p", "camera_width_px:=160",
@@ -655,6 +658,7 @@ def case_determinism(peer):
     rec = start("recorder", [BIN, "bag", "record", "-o", str(live), *topics])
     for t in ["/joint_states", "/twin/task", "/twin/gaparts", *CAMERA_TOPICS]:
         rec.wait_for(f"Subscribed to topic '{t}'", timeout=40)
+    start("fusion", [BIN, "fusion", "--ros-args", "-p", "self_filter:=true"])
     start("policy", [BIN, "policy"])
     start("controller", [BIN, "controller"])
     peer.wait("/policy/target_pose", timeout=60)
@@ -673,10 +677,27 @@ def case_determinism(peer):
     c, out_c = replay(tmp / "a.mcap", tmp / "c.mcap", "--expect-recorded")
     check(c == a, f"the replay of the output bag differs from the first:\n{a}\n{c}")
     live_line = next((l for l in out_a.splitlines() if l.startswith("recorded /panda_arm_controller")), "")
+    clouds = live_pairs(out_a, "/fusion/points")
+    targets = live_pairs(out_a, "/policy/target_pose")
+    check(clouds[1] >= 5 and clouds[2] == clouds[1],
+          f"live clouds (recorded, at a replayed stamp, identical) {clouds}:\n{out_a}")
     print(f"determinism: live bag {size_mb:.1f} MB ({out_a.splitlines()[0]}); two replays: identical digests "
           f"({n_arm} arm commands, {a['/fusion/points'][0]} clouds, {a['/policy/target_pose'][0]} targets); "
           f"replaying the output bag reproduced its recorded commands byte for byte; vs the live recording: "
-          f"{live_line.split(': ', 1)[-1]}", flush=True)
+          f"clouds {clouds[2]}/{clouds[1]} identical at the same stamp ({clouds[0]} live), targets "
+          f"{targets[2]}/{targets[1]} ({targets[0]} live), arm commands {live_line.split(': ', 1)[-1]}", flush=True)
+
+
+def live_pairs(out, topic):
+    """(live messages, paired with a replayed one by stamp, identical) from replay's report."""
+    for line in out.splitlines():
+        if line.startswith(f"recorded {topic}: ") and "identical to the produced ones" in line:
+            n = int(line.split(": ", 1)[1].split()[0])
+            return (n, n, n)
+        if line.startswith(f"recorded {topic} by stamp: "):
+            w = line.split(": ", 1)[1].replace(",", "").split()
+            return (int(w[0]), int(w[2]), int(w[7]))
+    return (0, 0, 0)
 
 
 def has_policy_node():

@@ -14,7 +14,7 @@ use clap::Args;
 use extrinsics::{Fallback, Source};
 use nalgebra::Isometry3;
 use serde::{Deserialize, Serialize};
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 use twinloop_fusion::{
@@ -309,9 +309,8 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
     } else {
         None
     };
-    let mut joints: HashMap<String, f64> = HashMap::new();
+    let mut joints = robot_shapes::JointsByStamp::default();
     let mut shapes: Vec<RobotShape> = Vec::new();
-    let mut joints_fresh = false;
 
     let mut pipeline = FusionPipeline::new(cfg.fusion.clone())?;
     let mut sync: ApproxSync<Pending> =
@@ -392,17 +391,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                 );
                 continue;
             }
-            for (n, p) in js.name.iter().zip(&js.position) {
-                joints.insert(n.clone(), *p);
-            }
-            joints_fresh = true;
-        }
-        if let (Some(r), true) = (robot.as_mut(), joints_fresh) {
-            joints_fresh = false;
-            match r.posed(&joints) {
-                Ok(s) => shapes = s,
-                Err(e) => warn("self_filter".into(), format!("self-filter: {e}")),
-            }
+            joints.push(js.header.stamp.as_nanos(), &js.name, &js.position);
         }
 
         let mut events = Vec::new();
@@ -542,6 +531,17 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                         .iter()
                         .filter_map(|(_, stamp, p)| p.frame(*stamp).ok())
                         .collect();
+                    if let Some(r) = robot.as_mut() {
+                        match joints.pose_at(set.stamp_ns, r, &mut shapes) {
+                            Ok(true) => {}
+                            Ok(false) => warn(
+                                "self_filter".into(),
+                                "self-filter: no joint state yet, the arm is not filtered out"
+                                    .into(),
+                            ),
+                            Err(e) => warn("self_filter".into(), format!("self-filter: {e}")),
+                        }
+                    }
                     let robot_shapes: &[RobotShape] = if robot.is_some() { &shapes } else { &[] };
                     let cloud = match pipeline.run(&frames, robot_shapes) {
                         Ok(c) => c,

@@ -14,9 +14,15 @@
 //! they are what the produced ones are compared with ("recorded"). With `-o` the output bag holds
 //! every other input message unchanged (same log times) plus the produced ones, so replaying
 //! the output bag must reproduce its recorded commands exactly (`--expect-recorded` fails
-//! otherwise). Commands recorded from the live nodes are not expected to be equal (their timing
-//! differs, and the joint states in the bag answer the live commands, not the replayed ones):
-//! for those the difference is reported.
+//! otherwise).
+//!
+//! Against a live recording, clouds and targets are compared by header stamp. Fusion poses the
+//! self-filter's arm from the joint state at the camera set's stamp, live and here, so a live
+//! cloud is reproduced byte for byte. The policy steps at the live policy's step stamps (its
+//! recorded targets; `--own-schedule` to step on its own clock) and reads its inputs by stamp,
+//! so its episode memory starts and advances with the live one's. Arm commands from the live
+//! controller are not expected to be equal (it ticks on the wall clock, on whatever joint state
+//! arrived last): for those the difference is reported.
 //!
 //! The node adapters' message handling is reused (their `extrinsics`, `robot_shapes`, `inputs`
 //! and `part` modules); what is not: the fusion node's "fuse only the newest of a burst"
@@ -29,7 +35,7 @@ use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
 use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock};
 use part::PartTracker;
-use std::collections::{BTreeMap, HashMap, VecDeque};
+use std::collections::{BTreeMap, HashMap, HashSet, VecDeque};
 use std::path::{Path, PathBuf};
 use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
 use twinloop_fusion::{
@@ -78,6 +84,12 @@ pub struct ReplayArgs {
     /// for byte, in order.
     #[arg(long)]
     pub expect_recorded: bool,
+    /// Step the policy on its own schedule (every control period from the bag's first driving
+    /// message) even when the bag holds the live policy's targets. By default the policy steps
+    /// exactly at the recorded targets' stamps, as the live node did: its episode memory (the
+    /// expert's phases) then starts and advances with the live one's.
+    #[arg(long)]
+    pub own_schedule: bool,
 }
 
 /// FNV-1a, 64 bit: a digest of the produced stream to compare runs by.
@@ -204,8 +216,7 @@ struct Replay {
     sync: ApproxSync<Pending>,
     pipeline: FusionPipeline,
     robot: Option<robot_shapes::RobotShapes>,
-    joints: HashMap<String, f64>,
-    joints_fresh: bool,
+    joints: robot_shapes::JointsByStamp,
     shapes: Vec<RobotShape>,
     cloud_data: Vec<u8>,
     // policy
@@ -214,6 +225,8 @@ struct Replay {
     reads_points: bool,
     names: JointNames,
     clock: StepClock,
+    /// The live policy's step stamps (its recorded targets), when the policy follows them.
+    live_steps: Option<HashSet<i64>>,
     history: JointHistory,
     cloud: CloudBuf,
     have_cloud: bool,
@@ -231,6 +244,14 @@ struct Replay {
 }
 
 impl Replay {
+    /// Whether the policy steps on a driving message stamped `stamp_ns`.
+    fn due(&mut self, stamp_ns: i64) -> bool {
+        match &self.live_steps {
+            Some(live) => live.contains(&stamp_ns),
+            None => self.clock.due(stamp_ns),
+        }
+    }
+
     fn problem(&mut self, key: impl Into<String>) {
         *self.problems.entry(key.into()).or_default() += 1;
     }
@@ -342,10 +363,8 @@ impl Replay {
         let now_s = now as f64 * 1e-9;
         // fusion's self-filter
         if js.name.len() == js.position.len() {
-            for (n, p) in js.name.iter().zip(&js.position) {
-                self.joints.insert(n.clone(), *p);
-            }
-            self.joints_fresh = true;
+            self.joints
+                .push(stamp_ns(&js.header), &js.name, &js.position);
         } else {
             self.problem("fusion: joint_states dropped");
         }
@@ -363,7 +382,7 @@ impl Replay {
         match joint_obs(&js, &self.names) {
             Ok(j) => {
                 self.history.push(header_ns, j);
-                if !self.reads_points && self.clock.due(header_ns) {
+                if !self.reads_points && self.due(header_ns) {
                     self.step(header_ns, now, out)?;
                 }
             }
@@ -483,16 +502,11 @@ impl Replay {
         now: i64,
         out: &mut Out,
     ) -> Result<()> {
-        if let (Some(r), true) = (self.robot.as_mut(), self.joints_fresh) {
-            self.joints_fresh = false;
-            match r.posed(&self.joints) {
-                Ok(s) => self.shapes = s,
-                Err(_) => {
-                    *self
-                        .problems
-                        .entry("fusion: self-filter".into())
-                        .or_default() += 1
-                }
+        if let Some(r) = self.robot.as_mut() {
+            match self.joints.pose_at(set_stamp, r, &mut self.shapes) {
+                Ok(true) => {}
+                Ok(false) => self.problem("fusion: self-filter without a joint state"),
+                Err(_) => self.problem("fusion: self-filter"),
             }
         }
         let frames: Vec<CameraFrame<'_>> = frames
@@ -537,7 +551,7 @@ impl Replay {
             match self.cloud.fill(&msg, BASE_FRAME) {
                 Ok(()) => {
                     self.have_cloud = true;
-                    if self.clock.due(self.cloud.stamp_ns) {
+                    if self.due(self.cloud.stamp_ns) {
                         self.step(self.cloud.stamp_ns, now, out)?;
                     }
                 }
@@ -669,6 +683,50 @@ fn camera_topic(topic: &str) -> Option<(usize, CamTopic)> {
     })
 }
 
+/// The header stamps of every message on `topic`; `None` when there is none.
+fn recorded_stamps(reader: &BagReader, topic: &str) -> Result<Option<HashSet<i64>>> {
+    let filter = ReadFilter {
+        topics: Some(vec![topic.to_string()]),
+        ..Default::default()
+    };
+    let mut stamps = HashSet::new();
+    for m in reader.messages(&filter)? {
+        stamps.extend(cdr_header_stamp_ns(&m?.data));
+    }
+    Ok((!stamps.is_empty()).then_some(stamps))
+}
+
+/// The header stamp of a CDR message that starts with a std_msgs/Header (little-endian).
+fn cdr_header_stamp_ns(cdr: &[u8]) -> Option<i64> {
+    let le = matches!(cdr.get(..2)?, [0, 1] | [0, 3]);
+    let word = |at: usize| -> Option<[u8; 4]> { cdr.get(at..at + 4)?.try_into().ok() };
+    let (sec, nsec) = if le {
+        (i32::from_le_bytes(word(4)?), u32::from_le_bytes(word(8)?))
+    } else {
+        (i32::from_be_bytes(word(4)?), u32::from_be_bytes(word(8)?))
+    };
+    Some(i64::from(sec) * 1_000_000_000 + i64::from(nsec))
+}
+
+/// Produced and recorded messages paired by header stamp: (recorded, paired, identical).
+/// A live node publishes one message per input stamp (a cloud per camera set, a target per
+/// driving message), so its outputs are compared with the replay's at the same stamps; stamps
+/// one side skipped (a live node under load fuses only the newest set) are not pairs.
+fn stamp_pairs(produced: &[(u64, Vec<u8>)], recorded: &[(u64, Vec<u8>)]) -> (usize, usize, usize) {
+    let by_stamp: HashMap<i64, &[u8]> = produced
+        .iter()
+        .filter_map(|(_, b)| Some((cdr_header_stamp_ns(b)?, b.as_slice())))
+        .collect();
+    let (mut paired, mut same) = (0, 0);
+    for (_, b) in recorded {
+        if let Some(p) = cdr_header_stamp_ns(b).and_then(|s| by_stamp.get(&s)) {
+            paired += 1;
+            same += usize::from(*p == b.as_slice());
+        }
+    }
+    (recorded.len(), paired, same)
+}
+
 /// Largest joint-position difference between each produced arm command and the recorded one
 /// nearest in header stamp.
 fn nearest_command_diff(produced: &[(u64, Vec<u8>)], recorded: &[(u64, Vec<u8>)]) -> Option<f64> {
@@ -743,8 +801,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         sync: ApproxSync::new(CAMERAS.len(), SyncConfig::default(), t0 as i64)?,
         pipeline: FusionPipeline::new(FusionConfig::default())?,
         robot,
-        joints: HashMap::new(),
-        joints_fresh: false,
+        joints: robot_shapes::JointsByStamp::default(),
         shapes: vec![],
         cloud_data: vec![],
         runner,
@@ -752,6 +809,11 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         reads_points,
         names: JointNames::new(&ccfg.joint_prefix),
         clock: StepClock::new(manifest.control_rate_hz),
+        live_steps: if args.own_schedule {
+            None
+        } else {
+            recorded_stamps(&reader, TARGET)?
+        },
         history: JointHistory::default(),
         cloud: CloudBuf::default(),
         have_cloud: false,
@@ -860,6 +922,12 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
                 rec.len()
             ),
             Some(i) => {
+                if topic == CLOUD || topic == TARGET {
+                    let (n, paired, same) = stamp_pairs(&s.msgs, rec);
+                    println!(
+                        "recorded {topic} by stamp: {n} messages, {paired} at a produced stamp, {same} of those identical byte for byte"
+                    );
+                }
                 let near = if topic == ARM_CMD {
                     nearest_command_diff(&s.msgs, rec)
                         .map(|d| format!("; each produced command within {d:.4} rad of the recorded one nearest in stamp"))
@@ -904,6 +972,34 @@ mod tests {
         ));
         assert!(camera_topic("/camera_top/aligned_depth_to_color/camera_info").is_none());
         assert!(camera_topic("/camera_back/color/image_raw").is_none());
+    }
+
+    #[test]
+    fn live_outputs_are_paired_by_header_stamp() {
+        let pose = |stamp_ns: i64, x: f64| {
+            let m = PoseStamped {
+                header: Header::new(stamp_ns, "panda_link0"),
+                pose: Pose {
+                    position: Point { x, y: 0.0, z: 0.0 },
+                    ..Default::default()
+                },
+            };
+            let b = to_cdr(&m).unwrap();
+            assert_eq!(cdr_header_stamp_ns(&b), Some(stamp_ns));
+            (0u64, b)
+        };
+        let produced = [
+            pose(1_500_000_000, 1.0),
+            pose(2_000_000_000, 2.0),
+            pose(3_000_000_000, 3.0),
+        ];
+        let recorded = [
+            pose(2_000_000_000, 2.0),
+            pose(2_500_000_000, 2.0),
+            pose(3_000_000_000, 3.5),
+        ];
+        assert_eq!(stamp_pairs(&produced, &recorded), (3, 2, 1));
+        assert_eq!(cdr_header_stamp_ns(&[0, 1, 0]), None);
     }
 
     #[test]

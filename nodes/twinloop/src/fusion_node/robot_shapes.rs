@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context as _, Result};
 use nalgebra::{Isometry3, Vector3};
-use std::collections::HashMap;
+use std::collections::{HashMap, VecDeque};
 use twinloop_fusion::{RobotShape, ShapeKind};
 use twinloop_robot::model::pose_to_isometry;
 use twinloop_robot::{Chain, UrdfModel};
@@ -125,6 +125,74 @@ impl RobotShapes {
     }
 }
 
+/// How much joint-state history the self-filter keeps (behind the newest stamp).
+const JOINT_HISTORY_NS: i64 = 2_000_000_000;
+const JOINT_HISTORY_MAX: usize = 4096;
+
+/// `/joint_states` by header stamp, merged across messages (arm and fingers may come apart), so
+/// a camera set is filtered with the arm where it was at the set's stamp, not where it is when
+/// the set happens to be fused: the cloud then depends only on the messages, not on arrival
+/// timing (`twinloop replay` reproduces the live node's clouds bit for bit).
+#[derive(Default)]
+pub struct JointsByStamp {
+    current: HashMap<String, f64>,
+    /// (stamp, sequence number, merged positions)
+    items: VecDeque<(i64, u64, HashMap<String, f64>)>,
+    seq: u64,
+    posed: Option<u64>,
+}
+
+impl JointsByStamp {
+    pub fn push(&mut self, stamp_ns: i64, names: &[String], positions: &[f64]) {
+        if self.items.back().is_some_and(|(s, _, _)| *s > stamp_ns) {
+            self.items.clear(); // time went back: another run
+        }
+        for (n, p) in names.iter().zip(positions) {
+            self.current.insert(n.clone(), *p);
+        }
+        self.seq += 1;
+        self.items
+            .push_back((stamp_ns, self.seq, self.current.clone()));
+        while self.items.len() > JOINT_HISTORY_MAX
+            || self
+                .items
+                .front()
+                .is_some_and(|(s, _, _)| *s < stamp_ns - JOINT_HISTORY_NS)
+        {
+            self.items.pop_front();
+        }
+    }
+
+    /// The newest state stamped at or before `stamp_ns`, else the newest (clocks that disagree
+    /// fall back to "the latest known").
+    fn at(&self, stamp_ns: i64) -> Option<&(i64, u64, HashMap<String, f64>)> {
+        self.items
+            .iter()
+            .rev()
+            .find(|(s, _, _)| *s <= stamp_ns)
+            .or(self.items.back())
+    }
+
+    /// Re-poses `shapes` for a set stamped `stamp_ns` when that picks another joint state than
+    /// last time. `Ok(false)`: no joint state yet.
+    pub fn pose_at(
+        &mut self,
+        stamp_ns: i64,
+        robot: &mut RobotShapes,
+        shapes: &mut Vec<RobotShape>,
+    ) -> Result<bool, String> {
+        let Some((_, seq, joints)) = self.at(stamp_ns) else {
+            return Ok(false);
+        };
+        if self.posed != Some(*seq) {
+            let seq = *seq;
+            *shapes = robot.posed(joints)?;
+            self.posed = Some(seq);
+        }
+        Ok(true)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -181,5 +249,40 @@ mod tests {
         let mut q = ready();
         q.insert("panda_joint2".into(), f64::NAN);
         assert!(r.posed(&q).is_err());
+    }
+
+    #[test]
+    fn the_arm_is_posed_at_the_sets_stamp() {
+        let model = UrdfModel::from_file(panda::urdf_path(), &[]).unwrap();
+        let mut r = RobotShapes::new(&model, panda::BASE_LINK, panda::TCP_LINK).unwrap();
+        let mut h = JointsByStamp::default();
+        let mut shapes = vec![];
+        assert_eq!(h.pose_at(5, &mut r, &mut shapes), Ok(false));
+        let at_ready = r.posed(&ready()).unwrap().last().unwrap().base_t_shape;
+        let (names, q0): (Vec<String>, Vec<f64>) = ready().into_iter().unzip();
+        let turned: Vec<f64> = names
+            .iter()
+            .zip(&q0)
+            .map(|(n, q)| if n == "panda_joint1" { q + 1.0 } else { *q })
+            .collect();
+        h.push(100, &names, &q0);
+        h.push(200, &names, &turned);
+        // The fingers come on their own: merged into the newest state.
+        h.push(200, &["panda_finger_joint1".into()], &[0.04]);
+        let mut at = |stamp| {
+            assert_eq!(h.pose_at(stamp, &mut r, &mut shapes), Ok(true));
+            shapes.last().unwrap().base_t_shape
+        };
+        let before = at(150);
+        assert_eq!(before, at_ready);
+        let late = at(250);
+        assert_ne!(late, before);
+        assert_eq!(at(150), before);
+        // A set older than the history gets the newest state (not the oldest kept one).
+        assert_eq!(at(50), late);
+        assert_eq!(h.at(250).unwrap().2.get("panda_finger_joint1"), Some(&0.04));
+        // Time going back (a new run) forgets the old run's states.
+        h.push(10, &names, &q0);
+        assert_eq!(h.items.len(), 1);
     }
 }
