@@ -43,7 +43,8 @@ nodes:
     command: bag record
     enabled: "${record}"
     # The robot (URDF on /robot_description from the demo, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
-    # the part indicator, task status and the commands: enough for Foxglove and for replay.
+    # the part indicator, task status and the commands: enough for Foxglove and for replay
+    # (/controller/inputs: what each controller tick took, so a replay repeats its commands exactly).
     arguments:
       - -o
       - "${bag}"
@@ -64,5 +65,6 @@ nodes:
       - /policy/gripper_target
       - /panda_arm_controller/joint_trajectory
       - /panda_gripper/joint_trajectory
+      - /controller/inputs
       - -e
       - "^/camera_(top|left|right)/"

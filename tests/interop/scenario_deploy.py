@@ -647,20 +647,23 @@ def case_determinism(peer):
     with --expect-recorded (the commands recorded there are reproduced byte for byte). Against
     the live recording: every live cloud the replay fused at the same stamp is the live one byte
     for byte (the self-filter poses the arm by stamp, so the cloud depends on the messages
-    alone); the live targets and commands are reported."""
+    alone), the live targets (the policy steps at the live step stamps, inputs by stamp) and
+    every live arm command (the controller ticks as `/controller/inputs` says the live one did)."""
     tmp = Path(tempfile.mkdtemp(prefix="deploy_determinism_"))
     live = tmp / "live.mcap"
     twin = start("twin", [BIN, "twin", "--ros-args", "-p", "camera_hz:=5.0", "-p", "camera_width_px:=160",
                           "-p", "camera_height_px:=120", "-p", "split:=train", "-p", "object_index:=1"])
     twin.wait_for("twin (", timeout=60)
     topics = ["/tf", "/tf_static", "/joint_states", "/twin/task", "/twin/gaparts", "/twin/object_joint_states",
-              "/twin/point_indicator", *CAMERA_TOPICS, *REPLAY_PRODUCED]
+              "/twin/point_indicator", "/controller/inputs", *CAMERA_TOPICS, *REPLAY_PRODUCED]
     rec = start("recorder", [BIN, "bag", "record", "-o", str(live), *topics])
     for t in ["/joint_states", "/twin/task", "/twin/gaparts", *CAMERA_TOPICS]:
         rec.wait_for(f"Subscribed to topic '{t}'", timeout=40)
     start("fusion", [BIN, "fusion", "--ros-args", "-p", "self_filter:=true"])
-    start("policy", [BIN, "policy"])
+    # The controller's record of every tick is in the bag from before the first target on.
     start("controller", [BIN, "controller"])
+    rec.wait_for("Subscribed to topic '/controller/inputs'", timeout=40)
+    start("policy", [BIN, "policy"])
     peer.wait("/policy/target_pose", timeout=60)
     n0 = len(peer.cmds)
     spin_until(peer, lambda: len(peer.cmds) > n0 + 400, 40, f"live commands ({peer.status()})\n{logs()}")
@@ -676,16 +679,23 @@ def case_determinism(peer):
           f"replay produced too little:\n{out_a}")
     c, out_c = replay(tmp / "a.mcap", tmp / "c.mcap", "--expect-recorded")
     check(c == a, f"the replay of the output bag differs from the first:\n{a}\n{c}")
-    live_line = next((l for l in out_a.splitlines() if l.startswith("recorded /panda_arm_controller")), "")
     clouds = live_pairs(out_a, "/fusion/points")
     targets = live_pairs(out_a, "/policy/target_pose")
+    arm = live_pairs(out_a, "/panda_arm_controller/joint_trajectory")
     check(clouds[1] >= 5 and clouds[2] == clouds[1],
           f"live clouds (recorded, at a replayed stamp, identical) {clouds}:\n{out_a}")
+    # The policy reads every input by stamp; a live step that ran before a part message it needed
+    # had arrived is the one way left to differ (the expert's phases then follow another path).
+    check(targets[1] >= 50 and targets[2] >= targets[1] // 2,
+          f"live targets (recorded, at a replayed stamp, identical) {targets}:\n{out_a}")
+    # The controller ticks where the live one did, on the inputs its /controller/inputs says it took.
+    check(arm[1] >= 300 and arm[2] == arm[1],
+          f"live arm commands (recorded, at a replayed tick, identical) {arm}:\n{out_a}")
     print(f"determinism: live bag {size_mb:.1f} MB ({out_a.splitlines()[0]}); two replays: identical digests "
           f"({n_arm} arm commands, {a['/fusion/points'][0]} clouds, {a['/policy/target_pose'][0]} targets); "
           f"replaying the output bag reproduced its recorded commands byte for byte; vs the live recording: "
           f"clouds {clouds[2]}/{clouds[1]} identical at the same stamp ({clouds[0]} live), targets "
-          f"{targets[2]}/{targets[1]} ({targets[0]} live), arm commands {live_line.split(': ', 1)[-1]}", flush=True)
+          f"{targets[2]}/{targets[1]} ({targets[0]} live), arm commands {arm[2]}/{arm[1]} ({arm[0]} live)", flush=True)
 
 
 def live_pairs(out, topic):

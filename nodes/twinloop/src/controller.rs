@@ -86,8 +86,38 @@ fn reason_key(reason: &Reason) -> String {
         .to_string()
 }
 
+/// What one controller tick consumed, in order, published on `~/inputs`: the tick's clock
+/// time, the joint states taken since the last tick (whole: a recorder may drop best-effort
+/// samples), the header stamps of the targets taken (the replayed policy makes them again),
+/// the gripper targets and `~/enable` calls. The core's output is a function of these, so
+/// `twinloop replay` reproduces the live commands from them bit for bit (floats written in
+/// shortest round-trip form and read back exactly).
+#[derive(Debug, Default, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub(crate) struct TickInputs {
+    #[serde(rename = "t")]
+    pub now_ns: i64,
+    #[serde(rename = "js", default)]
+    pub joint_states: Vec<JointSample>,
+    #[serde(rename = "tg", default)]
+    pub targets: Vec<i64>,
+    #[serde(rename = "gr", default)]
+    pub gripper: Vec<f64>,
+    #[serde(rename = "en", default, skip_serializing_if = "Vec::is_empty")]
+    pub enable: Vec<bool>,
+}
+
+#[derive(Debug, Default, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub(crate) struct JointSample {
+    #[serde(rename = "s")]
+    pub stamp_ns: i64,
+    #[serde(rename = "n")]
+    pub names: Vec<String>,
+    #[serde(rename = "p")]
+    pub positions: Vec<f64>,
+}
+
 /// The target pose in the robot base frame, or a log key and a message saying why not.
-fn target_in_base(
+pub(crate) fn target_in_base(
     pose: &Pose,
     frame: &str,
     tfs: &TfBuffer,
@@ -155,6 +185,11 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let grip_pub = node.publisher::<JointTrajectory>(&t.gripper_command, qos::command())?;
     let enable = node.server::<SetBool>("~/enable")?;
     let status_pub = node.publisher::<StringMsg>("~/status", qos::latched())?;
+    // What each tick consumed (see `TickInputs`): with it a bag replays the controller exactly.
+    let inputs_pub = node.publisher::<StringMsg>(
+        "~/inputs",
+        qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 200 }),
+    )?;
     let mut status_key = String::new();
     let mut status_at = Instant::now();
     let mut was_halted = false;
@@ -169,6 +204,10 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     while node.ok() {
         let now_ns = node.now_ns();
         let now = secs(now_ns);
+        let mut consumed = TickInputs {
+            now_ns,
+            ..Default::default()
+        };
         let mut warn = |key: &str, msg: String| {
             if limiter.allow(key, now) {
                 node.log.warn(&msg);
@@ -184,11 +223,17 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             let h = &js.header.stamp;
             let header_ns = i64::from(h.sec) * 1_000_000_000 + i64::from(h.nanosec);
             let header_s = (header_ns != 0).then(|| secs(header_ns));
+            consumed.joint_states.push(JointSample {
+                stamp_ns: header_ns,
+                names: js.name.clone(),
+                positions: js.position.clone(),
+            });
             if let Err(e) = core.on_joint_state_sample(now, header_s, &js.name, &js.position) {
                 warn("joint_states", format!("joint_states: {e}"));
             }
         }
         while let Ok(Some((p, _))) = targets.take() {
+            consumed.targets.push(p.header.stamp.as_nanos());
             let frame = p.header.frame_id.trim_start_matches('/');
             let base = twinloop_robot::panda::BASE_LINK;
             let in_base = match target_in_base(&p.pose, frame, &tfs) {
@@ -207,12 +252,14 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             }
         }
         while let Ok(Some((g, _))) = gripper.take() {
+            consumed.gripper.push(g.data);
             if let Err(e) = core.on_gripper(g.data) {
                 warn("gripper", format!("gripper target rejected: {e}"));
             }
         }
         while let Ok(Some((id, req))) = enable.receive_request() {
             let cleared = req.data && core.halted().is_some();
+            consumed.enable.push(req.data);
             core.set_enabled(req.data);
             let msg = match (req.data, cleared) {
                 (true, true) => {
@@ -232,6 +279,9 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         }
 
         let tick = core.tick(now);
+        if let Ok(data) = serde_json::to_string(&consumed) {
+            let _ = inputs_pub.publish(StringMsg { data });
+        }
         if let (false, ArmTick::Nothing(reason @ Reason::Halted(_))) = (was_halted, &tick.arm) {
             node.log.error(&reason.to_string());
         }
@@ -299,4 +349,42 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     }
     node.log.info("controller stopped");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_inputs_read_back_exactly() {
+        // Values whose shortest decimal form a best-effort float parser can read one ULP off.
+        let awkward = [
+            0.1 + 0.2,
+            -1.234_567_890_123_456_7e-5,
+            2.220_446_049_250_313e-16,
+            std::f64::consts::PI,
+        ];
+        let t = TickInputs {
+            now_ns: 1_765_000_000_123_456_789,
+            joint_states: vec![JointSample {
+                stamp_ns: 42,
+                names: vec!["panda_joint1".into(), "panda_joint2".into()],
+                positions: awkward[..2].to_vec(),
+            }],
+            targets: vec![7, 8],
+            gripper: awkward[2..].to_vec(),
+            enable: vec![],
+        };
+        let text = serde_json::to_string(&t).unwrap();
+        assert!(!text.contains("\"en\""), "{text}");
+        let back: TickInputs = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, t);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&back.joint_states[0].positions), bits(&awkward[..2]));
+        assert_eq!(bits(&back.gripper), bits(&awkward[2..]));
+        // A tick that took nothing is a bare time.
+        let idle: TickInputs = serde_json::from_str(r#"{"t":5}"#).unwrap();
+        assert_eq!(idle.now_ns, 5);
+        assert!(idle.joint_states.is_empty() && idle.targets.is_empty());
+    }
 }

@@ -20,15 +20,20 @@
 //! self-filter's arm from the joint state at the camera set's stamp, live and here, so a live
 //! cloud is reproduced byte for byte. The policy steps at the live policy's step stamps (its
 //! recorded targets; `--own-schedule` to step on its own clock) and reads its inputs by stamp,
-//! so its episode memory starts and advances with the live one's. Arm commands from the live
-//! controller are not expected to be equal (it ticks on the wall clock, on whatever joint state
-//! arrived last): for those the difference is reported.
+//! so its episode memory starts and advances with the live one's. The live controller ticks on
+//! the wall clock on whatever arrived last; it publishes what each tick took on
+//! `/controller/inputs` (`TickInputs`), and when the bag holds that, the controller core here
+//! ticks at the same times on the same inputs (the targets being the replayed policy's), so
+//! the live commands come out again bit for bit. Without it (or with `--own-schedule`) the
+//! controller ticks at `rate_hz` on bag time and the difference from the live commands is
+//! reported.
 //!
 //! The node adapters' message handling is reused (their `extrinsics`, `robot_shapes`, `inputs`
 //! and `part` modules); what is not: the fusion node's "fuse only the newest of a burst"
 //! (each message is handled at once here, so there are no bursts) and the policy node's
 //! wall-clock "quiet driver" check.
 
+use crate::controller::TickInputs;
 use crate::fusion_node::{extrinsics, robot_shapes};
 use crate::policy_node::{inputs, part};
 use anyhow::{bail, Context as _, Result};
@@ -56,6 +61,10 @@ const ARM_CMD: &str = "/panda_arm_controller/joint_trajectory";
 const GRIP_CMD: &str = "/panda_gripper/joint_trajectory";
 const PRODUCED: [&str; 5] = [CLOUD, TARGET, GRIP_TARGET, ARM_CMD, GRIP_CMD];
 const CAMERAS: [&str; 3] = ["top", "left", "right"];
+/// The live controller's record of what each tick consumed (`TickInputs`).
+const TICK_INPUTS: &str = "/controller/inputs";
+/// Targets kept for the controller's journal to pick by stamp.
+const JOURNAL_KEEP: usize = 4096;
 const PAIR_TOLERANCE_NS: i64 = 1_000_000;
 const PAIR_QUEUE: usize = 4;
 
@@ -85,9 +94,10 @@ pub struct ReplayArgs {
     #[arg(long)]
     pub expect_recorded: bool,
     /// Step the policy on its own schedule (every control period from the bag's first driving
-    /// message) even when the bag holds the live policy's targets. By default the policy steps
-    /// exactly at the recorded targets' stamps, as the live node did: its episode memory (the
-    /// expert's phases) then starts and advances with the live one's.
+    /// message) and tick the controller at `rate_hz` on bag time, even when the bag holds the
+    /// live policy's targets and the live controller's `/controller/inputs`. By default the
+    /// policy steps at the recorded targets' stamps and the controller ticks as its record says,
+    /// as the live nodes did.
     #[arg(long)]
     pub own_schedule: bool,
 }
@@ -237,6 +247,9 @@ struct Replay {
     core: ControllerCore,
     period_ns: i64,
     next_tick_ns: Option<i64>,
+    /// The bag holds the live controller's `~/inputs`: tick where it ticked, on what it took.
+    journal: bool,
+    journal_targets: BTreeMap<i64, PoseStamped>,
     /// What was dropped or skipped, by kind.
     problems: BTreeMap<String, u64>,
     ticks: u64,
@@ -244,6 +257,52 @@ struct Replay {
 }
 
 impl Replay {
+    /// A tick of the live controller, repeated: the joint states and targets it took (found by
+    /// stamp), its gripper targets and enable calls, each at the tick's time, then the tick.
+    fn journal_tick(&mut self, inputs: &TickInputs, log_ns: i64, out: &mut Out) -> Result<()> {
+        let now_s = inputs.now_ns as f64 * 1e-9;
+        for js in &inputs.joint_states {
+            let header_s = (js.stamp_ns != 0).then_some(js.stamp_ns as f64 * 1e-9);
+            if self
+                .core
+                .on_joint_state_sample(now_s, header_s, &js.names, &js.positions)
+                .is_err()
+            {
+                self.problem("controller: joint_states rejected");
+            }
+        }
+        for stamp in &inputs.targets {
+            let Some(t) = self.journal_targets.get(stamp) else {
+                self.problem("controller: a target it took was not produced");
+                continue;
+            };
+            let frame = t.header.frame_id.trim_start_matches('/');
+            match crate::controller::target_in_base(&t.pose, frame, &self.tfs) {
+                Ok(iso) => {
+                    let (q, tr) = (iso.rotation, iso.translation.vector);
+                    let base = twinloop_robot::panda::BASE_LINK;
+                    if self
+                        .core
+                        .on_target(now_s, base, [tr.x, tr.y, tr.z], [q.i, q.j, q.k, q.w])
+                        .is_err()
+                    {
+                        self.problem("controller: target rejected");
+                    }
+                }
+                Err(_) => self.problem("controller: target rejected"),
+            }
+        }
+        for g in &inputs.gripper {
+            if self.core.on_gripper(*g).is_err() {
+                self.problem("controller: gripper target rejected");
+            }
+        }
+        for on in &inputs.enable {
+            self.core.set_enabled(*on);
+        }
+        self.tick(inputs.now_ns, log_ns, out)
+    }
+
     /// Whether the policy steps on a driving message stamped `stamp_ns`.
     fn due(&mut self, stamp_ns: i64) -> bool {
         match &self.live_steps {
@@ -261,14 +320,15 @@ impl Replay {
     fn tick_until(&mut self, until_ns: i64, out: &mut Out) -> Result<()> {
         let mut next = *self.next_tick_ns.get_or_insert(until_ns);
         while next < until_ns {
-            self.tick(next, out)?;
+            self.tick(next, next, out)?;
             next += self.period_ns;
         }
         self.next_tick_ns = Some(next);
         Ok(())
     }
 
-    fn tick(&mut self, now_ns: i64, out: &mut Out) -> Result<()> {
+    /// One controller tick at clock time `now_ns`, its commands logged at `log_ns`.
+    fn tick(&mut self, now_ns: i64, log_ns: i64, out: &mut Out) -> Result<()> {
         self.ticks += 1;
         let tick = self.core.tick(now_ns as f64 * 1e-9);
         let header = Header::new(now_ns, "");
@@ -286,7 +346,7 @@ impl Replay {
                 }
                 out.emit(
                     ARM_CMD,
-                    now_ns,
+                    log_ns,
                     &JointTrajectory {
                         header: header.clone(),
                         joint_names: names,
@@ -300,7 +360,7 @@ impl Replay {
             let finger = g.finger_m;
             out.emit(
                 GRIP_CMD,
-                now_ns,
+                log_ns,
                 &JointTrajectory {
                     header,
                     joint_names: self.core.finger_joint_names().to_vec(),
@@ -326,6 +386,13 @@ impl Replay {
                 }
             }
             "/joint_states" => self.on_joint_state(from_cdr(&m.data)?, now, out)?,
+            TICK_INPUTS if self.journal => {
+                let s: StringMsg = from_cdr(&m.data)?;
+                match serde_json::from_str::<TickInputs>(&s.data) {
+                    Ok(inputs) => self.journal_tick(&inputs, now, out)?,
+                    Err(_) => self.problem("controller: tick inputs unreadable"),
+                }
+            }
             "/twin/point_indicator" | "/clicked_point" => {
                 let p: PointStamped = from_cdr(&m.data)?;
                 self.on_indicator(p);
@@ -368,13 +435,14 @@ impl Replay {
         } else {
             self.problem("fusion: joint_states dropped");
         }
-        // controller
+        // controller (with the live controller's journal, the joint states it took come in it)
         let header_ns = stamp_ns(&js.header);
         let header_s = (header_ns != 0).then_some(header_ns as f64 * 1e-9);
-        if self
-            .core
-            .on_joint_state_sample(now_s, header_s, &js.name, &js.position)
-            .is_err()
+        if !self.journal
+            && self
+                .core
+                .on_joint_state_sample(now_s, header_s, &js.name, &js.position)
+                .is_err()
         {
             self.problem("controller: joint_states rejected");
         }
@@ -622,6 +690,14 @@ impl Replay {
                 data: action.gripper_width_m,
             },
         )?;
+        if self.journal {
+            // The live controller's journal says when it took this target.
+            self.journal_targets.insert(step_ns, target);
+            if self.journal_targets.len() > JOURNAL_KEEP {
+                self.journal_targets.pop_first();
+            }
+            return Ok(());
+        }
         // The controller gets what it would get over the wire.
         let now_s = now as f64 * 1e-9;
         match target.pose.to_isometry() {
@@ -681,6 +757,10 @@ fn camera_topic(topic: &str) -> Option<(usize, CamTopic)> {
         };
         Some((i, kind))
     })
+}
+
+fn has_topic(reader: &BagReader, topic: &str) -> bool {
+    reader.topics().any(|t| t.topic == topic)
 }
 
 /// The header stamps of every message on `topic`; `None` when there is none.
@@ -823,6 +903,8 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         core,
         period_ns: ((1e9 / ccfg.rate_hz).round() as i64).max(1),
         next_tick_ns: None,
+        journal: !args.own_schedule && has_topic(&reader, TICK_INPUTS),
+        journal_targets: BTreeMap::new(),
         problems: BTreeMap::new(),
         ticks: 0,
         steps: 0,
@@ -869,7 +951,9 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         }
         n_in += 1;
         let now = m.log_time_ns as i64;
-        st.tick_until(now, &mut out)?;
+        if !st.journal {
+            st.tick_until(now, &mut out)?;
+        }
         if let (Some(w), Some(h)) = (out.writer.as_mut(), out.handles.get(&*m.topic)) {
             w.write(*h, m.log_time_ns, m.publish_time_ns, &m.data)?;
         }
@@ -877,7 +961,9 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
             .with_context(|| format!("decoding a message of {}", m.topic))?;
         last = now;
     }
-    st.tick_until(last + 1, &mut out)?;
+    if !st.journal {
+        st.tick_until(last + 1, &mut out)?;
+    }
     if let Some(w) = out.writer.take() {
         w.finish()?;
     }
@@ -922,7 +1008,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
                 rec.len()
             ),
             Some(i) => {
-                if topic == CLOUD || topic == TARGET {
+                if topic == CLOUD || topic == TARGET || topic == ARM_CMD {
                     let (n, paired, same) = stamp_pairs(&s.msgs, rec);
                     println!(
                         "recorded {topic} by stamp: {n} messages, {paired} at a produced stamp, {same} of those identical byte for byte"
