@@ -71,6 +71,15 @@ class Config:
     # averages into a rotation 180 degrees off half the time. Goal-acting with "fingers down"
     # solved 20/20 on each split at 20 s (with "up": 15/20, 14/20, 14/20).
     expert_fingers: str = "0,-0.3,-1"
+    # Handle-shape augmentation: in this share of training samples every point within a radius
+    # (uniform in [aug_handle_r_min, aug_handle_r_max] m) of the indicator is replaced by other
+    # points of the same cloud. The grasp for open_drawer does not depend on the handle's shape
+    # (the indicator gives its place; fingers close vertically on bars, knobs and plates alike),
+    # but a network that keys on it extrapolates on unseen handles: on heldout_inter's thin
+    # "line" handles the BC+DAgger student aimed 4 cm into the drawer front and stuck (3/15).
+    aug_handle_p: float = 0.0
+    aug_handle_r_min: float = 0.02
+    aug_handle_r_max: float = 0.06
 
     @staticmethod
     def smoke() -> "Config":
@@ -309,6 +318,20 @@ def load_rows(out: str, arch, only_success: bool, label: str = "carrot"):
     return np.concatenate(pts), np.concatenate(st), np.concatenate(y)
 
 
+def drop_near_origin(pts: np.ndarray, rng, p: float, r_min: float, r_max: float) -> np.ndarray:
+    """(B, N, 6) clouds centred on the indicator: in a share `p` of them, the points within a
+    random radius of the origin are replaced by random other points of the same cloud (max
+    pooling ignores duplicates, so this is the cloud without the handle)."""
+    out = pts.copy()
+    for b in np.flatnonzero(rng.random(len(pts)) < p):
+        r = rng.uniform(r_min, r_max)
+        near = np.linalg.norm(out[b, :, :3], axis=1) < r
+        keep = np.flatnonzero(~near)
+        if near.any() and len(keep):
+            out[b, near] = out[b, rng.choice(keep, int(near.sum()))]
+    return out
+
+
 def train(p, arch, norm, data, epochs: int, cfg: Config, rng) -> dict:
     pts, st, y = data
     n = len(pts)
@@ -326,7 +349,10 @@ def train(p, arch, norm, data, epochs: int, cfg: Config, rng) -> dict:
         run = []
         for b in range(steps_per_epoch):
             idx = np.sort(order[b * cfg.batch:(b + 1) * cfg.batch])
-            a, s = S.normalise(norm, pts[idx].astype(np.float32), st[idx])
+            raw = pts[idx].astype(np.float32)
+            if cfg.aug_handle_p > 0:
+                raw = drop_near_origin(raw, rng, cfg.aug_handle_p, cfg.aug_handle_r_min, cfg.aug_handle_r_max)
+            a, s = S.normalise(norm, raw, st[idx])
             # Point jitter (1 mm) and random point order: the net must not key on either.
             a = a + (rng.standard_normal(a.shape).astype(np.float32) * (0.001 / norm.pts_sd))
             out, cache = S.forward(p, arch, a, s, keep=True)
@@ -429,6 +455,14 @@ def selection_text(sel) -> str:
             f"train episodes when it acted ({by}; held-out splits not used).")
 
 
+def aug_text(cfg: Config) -> str:
+    if getattr(cfg, "aug_handle_p", 0.0) <= 0:
+        return ""
+    return (f"\n- **Augmentation**: in {100 * cfg.aug_handle_p:.0f} % of training samples the points within "
+            f"{100 * cfg.aug_handle_r_min:.0f}-{100 * cfg.aug_handle_r_max:.0f} cm of the indicator are replaced by "
+            f"other points of the cloud (the handle's shape must not matter), besides 1 mm point jitter.")
+
+
 def model_card(cfg: Config, info: dict) -> str:
     ev = info["eval"]
     rows = "\n".join(
@@ -458,7 +492,7 @@ round(s) (the student acts through tract, the expert labels the states it visits
   at zero in training, so the graph reads but does not use them): {cfg.ignore_state or "none"}.
 - **Output**: {OUTPUT_TEXT[cfg.pose]}; clipped by the manifest (10 cm / 0.5 rad per step
   from the current TCP). Labels: {LABEL_TEXT[cfg.label]}. Control rate {cfg.rate_hz} Hz.
-- **Round 0** acted with {DEMO_TEXT[cfg.demo_act]}.
+- **Round 0** acted with {DEMO_TEXT[cfg.demo_act]}.{aug_text(cfg)}
 - **Observation pipeline during training**: the twin's three cameras (PartManip rig around the
   indicator) rendered at {cfg.camera[0]}x{cfg.camera[1]} (the fused clouds stay close to 640x480's, see
   below), fused by `twinloop_fusion` with the fusion node's default config.
