@@ -63,6 +63,8 @@ const PRODUCED: [&str; 5] = [CLOUD, TARGET, GRIP_TARGET, ARM_CMD, GRIP_CMD];
 const CAMERAS: [&str; 3] = ["top", "left", "right"];
 /// The live controller's record of what each tick consumed (`TickInputs`).
 const TICK_INPUTS: &str = "/controller/inputs";
+/// How long a journal tick waits in bag time for the target it took.
+const JOURNAL_WAIT_NS: i64 = 1_000_000_000;
 /// Targets kept for the controller's journal to pick by stamp.
 const JOURNAL_KEEP: usize = 4096;
 const PAIR_TOLERANCE_NS: i64 = 1_000_000;
@@ -250,6 +252,9 @@ struct Replay {
     /// The bag holds the live controller's `~/inputs`: tick where it ticked, on what it took.
     journal: bool,
     journal_targets: BTreeMap<i64, PoseStamped>,
+    /// Ticks of the journal waiting for a target they took: the recorder can log a tick before
+    /// the message that made its target (two writers, no order between them).
+    pending_ticks: VecDeque<(i64, TickInputs)>,
     /// What was dropped or skipped, by kind.
     problems: BTreeMap<String, u64>,
     ticks: u64,
@@ -257,6 +262,24 @@ struct Replay {
 }
 
 impl Replay {
+    /// The journal's ticks, in order, once every target each took has been made again (or the
+    /// bag, now at `now_ns`, has moved `JOURNAL_WAIT_NS` past it; at the end, all of them).
+    /// Their commands are logged at `now_ns`.
+    fn run_pending_ticks(&mut self, now_ns: i64, at_end: bool, out: &mut Out) -> Result<()> {
+        while let Some((logged_ns, inputs)) = self.pending_ticks.front() {
+            let ready = inputs
+                .targets
+                .iter()
+                .all(|s| self.journal_targets.contains_key(s));
+            if !ready && !at_end && now_ns < logged_ns + JOURNAL_WAIT_NS {
+                break;
+            }
+            let (_, inputs) = self.pending_ticks.pop_front().expect("front");
+            self.journal_tick(&inputs, now_ns, out)?;
+        }
+        Ok(())
+    }
+
     /// A tick of the live controller, repeated: the joint states and targets it took (found by
     /// stamp), its gripper targets and enable calls, each at the tick's time, then the tick.
     fn journal_tick(&mut self, inputs: &TickInputs, log_ns: i64, out: &mut Out) -> Result<()> {
@@ -389,7 +412,7 @@ impl Replay {
             TICK_INPUTS if self.journal => {
                 let s: StringMsg = from_cdr(&m.data)?;
                 match serde_json::from_str::<TickInputs>(&s.data) {
-                    Ok(inputs) => self.journal_tick(&inputs, now, out)?,
+                    Ok(inputs) => self.pending_ticks.push_back((now, inputs)),
                     Err(_) => self.problem("controller: tick inputs unreadable"),
                 }
             }
@@ -905,6 +928,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         next_tick_ns: None,
         journal: !args.own_schedule && has_topic(&reader, TICK_INPUTS),
         journal_targets: BTreeMap::new(),
+        pending_ticks: VecDeque::new(),
         problems: BTreeMap::new(),
         ticks: 0,
         steps: 0,
@@ -959,9 +983,14 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         }
         st.on_message(&m, &mut out)
             .with_context(|| format!("decoding a message of {}", m.topic))?;
+        if st.journal {
+            st.run_pending_ticks(now, false, &mut out)?;
+        }
         last = now;
     }
-    if !st.journal {
+    if st.journal {
+        st.run_pending_ticks(last, true, &mut out)?;
+    } else {
         st.tick_until(last + 1, &mut out)?;
     }
     if let Some(w) = out.writer.take() {
