@@ -11,6 +11,7 @@ use crate::panda::{JointDynLimits, BASE_LINK, DOF, TCP_LINK};
 use crate::safety::{SafetyConfig, SafetyError, SafetyLimits, SafetyState};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -46,8 +47,10 @@ pub struct ControllerConfig {
     /// Reject IK solutions that collide (self or `collision.boxes`).
     pub reject_colliding: bool,
     pub collision: CollisionConfig,
-    /// When the measured position is farther than this from the last command (the arm did not
-    /// follow: stopped, blocked, or a controller switch), hold where it is and restart from there.
+    /// When the measured position is farther than this from every command of the last
+    /// `joint_state_timeout_s` (the arm did not follow: stopped, blocked, or a controller switch;
+    /// a state that is merely late is near one of them), stop within the limits, then hold where
+    /// the arm is and restart from there.
     pub max_tracking_error_rad: f64,
     /// Twin deployment: halt (latched, until re-enabled) when the robot's state is stale or
     /// frozen or the robot stops following. With it on, `max_tracking_error_rad` halts too
@@ -122,7 +125,7 @@ pub enum Reason {
     TargetTimeout { age_s: f64 },
     #[error("target stale, already holding")]
     AlreadyHeld,
-    #[error("joint {joint} is {error_rad:.3} rad from the last command: holding where it is")]
+    #[error("joint {joint} is {error_rad:.3} rad from every recent command: stopping, then holding where it is")]
     TrackingError { joint: usize, error_rad: f64 },
     #[error("IK failed, keeping the last safe command: {0}")]
     Ik(IkError),
@@ -181,6 +184,8 @@ pub struct ControllerCore {
     held_stale: bool,
     /// The last command that passed the safety filter (the filter's state).
     last: Option<SafetyState>,
+    /// Commands of the last `joint_state_timeout_s`, for the tracking check.
+    recent: VecDeque<(f64, [f64; DOF])>,
     gripper_pending: Option<GripperTarget>,
     ik_calls: u64,
     monitor: DivergenceMonitor,
@@ -262,6 +267,7 @@ impl ControllerCore {
             target: None,
             held_stale: false,
             last: None,
+            recent: VecDeque::new(),
             gripper_pending: None,
             ik_calls: 0,
             monitor: DivergenceMonitor::new(cfg.divergence.clone(), cfg.max_tracking_error_rad),
@@ -297,7 +303,7 @@ impl ControllerCore {
     /// the measured position.
     pub fn set_enabled(&mut self, on: bool) {
         if on && (!self.enabled || self.monitor.halted().is_some()) {
-            self.last = None;
+            self.restart();
             self.held_stale = false;
             self.monitor.resume();
         }
@@ -446,6 +452,38 @@ impl ControllerCore {
         }
     }
 
+    /// Forget the command history: the next command starts from the measured position.
+    fn restart(&mut self) {
+        self.last = None;
+        self.recent.clear();
+    }
+
+    /// The joint and its error when `measured` is farther than `max_tracking_error_rad` from
+    /// every recent command (each compared on its farthest joint), or from the last command when
+    /// none is recent (it held for a while).
+    fn tracking_error(&self, now_s: f64, measured: &[f64; DOF]) -> Option<(usize, f64)> {
+        let since = now_s - self.cfg.joint_state_timeout_s;
+        let last = self.last.as_ref().map(|s| std::array::from_fn(|i| s.q[i]));
+        let recent = self
+            .recent
+            .iter()
+            .filter(|(t, _)| *t >= since)
+            .map(|(_, q)| *q);
+        let mut candidates: Vec<[f64; DOF]> = recent.collect();
+        if candidates.is_empty() {
+            candidates.extend(last);
+        }
+        candidates
+            .iter()
+            .map(|q| {
+                (0..DOF)
+                    .map(|i| (i, (measured[i] - q[i]).abs()))
+                    .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .filter(|(_, e)| *e > self.cfg.max_tracking_error_rad)
+    }
+
     fn moving(&self) -> bool {
         self.last
             .as_ref()
@@ -457,6 +495,11 @@ impl ControllerCore {
         let arm = self.arm_tick(now_s);
         if let ArmTick::Command(p) | ArmTick::Hold(p, _) = &arm {
             self.monitor.on_command(now_s, &p.positions);
+            let keep_after = now_s - self.cfg.joint_state_timeout_s;
+            while self.recent.front().is_some_and(|(t, _)| *t < keep_after) {
+                self.recent.pop_front();
+            }
+            self.recent.push_back((now_s, p.positions));
         }
         let gripper = if self.enabled {
             self.gripper_pending.take()
@@ -484,7 +527,7 @@ impl ControllerCore {
         let age_s = now_s - stamp;
         if age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s {
             // Commanding from an old state could jump; the filter restarts from a fresh one.
-            self.last = None;
+            self.restart();
             self.monitor.forget_commands();
             return ArmTick::Nothing(Reason::StaleJointState { age_s });
         }
@@ -520,19 +563,22 @@ impl ControllerCore {
             self.last = Some(SafetyState::at_rest(&q));
             return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
         }
-        if let (false, Some(last)) = (self.cfg.divergence.enabled, &self.last) {
-            let far = (0..DOF)
-                .map(|i| (i, (measured[i] - last.q[i]).abs()))
-                .find(|(_, e)| *e > self.cfg.max_tracking_error_rad);
-            if let Some((joint, error_rad)) = far {
-                let mut q = measured;
-                self.safety.clamp_position(&mut q);
-                self.last = Some(SafetyState::at_rest(&q));
-                return ArmTick::Hold(
-                    self.point(q, [0.0; DOF]),
-                    Reason::TrackingError { joint, error_rad },
-                );
+        // With the divergence monitor on, it judges following (and halts) instead.
+        let far = (!self.cfg.divergence.enabled)
+            .then(|| self.tracking_error(now_s, &measured))
+            .flatten();
+        if let Some((joint, error_rad)) = far {
+            let reason = Reason::TrackingError { joint, error_rad };
+            if self.moving() {
+                // Stop first: a jump to the measured position would break the limits, and it
+                // could be a late sample of an arm that does follow.
+                return self.keep_last(reason);
             }
+            let mut q = measured;
+            self.safety.clamp_position(&mut q);
+            self.restart();
+            self.last = Some(SafetyState::at_rest(&q));
+            return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
         }
         let state = match &self.last {
             Some(s) => s.clone(),

@@ -276,31 +276,89 @@ fn log_limiter_rate_limits() {
 }
 
 #[test]
-fn arm_not_following_holds_where_it_is() {
+fn arm_not_following_stops_then_holds_where_it_is() {
     let mut c = core();
     let goal = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5];
     let (p, r) = target_of(&goal);
-    js(&mut c, 0.0, &READY);
-    c.on_target(0.0, "panda_link0", p, r).unwrap();
-    assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
-    // The arm was pushed 0.5 rad away on joint 1 (or never moved).
-    let mut pushed = READY;
-    pushed[0] += 0.5;
-    js(&mut c, 0.01, &pushed);
-    c.on_target(0.01, "panda_link0", p, r).unwrap();
-    match c.tick(0.01).arm {
-        ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) => {
-            assert_eq!(pt.positions, pushed)
-        }
-        other => panic!("{other:?}"),
+    let mut prev = READY;
+    let mut vel = [0.0; DOF];
+    for k in 0..20 {
+        let now = k as f64 * 0.01;
+        js(&mut c, now, &prev);
+        c.on_target(now, "panda_link0", p, r).unwrap();
+        let ArmTick::Command(pt) = c.tick(now).arm else {
+            panic!()
+        };
+        vel = std::array::from_fn(|i| (pt.positions[i] - prev[i]) / 0.01);
+        prev = pt.positions;
     }
+    assert!(vel.iter().any(|v| v.abs() > 0.5), "moving fast: {vel:?}");
+    // The arm is pushed 0.5 rad away on joint 1 (or a controller switch left it there).
+    let mut pushed = prev;
+    pushed[0] += 0.5;
+    let mut stopping = 0;
+    let mut k = 20;
+    let held = loop {
+        let now = k as f64 * 0.01;
+        js(&mut c, now, &pushed);
+        c.on_target(now, "panda_link0", p, r).unwrap();
+        match c.tick(now).arm {
+            // First a stop within the limits: no jump in velocity.
+            ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) if pt.positions != pushed => {
+                let v: [f64; DOF] = std::array::from_fn(|i| (pt.positions[i] - prev[i]) / 0.01);
+                let acc = [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0];
+                for i in 0..DOF {
+                    let dv = (v[i] - vel[i]).abs();
+                    assert!(
+                        dv <= acc[i] * 0.01 * (1.0 + 1e-6),
+                        "joint {i}: {vel:?} -> {v:?}"
+                    );
+                }
+                (prev, vel) = (pt.positions, v);
+                stopping += 1;
+            }
+            ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) => break pt,
+            other => panic!("tick {k}: {other:?}"),
+        }
+        k += 1;
+        assert!(k < 200, "never held");
+    };
+    assert!(stopping > 0, "held at once, without a stop");
+    assert_eq!(held.velocities, [0.0; DOF]);
     // Then it continues from where the arm is.
-    js(&mut c, 0.02, &pushed);
-    c.on_target(0.02, "panda_link0", p, r).unwrap();
-    let ArmTick::Command(pt) = c.tick(0.02).arm else {
+    let now = k as f64 * 0.01 + 0.01;
+    js(&mut c, now, &pushed);
+    c.on_target(now, "panda_link0", p, r).unwrap();
+    let ArmTick::Command(pt) = c.tick(now).arm else {
         panic!()
     };
     assert!((pt.positions[0] - pushed[0]).abs() < 0.05);
+}
+
+#[test]
+fn a_late_joint_state_is_not_a_tracking_error() {
+    // The state arrives 0.1 s late while the arm moves fast: it is far from the last command
+    // but near an earlier one, so the controller goes on commanding.
+    let mut c = ControllerCore::new(ControllerConfig {
+        max_tracking_error_rad: 0.1,
+        ..Default::default()
+    })
+    .unwrap();
+    let goal = [1.5, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5];
+    let (p, r) = target_of(&goal);
+    let mut sent = vec![READY];
+    for k in 0..40 {
+        let now = k as f64 * 0.01;
+        let measured = sent[sent.len().saturating_sub(11)];
+        js(&mut c, now, &measured);
+        c.on_target(now, "panda_link0", p, r).unwrap();
+        match c.tick(now).arm {
+            ArmTick::Command(pt) => sent.push(pt.positions),
+            other => panic!("tick {k}: {other:?}"),
+        }
+    }
+    let lag = (sent[sent.len() - 1][0] - sent[sent.len() - 11][0]).abs();
+    assert!(lag > 0.1, "the late state is only {lag} rad behind");
 }
 
 #[test]
@@ -398,5 +456,31 @@ fn stops_within_limits_when_the_target_fails_while_moving() {
         assert_eq!(cmds[n - 1], cmds[n - 2], "stale={stale}: not at rest");
         // More than one hold: it braked over several periods instead of stopping at once.
         assert!(held > 5, "stale={stale}: {held} holds");
+    }
+}
+
+#[test]
+fn an_arm_moved_during_a_long_hold_is_held_where_it_is() {
+    // The target went stale and the controller stopped commanding; meanwhile the arm was moved
+    // (no recent command to compare with): a new target starts from where the arm is.
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    js(&mut c, 0.0, &READY);
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
+    for k in 1..100 {
+        let now = k as f64 * 0.01;
+        js(&mut c, now, &READY);
+        c.tick(now);
+    }
+    let mut moved = READY;
+    moved[2] += 0.5;
+    js(&mut c, 1.0, &moved);
+    c.on_target(1.0, "panda_link0", p, r).unwrap();
+    match c.tick(1.0).arm {
+        ArmTick::Hold(pt, Reason::TrackingError { joint: 2, .. }) => {
+            assert_eq!(pt.positions, moved)
+        }
+        other => panic!("{other:?}"),
     }
 }
