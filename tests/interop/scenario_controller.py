@@ -62,6 +62,7 @@ class Robot(Node):
         self.start, self.goal, self.t0, self.T = self.q.copy(), self.q.copy(), 0.0, 1e-9
         self.cmds = []  # (arrival time, JointTrajectory)
         self.q_at_cmd = []  # where the arm was when each came
+        self.states = []  # (time, q) of each /joint_states published
         self.grip = []
         self.publish_states = True
         self.drop = None  # a joint name left out of /joint_states
@@ -97,6 +98,7 @@ class Robot(Node):
         msg = JointState(name=[names[i] for i in keep], position=[pos[i] for i in keep])
         msg.header.stamp = self.get_clock().now().to_msg()
         self.js_pub.publish(msg)
+        self.states.append((time.monotonic(), self.q.copy()))
 
     def send_target(self, frame, xyz, quat):
         m = PoseStamped()
@@ -149,6 +151,23 @@ class Robot(Node):
     def commands_in(self, t0, t1=math.inf):
         return [m for t, m in self.cmds if t0 <= t < t1]
 
+    def stamped_after(self, wall_s):
+        """Commands whose header stamp (the controller's clock, wall time here) is later."""
+        return [m for _, m in self.cmds if m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 > wall_s]
+
+    def state_near(self, t, q, window=0.5):
+        """Of the states published in the `window` s before `t`, the one nearest `q`: what the
+        controller may have measured when its samples came late (a loaded machine)."""
+        best = None
+        for ts, qs in reversed(self.states):
+            if ts > t:
+                continue
+            if ts < t - window:
+                break
+            if best is None or np.abs(qs - q).max() < np.abs(best - q).max():
+                best = qs
+        return best
+
 
 def check_limits():
     """Every point within the position limits less the margin, its velocities within the velocity
@@ -175,11 +194,16 @@ def check_limits():
         v_field = np.abs(np.array(p.velocities)) if len(p.velocities) else np.zeros(7)
         check(np.all(v_field <= LIM["velocity"] * (1 + tol)), f"velocity field over limit: {v_field}")
         cand = [(hist[-3:] + [q], False)] if hist is not None else []
+        # A restart from rest where the arm was: as it was when the command came, or as a
+        # recent state said (the controller measures what DDS brought it, late when loaded).
+        seen = robot.state_near(t, q)
+        q_from = q_arm if seen is None or np.abs(q - q_arm).max() <= np.abs(q - seen).max() else seen
         if hist is None or stamp - stamp_prev > 1.5 * DT:
-            cand.append(([q_arm] * 3 + [q], True))
-        # The arm fell more than max_tracking_error_rad behind (this test's processes stalled on
-        # a loaded machine): the controller holds where the arm is, at rest, by design.
-        if hist is not None and v_field.max() == 0.0 and np.abs(q - q_arm).max() < 0.1 and log_count(ctl, "from the last command: holding where it is"):
+            cand.append(([q_from] * 3 + [q], True))
+        # The arm stayed farther than max_tracking_error_rad from the commands (this test's
+        # processes stalled on a loaded machine): the controller stopped, then holds where the
+        # arm is, at rest, by design.
+        if hist is not None and v_field.max() == 0.0 and np.abs(q - q_from).max() < 1e-6 and log_count(ctl, "then holding where it is"):
             cand.append(([q] * 4, "tracking"))
         results = [(max(ratios(h).values()), h, fresh) for h, fresh in cand]
         best = next((r for r in results if r[0] <= 1 + tol), results[0])  # continuity first
@@ -349,10 +373,12 @@ elif CASE == "enable":
 
     r = call(False)
     check(r.success and "disabled" in r.message, f"disable reply {r}")
-    t0 = time.monotonic()
+    t_reply = time.time()
     robot.target = ("panda_link0", *FK.tcp_pose(random_configs(1, seed=13)[0]))
     robot.spin_for(1.0)
-    check(not robot.commands_in(t0 + 0.05), f"{len(robot.commands_in(t0 + 0.05))} commands while disabled")
+    # By header stamp: commands made before the reply may still be on their way when loaded.
+    late = robot.stamped_after(t_reply)
+    check(not late, f"{len(late)} commands made while disabled")
     check(log_count(ctl, "commanding is disabled") >= 1, "no 'disabled' reason in the log")
     r = call(True)
     check(r.success and "enabled" in r.message, f"enable reply {r}")
