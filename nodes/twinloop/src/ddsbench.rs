@@ -59,6 +59,10 @@ pub struct DdsBenchArgs {
     /// Give up when no peer matched (pub) or no message arrived (sub) within this time.
     #[arg(long, default_value_t = 30.0)]
     discovery_timeout_s: f64,
+    /// Keep-last history depth (default: the QoS profile's, 10 reliable, 5 best-effort). A
+    /// reader that falls behind loses the oldest samples of a full history, reliable or not.
+    #[arg(long)]
+    depth: Option<usize>,
 }
 
 /// CRC-32 (IEEE 802.3, as zlib.crc32), so the Python peer checks with the standard library.
@@ -328,7 +332,13 @@ fn run_typed<M: BenchMsg>(args: DdsBenchArgs, ros: RosArgs) -> Result<()> {
         Role::Sub => "dds_bench_sub",
     };
     let mut node: RosNode<()> = RosNode::new(name, ros, ())?;
-    let q = qos_of(args.qos);
+    let mut q = qos_of(args.qos);
+    if let Some(depth) = args.depth {
+        if depth == 0 {
+            bail!("--depth must be at least 1");
+        }
+        q = q.history(ros2_client::qos::History::KeepLast { depth });
+    }
     match args.role {
         Role::Pub => publish::<M>(&mut node, &args, q),
         Role::Sub => receive::<M>(&mut node, &args, q),

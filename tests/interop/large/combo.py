@@ -3,7 +3,8 @@ and the rclpy peer, and prints one `COMBO {json}` line. Run it inside tests/netn
 packet leaves loopback; ROS_DOMAIN_ID comes from the environment.
 
 Usage: combo.py --bin BIN --payload rgb8|mono16|cloud --direction rust2py|py2rust
-                --qos reliable|best-effort [--seconds 30] [--rate-hz 30] [--profile FILE|'']
+                --qos reliable|best-effort [--seconds 30] [--rate-hz 30] [--depth N]
+                [--profile FILE|'']
 """
 
 import argparse
@@ -38,13 +39,15 @@ def main():
     ap.add_argument("--qos", required=True, choices=["reliable", "best-effort"])
     ap.add_argument("--seconds", type=float, default=30.0)
     ap.add_argument("--rate-hz", type=float, default=30.0)
+    ap.add_argument("--depth", type=int, default=None,
+                    help="keep-last depth on both sides (default: each profile's)")
     ap.add_argument("--profile", default=DEFAULT_PROFILE,
                     help="Fast DDS XML profile for the rclpy side; '' for Fast DDS defaults")
     a = ap.parse_args()
 
     count = int(round(a.seconds * a.rate_hz))
     common = ["--payload", a.payload, "--qos", a.qos, "--rate-hz", str(a.rate_hz),
-              "--count", str(count)]
+              "--count", str(count)] + (["--depth", str(a.depth)] if a.depth else [])
     env = dict(os.environ)
     env.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
     if a.profile:

@@ -13,11 +13,11 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image, PointCloud2, PointField
 
 
-def qos_of(name):
+def qos_of(name, depth=None):
     if name == "reliable":
-        return QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+        return QoSProfile(depth=depth or 10, reliability=ReliabilityPolicy.RELIABLE,
                           history=HistoryPolicy.KEEP_LAST)
-    return QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT,
+    return QoSProfile(depth=depth or 5, reliability=ReliabilityPolicy.BEST_EFFORT,
                       history=HistoryPolicy.KEEP_LAST)
 
 
@@ -70,12 +70,13 @@ def main():
     ap.add_argument("--settle-s", type=float, default=1.0)
     ap.add_argument("--idle-timeout-s", type=float, default=4.0)
     ap.add_argument("--discovery-timeout-s", type=float, default=30.0)
+    ap.add_argument("--depth", type=int, default=None, help="keep-last depth (default 10 reliable, 5 best-effort)")
     a = ap.parse_args()
 
     rclpy.init()
     node = rclpy.create_node("dds_bench_py_" + a.role)
     mtype = PointCloud2 if a.payload == "cloud" else Image
-    qos = qos_of(a.qos)
+    qos = qos_of(a.qos, a.depth)
 
     if a.role == "pub":
         pub = node.create_publisher(mtype, a.topic, qos)
