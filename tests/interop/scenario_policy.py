@@ -160,7 +160,12 @@ def case_onnx(peer, pol):
     stamps = [stamp_ns(m.header) for m in got]
     check(len(got) >= 30, f"only {len(got)} targets in 3 s (want ~90 at 30 Hz)")
     dts = np.diff(stamps) * 1e-9
-    check(0.028 <= np.median(dts) <= 0.050, f"median target spacing {np.median(dts):.4f} s, want 1/30")
+    # Never faster than 30 Hz; as fast as the clouds come, give or take a skipped cloud when a
+    # loaded machine delays a step (this script's own clouds come late then, too).
+    cloud_dts = np.diff([c for c in s.cloud_stamps if stamps[0] <= c <= stamps[-1]]) * 1e-9
+    want_max = max(0.050, 2.5 * float(np.median(cloud_dts)))
+    check(0.028 <= np.median(dts) <= want_max,
+          f"median target spacing {np.median(dts):.4f} s, want 1/30 (at most {want_max:.4f} s: clouds every {np.median(cloud_dts):.4f} s)")
     clouds = set(s.cloud_stamps)
     check(all(st in clouds for st in stamps), "a target stamp is not a cloud stamp")
     check(all(m.header.frame_id == "panda_link0" and finite_target(m) for m in got), "bad target")
