@@ -24,6 +24,15 @@ def twinloop_bin():
     pytest.fail("no twinloop binary: run `cargo build --release` or set TWINLOOP_BIN")
 
 
+def _kill_leftovers(bin_path):
+    """After a failed scenario: stop twinloop processes it left (a timeout kills only the
+    script), so one failure does not spill into the next test. Returns their pids."""
+    pids = subprocess.run(["pgrep", "-f", bin_path], capture_output=True, text=True).stdout.split()
+    for pid in pids:
+        subprocess.run(["kill", "-KILL", pid], capture_output=True)
+    return pids
+
+
 def run_scenario(script, *args, timeout=120, env=None):
     """Runs tests/interop/<script> in a fresh netns; fails the test with its output on error."""
     e = dict(os.environ)
@@ -39,9 +48,11 @@ def run_scenario(script, *args, timeout=120, env=None):
         r = subprocess.run(cmd, env=e, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired as t:
         out = (t.stdout or b"").decode(errors="replace") if isinstance(t.stdout, bytes) else (t.stdout or "")
-        pytest.fail(f"{script} timed out after {timeout}s\n{out[-4000:]}")
+        left = _kill_leftovers(e["TWINLOOP_BIN"])
+        pytest.fail(f"{script} timed out after {timeout}s (killed leftover processes {left})\n{out[-4000:]}")
     if r.returncode != 0:
-        pytest.fail(f"{script} failed ({r.returncode}):\n{r.stdout[-6000:]}\n{r.stderr[-6000:]}")
+        left = _kill_leftovers(e["TWINLOOP_BIN"])
+        pytest.fail(f"{script} failed ({r.returncode}; killed leftover processes {left}):\n{r.stdout[-6000:]}\n{r.stderr[-6000:]}")
     return r.stdout
 
 

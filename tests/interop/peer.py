@@ -1,5 +1,6 @@
 """Helpers for rclpy peer scenarios: start twinloop processes, spin until a condition holds,
 fail with a clear message."""
+import atexit
 import os
 import signal
 import subprocess
@@ -8,6 +9,22 @@ import threading
 import time
 
 BIN = os.environ.get("TWINLOOP_BIN", "twinloop")
+_procs = []
+
+
+@atexit.register
+def _stop_all():
+    """A failed check exits at once: stop the processes it started, so none outlives its test
+    (a later test counts twinloop processes)."""
+    for p in _procs:
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+    for p in _procs:
+        try:
+            p.wait(3)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
 
 
 def fail(msg):
@@ -26,6 +43,7 @@ class Proc:
     def __init__(self, *args):
         self.args = [BIN, *args]
         self.p = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        _procs.append(self.p)
         self.out, self.err = [], []
         for stream, sink in ((self.p.stdout, self.out), (self.p.stderr, self.err)):
             threading.Thread(target=self._pump, args=(stream, sink), daemon=True).start()
