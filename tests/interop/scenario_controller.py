@@ -6,6 +6,7 @@ commands with its own FK (tests/robot/panda_fk.py, pinocchio) and limits.
     scenario_controller.py CASE     CASE: reach | prefix | timeout | joint_states | bad_input
                                           | unreachable | midmotion | enable
 """
+import bisect
 import math
 import sys
 import time
@@ -62,7 +63,7 @@ class Robot(Node):
         self.start, self.goal, self.t0, self.T = self.q.copy(), self.q.copy(), 0.0, 1e-9
         self.cmds = []  # (arrival time, JointTrajectory)
         self.q_at_cmd = []  # where the arm was when each came
-        self.states = []  # (time, q) of each /joint_states published
+        self.states, self.state_times = [], []  # q and wall time of each /joint_states published
         self.grip = []
         self.publish_states = True
         self.drop = None  # a joint name left out of /joint_states
@@ -98,7 +99,8 @@ class Robot(Node):
         msg = JointState(name=[names[i] for i in keep], position=[pos[i] for i in keep])
         msg.header.stamp = self.get_clock().now().to_msg()
         self.js_pub.publish(msg)
-        self.states.append((time.monotonic(), self.q.copy()))
+        self.states.append(self.q.copy())
+        self.state_times.append(time.time())
 
     def send_target(self, frame, xyz, quat):
         m = PoseStamped()
@@ -156,17 +158,13 @@ class Robot(Node):
         return [m for _, m in self.cmds if m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 > wall_s]
 
     def state_near(self, t, q, window=0.5):
-        """Of the states published in the `window` s before `t`, the one nearest `q`: what the
-        controller may have measured when its samples came late (a loaded machine)."""
-        best = None
-        for ts, qs in reversed(self.states):
-            if ts > t:
-                continue
-            if ts < t - window:
-                break
-            if best is None or np.abs(qs - q).max() < np.abs(best - q).max():
-                best = qs
-        return best
+        """Of the states published in the `window` s before wall time `t` (a command's header
+        stamp: its arrival can lag far behind when this script is starved), the one nearest `q`:
+        what the controller may have measured when its samples came late (a loaded machine)."""
+        times = self.state_times
+        lo, hi = bisect.bisect_left(times, t - window), bisect.bisect_right(times, t)
+        near = self.states[lo:hi]
+        return min(near, key=lambda qs: np.abs(qs - q).max()) if near else None
 
 
 def check_limits():
@@ -196,7 +194,7 @@ def check_limits():
         cand = [(hist[-3:] + [q], False)] if hist is not None else []
         # A restart from rest where the arm was: as it was when the command came, or as a
         # recent state said (the controller measures what DDS brought it, late when loaded).
-        seen = robot.state_near(t, q)
+        seen = robot.state_near(stamp, q)
         q_from = q_arm if seen is None or np.abs(q - q_arm).max() <= np.abs(q - seen).max() else seen
         if hist is None or stamp - stamp_prev > 1.5 * DT:
             cand.append(([q_from] * 3 + [q], True))
