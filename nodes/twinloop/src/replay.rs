@@ -301,17 +301,7 @@ impl Replay {
             };
             let frame = t.header.frame_id.trim_start_matches('/');
             match crate::controller::target_in_base(&t.pose, frame, &self.tfs) {
-                Ok(iso) => {
-                    let (q, tr) = (iso.rotation, iso.translation.vector);
-                    let base = twinloop_robot::panda::BASE_LINK;
-                    if self
-                        .core
-                        .on_target(now_s, base, [tr.x, tr.y, tr.z], [q.i, q.j, q.k, q.w])
-                        .is_err()
-                    {
-                        self.problem("controller: target rejected");
-                    }
-                }
+                Ok(iso) => self.target_to_core(now_s, &iso),
                 Err(_) => self.problem("controller: target rejected"),
             }
         }
@@ -336,6 +326,20 @@ impl Replay {
 
     fn problem(&mut self, key: impl Into<String>) {
         *self.problems.entry(key.into()).or_default() += 1;
+    }
+
+    /// A target pose, already in the base frame, to the controller core (as the node does).
+    fn target_to_core(&mut self, now_s: f64, iso: &nalgebra::Isometry3<f64>) {
+        let (q, t) = (iso.rotation, iso.translation.vector);
+        let base = twinloop_robot::panda::BASE_LINK;
+        let quat = [q.i, q.j, q.k, q.w];
+        if self
+            .core
+            .on_target(now_s, base, [t.x, t.y, t.z], quat)
+            .is_err()
+        {
+            self.problem("controller: target rejected");
+        }
     }
 
     /// Controller ticks strictly before `until_ns` (a tick at T follows every message logged at
@@ -724,17 +728,7 @@ impl Replay {
         // The controller gets what it would get over the wire.
         let now_s = now as f64 * 1e-9;
         match target.pose.to_isometry() {
-            Some(iso) => {
-                let (q, t) = (iso.rotation, iso.translation.vector);
-                let base = twinloop_robot::panda::BASE_LINK;
-                if self
-                    .core
-                    .on_target(now_s, base, [t.x, t.y, t.z], [q.i, q.j, q.k, q.w])
-                    .is_err()
-                {
-                    self.problem("controller: target rejected");
-                }
-            }
+            Some(iso) => self.target_to_core(now_s, &iso),
             None => self.problem("controller: target quaternion"),
         }
         if self.core.on_gripper(action.gripper_width_m).is_err() {
