@@ -666,7 +666,10 @@ def case_determinism(peer):
     start("policy", [BIN, "policy"])
     peer.wait("/policy/target_pose", timeout=60)
     n0 = len(peer.cmds)
-    spin_until(peer, lambda: len(peer.cmds) > n0 + 400, 40, f"live commands ({peer.status()})\n{logs()}")
+    # Enough of both to mean something; a loaded machine steps the policy less often per second.
+    spin_until(peer, lambda: len(peer.cmds) > n0 + 400 and len(peer.msgs["/policy/target_pose"]) >= 120, 90,
+               lambda: f"live commands and targets ({len(peer.cmds) - n0}, {len(peer.msgs['/policy/target_pose'])}; "
+                       f"{peer.status()})\n{logs()}")
     for c in reversed(CHILDREN):
         c.stop()
     CHILDREN.clear()
