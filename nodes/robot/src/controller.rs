@@ -4,7 +4,7 @@
 //! converts, calls this, and publishes `trajectory_msgs/JointTrajectory`.
 
 use crate::collision::{CollisionConfig, CollisionModel};
-use crate::divergence::{DivergenceConfig, DivergenceMonitor, Halt};
+use crate::divergence::{nearest_command, DivergenceConfig, DivergenceMonitor, Halt};
 use crate::ik::{IkConfig, IkError, IkSolver};
 use crate::model::UrdfModel;
 use crate::panda::{JointDynLimits, BASE_LINK, DOF, TCP_LINK};
@@ -463,25 +463,18 @@ impl ControllerCore {
     /// none is recent (it held for a while).
     fn tracking_error(&self, now_s: f64, measured: &[f64; DOF]) -> Option<(usize, f64)> {
         let since = now_s - self.cfg.joint_state_timeout_s;
-        let last = self.last.as_ref().map(|s| std::array::from_fn(|i| s.q[i]));
-        let recent = self
+        let mut recent = self
             .recent
             .iter()
             .filter(|(t, _)| *t >= since)
-            .map(|(_, q)| *q);
-        let mut candidates: Vec<[f64; DOF]> = recent.collect();
-        if candidates.is_empty() {
-            candidates.extend(last);
-        }
-        candidates
-            .iter()
-            .map(|q| {
-                (0..DOF)
-                    .map(|i| (i, (measured[i] - q[i]).abs()))
-                    .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .filter(|(_, e)| *e > self.cfg.max_tracking_error_rad)
+            .map(|(_, q)| q.as_slice())
+            .peekable();
+        let nearest = if recent.peek().is_some() {
+            nearest_command(measured, recent)
+        } else {
+            nearest_command(measured, self.last.iter().map(|s| s.q.as_slice()))
+        };
+        nearest.filter(|(_, e)| *e > self.cfg.max_tracking_error_rad)
     }
 
     fn moving(&self) -> bool {

@@ -206,16 +206,7 @@ impl DivergenceMonitor {
         while self.sent.len() > 1 && self.sent.front().is_some_and(|(t, _)| *t < keep_after) {
             self.sent.pop_front();
         }
-        // The nearest recent command, and on it the joint farthest off.
-        let nearest = self
-            .sent
-            .iter()
-            .map(|(_, q)| {
-                (0..DOF)
-                    .map(|i| (i, (measured[i] - q[i]).abs()))
-                    .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let nearest = nearest_command(measured, self.sent.iter().map(|(_, q)| q.as_slice()));
         let Some((joint, error_rad)) = nearest else {
             return None;
         };
@@ -247,4 +238,19 @@ impl DivergenceMonitor {
         }
         self.halt.as_ref()
     }
+}
+
+/// Of `commands`, the one nearest `measured`, each judged on its farthest joint: that joint and
+/// its error (rad). None when there are no commands.
+pub(crate) fn nearest_command<'a>(
+    measured: &[f64; DOF],
+    commands: impl Iterator<Item = &'a [f64]>,
+) -> Option<(usize, f64)> {
+    commands
+        .map(|q| {
+            (0..DOF)
+                .map(|i| (i, (measured[i] - q[i]).abs()))
+                .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
 }

@@ -296,6 +296,9 @@ fn arm_not_following_stops_then_holds_where_it_is() {
     // The arm is pushed 0.5 rad away on joint 1 (or a controller switch left it there).
     let mut pushed = prev;
     pushed[0] += 0.5;
+    let acc = panda::JointDynLimits::from_file(&panda::limits_path())
+        .unwrap()
+        .max_acc_rad_s2;
     let mut stopping = 0;
     let mut k = 20;
     let held = loop {
@@ -306,7 +309,6 @@ fn arm_not_following_stops_then_holds_where_it_is() {
             // First a stop within the limits: no jump in velocity.
             ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) if pt.positions != pushed => {
                 let v: [f64; DOF] = std::array::from_fn(|i| (pt.positions[i] - prev[i]) / 0.01);
-                let acc = [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0];
                 for i in 0..DOF {
                     let dv = (v[i] - vel[i]).abs();
                     assert!(
