@@ -4,6 +4,7 @@
 //! - [`obs`]: observations (cloud, joints, indicator, privileged part state) and the tensor
 //!   builder shared by the runner and training-data dumps.
 //! - [`onnx`]: tract-onnx models checked against the manifest, optimised once.
+//! - [`onnx_ops`]: plan rewrites for what tract runs slowly (the PointNet's max over points).
 //! - [`action`]: output decoding and clipping into a TCP target + gripper width.
 //! - [`expert`]: the scripted part-canonicalised expert.
 //! - [`runner`]: [`PolicyRunner`], what the node adapter calls.
@@ -13,6 +14,7 @@ pub mod expert;
 pub mod manifest;
 pub mod obs;
 pub mod onnx;
+pub mod onnx_ops;
 pub mod runner;
 
 pub use action::Action;

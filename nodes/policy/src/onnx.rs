@@ -158,6 +158,8 @@ impl OnnxModel {
                 format!("cannot optimise for the manifest shapes: {e:#}"),
             )
         })?;
+        let (typed, _) = crate::onnx_ops::rewrite_reductions(typed)
+            .map_err(|e| model_err(path, format!("cannot rewrite the plan: {e:#}")))?;
         let out_fact = typed.output_fact(0).map_err(|e| model_err(path, e))?;
         let shape = out_fact.shape.as_concrete().map(|s| s.to_vec());
         if shape.as_deref() != Some(&output.shape[..])
