@@ -206,15 +206,16 @@ impl DivergenceMonitor {
         while self.sent.len() > 1 && self.sent.front().is_some_and(|(t, _)| *t < keep_after) {
             self.sent.pop_front();
         }
-        let nearest = nearest_command(measured, self.sent.iter().map(|(_, q)| q.as_slice()));
-        let Some((joint, error_rad)) = nearest else {
-            return None;
-        };
+        let (joint, error_rad) =
+            nearest_command(measured, self.sent.iter().map(|(_, q)| q.as_slice()))?;
         let joint = joint_names
             .get(joint)
             .cloned()
             .unwrap_or_else(|| format!("joint {}", joint + 1));
-        if !(error_rad <= self.max_tracking_error_rad) {
+        // Written so that a NaN error counts as far.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let far = !(error_rad <= self.max_tracking_error_rad);
+        if far {
             self.halt = Some(Halt::FarFromCommands {
                 joint,
                 error_rad,
