@@ -11,7 +11,8 @@ controller; no recorder) and listens with rclpy:
 - /panda_arm_controller/joint_trajectory: the first command that arrives after target k is the
   one carrying it; latency = its arrival - target k's stamp (arrival in this peer, so the figure
   includes one DDS hop to rclpy);
-- missed control periods: gaps between commands longer than 1.5 controller periods;
+- missed control periods: gaps between commands longer than 1.5 controller periods, as they
+  arrived here and as the controller stamped them (its tick times);
 - /fusion/points: arrival - stamp (camera set stamp -> fused cloud received), and the policy's
   own step time from /policy/latency, to show where the time goes.
 The default policy is the trained student when policies/student/policy.toml exists, else the
@@ -86,8 +87,10 @@ clouds = []    # (arrival s, stamp s)
 steps_ms = []  # the policy's own step time
 node.create_subscription(PoseStamped, "/policy/target_pose",
                          lambda m: targets.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
+command_stamps = []  # the controller's tick times (header stamps)
 node.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory",
-                         lambda m: commands.append(time.time()), 100)
+                         lambda m: (commands.append(time.time()),
+                                    command_stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
 node.create_subscription(PointCloud2, "/fusion/points",
                          lambda m: clouds.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)),
                          QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
@@ -106,6 +109,7 @@ while time.time() - t_warm < 5:
     rclpy.spin_once(node, timeout_sec=0.01)
 targets.clear()
 commands.clear()
+command_stamps.clear()
 clouds.clear()
 steps_ms.clear()
 pids = node_pids()
@@ -139,6 +143,9 @@ for arrival, stamp in targets:
         lat.append((commands[ci] - stamp) * 1e3)
 gaps = [b - a for a, b in zip(commands, commands[1:])]
 missed = sum(1 for g in gaps if g > 1.5 / CONTROL_HZ)
+stamps = sorted(command_stamps)
+stamp_gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+missed_by_stamp = sum(1 for g in stamp_gaps if g > 1.5 / CONTROL_HZ)
 target_gaps = [b[0] - a[0] for a, b in zip(targets, targets[1:])]
 cloud_ms = [(a - st) * 1e3 for a, st in clouds]
 steps_ms = [x for x in steps_ms if isinstance(x, (int, float))]
@@ -157,8 +164,12 @@ result = {
     "policy_step_ms": {"p50": pct(steps_ms, 50), "p99": pct(steps_ms, 99), "samples": len(steps_ms)},
     "commands": len(commands),
     "command_rate_hz": round(len(commands) / wall, 1),
+    # As this probe received the commands (its own lateness included) ...
     "missed_control_periods": missed,
     "longest_command_gap_ms": round(max(gaps) * 1e3, 1) if gaps else None,
+    # ... and as the controller ticked (its header stamps).
+    "missed_control_periods_by_stamp": missed_by_stamp,
+    "longest_tick_gap_ms": round(max(stamp_gaps) * 1e3, 1) if stamp_gaps else None,
     "longest_policy_gap_ms": round(max(target_gaps) * 1e3, 1) if target_gaps else None,
     "cpu_percent_of_one_core": {n: (round(c, 1) if c is not None else None) for n, c in sorted(cpu.items())},
     "load_average": os.getloadavg(),

@@ -10,6 +10,7 @@ pub mod node;
 pub mod params;
 pub mod qos;
 pub mod raw;
+pub mod realtime;
 pub mod tf;
 pub mod transport;
 

@@ -21,12 +21,25 @@ use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore, InputError, LogL
 use twinloop_runtime::tf::TfBuffer;
 use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode};
 
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ControllerNodeConfig {
     #[serde(flatten)]
     pub core: ControllerConfig,
     pub topics: Topics,
+    /// SCHED_FIFO priority of the control loop, 1-99 (ros2_control's controller_manager asks
+    /// for 50 too); 0 keeps normal scheduling. Refused (no rtprio): a warning, normal scheduling.
+    pub thread_priority: i64,
+}
+
+impl Default for ControllerNodeConfig {
+    fn default() -> Self {
+        ControllerNodeConfig {
+            core: ControllerConfig::default(),
+            topics: Topics::default(),
+            thread_priority: 50,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -69,6 +82,12 @@ impl Default for Topics {
 
 impl NodeConfig for ControllerNodeConfig {
     fn validate(&self) -> Result<(), String> {
+        if !(0..=99).contains(&self.thread_priority) {
+            return Err(format!(
+                "thread_priority must be in 0..=99 (0: normal scheduling), got {}",
+                self.thread_priority
+            ));
+        }
         // The core checks its own numbers; building one is the validation.
         ControllerCore::new(self.core.clone())
             .map(|_| ())
@@ -201,6 +220,17 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         "controller at {} Hz: {} -> {} (joints {}joint1..7)",
         cfg.core.rate_hz, t.target_pose, t.arm_command, cfg.core.joint_prefix
     ));
+    // After the DDS threads exist, so that only this loop runs at real-time priority.
+    match twinloop_runtime::realtime::set_thread_fifo(cfg.thread_priority as i32) {
+        Ok(()) if cfg.thread_priority > 0 => node.log.info(&format!(
+            "control loop at SCHED_FIFO priority {}",
+            cfg.thread_priority
+        )),
+        Ok(()) => {}
+        Err(e) => node.log.warn(&format!(
+            "{e}: the control loop runs at normal priority and may miss periods under load"
+        )),
+    }
     while node.ok() {
         let now_ns = node.now_ns();
         let now = secs(now_ns);
