@@ -1,0 +1,25 @@
+"""Smoke run of the end-to-end latency benchmark (tests/e2e/latency.py, what tests/e2e/bench.sh
+runs): the sim loop as separate processes over DDS, a few seconds at a light camera rate.
+Asserts that it measures every figure, not how fast (README has the figures)."""
+import json
+import os
+import subprocess
+import sys
+
+from conftest import ROOT, twinloop_bin
+
+
+def test_e2e_bench_smoke():
+    env = dict(os.environ, TWINLOOP_BIN=twinloop_bin(), ROS_DOMAIN_ID="213")
+    cmd = ["bash", str(ROOT / "tests/netns.sh"), sys.executable, str(ROOT / "tests/e2e/latency.py"),
+           "8", "tests/policy/fixtures/pointnet", "10"]
+    r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    d = json.loads(r.stdout[r.stdout.index("{"):])
+    assert d["policy_steps"] > 0 and d["commands"] > 0, d
+    lat = d["camera_stamp_to_command_ms"]
+    assert lat["samples"] > 0 and 0 < lat["p50"] <= lat["p99"] <= lat["max"], d
+    assert d["camera_stamp_to_cloud_received_ms"]["samples"] > 0, d
+    assert isinstance(d["missed_control_periods_by_stamp"], int), d
+    assert d["longest_tick_gap_ms"] > 0, d
+    assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller"}, d
