@@ -33,7 +33,11 @@ impl EvalOp for LastAxisMax {
             *last = 1;
         }
         let ram = x.try_as_plain_ram()?;
-        let out: Vec<f32> = ram.as_slice::<f32>()?.chunks_exact(n).map(row_max).collect();
+        let out: Vec<f32> = ram
+            .as_slice::<f32>()?
+            .chunks_exact(n)
+            .map(row_max)
+            .collect();
         Ok(tvec!(Tensor::from_shape(&shape, &out)?.into_tvalue()))
     }
 }
@@ -113,7 +117,8 @@ pub fn rewrite_reductions(mut model: TypedModel) -> TractResult<(TypedModel, usi
             && fact.datum_type == f32::datum_type()
             && last_known
         {
-            let patch = TypedModelPatch::replace_single_op(&model, node, &node.inputs, LastAxisMax)?;
+            let patch =
+                TypedModelPatch::replace_single_op(&model, node, &node.inputs, LastAxisMax)?;
             patch.apply(&mut model)?;
             replaced += 1;
         }
@@ -187,7 +192,12 @@ mod tests {
                 .collect();
             let run = |m: TypedModel| {
                 let out = m.into_runnable().unwrap().run(inputs.clone()).unwrap();
-                out[0].try_as_plain_ram().unwrap().as_slice::<f32>().unwrap().to_vec()
+                out[0]
+                    .try_as_plain_ram()
+                    .unwrap()
+                    .as_slice::<f32>()
+                    .unwrap()
+                    .to_vec()
             };
             let (a, b) = (run(plain), run(fast));
             assert_eq!(

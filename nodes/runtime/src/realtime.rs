@@ -17,7 +17,8 @@ pub fn set_thread_fifo(priority: i32) -> Result<(), String> {
             sched_priority: priority,
         };
         // SAFETY: plain syscall on the calling thread with a valid parameter struct.
-        let rc = unsafe { libc::pthread_setschedparam(libc::pthread_self(), libc::SCHED_FIFO, &param) };
+        let rc =
+            unsafe { libc::pthread_setschedparam(libc::pthread_self(), libc::SCHED_FIFO, &param) };
         if rc != 0 {
             return Err(format!(
                 "SCHED_FIFO priority {priority} refused ({}); grant it with `ulimit -r` / \
