@@ -111,11 +111,11 @@ pub fn rewrite_reductions(mut model: TypedModel) -> TractResult<(TypedModel, usi
             .shape
             .as_concrete()
             .is_some_and(|s| s.last().is_some_and(|&n| n > 0));
-        if reduce.reducer == Reducer::Max
-            && rank > 0
+        // `last_known` first: it implies rank > 0, so `rank - 1` cannot underflow.
+        if last_known
+            && reduce.reducer == Reducer::Max
             && reduce.axes.as_slice() == [rank - 1]
             && fact.datum_type == f32::datum_type()
-            && last_known
         {
             let patch =
                 TypedModelPatch::replace_single_op(&model, node, &node.inputs, LastAxisMax)?;

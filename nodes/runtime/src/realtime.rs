@@ -42,7 +42,7 @@ pub fn thread_policy() -> (i32, i32) {
     (policy, param.sched_priority)
 }
 
-#[cfg(test)]
+#[cfg(all(test, target_os = "linux"))]
 mod tests {
     use super::*;
 
