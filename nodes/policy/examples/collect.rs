@@ -274,15 +274,10 @@ fn run_episode(
     let mut blow_up = None;
     let mut t = 0.0;
     let latency_steps = (a.latency_s / dt).round() as usize;
-    if latency_steps >= policy_every {
-        return Err(format!(
-            "--latency-ms {} must be shorter than the policy period {period} s",
-            a.latency_s * 1e3
-        ));
-    }
-    // The cloud sensed at the last policy tick and the step at which the policy decides on it.
+    // Clouds sensed at policy ticks, each with the step at which the policy decides on it (a
+    // queue: in the nodes on a loaded machine the loop's latency spans several periods).
     type Sensed = Option<(Vec<[f32; 3]>, Vec<[u8; 3]>)>;
-    let mut pending: Option<(usize, f64, Sensed)> = None;
+    let mut pending: std::collections::VecDeque<(usize, f64, Sensed)> = Default::default();
     for k in 0..steps {
         t = k as f64 * dt;
         let js = world.robot_joint_state();
@@ -297,9 +292,10 @@ fn run_episode(
             } else {
                 None
             };
-            pending = Some((k + latency_steps, t, cloud));
+            pending.push_back((k + latency_steps, t, cloud));
         }
-        if let Some((_, sensed_s, cloud)) = pending.take_if(|(due, _, _)| *due == k) {
+        let due = pending.front().is_some_and(|(due, _, _)| *due == k);
+        if let Some((_, sensed_s, cloud)) = due.then(|| pending.pop_front()).flatten() {
             let joints = JointObs {
                 stamp_s: t,
                 q: std::array::from_fn(|i| js.position[i]),

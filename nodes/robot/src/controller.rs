@@ -300,10 +300,13 @@ impl ControllerCore {
     }
 
     /// The enable/disable service. Re-enabling (also after a divergence halt) starts again from
-    /// the measured position.
+    /// the measured position and waits for a target sent after it (as a ros2_control controller
+    /// drops commands from before its activation): one from before may be for a world that
+    /// changed meanwhile (the arm moved by hand, the twin reset to a new episode).
     pub fn set_enabled(&mut self, on: bool) {
         if on && (!self.enabled || self.monitor.halted().is_some()) {
             self.restart();
+            self.target = None;
             self.held_stale = false;
             self.monitor.resume();
         }

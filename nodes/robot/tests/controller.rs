@@ -217,8 +217,9 @@ fn enable_disable_gripper_and_prefix() {
     assert_eq!(t.arm, ArmTick::Nothing(Reason::Disabled));
     assert_eq!(t.gripper, None);
     c.set_enabled(true);
+    // A target from before the re-enable is dropped; the next one is followed.
     let t = c.tick(0.0);
-    assert!(matches!(t.arm, ArmTick::Command(_)));
+    assert_eq!(t.arm, ArmTick::Nothing(Reason::NoTarget));
     assert_eq!(
         t.gripper,
         Some(twinloop_robot::GripperTarget {
@@ -227,6 +228,8 @@ fn enable_disable_gripper_and_prefix() {
         })
     );
     assert_eq!(c.tick(0.0).gripper, None, "sent once");
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
     // panda_ names are missing for an fr3_ controller.
     assert!(c.on_joint_state(0.0, &names("panda_"), &pos).is_err());
 }

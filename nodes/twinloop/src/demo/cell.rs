@@ -1,6 +1,7 @@
 //! The DDS side of the episode loop: a small node that sets the twin's episode parameters
 //! (rcl_interfaces/SetParameters), calls `/twin/reset` and the policy's `~/reset`
-//! (std_srvs/Trigger), reads `/twin/task_success` + `/twin/task_progress`, and measures the
+//! (std_srvs/Trigger) with the controller disabled around them (`~/enable`, std_srvs/SetBool:
+//! the arm jumps home at a reset, so the controller starts again from there), reads `/twin/task_success` + `/twin/task_progress`, and measures the
 //! loop latency from the policy's target stamps (the stamp of the sensor data it acted on).
 //! It also publishes the Panda's URDF on `/robot_description` (latched, like
 //! robot_state_publisher), so the bag shows the robot in Foxglove (driven by `/tf`).
@@ -19,6 +20,7 @@ use twinloop_runtime::{qos, Publisher, RosArgs, RosNode, Subscription};
 pub struct CellNames {
     pub twin: String,
     pub policy: String,
+    pub controller: String,
 }
 
 impl Default for CellNames {
@@ -26,6 +28,7 @@ impl Default for CellNames {
         CellNames {
             twin: "/twin".into(),
             policy: "/policy".into(),
+            controller: "/controller".into(),
         }
     }
 }
@@ -39,6 +42,9 @@ pub struct DdsCell {
     set_params: Client<SetParametersRequest, SetParametersResponse>,
     twin_reset: Client<TriggerRequest, TriggerResponse>,
     policy_reset: Client<TriggerRequest, TriggerResponse>,
+    controller_enable: Client<SetBoolRequest, SetBoolResponse>,
+    /// The controller did not answer `~/enable` once: not asked again (a launch without it).
+    controller_absent: bool,
     success: Subscription<Bool>,
     progress: Subscription<Float64>,
     targets: Subscription<PoseStamped>,
@@ -88,6 +94,7 @@ impl DdsCell {
             .map_err(|e| anyhow::anyhow!("SetParameters client: {e:?}"))?;
         let twin_reset = node.client::<Trigger>(&format!("{}/reset", names.twin))?;
         let policy_reset = node.client::<Trigger>(&format!("{}/reset", names.policy))?;
+        let controller_enable = node.client::<SetBool>(&format!("{}/enable", names.controller))?;
         let success = node.subscription::<Bool>("/twin/task_success", qos::reliable())?;
         let progress = node.subscription::<Float64>("/twin/task_progress", qos::reliable())?;
         let targets = node.subscription::<PoseStamped>("/policy/target_pose", qos::reliable())?;
@@ -118,6 +125,8 @@ impl DdsCell {
             set_params,
             twin_reset,
             policy_reset,
+            controller_enable,
+            controller_absent: false,
             success,
             progress,
             targets,
@@ -206,6 +215,19 @@ impl DdsCell {
     }
 }
 
+impl DdsCell {
+    fn enable_controller(&mut self, on: bool) {
+        if self.controller_absent {
+            return;
+        }
+        let req = SetBoolRequest { data: on };
+        let what = "controller enable";
+        if Self::call(&self.node, &self.controller_enable, req, what, 3.0).is_err() {
+            self.controller_absent = true;
+        }
+    }
+}
+
 impl Cell for DdsCell {
     fn now_s(&self) -> f64 {
         self.t0.elapsed().as_secs_f64()
@@ -221,6 +243,10 @@ impl Cell for DdsCell {
                 string_param("task", &ep.task),
             ],
         };
+        // Disabled, the controller drops its command history and target: without it, it would
+        // keep stopping along the previous episode's trajectory after the arm jumped home
+        // (2-3 rad away), and then steer to the previous episode's last target.
+        self.enable_controller(false);
         let resp = Self::call(&self.node, &self.set_params, req, "twin set_parameters", t)?;
         for r in &resp.results {
             if !r.successful {
@@ -249,6 +275,7 @@ impl Cell for DdsCell {
             "policy reset",
             3.0,
         );
+        self.enable_controller(true);
         Ok(r.message)
     }
 
