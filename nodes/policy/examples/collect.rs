@@ -19,7 +19,8 @@
 //! width (1)]`, then the episode index) and `DIR/meta.json` (row layout, episodes). Without
 //! `--out` it only evaluates. One JSON line per episode on stdout, a summary at the end.
 //! `--trace` prints one JSON line per policy step on stderr (TCP, the acting target and the
-//! expert's goal relative to the indicator, widths, the expert's phase): where an episode went wrong.
+//! expert's goal relative to the indicator, widths, the expert's phase, the controller's hold
+//! reasons since the last step): where an episode went wrong.
 //! `--stats` instead compares fused-cloud statistics at `--width x --height` against 640x480.
 
 #[path = "../tests/common/mod.rs"]
@@ -278,6 +279,7 @@ fn run_episode(
     // queue: in the nodes on a loaded machine the loop's latency spans several periods).
     type Sensed = Option<(Vec<[f32; 3]>, Vec<[u8; 3]>)>;
     let mut pending: std::collections::VecDeque<(usize, f64, Sensed)> = Default::default();
+    let mut holds: Vec<String> = vec![];
     for k in 0..steps {
         t = k as f64 * dt;
         let js = world.robot_joint_state();
@@ -370,6 +372,7 @@ fn run_episode(
                         "goal_width_mm": (goal.gripper_width_m * 1e3).round(),
                         "phase": format!("{:?}", expert.expert_phase()),
                         "progress": world.task_status().map(|s| (s.progress * 1e3).round() / 1e3),
+                        "holds": std::mem::take(&mut holds),
                     })
                 );
             }
@@ -381,6 +384,15 @@ fn run_episode(
                 .map_err(|e| e.to_string())?;
         }
         let tick = ctl.tick(t);
+        if a.trace {
+            if let ArmTick::Hold(_, r) | ArmTick::Nothing(r) = &tick.arm {
+                // The controller's reasons since the last policy step, each once.
+                let r = r.to_string();
+                if !holds.contains(&r) {
+                    holds.push(r);
+                }
+            }
+        }
         match tick.arm {
             ArmTick::Command(p) | ArmTick::Hold(p, _) => world
                 .set_arm_command(&p.positions, &p.velocities)
