@@ -1,8 +1,9 @@
 //! The DDS side of the episode loop: a small node that sets the twin's episode parameters
 //! (rcl_interfaces/SetParameters), calls `/twin/reset` and the policy's `~/reset`
 //! (std_srvs/Trigger) with the controller disabled around them (`~/enable`, std_srvs/SetBool:
-//! the arm jumps home at a reset, so the controller starts again from there), reads `/twin/task_success` + `/twin/task_progress`, and measures the
-//! loop latency from the policy's target stamps (the stamp of the sensor data it acted on).
+//! the arm jumps home at a reset, so the controller starts again from there), reads
+//! `/twin/task_success` + `/twin/task_progress`, and measures the loop latency from the policy's
+//! target stamps (the stamp of the sensor data it acted on).
 //! It also publishes the Panda's URDF on `/robot_description` (latched, like
 //! robot_state_publisher), so the bag shows the robot in Foxglove (driven by `/tf`).
 
@@ -213,9 +214,7 @@ impl DdsCell {
         }
         Err(format!("{what}: no answer within {timeout_s:.0} s"))
     }
-}
 
-impl DdsCell {
     fn enable_controller(&mut self, on: bool) {
         if self.controller_absent {
             return;
