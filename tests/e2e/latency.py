@@ -4,8 +4,9 @@ stamp -> JointTrajectory published, p50/p99, missed control periods, CPU per nod
 Run in a private netns from the repository root (tests/e2e/bench.sh does this):
     bash tests/netns.sh .venv/bin/python tests/e2e/latency.py [SECONDS] [POLICY] [CAMERA_HZ]
 
-It launches assets/launch/sim.yaml (twin with three 640x480 RGB-D cameras, fusion, policy,
-controller; no recorder) and listens with rclpy:
+It subscribes with rclpy first, then launches assets/launch/sim.yaml (twin with three 640x480
+RGB-D cameras, fusion, policy, controller; no recorder), so the nodes' writers start with the
+reader already there:
 - /policy/target_pose: its stamp is the stamp of the data the policy stepped on (the fused
   cloud's = the camera frames', for a policy that reads points);
 - /panda_arm_controller/joint_trajectory: the first command that arrives after target k is the
@@ -45,13 +46,6 @@ policy = sys.argv[2] if len(sys.argv) > 2 else (
 camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
 CONTROL_HZ = 100.0  # the controller's default rate_hz
 TICK = os.sysconf("SC_CLK_TCK")
-
-launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
-                           f"camera_hz:={camera_hz}", "record:=false"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
-log = []
-threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
-
 
 def node_pids():
     """node name -> pid of the launch's children (from their `__node:=` argument)."""
@@ -96,13 +90,24 @@ node.create_subscription(PointCloud2, "/fusion/points",
                          QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
 node.create_subscription(String, "/policy/latency", lambda m: steps_ms.append(json.loads(m.data).get("step_ms")), 100)
 
+launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
+                           f"camera_hz:={camera_hz}", "record:=false"],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
+log = []
+threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
+
+
 t0 = time.time()
 while time.time() - t0 < 90 and not (targets and commands):
     rclpy.spin_once(node, timeout_sec=0.05)
 if not (targets and commands):
     launch.terminate()
     print("".join(log[-60:]))
-    sys.exit(f"the loop did not start (targets {len(targets)}, commands {len(commands)})")
+    # Which side failed: discovery (no writer seen on the topic) or delivery (matched, no data).
+    seen = {t: len(node.get_publishers_info_by_topic(t))
+            for t in ("/policy/target_pose", "/panda_arm_controller/joint_trajectory", "/fusion/points")}
+    sys.exit(f"the loop did not start (targets {len(targets)}, commands {len(commands)}, clouds {len(clouds)}, "
+             f"policy latency reports {len(steps_ms)}; publishers discovered per topic: {seen})")
 # Warm-up, then the measured window.
 t_warm = time.time()
 while time.time() - t_warm < 5:
