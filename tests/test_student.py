@@ -24,6 +24,8 @@ def test_student_pipeline_smoke(tmp_path):
     assert manifest["policy"]["kind"] == "onnx"
     assert manifest["output"]["pose"] == "absolute" and manifest["output"]["rotation"] == "rot6d"
     info = json.loads((out / "training.json").read_text())
+    # The manifest names the camera resolution the training clouds were rendered at.
+    assert manifest["policy"]["inputs"][0]["source"]["camera_px"] == list(info["config"]["camera"])
     # Round 0 recorded demonstrations acting on the expert's goals, round 1 student states
     # labelled by the expert.
     assert [r["act"] for r in info["rounds"]] == ["goal", "student"]

@@ -12,6 +12,10 @@ args:
   seed: 0
   task: open_drawer
   camera_hz: 15
+  # The cameras' resolution; demo and eval set it from the policy's manifest (`camera_px` on
+  # its points input: the resolution its training clouds were rendered at).
+  camera_width_px: 640
+  camera_height_px: 480
   # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
   # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
   self_filter: true
@@ -27,6 +31,8 @@ nodes:
       seed: "${seed}"
       task: "${task}"
       camera_hz: "${camera_hz}"
+      camera_width_px: "${camera_width_px}"
+      camera_height_px: "${camera_height_px}"
     required: true
   - name: fusion
     command: fusion

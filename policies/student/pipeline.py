@@ -130,7 +130,7 @@ def write_package(dirname: str, p, arch, norm, cfg: Config, description: str, do
     os.makedirs(dirname, exist_ok=True)
     S.export_onnx(p, arch, norm, os.path.join(dirname, "policy.onnx"), doc)
     with open(os.path.join(dirname, "policy.toml"), "w") as f:
-        f.write(S.manifest_toml(arch, cfg.rate_hz, description))
+        f.write(S.manifest_toml(arch, cfg.rate_hz, description, cfg.camera))
 
 
 def collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int, seed0: int, out: str | None,

@@ -287,7 +287,7 @@ rotation = "rot6d"
 }
 
 
-def manifest_toml(arch: Arch, rate_hz: float, description: str) -> str:
+def manifest_toml(arch: Arch, rate_hz: float, description: str, camera: tuple = (320, 240)) -> str:
     return f'''# The point-cloud student (policies/student/pipeline.py): a PointNet trained by behavior
 # cloning + DAgger on the scripted expert's labels in the twin core.
 name = "student"
@@ -310,8 +310,9 @@ name = "points"
 dtype = "f32"
 shape = [1, {arch.points}, 6]
 # The fused 4096-point cloud, every {4096 // arch.points}th point (the fusion core's farthest-point order).
-# The collector fuses without the self-filter, so the arm and hand stay in the cloud.
-source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride", robot = "kept" }}
+# The collector fuses without the self-filter, so the arm and hand stay in the cloud, and renders
+# the cameras at {camera[0]}x{camera[1]} (camera_px: demo and eval render at it).
+source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride", robot = "kept", camera_px = [{camera[0]}, {camera[1]}] }}
 
 [[policy.inputs]]
 name = "state"

@@ -378,8 +378,20 @@ fn run_episode(
             }
             let p = act.tcp_target.translation.vector;
             let r = act.tcp_target.rotation.coords;
-            ctl.on_target(t, "panda_link0", [p.x, p.y, p.z], [r.x, r.y, r.z, r.w])
-                .map_err(|e| e.to_string())?;
+            // As the policy node stamps it: a student's target carries its cloud's stamp, so
+            // the controller's `command_timeout_s` counts the latency, as in the nodes.
+            let stamp_s = if a.acting == Acting::Student {
+                sensed_s
+            } else {
+                t
+            };
+            ctl.on_target(
+                stamp_s,
+                "panda_link0",
+                [p.x, p.y, p.z],
+                [r.x, r.y, r.z, r.w],
+            )
+            .map_err(|e| e.to_string())?;
             ctl.on_gripper(act.gripper_width_m)
                 .map_err(|e| e.to_string())?;
         }

@@ -185,6 +185,10 @@ pub enum InputSource {
         /// Absent: the model does not care (the launch file's default applies).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         robot: Option<RobotPoints>,
+        /// Width and height (px) of the twin's cameras when the training clouds were rendered:
+        /// `twinloop demo` and `eval` render at it. Absent: the launch file's.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        camera_px: Option<[u32; 2]>,
     },
     State {
         fields: Vec<StateField>,
@@ -324,6 +328,14 @@ impl Manifest {
         self.robot_points().map(|r| r == RobotPoints::Removed)
     }
 
+    /// The twin cameras' resolution the model's clouds were rendered at (None: no preference).
+    pub fn camera_px(&self) -> Option<[u32; 2]> {
+        match self.points_input() {
+            Some(InputSource::Points { camera_px, .. }) => *camera_px,
+            _ => None,
+        }
+    }
+
     pub fn from_dir(dir: &Path) -> Result<Manifest, PolicyError> {
         let path = dir.join(MANIFEST_FILE);
         let text = std::fs::read_to_string(&path)
@@ -390,13 +402,23 @@ impl Manifest {
                         return bad(format!("input `{}` is listed twice", t.name));
                     }
                     if let InputSource::Points {
-                        count, channels, ..
+                        count,
+                        channels,
+                        camera_px,
+                        ..
                     } = &inp.source
                     {
                         if *count == 0 || channels.is_empty() {
                             return bad(format!(
                                 "input `{}`: count and channels must be > 0",
                                 t.name
+                            ));
+                        }
+                        if camera_px.is_some_and(|p| p.iter().any(|v| !(16..=4096).contains(v))) {
+                            return bad(format!(
+                                "input `{}`: camera_px {:?} must be [width, height], 16-4096 px each",
+                                t.name,
+                                camera_px.unwrap_or_default()
                             ));
                         }
                     }

@@ -154,6 +154,32 @@ fn the_points_input_says_whether_the_robot_stays_in_the_cloud() {
 }
 
 #[test]
+fn the_points_input_names_the_camera_resolution_it_was_trained_at() {
+    let with = |v: &'static str| {
+        move |m: String| {
+            m.replace(
+                "resample = \"stride\"",
+                &format!("resample = \"stride\", camera_px = {v}"),
+            )
+        }
+    };
+    let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
+    assert_eq!(r.manifest().camera_px(), None);
+    let r = PolicyRunner::load(package_with(with("[320, 240]"), "px")).expect("loads");
+    assert_eq!(r.manifest().camera_px(), Some([320, 240]));
+    for bad in ["[320, 0]", "[99999, 240]"] {
+        let e = load_err(with(bad), "pxbad");
+        assert!(e.contains("camera_px"), "{e}");
+    }
+    let e = load_err(with("[320]"), "pxshort");
+    assert!(e.contains("camera_px") || e.contains("length"), "{e}");
+    // The shipped student's clouds were rendered at 320x240 (policies/student/pipeline.py).
+    let student = workspace().join("policies/student");
+    let m = twinloop_policy::Manifest::from_dir(&student).expect("student manifest");
+    assert_eq!(m.camera_px(), Some([320, 240]));
+}
+
+#[test]
 fn missing_stale_and_bad_inputs_are_typed_errors() {
     let mut r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     let s = Synthetic::new(2, 4096);

@@ -87,6 +87,24 @@ pub struct PolicyNeeds {
     pub control_hz: f64,
     /// The fusion's `self_filter` the model was trained with (None: the launch file's default).
     pub self_filter: Option<bool>,
+    /// The camera resolution its clouds were rendered at (None: the launch file's default).
+    pub camera_px: Option<[u32; 2]>,
+}
+
+impl PolicyNeeds {
+    /// Launch arguments that give the policy the cloud it was trained on: with or without the
+    /// robot's own points, rendered at the same camera resolution.
+    pub fn launch_overrides(&self) -> Vec<(String, String)> {
+        let mut out = vec![];
+        if let Some(on) = self.self_filter {
+            out.push(("self_filter".into(), on.to_string()));
+        }
+        if let Some([w, h]) = self.camera_px {
+            out.push(("camera_width_px".into(), w.to_string()));
+            out.push(("camera_height_px".into(), h.to_string()));
+        }
+        out
+    }
 }
 
 pub fn policy_needs(dir: &Path) -> Result<PolicyNeeds> {
@@ -96,6 +114,7 @@ pub fn policy_needs(dir: &Path) -> Result<PolicyNeeds> {
         reads_points: m.points_input().is_some(),
         control_hz: m.control_rate_hz,
         self_filter: m.self_filter(),
+        camera_px: m.camera_px(),
     })
 }
 
@@ -377,10 +396,7 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))
     .collect();
-    // The cloud as the model was trained on it: with or without the robot's own points.
-    if let Some(on) = needs.self_filter {
-        overrides.insert("self_filter".into(), on.to_string());
-    }
+    overrides.extend(needs.launch_overrides());
     let launch_file = find(&args.launch);
     // A custom launch file may declare fewer arguments: pass only those it has.
     let declared = launch_spec::declared_args(&launch_file)?;

@@ -33,6 +33,10 @@ pub struct EvalArgs {
     /// cameras off, since the expert reads only the part state].
     #[arg(long = "camera-hz")]
     camera_hz: Option<f64>,
+    /// Camera resolution, WIDTHxHEIGHT [default: the policy manifest's `camera_px`, the one
+    /// its training clouds were rendered at, else the launch file's].
+    #[arg(long = "camera-px", value_parser = parse_px)]
+    camera_px: Option<[u32; 2]>,
     #[arg(long, default_value = "assets/launch/sim.yaml")]
     launch: PathBuf,
     /// Node logs.
@@ -40,6 +44,17 @@ pub struct EvalArgs {
     log: PathBuf,
     #[arg(long, short)]
     verbose: bool,
+}
+
+fn parse_px(s: &str) -> Result<[u32; 2], String> {
+    let bad = || format!("expected WIDTHxHEIGHT (16-4096 px each, e.g. 640x480), got {s:?}");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    let px = [w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?];
+    if px.iter().all(|v| (16..=4096).contains(v)) {
+        Ok(px)
+    } else {
+        Err(bad())
+    }
 }
 
 fn json_str(s: &str) -> String {
@@ -85,6 +100,8 @@ pub struct SummaryInput<'a> {
     pub split: &'a str,
     pub seed: u64,
     pub camera_hz: f64,
+    /// None: the launch file's default.
+    pub camera_px: Option<[u32; 2]>,
     pub results: &'a [EpisodeResult],
     pub latency_ms: &'a [f64],
     pub wall_s: f64,
@@ -96,12 +113,13 @@ pub fn summary_json(s: &SummaryInput) -> String {
     let mut out = String::from("{");
     let _ = write!(
         out,
-        "\"policy\":{},\"task\":{},\"split\":{},\"seed\":{},\"camera_hz\":{},\"wall_s\":{},",
+        "\"policy\":{},\"task\":{},\"split\":{},\"seed\":{},\"camera_hz\":{},\"camera_px\":{},\"wall_s\":{},",
         json_str(s.policy),
         json_str(s.task),
         json_str(s.split),
         s.seed,
         json_num(s.camera_hz),
+        s.camera_px.map_or("null".into(), |[w, h]| format!("[{w},{h}]")),
         json_num(s.wall_s)
     );
     let _ = write!(out, "\"overall\":{},\"families\":{{", tally_json(&overall));
@@ -161,7 +179,10 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
     let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
     let (policy_dir, _) = demo::resolve_policy(Some(&args.policy))?;
-    let needs = demo::policy_needs(&policy_dir)?;
+    let mut needs = demo::policy_needs(&policy_dir)?;
+    if args.camera_px.is_some() {
+        needs.camera_px = args.camera_px;
+    }
     let camera_hz = match args.camera_hz {
         Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
         Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
@@ -185,10 +206,7 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))
     .collect();
-    // The cloud as the model was trained on it: with or without the robot's own points.
-    if let Some(on) = needs.self_filter {
-        overrides.insert("self_filter".into(), on.to_string());
-    }
+    overrides.extend(needs.launch_overrides());
     let declared = crate::launch::spec::declared_args(&launch_file)?;
     overrides.retain(|k, _| declared.contains(k));
     let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
@@ -197,7 +215,7 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         "m"
     };
     println!(
-        "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}{}",
+        "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}{}{}",
         plans.len(),
         args.task,
         args.split,
@@ -207,6 +225,10 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
             format!("{camera_hz} Hz")
         } else {
             "off (the policy reads no points)".into()
+        },
+        match needs.camera_px {
+            Some([w, h]) if camera_hz > 0.0 => format!(" at {w}x{h}"),
+            _ => String::new(),
         },
         match needs.self_filter {
             Some(true) => ", fusion self-filter on (the policy's manifest)",
@@ -266,6 +288,7 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         split: &args.split,
         seed: args.seed,
         camera_hz,
+        camera_px: needs.camera_px,
         results: &out.results,
         latency_ms: &out.latency_ms,
         wall_s: out.wall_s,
@@ -289,6 +312,23 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn camera_px_parses_width_x_height() {
+        assert_eq!(parse_px("320x240"), Ok([320, 240]));
+        for bad in [
+            "320",
+            "320x",
+            "x240",
+            "320x240x1",
+            "8x8",
+            "-1x240",
+            "320 x 240",
+        ] {
+            let e = parse_px(bad).unwrap_err();
+            assert!(e.contains("WIDTHxHEIGHT"), "{bad}: {e}");
+        }
+    }
 
     #[test]
     fn summary_json_is_valid_and_complete() {
@@ -320,6 +360,7 @@ mod tests {
             split: "heldout_inter",
             seed: 1,
             camera_hz: 0.0,
+            camera_px: None,
             results: &results,
             latency_ms: &[1.0, 2.0],
             wall_s: 12.0,
@@ -334,5 +375,6 @@ mod tests {
         );
         assert!(v["episodes"][1]["max_progress"].is_null());
         assert_eq!(v["loop_latency_ms"]["samples"].as_u64(), Some(2));
+        assert!(v["camera_px"].is_null(), "the launch file's default");
     }
 }
