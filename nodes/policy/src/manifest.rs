@@ -174,6 +174,9 @@ impl StateField {
     }
 }
 
+/// Accepted camera width and height (px) of a points source's `camera_px`.
+pub const CAMERA_PX: std::ops::RangeInclusive<u32> = 16..=4096;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
 pub enum InputSource {
@@ -414,7 +417,7 @@ impl Manifest {
                                 t.name
                             ));
                         }
-                        if camera_px.is_some_and(|p| p.iter().any(|v| !(16..=4096).contains(v))) {
+                        if camera_px.is_some_and(|p| p.iter().any(|v| !CAMERA_PX.contains(v))) {
                             return bad(format!(
                                 "input `{}`: camera_px {:?} must be [width, height], 16-4096 px each",
                                 t.name,

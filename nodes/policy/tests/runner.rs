@@ -125,17 +125,22 @@ fn manifest_mismatches_fail_with_clear_messages() {
     assert!(e.contains("nope.onnx") && e.contains("cannot load"), "{e}");
 }
 
+/// A manifest edit that adds `key = value` to the fixture's points source.
+fn points_key(key: &'static str) -> impl Fn(&'static str) -> Box<dyn Fn(String) -> String> {
+    move |v| {
+        Box::new(move |m: String| {
+            m.replace(
+                "resample = \"stride\"",
+                &format!("resample = \"stride\", {key} = {v}"),
+            )
+        })
+    }
+}
+
 #[test]
 fn the_points_input_says_whether_the_robot_stays_in_the_cloud() {
     use twinloop_policy::manifest::RobotPoints;
-    let with = |v: &'static str| {
-        move |m: String| {
-            m.replace(
-                "resample = \"stride\"",
-                &format!("resample = \"stride\", robot = {v}"),
-            )
-        }
-    };
+    let with = points_key("robot");
     let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     assert_eq!(r.manifest().robot_points(), None);
     for (v, want) in [
@@ -155,14 +160,7 @@ fn the_points_input_says_whether_the_robot_stays_in_the_cloud() {
 
 #[test]
 fn the_points_input_names_the_camera_resolution_it_was_trained_at() {
-    let with = |v: &'static str| {
-        move |m: String| {
-            m.replace(
-                "resample = \"stride\"",
-                &format!("resample = \"stride\", camera_px = {v}"),
-            )
-        }
-    };
+    let with = points_key("camera_px");
     let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     assert_eq!(r.manifest().camera_px(), None);
     let r = PolicyRunner::load(package_with(with("[320, 240]"), "px")).expect("loads");

@@ -50,7 +50,10 @@ fn parse_px(s: &str) -> Result<[u32; 2], String> {
     let bad = || format!("expected WIDTHxHEIGHT (16-4096 px each, e.g. 640x480), got {s:?}");
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
     let px = [w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?];
-    if px.iter().all(|v| (16..=4096).contains(v)) {
+    if px
+        .iter()
+        .all(|v| twinloop_policy::manifest::CAMERA_PX.contains(v))
+    {
         Ok(px)
     } else {
         Err(bad())
