@@ -330,70 +330,85 @@ fn run_episode(
                 },
                 None => expert_action,
             };
-            if record {
-                let inputs = student.build_inputs(&obs, t).map_err(|e| e.to_string())?;
-                let target = if a.label_goal { &goal } else { &expert_action };
-                let lab = label(target, &tcp, scale);
-                if let Some(w) = rows.as_mut() {
-                    let mut row: Vec<f32> = inputs.into_iter().flat_map(|(_, _, v)| v).collect();
-                    row.extend_from_slice(&lab);
-                    row.push(episode as f32);
-                    let bytes: Vec<u8> = row.iter().flat_map(|v| v.to_le_bytes()).collect();
-                    w.write_all(&bytes).map_err(|e| e.to_string())?;
-                }
-                recorded += 1;
-            }
-            let act = match a.acting {
-                Acting::Student => student.step(&obs, t).map_err(|e| e.to_string())?,
-                Acting::Goal => {
-                    let c = &student.manifest().output.clip;
-                    clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
-                }
-                Acting::Expert => expert_action,
-            };
-            policy_steps += 1;
-            if a.trace {
-                let ind = nalgebra::Vector3::from(info.point_indicator_m);
-                let rel = |v: nalgebra::Vector3<f64>| {
-                    let d = v - ind;
-                    [d.x, d.y, d.z].map(|x| (x * 1e4).round() / 10.0)
+            'step: {
+                // Inputs the runner rejects (a cloud with no point in the crop): this step sends
+                // nothing and records nothing, as the policy node publishes nothing.
+                let inputs = if record || a.acting == Acting::Student {
+                    match student.build_inputs(&obs, t) {
+                        Ok(i) => i,
+                        Err(e) => {
+                            eprintln!("t {t:.2} s: policy inputs rejected, nothing sent: {e}");
+                            break 'step;
+                        }
+                    }
+                } else {
+                    vec![]
                 };
-                eprintln!(
-                    "{}",
-                    serde_json::json!({
-                        "t": (t * 100.0).round() / 100.0,
-                        "tcp_mm": rel(tcp.translation.vector),
-                        "act_mm": rel(act.tcp_target.translation.vector),
-                        "goal_mm": rel(goal.tcp_target.translation.vector),
-                        "act_deg_from_goal": (act.tcp_target.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
-                        "tcp_deg_from_goal": (tcp.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
-                        "width_mm": (world.gripper_width() * 1e3).round(),
-                        "act_width_mm": (act.gripper_width_m * 1e3).round(),
-                        "goal_width_mm": (goal.gripper_width_m * 1e3).round(),
-                        "phase": format!("{:?}", expert.expert_phase()),
-                        "progress": world.task_status().map(|s| (s.progress * 1e3).round() / 1e3),
-                        "holds": std::mem::take(&mut holds),
-                    })
-                );
-            }
-            let p = act.tcp_target.translation.vector;
-            let r = act.tcp_target.rotation.coords;
-            // As the policy node stamps it: a student's target carries its cloud's stamp, so
-            // the controller's `command_timeout_s` counts the latency, as in the nodes.
-            let stamp_s = if a.acting == Acting::Student {
-                sensed_s
-            } else {
-                t
-            };
-            ctl.on_target(
-                stamp_s,
-                "panda_link0",
-                [p.x, p.y, p.z],
-                [r.x, r.y, r.z, r.w],
-            )
-            .map_err(|e| e.to_string())?;
-            ctl.on_gripper(act.gripper_width_m)
+                if record {
+                    let target = if a.label_goal { &goal } else { &expert_action };
+                    let lab = label(target, &tcp, scale);
+                    if let Some(w) = rows.as_mut() {
+                        let mut row: Vec<f32> =
+                            inputs.into_iter().flat_map(|(_, _, v)| v).collect();
+                        row.extend_from_slice(&lab);
+                        row.push(episode as f32);
+                        let bytes: Vec<u8> = row.iter().flat_map(|v| v.to_le_bytes()).collect();
+                        w.write_all(&bytes).map_err(|e| e.to_string())?;
+                    }
+                    recorded += 1;
+                }
+                let act = match a.acting {
+                    Acting::Student => student.step(&obs, t).map_err(|e| e.to_string())?,
+                    Acting::Goal => {
+                        let c = &student.manifest().output.clip;
+                        clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
+                    }
+                    Acting::Expert => expert_action,
+                };
+                policy_steps += 1;
+                if a.trace {
+                    let ind = nalgebra::Vector3::from(info.point_indicator_m);
+                    let rel = |v: nalgebra::Vector3<f64>| {
+                        let d = v - ind;
+                        [d.x, d.y, d.z].map(|x| (x * 1e4).round() / 10.0)
+                    };
+                    eprintln!(
+                        "{}",
+                        serde_json::json!({
+                            "t": (t * 100.0).round() / 100.0,
+                            "tcp_mm": rel(tcp.translation.vector),
+                            "act_mm": rel(act.tcp_target.translation.vector),
+                            "goal_mm": rel(goal.tcp_target.translation.vector),
+                            "act_deg_from_goal": (act.tcp_target.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
+                            "tcp_deg_from_goal": (tcp.rotation.angle_to(&goal.tcp_target.rotation)).to_degrees().round(),
+                            "width_mm": (world.gripper_width() * 1e3).round(),
+                            "act_width_mm": (act.gripper_width_m * 1e3).round(),
+                            "goal_width_mm": (goal.gripper_width_m * 1e3).round(),
+                            "phase": format!("{:?}", expert.expert_phase()),
+                            "progress": world.task_status().map(|s| (s.progress * 1e3).round() / 1e3),
+                            "holds": std::mem::take(&mut holds),
+                        })
+                    );
+                }
+                let p = act.tcp_target.translation.vector;
+                let r = act.tcp_target.rotation.coords;
+                // As the policy node stamps it: a student's target carries its cloud's stamp, so
+                // the controller's `command_timeout_s` counts the latency, as in the nodes.
+                let stamp_s = if a.acting == Acting::Student {
+                    sensed_s
+                } else {
+                    t
+                };
+                ctl.on_target(
+                    stamp_s,
+                    "panda_link0",
+                    [p.x, p.y, p.z],
+                    [r.x, r.y, r.z, r.w],
+                )
                 .map_err(|e| e.to_string())?;
+                ctl.on_gripper(act.gripper_width_m)
+                    .map_err(|e| e.to_string())?;
+            }
         }
         let tick = ctl.tick(t);
         if a.trace {

@@ -192,6 +192,12 @@ pub enum InputSource {
         /// `twinloop demo` and `eval` render at it. Absent: the launch file's.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         camera_px: Option<[u32; 2]>,
+        /// Keep only the points within this distance (m, before `position_scale`) of the
+        /// observation frame's origin, then resample those to `count`: with `origin =
+        /// "indicator"` the network sees the target part's neighbourhood densely, and none of
+        /// the scene farther away. Absent: the whole cloud.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        crop_radius_m: Option<f64>,
     },
     State {
         fields: Vec<StateField>,
@@ -408,9 +414,17 @@ impl Manifest {
                         count,
                         channels,
                         camera_px,
+                        crop_radius_m,
                         ..
                     } = &inp.source
                     {
+                        if crop_radius_m.is_some_and(|r| !(r.is_finite() && r > 0.0)) {
+                            return bad(format!(
+                                "input `{}`: crop_radius_m {} must be a finite distance > 0 m",
+                                t.name,
+                                crop_radius_m.unwrap_or_default()
+                            ));
+                        }
                         if *count == 0 || channels.is_empty() {
                             return bad(format!(
                                 "input `{}`: count and channels must be > 0",

@@ -185,6 +185,7 @@ impl ObservationBuilder {
                 channels,
                 layout,
                 resample,
+                crop_radius_m,
                 ..
             } => {
                 let cloud = obs
@@ -192,7 +193,14 @@ impl ObservationBuilder {
                     .as_ref()
                     .ok_or(PolicyError::Missing(Input::Cloud))?;
                 check_age(Input::Cloud, cloud.stamp_s, now_s, self.max_age_s)?;
-                fill_points(cloud, *count, channels, *layout, *resample, frame, out)
+                let spec = PointsSpec {
+                    count: *count,
+                    channels,
+                    layout: *layout,
+                    resample: *resample,
+                    crop_radius_m: *crop_radius_m,
+                };
+                fill_points(cloud, &spec, frame, out)
             }
             InputSource::State {
                 fields,
@@ -285,16 +293,22 @@ fn state_field(
     Ok(v)
 }
 
-fn fill_points(
-    cloud: &CloudRef,
+struct PointsSpec<'a> {
     count: usize,
-    channels: &[Channel],
+    channels: &'a [Channel],
     layout: PointLayout,
     resample: Resample,
+    crop_radius_m: Option<f64>,
+}
+
+fn fill_points(
+    cloud: &CloudRef,
+    spec: &PointsSpec<'_>,
     frame: &ObsFrame,
     out: &mut [f32],
 ) -> Result<(), PolicyError> {
     let n = cloud.xyz_m.len();
+    let count = spec.count;
     if cloud.rgb.len() != n {
         return Err(PolicyError::BadInput(format!(
             "cloud has {n} points but {} colours",
@@ -304,38 +318,78 @@ fn fill_points(
     if n == 0 {
         return Err(PolicyError::BadInput("cloud is empty".into()));
     }
-    if resample == Resample::Exact && n != count {
+    let origin = frame.origin_m.map(|v| v as f32);
+    // Which points are kept: all, or those within the crop radius of the origin (a first pass
+    // counts them, so no per-step allocation is needed).
+    let r2 = spec.crop_radius_m.map(|r| (r * r) as f32);
+    let kept = |p: &[f32; 3]| {
+        r2.is_none_or(|r2| {
+            let d = [p[0] - origin.x, p[1] - origin.y, p[2] - origin.z];
+            d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2
+        })
+    };
+    let mut m = n;
+    if r2.is_some() {
+        if let Some(i) = cloud
+            .xyz_m
+            .iter()
+            .position(|p| !p.iter().all(|v| v.is_finite()))
+        {
+            return Err(PolicyError::BadInput(format!(
+                "cloud point {i} is not finite"
+            )));
+        }
+        m = cloud.xyz_m.iter().filter(|p| kept(p)).count();
+        if m == 0 {
+            return Err(PolicyError::BadInput(format!(
+                "no cloud point within crop_radius_m {} m of the observation origin",
+                spec.crop_radius_m.unwrap_or_default()
+            )));
+        }
+    }
+    if spec.resample == Resample::Exact && m != count {
         return Err(PolicyError::BadInput(format!(
-            "cloud has {n} points, the policy takes exactly {count}"
+            "cloud has {m} points{}, the policy takes exactly {count}",
+            if r2.is_some() { " within the crop" } else { "" }
         )));
     }
-    let c = channels.len();
-    let origin = frame.origin_m.map(|v| v as f32);
+    let c = spec.channels.len();
     let scale = frame.scale as f32;
-    for k in 0..count {
-        // Evenly spaced source indices; the identity when n == count.
-        let src = k * n / count;
-        let p = cloud.xyz_m[src];
+    // Output slot k takes the kept point of ordinal k * m / count (evenly spaced; the identity
+    // when m == count), so kept point j fills slots ceil(j * count / m) .. ceil((j+1) * count / m).
+    let mut j = 0usize;
+    for (src, p) in cloud.xyz_m.iter().enumerate() {
+        if !kept(p) {
+            continue;
+        }
+        let k0 = (j * count).div_ceil(m);
+        let k1 = ((j + 1) * count).div_ceil(m).min(count);
+        j += 1;
+        if k0 >= k1 {
+            continue;
+        }
         if !p.iter().all(|v| v.is_finite()) {
             return Err(PolicyError::BadInput(format!(
                 "cloud point {src} is not finite"
             )));
         }
         let col = cloud.rgb[src];
-        for (ci, ch) in channels.iter().enumerate() {
-            let v = match ch {
-                Channel::X => (p[0] - origin.x) * scale,
-                Channel::Y => (p[1] - origin.y) * scale,
-                Channel::Z => (p[2] - origin.z) * scale,
-                Channel::R => col[0] as f32 / 255.0,
-                Channel::G => col[1] as f32 / 255.0,
-                Channel::B => col[2] as f32 / 255.0,
-            };
-            let idx = match layout {
-                PointLayout::PointsChannels => k * c + ci,
-                PointLayout::ChannelsPoints => ci * count + k,
-            };
-            out[idx] = v;
+        for k in k0..k1 {
+            for (ci, ch) in spec.channels.iter().enumerate() {
+                let v = match ch {
+                    Channel::X => (p[0] - origin.x) * scale,
+                    Channel::Y => (p[1] - origin.y) * scale,
+                    Channel::Z => (p[2] - origin.z) * scale,
+                    Channel::R => col[0] as f32 / 255.0,
+                    Channel::G => col[1] as f32 / 255.0,
+                    Channel::B => col[2] as f32 / 255.0,
+                };
+                let idx = match spec.layout {
+                    PointLayout::PointsChannels => k * c + ci,
+                    PointLayout::ChannelsPoints => ci * count + k,
+                };
+                out[idx] = v;
+            }
         }
     }
     Ok(())

@@ -178,6 +178,62 @@ fn the_points_input_names_the_camera_resolution_it_was_trained_at() {
 }
 
 #[test]
+fn a_crop_keeps_only_the_points_near_the_indicator() {
+    let with = points_key("crop_radius_m");
+    let s = Synthetic::new(4, 5000);
+    let ind = s.indicator_m.map(|v| v as f32);
+    let dist = |p: &[f32; 3]| {
+        ((p[0] - ind[0]).powi(2) + (p[1] - ind[1]).powi(2) + (p[2] - ind[2]).powi(2)).sqrt()
+    };
+    // A radius that keeps about a third of the cloud (fewer points than the model's 4096, so
+    // some are repeated).
+    let mut d: Vec<f32> = s.xyz.iter().map(dist).collect();
+    d.sort_by(f32::total_cmp);
+    let r = d[d.len() / 3];
+    let r_text: &'static str = Box::leak(format!("{r}").into_boxed_str());
+    let runner = PolicyRunner::load(package_with(with(r_text), "crop")).expect("loads");
+    let t = runner
+        .build_inputs(&s.observation(), s.now_s)
+        .expect("inputs");
+    let points = &t[0].2;
+    let kept: Vec<usize> = (0..s.xyz.len()).filter(|&i| dist(&s.xyz[i]) <= r).collect();
+    let (m, count) = (kept.len(), 4096);
+    assert!(m > 100 && m < count, "{m} points kept");
+    // Slot k holds kept point k * m / count, centred on the indicator: evenly spread over the
+    // kept points, each of them used.
+    for k in [0, 1, 777, 2048, count - 1] {
+        let src = kept[k * m / count];
+        for c in 0..3 {
+            let want = s.xyz[src][c] - ind[c];
+            assert!((points[k * 6 + c] - want).abs() < 1e-6, "slot {k}");
+        }
+    }
+    for k in 0..count {
+        let p = [points[k * 6], points[k * 6 + 1], points[k * 6 + 2]];
+        assert!((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() <= r + 1e-5);
+    }
+    // A crop that holds nothing: the step is refused with a reason, and nothing is decided.
+    let mut empty = PolicyRunner::load(package_with(with("1e-9"), "crop0")).expect("loads");
+    match empty.step(&s.observation(), s.now_s) {
+        Err(PolicyError::BadInput(e)) => assert!(e.contains("crop_radius_m"), "{e}"),
+        other => panic!("expected a rejected cloud, got {other:?}"),
+    }
+    for bad in ["0.0", "-0.2", "inf"] {
+        let e = load_err(with(bad), "cropbad");
+        assert!(e.contains("crop_radius_m"), "{bad}: {e}");
+    }
+    // Without a crop the stride is unchanged (observation_tensors_follow_the_manifest).
+    let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
+    assert!(matches!(
+        r.manifest().points_input(),
+        Some(twinloop_policy::manifest::InputSource::Points {
+            crop_radius_m: None,
+            ..
+        })
+    ));
+}
+
+#[test]
 fn missing_stale_and_bad_inputs_are_typed_errors() {
     let mut r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     let s = Synthetic::new(2, 4096);
