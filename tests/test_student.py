@@ -26,6 +26,9 @@ def test_student_pipeline_smoke(tmp_path):
     info = json.loads((out / "training.json").read_text())
     # The manifest names the camera resolution the training clouds were rendered at.
     assert manifest["policy"]["inputs"][0]["source"]["camera_px"] == list(info["config"]["camera"])
+    # ... and the crop around the indicator it was trained with.
+    assert info["config"]["crop_radius_m"] > 0
+    assert manifest["policy"]["inputs"][0]["source"]["crop_radius_m"] == info["config"]["crop_radius_m"]
     # Round 0 recorded demonstrations acting on the expert's goals, round 1 student states
     # labelled by the expert.
     assert [r["act"] for r in info["rounds"]] == ["goal", "student"]

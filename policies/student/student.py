@@ -287,7 +287,15 @@ rotation = "rot6d"
 }
 
 
-def manifest_toml(arch: Arch, rate_hz: float, description: str, camera: tuple = (320, 240)) -> str:
+def manifest_toml(arch: Arch, rate_hz: float, description: str, camera: tuple = (320, 240),
+                  crop_radius_m: float = 0.0) -> str:
+    if crop_radius_m > 0:
+        which = (f"the points within {crop_radius_m:g} m of the indicator (crop_radius_m),\n# resampled "
+                 f"to {arch.points} evenly along the fusion core's farthest-point order")
+        crop = f", crop_radius_m = {crop_radius_m:g}"
+    else:
+        which = f"every {4096 // arch.points}th point (the fusion core's farthest-point order)"
+        crop = ""
     return f'''# The point-cloud student (policies/student/pipeline.py): a PointNet trained by behavior
 # cloning + DAgger on the scripted expert's labels in the twin core.
 name = "student"
@@ -309,10 +317,10 @@ model = "policy.onnx"
 name = "points"
 dtype = "f32"
 shape = [1, {arch.points}, 6]
-# The fused 4096-point cloud, every {4096 // arch.points}th point (the fusion core's farthest-point order).
+# Of the fused 4096-point cloud, {which}.
 # The collector fuses without the self-filter, so the arm and hand stay in the cloud, and renders
 # the cameras at {camera[0]}x{camera[1]} (camera_px: demo and eval render at it).
-source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride", robot = "kept", camera_px = [{camera[0]}, {camera[1]}] }}
+source = {{ kind = "points", count = {arch.points}, channels = ["x", "y", "z", "r", "g", "b"], layout = "points_channels", resample = "stride", robot = "kept", camera_px = [{camera[0]}, {camera[1]}]{crop} }}
 
 [[policy.inputs]]
 name = "state"

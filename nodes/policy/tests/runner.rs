@@ -222,6 +222,16 @@ fn a_crop_keeps_only_the_points_near_the_indicator() {
         let e = load_err(with(bad), "cropbad");
         assert!(e.contains("crop_radius_m"), "{bad}: {e}");
     }
+    // The shipped student reads the 0.25 m around its handle (policies/student/pipeline.py).
+    let student = workspace().join("policies/student");
+    let m = twinloop_policy::Manifest::from_dir(&student).expect("student manifest");
+    assert!(matches!(
+        m.points_input(),
+        Some(twinloop_policy::manifest::InputSource::Points {
+            crop_radius_m: Some(r),
+            ..
+        }) if *r == 0.25
+    ));
     // Without a crop the stride is unchanged (observation_tensors_follow_the_manifest).
     let r = PolicyRunner::load(fixture_dir()).expect("fixture loads");
     assert!(matches!(
