@@ -40,3 +40,5 @@ def test_student_pipeline_smoke(tmp_path):
         assert info["eval"][split]["episodes"] == info["config"]["eval_episodes"]
     card = (out / "MODEL_CARD.md").read_text()
     assert "heldout_inter" in card and "Dataset:" in card
+    # Training lifted the cabinets (the twin's height_jitter_m), and the card says so.
+    assert info["config"]["height_jitter_m"] > 0 and "plinth" in card

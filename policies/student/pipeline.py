@@ -90,6 +90,12 @@ class Config:
     # nodes the loop acts 50-90 ms after its cameras, and a student trained on fresh observations
     # only meets the states it reaches with its own delay. 0: act on fresh observations.
     dagger_latency_ms: float = 60.0
+    # Training episodes (demonstrations, DAgger rounds, selection) lift the cabinet on a plinth
+    # by up to this much (the twin's height_jitter_m; evaluation keeps it on the floor). The
+    # cropped student sees its handle's surroundings but not the floor, so the handle's height
+    # reaches it only through the arm's state: two heldout_intra cabinets whose handles sit
+    # 3 cm above every train drawer failed every episode (0/17) with a 0-jitter student.
+    height_jitter_m: float = 0.06
 
     @staticmethod
     def smoke() -> "Config":
@@ -144,14 +150,14 @@ def write_package(dirname: str, p, arch, norm, cfg: Config, description: str, do
 
 
 def collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int, seed0: int, out: str | None,
-            duration_s: float, record_every: int, latency_ms: float = 0.0) -> list[dict]:
+            duration_s: float, record_every: int, latency_ms: float = 0.0, lift_m: float = 0.0) -> list[dict]:
     """Runs `cfg.jobs` collectors in parallel over disjoint seeds; returns per-episode results."""
     return wait(start_collect(bins, cfg, package, act, split, episodes, seed0, out, duration_s, record_every,
-                              latency_ms))
+                              latency_ms, lift_m))
 
 
 def start_collect(bins, cfg: Config, package: str, act: str, split: str, episodes: int, seed0: int, out: str | None,
-                  duration_s: float, record_every: int, latency_ms: float = 0.0):
+                  duration_s: float, record_every: int, latency_ms: float = 0.0, lift_m: float = 0.0):
     jobs = max(1, min(cfg.jobs, episodes))
     per = [episodes // jobs + (1 if j < episodes % jobs else 0) for j in range(jobs)]
     procs = []
@@ -165,6 +171,8 @@ def start_collect(bins, cfg: Config, package: str, act: str, split: str, episode
         cmd += ["--expert", bins["expert"]]
         if latency_ms > 0:
             cmd += ["--latency-ms", str(latency_ms)]
+        if lift_m > 0:
+            cmd += ["--height-jitter-m", str(lift_m)]
         if out:
             cmd += ["--out", f"{out}/job{j}"]
         tag = f"{act}_{split}_{seed0}_job{j}"
@@ -477,7 +485,7 @@ def aug_text(cfg: Config) -> str:
 
 
 def points_text(cfg: Config, points: int) -> str:
-    r = getattr(cfg, "crop_radius_m", 0.0)
+    r = cfg.crop_radius_m
     if r > 0:
         return (f"the points of the fused 4096-point cloud within {r:g} m of the indicator, resampled evenly to "
                 f"{points}")
@@ -485,8 +493,16 @@ def points_text(cfg: Config, points: int) -> str:
 
 
 def dagger_latency_text(cfg: Config) -> str:
-    ms = getattr(cfg, "dagger_latency_ms", 0.0)
+    ms = cfg.dagger_latency_ms
     return f", deciding {ms:g} ms after its cameras as in the nodes" if ms > 0 else ""
+
+
+def lift_text(cfg: Config) -> str:
+    h = cfg.height_jitter_m
+    if h <= 0:
+        return ""
+    return (f"\n- **Object height**: in every training episode the cabinet stands on a plinth {100 * h:g} cm high "
+            f"at most (uniform from the episode seed; the twin's `height_jitter_m`). Evaluation keeps it on the floor.")
 
 
 def model_card(cfg: Config, info: dict) -> str:
@@ -517,7 +533,7 @@ round(s) (the student acts through tract{dagger_latency_text(cfg)}, the expert l
   at zero in training, so the graph reads but does not use them): {cfg.ignore_state or "none"}.
 - **Output**: {OUTPUT_TEXT[cfg.pose]}; clipped by the manifest (10 cm / 0.5 rad per step
   from the current TCP). Labels: {LABEL_TEXT[cfg.label]}. Control rate {cfg.rate_hz} Hz.
-- **Round 0** acted with {DEMO_TEXT[cfg.demo_act]}.{aug_text(cfg)}
+- **Round 0** acted with {DEMO_TEXT[cfg.demo_act]}.{aug_text(cfg)}{lift_text(cfg)}
 - **Observation pipeline during training**: the twin's three cameras (PartManip rig around the
   indicator) rendered at {cfg.camera[0]}x{cfg.camera[1]} (the fused clouds stay close to 640x480's, see
   below), fused by `twinloop_fusion` with the fusion node's default config.
@@ -576,7 +592,7 @@ def evaluate(bins, cfg: Config, out: str) -> dict:
 
 def trained_config(info: dict) -> Config:
     """The config a package was trained with; fields added since default to what they did then."""
-    before = {"crop_radius_m": 0.0, "dagger_latency_ms": 0.0}
+    before = {"crop_radius_m": 0.0, "dagger_latency_ms": 0.0, "height_jitter_m": 0.0}
     return Config(**{k: tuple(v) if isinstance(v, list) else v for k, v in {**before, **info["config"]}.items()})
 
 
@@ -658,7 +674,8 @@ def main():
         res = [e for j in sorted(os.listdir(f"{work}/r0"))
                for e in json.load(open(f"{work}/r0/{j}/meta.json"))["episodes"]]
     else:
-        res = collect(bins, cfg, pkg0, cfg.demo_act, "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every)
+        res = collect(bins, cfg, pkg0, cfg.demo_act, "train", cfg.expert_episodes, 100000, f"{work}/r0", cfg.duration_s, every,
+                      lift_m=cfg.height_jitter_m)
     data = load_rows(f"{work}/r0", arch, only_success=True, label=cfg.label)
     collect_s = time.time() - t0
     norm = S.Norm.fit(*data) if len(data[0]) else ident
@@ -689,7 +706,7 @@ def main():
         log(f"round {r}: {cfg.dagger_episodes} student episodes on train (expert labels)")
         t0 = time.time()
         res = collect(bins, cfg, pkg, "student", "train", cfg.dagger_episodes, 100000 + 1000 * r, f"{work}/r{r}",
-                      cfg.duration_s, 1, cfg.dagger_latency_ms)
+                      cfg.duration_s, 1, cfg.dagger_latency_ms, cfg.height_jitter_m)
         new = load_rows(f"{work}/r{r}", arch, only_success=False, label=cfg.label)
         if arch.pose == "delta":
             new = (new[0], new[1], clip_labels(new[2], limits))
@@ -718,7 +735,7 @@ def main():
         pkg = os.path.join(work, f"pkg{cfg.dagger_rounds + 1}")
         write_package(pkg, p, arch, norm, cfg, "last DAgger round policy")
         res = collect(bins, cfg, pkg, "student", "train", cfg.dagger_episodes, 100000 + 1000 * (cfg.dagger_rounds + 1),
-                      None, cfg.duration_s, 1, cfg.dagger_latency_ms)
+                      None, cfg.duration_s, 1, cfg.dagger_latency_ms, cfg.height_jitter_m)
         candidates.append((sum(x["success"] for x in res), cfg.dagger_rounds, p))
         best = max(candidates, key=lambda c: (c[0], c[1]))
         p = best[2]

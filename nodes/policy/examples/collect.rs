@@ -11,7 +11,7 @@
 //!         [--split S] [--task T]
 //!         [--episodes N] [--seed0 S] [--object0 K] [--out DIR] [--width W --height H]
 //!         [--duration S] [--record-every K] [--render-threads T] [--latency-ms L] [--stats]
-//!         [--trace]
+//!         [--trace] [--height-jitter-m H]
 //! ```
 //!
 //! `--out DIR` writes `DIR/steps.f32` (one row per recorded step: the inputs in model order,
@@ -38,7 +38,7 @@ use twinloop_policy::{Action, CloudRef, JointObs, Observation, Phase, PolicyRunn
 use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore};
 use twinloop_twin::camera::{default_rig, CameraConfig, Intrinsics, RgbdFrame};
 use twinloop_twin::objects::OBJECTS_PER_SPLIT;
-use twinloop_twin::{EpisodeSpec, Split, Task, World};
+use twinloop_twin::{EpisodeSpec, Split, Task, World, WorldConfig};
 
 const LABEL_LEN: usize = 7;
 
@@ -82,6 +82,8 @@ struct Args {
     /// Sense-to-act latency: the cloud is rendered at a policy tick, and the policy decides
     /// (joints read, expert labels, target sent) this much sim time later, as in the nodes.
     latency_s: f64,
+    /// The twin's `height_jitter_m`: objects lifted on a plinth by up to this much.
+    height_jitter_m: f64,
     stats: bool,
     trace: bool,
 }
@@ -104,6 +106,7 @@ fn parse_args() -> Result<Args, String> {
         record_every: 1,
         render_threads: 1,
         latency_s: 0.0,
+        height_jitter_m: 0.0,
         stats: false,
         trace: false,
     };
@@ -147,6 +150,9 @@ fn parse_args() -> Result<Args, String> {
             "--record-every" => a.record_every = v.parse().map_err(|_| num("--record-every"))?,
             "--latency-ms" => {
                 a.latency_s = v.parse::<f64>().map_err(|_| num("--latency-ms"))? / 1e3
+            }
+            "--height-jitter-m" => {
+                a.height_jitter_m = v.parse().map_err(|_| num("--height-jitter-m"))?
             }
             "--render-threads" => {
                 a.render_threads = v.parse().map_err(|_| num("--render-threads"))?
@@ -333,7 +339,7 @@ fn run_episode(
             'step: {
                 // Inputs the runner rejects (a cloud with no point in the crop): this step sends
                 // nothing and records nothing, as the policy node publishes nothing.
-                let inputs = if record || a.acting == Acting::Student {
+                let inputs = if record {
                     match student.build_inputs(&obs, t) {
                         Ok(i) => i,
                         Err(e) => {
@@ -358,7 +364,13 @@ fn run_episode(
                     recorded += 1;
                 }
                 let act = match a.acting {
-                    Acting::Student => student.step(&obs, t).map_err(|e| e.to_string())?,
+                    Acting::Student => match student.step(&obs, t) {
+                        Ok(act) => act,
+                        Err(e) => {
+                            eprintln!("t {t:.2} s: student step failed, nothing sent: {e}");
+                            break 'step;
+                        }
+                    },
                     Acting::Goal => {
                         let c = &student.manifest().output.clip;
                         clip(goal.tcp_target, goal.gripper_width_m, &tcp, c)
@@ -573,7 +585,12 @@ fn cloud_stats(a: &Args, world: &mut World, expert: &mut PolicyRunner) -> Result
 
 fn main() -> Result<(), String> {
     let a = parse_args()?;
-    let mut world = common::new_world();
+    let cfg = WorldConfig {
+        height_jitter_m: a.height_jitter_m,
+        ..common::world_config()
+    };
+    cfg.validate().map_err(|e| e.to_string())?;
+    let mut world = World::with_default_robot(cfg).map_err(|e| e.to_string())?;
     let mut expert = PolicyRunner::load(&a.expert).map_err(|e| format!("{}: {e}", a.expert))?;
     let mut student = PolicyRunner::load(&a.student).map_err(|e| format!("{}: {e}", a.student))?;
     if a.stats {

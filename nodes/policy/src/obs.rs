@@ -330,16 +330,17 @@ fn fill_points(
     };
     let mut m = n;
     if r2.is_some() {
-        if let Some(i) = cloud
-            .xyz_m
-            .iter()
-            .position(|p| !p.iter().all(|v| v.is_finite()))
-        {
-            return Err(PolicyError::BadInput(format!(
-                "cloud point {i} is not finite"
-            )));
+        // One pass checks every point (a NaN would silently fall outside the crop) and counts
+        // the kept ones.
+        m = 0;
+        for (i, p) in cloud.xyz_m.iter().enumerate() {
+            if !p.iter().all(|v| v.is_finite()) {
+                return Err(PolicyError::BadInput(format!(
+                    "cloud point {i} is not finite"
+                )));
+            }
+            m += usize::from(kept(p));
         }
-        m = cloud.xyz_m.iter().filter(|p| kept(p)).count();
         if m == 0 {
             return Err(PolicyError::BadInput(format!(
                 "no cloud point within crop_radius_m {} m of the observation origin",

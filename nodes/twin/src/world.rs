@@ -109,6 +109,10 @@ pub struct WorldConfig {
     pub object_front_x_m: f64,
     /// Uniform placement jitter (x and y), metres, drawn from the episode seed.
     pub placement_jitter_m: f64,
+    /// The object stands on a plinth of its own footprint, lifted by a height drawn uniformly
+    /// in [0, height_jitter_m] from the episode seed, metres. 0 keeps it on the floor (and the
+    /// episode's other draws unchanged).
+    pub height_jitter_m: f64,
     /// Damping of the object's drawer/door joints, N s/m or N m s/rad.
     pub object_joint_damping: f64,
     /// Joint name prefix (`panda_` or `fr3_`).
@@ -135,6 +139,7 @@ impl Default for WorldConfig {
             grasp_assist: false,
             object_front_x_m: 0.7,
             placement_jitter_m: 0.03,
+            height_jitter_m: 0.0,
             object_joint_damping: 2.0,
             joint_prefix: "panda_".into(),
             objects_dir: crate::objects::default_assets_dir(),
@@ -169,6 +174,9 @@ impl WorldConfig {
         }
         if !(self.placement_jitter_m.is_finite() && (0.0..0.2).contains(&self.placement_jitter_m)) {
             return bad("placement_jitter_m must be in [0, 0.2)");
+        }
+        if !(self.height_jitter_m.is_finite() && (0.0..0.3).contains(&self.height_jitter_m)) {
+            return bad("height_jitter_m must be in [0, 0.3)");
         }
         if !(self.object_joint_damping.is_finite() && self.object_joint_damping >= 0.0)
             || !pos(self.max_penetration_m)
@@ -239,6 +247,8 @@ struct Episode {
     target_body: usize,
     q0: f64,
     point_indicator: [f64; 3],
+    /// The plinth under a lifted object: centre and half extents in `panda_link0`.
+    plinth: Option<(Isometry3<f64>, Vector3<f64>)>,
 }
 
 pub struct World {
@@ -420,10 +430,17 @@ impl World {
         } else {
             (0.0, 0.0)
         };
-        let depth = obj.annotation.body_size_m[0];
+        // Drawn after x and y so that episodes without a lift keep their placement.
+        let h = self.cfg.height_jitter_m;
+        let dz = if h > 0.0 {
+            rng.random_range(0.0..=h)
+        } else {
+            0.0
+        };
+        let [depth, width, _] = obj.annotation.body_size_m;
         // Front (+x of the object) faces the robot.
         let object_pose = Isometry3::from_parts(
-            Translation3::new(self.cfg.object_front_x_m + depth / 2.0 + dx, dy, 0.0),
+            Translation3::new(self.cfg.object_front_x_m + depth / 2.0 + dx, dy, dz),
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI),
         );
         let q0 = if spec.task.opens() {
@@ -467,6 +484,29 @@ impl World {
             )),
             Some(table),
         );
+        let plinth = (dz > 1e-3).then(|| {
+            let t = object_pose.translation.vector;
+            (
+                Isometry3::translation(t.x, t.y, dz / 2.0),
+                Vector3::new(depth / 2.0, width / 2.0, dz / 2.0),
+            )
+        });
+        if let Some((pose, half)) = &plinth {
+            let t = pose.translation.vector;
+            let body = self.pw.insert_body(
+                RigidBodyBuilder::fixed()
+                    .translation(Vector::new(t.x as f32, t.y as f32, t.z as f32)),
+            );
+            self.pw.insert_collider(
+                ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32)
+                    .collision_groups(InteractionGroups::new(
+                        GROUP_TABLE,
+                        GROUP_ROBOT,
+                        InteractionTestMode::And,
+                    )),
+                Some(body),
+            );
+        }
 
         let mut robot_q = vec![0.0; self.robot_model.bodies.len()];
         for (k, b) in self.arm_bodies.iter().enumerate() {
@@ -505,6 +545,7 @@ impl World {
             target_body,
             q0,
             point_indicator: info.point_indicator_m,
+            plinth,
         });
         Ok(info)
     }
@@ -1358,6 +1399,13 @@ impl World {
             },
             color: [122, 96, 70],
         }];
+        if let Some((pose, half)) = self.episode.as_ref().and_then(|e| e.plinth) {
+            out.push(RenderPrimitive {
+                pose,
+                shape: Shape::Box { half_m: half },
+                color: [140, 140, 145],
+            });
+        }
         let mut add = |a: &Articulation, color: &dyn Fn(&str) -> [u8; 3]| {
             for (bi, b) in a.model.bodies.iter().enumerate() {
                 let Some(bp) = self.body_pose(a, bi) else {

@@ -234,3 +234,49 @@ fn blow_up_is_detected_reported_and_the_episode_reset() {
         assert!((q[i] - READY_POSE[i]).abs() < 1e-6);
     }
 }
+
+#[test]
+fn a_lifted_object_stands_on_a_plinth_and_still_opens() {
+    let sp = spec(Split::Train, 1, Task::OpenDrawer);
+    let mut floor = world();
+    let base = floor.reset(sp.clone()).unwrap();
+    let cfg = WorldConfig {
+        height_jitter_m: 0.06,
+        ..WorldConfig::default()
+    };
+    let mut w = World::with_default_robot(cfg).unwrap();
+    let info = w.reset(sp).unwrap();
+    let dz = info.object_pose.translation.z;
+    assert!(dz > 1e-3 && dz <= 0.06, "lift {dz}");
+    // Only the height is new: x, y and the indicator's offset from the object are unchanged.
+    let (a, b) = (base.object_pose.translation, info.object_pose.translation);
+    assert_eq!((a.x, a.y), (b.x, b.y));
+    for k in 0..3 {
+        let lift = if k == 2 { dz } else { 0.0 };
+        assert!((info.point_indicator_m[k] - base.point_indicator_m[k] - lift).abs() < 1e-9);
+    }
+    // The plinth fills the gap from the floor to the object's bottom, and the cameras see it.
+    let scene = w.render_scene();
+    assert_eq!(scene.len(), floor.render_scene().len() + 1);
+    let plinth = scene
+        .iter()
+        .find(|p| match p.shape {
+            twinloop_twin::shapes::Shape::Box { half_m } => {
+                (p.pose.translation.z - dz / 2.0).abs() < 1e-9 && (half_m.z - dz / 2.0).abs() < 1e-9
+            }
+            _ => false,
+        })
+        .expect("a plinth primitive under the object");
+    assert!((plinth.pose.translation.x - b.x).abs() < 1e-9);
+    let plan = plan_grasp_and_move(&w, 0.23).unwrap();
+    let status = execute(&mut w, &plan, 100.0).unwrap();
+    assert!(status.success, "{status:?}");
+    // Out-of-range lifts are configuration errors.
+    for h in [-0.01, 0.3, f64::NAN] {
+        let bad = WorldConfig {
+            height_jitter_m: h,
+            ..WorldConfig::default()
+        };
+        assert!(bad.validate().is_err(), "{h}");
+    }
+}

@@ -332,12 +332,16 @@ pub fn controller_config() -> ControllerConfig {
     ControllerConfig::default()
 }
 
-pub fn new_world() -> World {
-    let cfg = WorldConfig {
+/// The twin's configuration in the loop (grasp assist on unless `ASSIST=0`).
+pub fn world_config() -> WorldConfig {
+    WorldConfig {
         grasp_assist: std::env::var("ASSIST").map(|v| v != "0").unwrap_or(true),
         ..WorldConfig::default()
-    };
-    World::with_default_robot(cfg).expect("twin world")
+    }
+}
+
+pub fn new_world() -> World {
+    World::with_default_robot(world_config()).expect("twin world")
 }
 
 pub const SPLITS: [Split; 3] = Split::ALL;
