@@ -589,7 +589,6 @@ fn main() -> Result<(), String> {
         height_jitter_m: a.height_jitter_m,
         ..common::world_config()
     };
-    cfg.validate().map_err(|e| e.to_string())?;
     let mut world = World::with_default_robot(cfg).map_err(|e| e.to_string())?;
     let mut expert = PolicyRunner::load(&a.expert).map_err(|e| format!("{}: {e}", a.expert))?;
     let mut student = PolicyRunner::load(&a.student).map_err(|e| format!("{}: {e}", a.student))?;

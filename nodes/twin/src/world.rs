@@ -464,26 +464,7 @@ impl World {
         self.qd_cmd = [0.0; ARM_DOF];
         self.width_cmd = MAX_GRIPPER_WIDTH_M;
 
-        let table = self
-            .pw
-            .insert_body(RigidBodyBuilder::fixed().translation(Vector::new(
-                TABLE_CENTRE_M[0] as f32,
-                TABLE_CENTRE_M[1] as f32,
-                TABLE_CENTRE_M[2] as f32,
-            )));
-        self.pw.insert_collider(
-            ColliderBuilder::cuboid(
-                TABLE_HALF_M[0] as f32,
-                TABLE_HALF_M[1] as f32,
-                TABLE_HALF_M[2] as f32,
-            )
-            .collision_groups(InteractionGroups::new(
-                GROUP_TABLE,
-                GROUP_ROBOT,
-                InteractionTestMode::And,
-            )),
-            Some(table),
-        );
+        self.insert_fixed_box(Vector3::from(TABLE_CENTRE_M), Vector3::from(TABLE_HALF_M));
         let plinth = (dz > 1e-3).then(|| {
             let t = object_pose.translation.vector;
             (
@@ -491,21 +472,8 @@ impl World {
                 Vector3::new(depth / 2.0, width / 2.0, dz / 2.0),
             )
         });
-        if let Some((pose, half)) = &plinth {
-            let t = pose.translation.vector;
-            let body = self.pw.insert_body(
-                RigidBodyBuilder::fixed()
-                    .translation(Vector::new(t.x as f32, t.y as f32, t.z as f32)),
-            );
-            self.pw.insert_collider(
-                ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32)
-                    .collision_groups(InteractionGroups::new(
-                        GROUP_TABLE,
-                        GROUP_ROBOT,
-                        InteractionTestMode::And,
-                    )),
-                Some(body),
-            );
+        if let Some((pose, half)) = plinth {
+            self.insert_fixed_box(pose.translation.vector, half);
         }
 
         let mut robot_q = vec![0.0; self.robot_model.bodies.len()];
@@ -548,6 +516,20 @@ impl World {
             plinth,
         });
         Ok(info)
+    }
+
+    /// A fixed box (table, plinth) that only the robot collides with.
+    fn insert_fixed_box(&mut self, centre: Vector3<f64>, half: Vector3<f64>) {
+        let c = centre.map(|v| v as f32);
+        let body = self
+            .pw
+            .insert_body(RigidBodyBuilder::fixed().translation(Vector::new(c.x, c.y, c.z)));
+        self.pw.insert_collider(
+            ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32).collision_groups(
+                InteractionGroups::new(GROUP_TABLE, GROUP_ROBOT, InteractionTestMode::And),
+            ),
+            Some(body),
+        );
     }
 
     fn instantiate(
