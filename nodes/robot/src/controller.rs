@@ -168,6 +168,8 @@ pub struct GripperTarget {
 struct Target {
     stamp_s: f64,
     pose: Isometry3<f64>,
+    /// Counts the targets received: which one a remembered IK failure was for.
+    seq: u64,
 }
 
 pub struct ControllerCore {
@@ -188,6 +190,11 @@ pub struct ControllerCore {
     recent: VecDeque<(f64, [f64; DOF])>,
     gripper_pending: Option<GripperTarget>,
     ik_calls: u64,
+    targets_received: u64,
+    /// The target (by `seq`) whose full IK search failed, and why. The search is not run again
+    /// for it: a failing search is all its restarts (65 x 64 iterations, milliseconds), which
+    /// every 10 ms tick would spend on one unreachable target; the next target is solved.
+    ik_failed: Option<(u64, IkError)>,
     monitor: DivergenceMonitor,
 }
 
@@ -270,6 +277,8 @@ impl ControllerCore {
             recent: VecDeque::new(),
             gripper_pending: None,
             ik_calls: 0,
+            targets_received: 0,
+            ik_failed: None,
             monitor: DivergenceMonitor::new(cfg.divergence.clone(), cfg.max_tracking_error_rad),
             cfg,
         })
@@ -292,6 +301,11 @@ impl ControllerCore {
 
     pub fn enabled(&self) -> bool {
         self.enabled
+    }
+
+    /// Full IK searches run so far (a target whose search failed is not searched again).
+    pub fn ik_searches(&self) -> u64 {
+        self.ik_calls
     }
 
     /// The divergence monitor's halt, while it holds (until `set_enabled(true)`).
@@ -399,9 +413,11 @@ impl ControllerCore {
             return Err(InputError::BadQuaternion { norm });
         }
         let rot = UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
+        self.targets_received += 1;
         self.target = Some(Target {
             stamp_s,
             pose: Isometry3::from_parts(Translation3::from(position), rot),
+            seq: self.targets_received,
         });
         self.held_stale = false;
         Ok(())
@@ -586,13 +602,22 @@ impl ControllerCore {
         };
         let from: [f64; DOF] = std::array::from_fn(|i| state.q[i]);
         let goal = match self.cfg.ik_mode {
-            IkMode::Full => {
-                self.ik_calls += 1;
-                let accept = |q: &[f64; DOF]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
-                self.solver
-                    .solve_checked(&target.pose, &from, self.ik_calls, &accept)
-                    .map(|s| s.q)
-            }
+            IkMode::Full => match &self.ik_failed {
+                Some((seq, e)) if *seq == target.seq => Err(e.clone()),
+                _ => {
+                    self.ik_calls += 1;
+                    let accept =
+                        |q: &[f64; DOF]| self.collision.as_ref().is_none_or(|c| c.is_free(q));
+                    let goal = self
+                        .solver
+                        .solve_checked(&target.pose, &from, self.ik_calls, &accept)
+                        .map(|s| s.q);
+                    if let Err(e) = &goal {
+                        self.ik_failed = Some((target.seq, e.clone()));
+                    }
+                    goal
+                }
+            },
             IkMode::DlsStep { lambda } => self
                 .solver
                 .dls_step(&target.pose, &measured, lambda)

@@ -163,6 +163,25 @@ fn ik_failure_keeps_the_last_safe_command() {
         c.tick(0.0).arm,
         ArmTick::Nothing(Reason::Ik(IkError::Collision))
     );
+    // The failed search is not repeated for the same target on later ticks; a new target
+    // (even at the same pose) is searched again.
+    let searches = c.ik_searches();
+    js(&mut c, 0.01, &READY);
+    assert_eq!(
+        c.tick(0.01).arm,
+        ArmTick::Nothing(Reason::Ik(IkError::Collision))
+    );
+    assert_eq!(c.ik_searches(), searches);
+    c.on_target(0.02, "panda_link0", p2, r2).unwrap();
+    js(&mut c, 0.02, &READY);
+    assert_eq!(
+        c.tick(0.02).arm,
+        ArmTick::Nothing(Reason::Ik(IkError::Collision))
+    );
+    assert_eq!(c.ik_searches(), searches + 1);
+    c.on_target(0.03, "panda_link0", p, r).unwrap();
+    js(&mut c, 0.03, &READY);
+    assert!(matches!(c.tick(0.03).arm, ArmTick::Command(_)));
 }
 
 #[test]
