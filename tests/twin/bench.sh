@@ -21,6 +21,8 @@ print(json.dumps({**r, **b}))
 print(f"physics: {r['physics_steps_per_s']:.0f} steps/s at 1 kHz (real-time factor {r['rtf_episode']:.2f}, "
       f"{r['rtf_grasp_phase']:.2f} while grasping; {r['rtf_cpu_time']:.2f} per CPU second)")
 print(f"render three 640x480 RGB-D: {r['render_three_640x480_cpu_ms']:.1f} ms of CPU time per set (all threads)")
+print(f"frame after frame at 30 Hz through the episode (per-camera cache, {100 * r['cached_30hz_tiles_cast']:.0f} % of tiles cast): "
+      f"{r['cached_30hz_ms_per_set']:.1f} ms wall, {r['cached_30hz_cpu_ms_per_set']:.1f} ms CPU per set of three")
 print(f"render three 640x480 RGB-D: twin {r['render_three_640x480_ms']:.1f} ms ({r['render_threads']} threads), "
       f"pybullet TinyRenderer {b['pybullet_three_640x480_ms']:.1f} ms -> twin is "
       f"{b['pybullet_three_640x480_ms'] / r['render_three_640x480_ms']:.1f}x faster")

@@ -1,8 +1,9 @@
 //! Speed figures: physics real-time factor with arm + cabinet + grasp contacts, and the time
-//! to render the three 640x480 RGB-D cameras.
+//! to render the three 640x480 RGB-D cameras: the whole image, and frame after frame at 30 Hz
+//! through the scripted episode with the twin node's per-camera cache (only changed tiles cast).
 //! `cargo run --release -p twinloop-twin --example bench_twin -- [THREADS] [RENDER_REPS]`
 use std::time::Instant;
-use twinloop_twin::camera::{default_rig, Intrinsics};
+use twinloop_twin::camera::{default_rig, render_cached, Intrinsics, RenderCache};
 use twinloop_twin::objects::Split;
 use twinloop_twin::script::{plan_grasp_and_move, sample};
 use twinloop_twin::world::{EpisodeSpec, Task, World, WorldConfig};
@@ -71,12 +72,50 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let render_ms = times[0];
     let render_median_ms = times[times.len() / 2];
     let prims = w.render_scene().len();
+
+    // The same episode again, the cameras at 30 Hz of sim time through the cache.
+    let info2 = w.reset(EpisodeSpec {
+        split: Split::Train,
+        object_index: 1,
+        seed: 1,
+        task: Task::OpenDrawer,
+    })?;
+    let rig = default_rig(info2.point_indicator_m, Intrinsics::realsense(640, 480));
+    let mut caches = vec![RenderCache::default(); rig.len()];
+    let (mut t, mut next_frame) = (0.0, 0.0);
+    let (mut sets, mut cached_wall, mut cached_cpu, mut cast, mut all) = (0, 0.0, 0.0, 0, 0);
+    while t < end {
+        if let Some((q, g)) = sample(&plan, t) {
+            w.set_arm_command(&q, &[])?;
+            w.set_gripper(g)?;
+        }
+        w.step(0.01);
+        t += 0.01;
+        if t >= next_frame {
+            next_frame += 1.0 / 30.0;
+            let scene = w.render_scene();
+            let (t1, c1) = (Instant::now(), cpu_s());
+            for (cam, cache) in rig.iter().zip(&mut caches) {
+                std::hint::black_box(render_cached(cam, &scene, threads, sets, cache)?);
+                let (c, a) = cache.last_tiles_cast();
+                cast += c;
+                all += a;
+            }
+            cached_wall += t1.elapsed().as_secs_f64();
+            cached_cpu += cpu_s() - c1;
+            sets += 1;
+        }
+    }
+    let per_set = |x: f64| x * 1000.0 / sets.max(1) as f64;
     println!(
-        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"rtf_cpu_time\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_three_640x480_median_ms\": {render_median_ms:.2}, \"render_three_640x480_cpu_ms\": {render_cpu_ms:.1}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
+        "{{\"physics_steps_per_s\": {:.0}, \"rtf_episode\": {:.2}, \"rtf_grasp_phase\": {:.2}, \"rtf_cpu_time\": {:.2}, \"episode_success\": {success}, \"render_three_640x480_ms\": {render_ms:.2}, \"render_three_640x480_median_ms\": {render_median_ms:.2}, \"render_three_640x480_cpu_ms\": {render_cpu_ms:.1}, \"cached_30hz_sets\": {sets}, \"cached_30hz_ms_per_set\": {:.2}, \"cached_30hz_cpu_ms_per_set\": {:.1}, \"cached_30hz_tiles_cast\": {:.3}, \"render_threads\": {threads}, \"primitives\": {prims}, \"point_indicator\": \"{:.4},{:.4},{:.4}\"}}",
         steps / wall,
         t / wall,
         contact_sim / contact_wall,
         t / physics_cpu.max(1e-9),
+        per_set(cached_wall),
+        per_set(cached_cpu),
+        cast as f64 / all.max(1) as f64,
         info.point_indicator_m[0],
         info.point_indicator_m[1],
         info.point_indicator_m[2]

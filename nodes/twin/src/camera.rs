@@ -2,7 +2,7 @@
 //! in the base frame `panda_link0`. Depth is z-depth in millimetres (u16, 0 = no return),
 //! aligned to the colour image (one ray per pixel gives both).
 
-use crate::shapes::{ray_hit, RayShape, Shape};
+use crate::shapes::{curved_hit, RayShape, Shape};
 use crate::TwinError;
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
@@ -193,7 +193,7 @@ pub fn default_rig(target: [f64; 3], intrinsics: Intrinsics) -> Vec<CameraConfig
 }
 
 /// One primitive to render, posed in the base frame.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderPrimitive {
     pub pose: Isometry3<f64>,
     pub shape: Shape,
@@ -242,9 +242,42 @@ pub fn render(
     threads: usize,
     noise_seed: u64,
 ) -> Result<RgbdFrame, TwinError> {
-    render_with(cam, scene, threads, noise_seed, |c, ty, rgb, depth| {
-        c.band(ty, rgb, depth)
-    })
+    render_with(cam, scene, threads, noise_seed, BAND, true, None)
+}
+
+/// [`render`] for a camera that renders a sequence of frames: tiles whose candidate primitives
+/// did not change since the frame in `cache` are copied from it, not ray-cast again. The image
+/// is bit-identical to [`render`]'s (a tile's pixels depend only on its candidates, in order).
+/// Fixed cameras over a scene where only the arm and one part move re-cast a fraction of it.
+pub fn render_cached(
+    cam: &CameraConfig,
+    scene: &[RenderPrimitive],
+    threads: usize,
+    noise_seed: u64,
+    cache: &mut RenderCache,
+) -> Result<RgbdFrame, TwinError> {
+    render_with(cam, scene, threads, noise_seed, BAND, true, Some(cache))
+}
+
+const BAND: BandFn = |c, ty, rgb, depth| c.band(ty, rgb, depth);
+
+/// One camera's last frame for [`render_cached`]: its config and scene, each tile's candidates
+/// (scene indices, in test order) and the image before noise.
+#[derive(Clone, Debug, Default)]
+pub struct RenderCache {
+    cam: Option<CameraConfig>,
+    scene: Vec<RenderPrimitive>,
+    tiles: Vec<Vec<u32>>,
+    rgb: Vec<u8>,
+    depth_mm: Vec<u16>,
+    tiles_cast: usize,
+}
+
+impl RenderCache {
+    /// Tiles ray-cast for the last frame, and tiles in the image.
+    pub fn last_tiles_cast(&self) -> (usize, usize) {
+        (self.tiles_cast, self.tiles.len())
+    }
 }
 
 type BandFn = fn(&Ctx<'_>, usize, &mut [u8], &mut [u16]);
@@ -255,6 +288,8 @@ fn render_with(
     threads: usize,
     noise_seed: u64,
     band: BandFn,
+    cull_curved: bool,
+    mut cache: Option<&mut RenderCache>,
 ) -> Result<RgbdFrame, TwinError> {
     cam.validate()?;
     let k = cam.intrinsics;
@@ -263,9 +298,14 @@ fn render_with(
     let near = cam.min_range_m.max(1e-3);
     let tiles_x = w.div_ceil(TILE);
     let tiles_y = h.div_ceil(TILE);
+    let cones: Vec<TileCone> = (0..tiles_x * tiles_y)
+        .map(|t| TileCone::new(&k, t % tiles_x, t / tiles_x))
+        .collect();
     let mut prepared = Vec::with_capacity(scene.len());
+    // Scene index of each prepared primitive.
+    let mut scene_of: Vec<u32> = Vec::with_capacity(scene.len());
     let mut tile_lists: Vec<Vec<u32>> = vec![vec![]; tiles_x * tiles_y];
-    for prim in scene {
+    for (si, prim) in scene.iter().enumerate() {
         if !prim.shape.is_valid() {
             continue;
         }
@@ -323,9 +363,38 @@ fn render_with(
             color: prim.color.map(|c| c as f32),
             z_min: z_min.max(0.0) as f32,
         });
+        scene_of.push(si as u32);
+        // A sphere, cylinder or capsule: within its screen box, only the tiles whose cone of
+        // rays it can reach (an arm link seen at a slant covers a thin diagonal of its box).
+        let segment = match prim.shape {
+            Shape::Box { .. } => None,
+            Shape::Sphere { radius_m } => Some((0.0, radius_m)),
+            Shape::Cylinder {
+                radius_m,
+                half_len_m,
+            }
+            | Shape::Capsule {
+                radius_m,
+                half_len_m,
+            } => Some((half_len_m, radius_m)),
+        }
+        .filter(|_| cull_curved)
+        .map(|(hl, r)| {
+            (
+                in_cam * Point3::new(0.0, 0.0, -hl),
+                in_cam * Point3::new(0.0, 0.0, hl),
+                r,
+            )
+        });
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
-                if let Some(l) = tile_lists.get_mut(ty * tiles_x + tx) {
+                let t = ty * tiles_x + tx;
+                if let Some((p0, p1, r)) = &segment {
+                    if cones.get(t).is_some_and(|c| c.misses_capsule(p0, p1, *r)) {
+                        continue;
+                    }
+                }
+                if let Some(l) = tile_lists.get_mut(t) {
                     l.push(idx);
                 }
             }
@@ -339,43 +408,84 @@ fn render_with(
         });
     }
 
-    let mut rgb = vec![0u8; w * h * 3];
-    let mut depth = vec![0u16; w * h];
-    let band_rows = TILE;
-    let mut bands: Vec<Vec<(usize, &mut [u8], &mut [u16])>> =
-        (0..threads.max(1)).map(|_| vec![]).collect();
-    let nthreads = bands.len();
-    for (i, (c, d)) in rgb
-        .chunks_mut(band_rows * w * 3)
-        .zip(depth.chunks_mut(band_rows * w))
+    // Tiles to cast: all, or (with a cache of this camera and a scene of the same length)
+    // those whose candidates differ from the cached frame's or include a changed primitive.
+    let reuse = cache.as_ref().is_some_and(|c| {
+        c.cam.as_ref() == Some(cam)
+            && c.scene.len() == scene.len()
+            && c.tiles.len() == tile_lists.len()
+            && c.depth_mm.len() == w * h
+    });
+    let dirty: Vec<bool> = match &cache {
+        Some(c) if reuse => {
+            let changed: Vec<bool> = scene.iter().zip(&c.scene).map(|(a, b)| a != b).collect();
+            tile_lists
+                .iter()
+                .zip(&c.tiles)
+                .map(|(new, old)| {
+                    new.len() != old.len()
+                        || new
+                            .iter()
+                            .zip(old)
+                            .any(|(&p, &s)| scene_of[p as usize] != s || changed[s as usize])
+                })
+                .collect()
+        }
+        _ => vec![true; tile_lists.len()],
+    };
+    // Cast into the cached image itself (its other tiles are already right); the frame
+    // returned is one copy of it.
+    let (mut rgb, mut depth) = match cache.as_deref_mut() {
+        Some(c) if reuse => (std::mem::take(&mut c.rgb), std::mem::take(&mut c.depth_mm)),
+        _ => (vec![0u8; w * h * 3], vec![0u16; w * h]),
+    };
+    // Bands of tile rows holding a tile to cast, handed out one at a time: the cast tiles of a
+    // cached frame gather where the arm is, so fixed shares would leave a thread idle.
+    let work: Vec<(usize, &mut [u8], &mut [u16])> = rgb
+        .chunks_mut(TILE * w * 3)
+        .zip(depth.chunks_mut(TILE * w))
         .enumerate()
-    {
-        bands[i % nthreads].push((i, c, d));
-    }
+        .filter(|(ty, _)| {
+            dirty[ty * tiles_x..((ty + 1) * tiles_x).min(dirty.len())].contains(&true)
+        })
+        .map(|(ty, (c, d))| (ty, c, d))
+        .collect();
+    let threads = threads.max(1).min(work.len().max(1));
+    let queue = std::sync::Mutex::new(work.into_iter());
     let ctx = Ctx {
         k,
         w,
         tiles_x,
         prepared: &prepared,
         tiles: &tile_lists,
+        dirty: &dirty,
         near: near as f32,
         far: cam.max_range_m as f32,
     };
+    let run = || loop {
+        // A poisoned lock only means another band panicked; its bands are still valid.
+        let next = queue.lock().unwrap_or_else(|e| e.into_inner()).next();
+        let Some((ty, c, d)) = next else { break };
+        band(&ctx, ty, c, d);
+    };
     std::thread::scope(|s| {
-        let mut it = bands.into_iter();
-        let first = it.next();
-        for work in it {
-            let ctx = &ctx;
-            s.spawn(move || {
-                for (ty, c, d) in work {
-                    band(ctx, ty, c, d);
-                }
-            });
+        for _ in 1..threads {
+            s.spawn(run);
         }
-        for (ty, c, d) in first.into_iter().flatten() {
-            band(&ctx, ty, c, d);
-        }
+        run();
     });
+    if let Some(c) = cache {
+        c.tiles_cast = dirty.iter().filter(|d| **d).count();
+        c.tiles = tile_lists
+            .iter()
+            .map(|l| l.iter().map(|&p| scene_of[p as usize]).collect())
+            .collect();
+        c.cam = Some(cam.clone());
+        c.scene.clear();
+        c.scene.extend_from_slice(scene);
+        c.rgb = rgb.clone();
+        c.depth_mm = depth.clone();
+    }
     if let Some(n) = cam.noise {
         apply_noise(&mut depth, &n, noise_seed);
     }
@@ -387,12 +497,62 @@ fn render_with(
     })
 }
 
+/// The rays of one tile lie in a circular cone about its centre ray: unit axis and half-angle.
+struct TileCone {
+    axis: Vector3<f64>,
+    cos: f64,
+    sin: f64,
+}
+
+impl TileCone {
+    fn new(k: &Intrinsics, tx: usize, ty: usize) -> TileCone {
+        // Ray (a, b, 1) through pixel-edge coordinates (the pixel centres lie inside).
+        let ray = |u: f64, v: f64| {
+            Vector3::new((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0).normalize()
+        };
+        let (u0, v0) = ((tx * TILE) as f64, (ty * TILE) as f64);
+        let t = TILE as f64;
+        let axis = ray(u0 + t / 2.0, v0 + t / 2.0);
+        let cos = [(0.0, 0.0), (t, 0.0), (0.0, t), (t, t)]
+            .iter()
+            .map(|(du, dv)| axis.dot(&ray(u0 + du, v0 + dv)))
+            .fold(1.0f64, f64::min)
+            .clamp(0.0, 1.0);
+        TileCone {
+            axis,
+            cos,
+            sin: (1.0 - cos * cos).sqrt(),
+        }
+    }
+
+    /// True when no point of the capsule (segment p0-p1 in the camera frame, radius r) is in
+    /// the cone. A point at depth t along the axis and distance rho from it is at least
+    /// rho cos - t sin from the cone, so the segment's smallest rho and largest t bound every
+    /// point of it from below; a margin covers the f32 ray-caster's rounding.
+    fn misses_capsule(&self, p0: &Point3<f64>, p1: &Point3<f64>, r: f64) -> bool {
+        let (t0, t1) = (p0.coords.dot(&self.axis), p1.coords.dot(&self.axis));
+        let u = p0.coords - self.axis * t0;
+        let v = (p1.coords - self.axis * t1) - u;
+        let vv = v.norm_squared();
+        let s = if vv > 0.0 {
+            (-u.dot(&v) / vv).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let rho_min = (u + v * s).norm();
+        let bound = rho_min * self.cos - t0.max(t1) * self.sin;
+        bound.is_finite() && bound > r + 1e-4
+    }
+}
+
 struct Ctx<'a> {
     k: Intrinsics,
     w: usize,
     tiles_x: usize,
     prepared: &'a [Prepared],
     tiles: &'a [Vec<u32>],
+    /// Tiles to cast; the others keep the pixels already in the buffer.
+    dirty: &'a [bool],
     near: f32,
     far: f32,
 }
@@ -491,6 +651,35 @@ fn box_tile(
     }
 }
 
+/// A sphere, cylinder or capsule against every pixel of a tile, as [`box_tile`] does a box: the
+/// same rays and the same intersection as the scalar `ray_hit` (bit-identical), a whole row of
+/// the tile per loop.
+#[inline(always)]
+fn curved_tile(p: &Prepared, pi: u32, as_: &[f32; TILE], bs: &[f32], hits: &mut TileHits) {
+    let m = &p.rot;
+    let ma: [[f32; TILE]; 3] = std::array::from_fn(|i| std::array::from_fn(|c| m[i][0] * as_[c]));
+    for (r, &b) in bs.iter().enumerate().take(TILE) {
+        let mb = [m[0][1] * b, m[1][1] * b, m[2][1] * b];
+        let best = &mut hits.best[r];
+        let id = &mut hits.id[r];
+        let face = &mut hits.face[r];
+        let normal = &mut hits.normal[r];
+        for c in 0..TILE {
+            let d = [
+                ma[0][c] + mb[0] + m[0][2],
+                ma[1][c] + mb[1] + m[1][2],
+                ma[2][c] + mb[2] + m[2][2],
+            ];
+            let (ok, t, n) = curved_hit(p.shape, p.origin, d);
+            let hit = ok & (t < best[c]);
+            best[c] = if hit { t } else { best[c] };
+            id[c] = if hit { pi } else { id[c] };
+            face[c] = if hit { NORMAL_STORED } else { face[c] };
+            normal[c] = if hit { n } else { normal[c] };
+        }
+    }
+}
+
 impl Ctx<'_> {
     /// Render one band of tile rows (AVX2 where the CPU has it: the same IEEE operations, so
     /// the same image, just more pixels per instruction).
@@ -527,6 +716,14 @@ impl Ctx<'_> {
             .map(|r| ((ty * TILE + r) as f32 + 0.5 - cy) / fy)
             .collect();
         for tx in 0..self.tiles_x {
+            if !self
+                .dirty
+                .get(ty * self.tiles_x + tx)
+                .copied()
+                .unwrap_or(true)
+            {
+                continue;
+            }
             let list = self
                 .tiles
                 .get(ty * self.tiles_x + tx)
@@ -547,27 +744,20 @@ impl Ctx<'_> {
                 if p.z_min >= tile_far {
                     break;
                 }
-                if let RayShape::Box(h) = p.shape {
-                    box_tile(p, h, pi, &as_, &bs, &mut hits);
-                } else {
-                    for (r, &b) in bs.iter().enumerate() {
-                        for (c, &a) in as_.iter().enumerate().take(tw) {
-                            let d = p.dir(a, b);
-                            if let Some((t, nrm)) = ray_hit(&p.shape, p.origin, d) {
-                                if t < hits.best[r][c] {
-                                    hits.best[r][c] = t;
-                                    hits.id[r][c] = pi;
-                                    hits.face[r][c] = NORMAL_STORED;
-                                    hits.normal[r][c] = nrm;
-                                }
-                            }
-                        }
+                match p.shape {
+                    RayShape::Box(h) => box_tile(p, h, pi, &as_, &bs, &mut hits),
+                    _ => curved_tile(p, pi, &as_, &bs, &mut hits),
+                }
+                // The farthest hit of the tile (columns past the image edge left out), per
+                // column first so that it vectorises; hits are never NaN.
+                let mut far = [0.0f32; TILE];
+                for row in &hits.best[..rows] {
+                    for c in 0..TILE {
+                        let x = if c < tw { row[c] } else { 0.0 };
+                        far[c] = if x > far[c] { x } else { far[c] };
                     }
                 }
-                tile_far = hits.best[..rows]
-                    .iter()
-                    .flat_map(|row| &row[..tw])
-                    .fold(0.0f32, |m, x| m.max(*x));
+                tile_far = far.iter().fold(0.0f32, |m, &x| if x > m { x } else { m });
             }
             for (r, &b) in bs.iter().enumerate() {
                 for (c, &a) in as_.iter().enumerate().take(tw) {
@@ -644,6 +834,7 @@ pub fn deproject(k: &Intrinsics, u: u32, v: u32, depth_mm: u16) -> Option<Point3
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::shapes::ray_hit;
 
     impl Ctx<'_> {
         /// The scalar tile loop the renderer had before its vectorised box kernel (commit
@@ -785,7 +976,14 @@ mod tests {
         let reference: BandFn = |c, ty, rgb, depth| c.band_reference(ty, rgb, depth);
         let same = |cam: &CameraConfig, scene: &[RenderPrimitive], what: &str| {
             let a = render(cam, scene, 2, 3).unwrap();
-            let b = render_with(cam, scene, 1, 3, reference).unwrap();
+            let b = render_with(cam, scene, 1, 3, reference, true, None).unwrap();
+            // Tiles left out by the cone test: the same image as with every tile of the box.
+            let c = render_with(cam, scene, 1, 3, reference, false, None).unwrap();
+            assert!(
+                b == c,
+                "{what}, camera {}: the tile cone test lost hits",
+                cam.name
+            );
             let diff = a
                 .depth_mm
                 .iter()
@@ -892,6 +1090,64 @@ mod tests {
             );
             same(&cam, &scene, "random primitives");
         }
+    }
+
+    /// Frame after frame, with the arm moving, depth noise on, an episode reset to another
+    /// object (a scene of another length) and a camera moved: the cached renderer gives
+    /// every frame exactly as a full render does, and casts only the changed tiles.
+    #[test]
+    fn cached_frames_are_bit_identical_to_full_renders() {
+        use crate::objects::Split;
+        use crate::world::{EpisodeSpec, Task, World, WorldConfig};
+        let mut w = World::with_default_robot(WorldConfig::default()).unwrap();
+        let spec = |object_index| EpisodeSpec {
+            split: Split::Train,
+            object_index,
+            seed: 4,
+            task: Task::OpenDrawer,
+        };
+        let info = w.reset(spec(0)).unwrap();
+        let mut rig = default_rig(info.point_indicator_m, Intrinsics::realsense(320, 240));
+        rig[1].noise = Some(DepthNoise {
+            sigma_at_1m_m: 0.002,
+            dropout_prob: 0.01,
+        });
+        let mut caches = vec![RenderCache::default(); rig.len()];
+        let mut check = |rig: &[CameraConfig], scene: &[RenderPrimitive], seed: u64| {
+            rig.iter()
+                .zip(&mut caches)
+                .map(|(cam, cache)| {
+                    let cached = render_cached(cam, scene, 2, seed, cache).unwrap();
+                    assert!(
+                        cached == render(cam, scene, 2, seed).unwrap(),
+                        "camera {}",
+                        cam.name
+                    );
+                    cache.last_tiles_cast()
+                })
+                .collect::<Vec<_>>()
+        };
+        let full = check(&rig, &w.render_scene(), 1);
+        assert!(full.iter().all(|(cast, all)| cast == all && *all > 0));
+        // Nothing moved: nothing is cast (the noise still differs per seed).
+        let still = check(&rig, &w.render_scene(), 2);
+        assert!(still.iter().all(|(cast, _)| *cast == 0), "{still:?}");
+        w.set_arm_command(&[0.3, 0.4, -0.2, -1.8, 0.2, 2.2, 0.5], &[])
+            .unwrap();
+        let mut partial = false;
+        for k in 0..6 {
+            w.step(0.1);
+            let cast = check(&rig, &w.render_scene(), 3 + k);
+            partial |= cast.iter().any(|(c, all)| *c > 0 && c < all);
+        }
+        assert!(partial, "a moving arm recasts only part of an image");
+        let before = w.render_scene().len();
+        w.reset(spec(1)).unwrap();
+        assert_ne!(w.render_scene().len(), before);
+        check(&rig, &w.render_scene(), 10);
+        rig[0].position_m[2] += 0.05;
+        let moved = check(&rig, &w.render_scene(), 11);
+        assert_eq!(moved[0].0, moved[0].1, "a moved camera is cast whole");
     }
 
     #[test]

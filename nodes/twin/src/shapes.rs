@@ -89,6 +89,7 @@ impl From<&Shape> for RayShape {
     }
 }
 
+#[cfg(test)]
 #[inline]
 fn sphere_hit(o: [f32; 3], d: [f32; 3], c: [f32; 3], r: f32) -> Option<(f32, [f32; 3])> {
     let oc = [o[0] - c[0], o[1] - c[1], o[2] - c[2]];
@@ -108,8 +109,9 @@ fn sphere_hit(o: [f32; 3], d: [f32; 3], c: [f32; 3], r: f32) -> Option<(f32, [f3
 }
 
 /// Closest hit `t > 0` of the ray `o + t d` (shape frame, d need not be unit) and the local
-/// normal (not normalised). Rays starting inside a shape report no hit.
-#[inline]
+/// normal (not normalised). Rays starting inside a shape report no hit. The scalar reference
+/// that the renderer's tile kernels are checked against, bit for bit.
+#[cfg(test)]
 pub(crate) fn ray_hit(shape: &RayShape, o: [f32; 3], d: [f32; 3]) -> Option<(f32, [f32; 3])> {
     match *shape {
         RayShape::Box(h) => {
@@ -192,6 +194,70 @@ pub(crate) fn ray_hit(shape: &RayShape, o: [f32; 3], d: [f32; 3]) -> Option<(f32
             }
             best
         }
+    }
+}
+
+/// [`ray_hit`] for a sphere, cylinder or capsule (not a box) without branches, so that a loop
+/// over pixels vectorises: whether it hits, `t` and the normal. The same operations in the same
+/// order as `ray_hit`, so the same bits where it hits.
+#[inline(always)]
+pub(crate) fn curved_hit(shape: RayShape, o: [f32; 3], d: [f32; 3]) -> (bool, f32, [f32; 3]) {
+    // sphere_hit, with its two early returns as a mask.
+    let sphere = |c: [f32; 3], r: f32| {
+        let oc = [o[0] - c[0], o[1] - c[1], o[2] - c[2]];
+        let a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        let b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
+        let cc = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - r * r;
+        let disc = b * b - a * cc;
+        let t = (-b - disc.sqrt()) / a;
+        let ok = !(disc < 0.0) & !(t <= 0.0);
+        (
+            ok,
+            t,
+            [oc[0] + t * d[0], oc[1] + t * d[1], oc[2] + t * d[2]],
+        )
+    };
+    // The round side of a cylinder or capsule.
+    let side = |r: f32, hl: f32| {
+        let a = d[0] * d[0] + d[1] * d[1];
+        let b = o[0] * d[0] + o[1] * d[1];
+        let c = o[0] * o[0] + o[1] * o[1] - r * r;
+        let disc = b * b - a * c;
+        let t = (-b - disc.sqrt()) / a;
+        let z = o[2] + t * d[2];
+        let ok = (a > 0.0) & (disc >= 0.0) & (t > 0.0) & (z.abs() <= hl);
+        (ok, t, [o[0] + t * d[0], o[1] + t * d[1], 0.0])
+    };
+    let pick = |best: (bool, f32, [f32; 3]), take: bool, t: f32, n: [f32; 3]| {
+        if take {
+            (true, t, n)
+        } else {
+            best
+        }
+    };
+    match shape {
+        RayShape::Sphere(r) => sphere([0.0; 3], r),
+        RayShape::Cylinder(r, hl) => {
+            let mut best = side(r, hl);
+            for s in [-1.0f32, 1.0] {
+                let t = (s * hl - o[2]) / d[2];
+                let x = o[0] + t * d[0];
+                let y = o[1] + t * d[1];
+                let take =
+                    (d[2] != 0.0) & (t > 0.0) & (!best.0 | (t < best.1)) & (x * x + y * y <= r * r);
+                best = pick(best, take, t, [0.0, 0.0, s]);
+            }
+            best
+        }
+        RayShape::Capsule(r, hl) => {
+            let mut best = side(r, hl);
+            for s in [-1.0f32, 1.0] {
+                let (ok, t, n) = sphere([0.0, 0.0, s * hl], r);
+                best = pick(best, ok & (!best.0 | (t < best.1)), t, n);
+            }
+            best
+        }
+        RayShape::Box(_) => (false, f32::INFINITY, [0.0; 3]),
     }
 }
 

@@ -214,10 +214,12 @@ fn spawn_renderer(
         .name("twin-render".into())
         .spawn(move || {
             let mut seq = 0u64;
+            // One per camera: fixed cameras re-cast only the tiles the arm or a part moved in.
+            let mut caches = vec![camera::RenderCache::default(); pubs.len()];
             while let Ok(job) = jobs.recv() {
                 seq += 1;
-                for (cam, p) in job.rig.iter().zip(&pubs) {
-                    let frame = match camera::render(cam, &job.scene, threads, seq) {
+                for ((cam, p), cache) in job.rig.iter().zip(&pubs).zip(&mut caches) {
+                    let frame = match camera::render_cached(cam, &job.scene, threads, seq, cache) {
                         Ok(f) => f,
                         Err(e) => {
                             log.throttled(
@@ -231,7 +233,7 @@ fn spawn_renderer(
                     };
                     let header = Header::new(job.stamp_ns, msgs::optical_frame(&cam.name));
                     let info = msgs::camera_info(header.clone(), &cam.intrinsics);
-                    let (color, depth) = msgs::images(header, &frame);
+                    let (color, depth) = msgs::images(header, frame);
                     let _ = p.color_info.publish(info.clone());
                     let _ = p.color.publish(color);
                     let _ = p.depth_info.publish(info);

@@ -69,7 +69,12 @@ pub fn camera_info(header: Header, k: &Intrinsics) -> CameraInfo {
 }
 
 /// rgb8 color and 16UC1 (little-endian millimetres) aligned depth.
-pub fn images(header: Header, f: &RgbdFrame) -> (Image, Image) {
+pub fn images(header: Header, f: RgbdFrame) -> (Image, Image) {
+    // 16UC1 little-endian, as is_bigendian = 0 says (a loop over fixed pairs vectorises).
+    let mut depth_le = vec![0u8; f.depth_mm.len() * 2];
+    for (o, d) in depth_le.chunks_exact_mut(2).zip(&f.depth_mm) {
+        o.copy_from_slice(&d.to_le_bytes());
+    }
     let color = Image {
         header: header.clone(),
         height: f.height,
@@ -77,7 +82,7 @@ pub fn images(header: Header, f: &RgbdFrame) -> (Image, Image) {
         encoding: "rgb8".into(),
         is_bigendian: 0,
         step: f.width * 3,
-        data: f.rgb.clone(),
+        data: f.rgb,
     };
     let depth = Image {
         header,
@@ -86,7 +91,7 @@ pub fn images(header: Header, f: &RgbdFrame) -> (Image, Image) {
         encoding: "16UC1".into(),
         is_bigendian: 0,
         step: f.width * 2,
-        data: f.depth_mm.iter().flat_map(|d| d.to_le_bytes()).collect(),
+        data: depth_le,
     };
     (color, depth)
 }
