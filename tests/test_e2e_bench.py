@@ -20,6 +20,9 @@ def test_e2e_bench_smoke():
     lat = d["camera_stamp_to_command_ms"]
     assert lat["samples"] > 0 and 0 < lat["p50"] <= lat["p99"] <= lat["max"], d
     assert d["camera_stamp_to_cloud_received_ms"]["samples"] > 0, d
+    # The fusion's own report (/fusion/timing) splits the camera -> cloud time.
+    assert d["fusion_pipeline_ms"]["samples"] > 0, d
+    assert 0 < d["fusion_pipeline_ms"]["p50"] <= d["fusion_stamp_to_publish_ms"]["p50"], d
     assert isinstance(d["missed_control_periods_by_stamp"], int), d
     assert d["longest_tick_gap_ms"] > 0, d
     assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller"}, d

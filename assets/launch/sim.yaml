@@ -19,6 +19,8 @@ args:
   # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
   # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
   self_filter: true
+  # Per-set fusion stage timings on /fusion/timing (the end-to-end benchmark reads them).
+  fusion_timing: false
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -36,7 +38,7 @@ nodes:
     required: true
   - name: fusion
     command: fusion
-    parameters: {self_filter: "${self_filter}"}
+    parameters: {self_filter: "${self_filter}", publish_timing: "${fusion_timing}"}
     restart: on-failure
   - name: policy
     command: policy

@@ -89,9 +89,30 @@ node.create_subscription(PointCloud2, "/fusion/points",
                          lambda m: clouds.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)),
                          QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
 node.create_subscription(String, "/policy/latency", lambda m: steps_ms.append(json.loads(m.data).get("step_ms")), 100)
+fusion = []  # (camera stamp -> cloud published ms, pipeline ms) from the fusion's own report
+node.create_subscription(String, "/fusion/timing",
+                         lambda m: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"])))(json.loads(m.data)),
+                         100)
 
+
+def trained_without_self_filter(policy_dir):
+    """True when the policy's points input keeps the robot (`robot = "kept"`), as `twinloop demo`
+    reads it: the fusion then runs without its self-filter, as the policy was trained."""
+    import tomllib
+    try:
+        with open(os.path.join(ROOT, policy_dir, "policy.toml"), "rb") as f:
+            inputs = tomllib.load(f).get("policy", {}).get("inputs", [])
+    except (OSError, ValueError):
+        return False
+    return any(i.get("source", {}).get("robot") == "kept" for i in inputs)
+
+
+# The cameras stay at 640x480 whatever resolution the policy was trained at (the benchmark's
+# load); only the self-filter follows the policy.
+self_filter = "false" if trained_without_self_filter(policy) else "true"
 launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
-                           f"camera_hz:={camera_hz}", "record:=false"],
+                           f"camera_hz:={camera_hz}", "record:=false", f"self_filter:={self_filter}",
+                           "fusion_timing:=true"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
 log = []
 threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
@@ -117,6 +138,7 @@ commands.clear()
 command_stamps.clear()
 clouds.clear()
 steps_ms.clear()
+fusion.clear()
 pids = node_pids()
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
@@ -157,6 +179,7 @@ steps_ms = [x for x in steps_ms if isinstance(x, (int, float))]
 target_ms = [(a - st) * 1e3 for a, st in targets]
 result = {
     "policy": policy,
+    "self_filter": self_filter == "true",
     "camera_hz": float(camera_hz),
     "seconds": round(wall, 1),
     "policy_steps": len(targets),
@@ -167,6 +190,11 @@ result = {
                                           "samples": len(cloud_ms), "rate_hz": round(len(cloud_ms) / wall, 2)},
     "stamp_to_policy_target_received_ms": {"p50": pct(target_ms, 50), "p99": pct(target_ms, 99)},
     "policy_step_ms": {"p50": pct(steps_ms, 50), "p99": pct(steps_ms, 99), "samples": len(steps_ms)},
+    # The fusion's report: camera stamp -> cloud published (the render, the image transfer and
+    # the wait for the set before the pipeline), and the pipeline alone.
+    "fusion_stamp_to_publish_ms": {"p50": pct([f[0] for f in fusion], 50), "p99": pct([f[0] for f in fusion], 99)},
+    "fusion_pipeline_ms": {"p50": pct([f[1] for f in fusion], 50), "p99": pct([f[1] for f in fusion], 99),
+                           "samples": len(fusion)},
     "commands": len(commands),
     "command_rate_hz": round(len(commands) / wall, 1),
     # As this probe received the commands (its own lateness included) ...
