@@ -210,6 +210,8 @@ pub(crate) fn curved_hit(shape: RayShape, o: [f32; 3], d: [f32; 3]) -> (bool, f3
         let cc = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - r * r;
         let disc = b * b - a * cc;
         let t = (-b - disc.sqrt()) / a;
+        // Negated as ray_hit's early returns are (a NaN there returns a hit; here too).
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         let ok = !(disc < 0.0) & !(t <= 0.0);
         (
             ok,
