@@ -22,6 +22,19 @@ import time
 from peer import BIN, check, fail
 
 case = sys.argv[1]
+
+
+def graph_with(node, wanted, timeout_s=10.0):
+    """The node names rclpy's graph holds once it lists every `wanted` (name, namespace), or at
+    the timeout. A node's name reaches the graph on its own discovery message
+    (ros_discovery_info), which can come after its topics' data has."""
+    import rclpy
+    t0 = time.time()
+    names = node.get_node_names_and_namespaces()
+    while not all(w in names for w in wanted) and time.time() - t0 < timeout_s:
+        rclpy.spin_once(node, timeout_sec=0.1)
+        names = node.get_node_names_and_namespaces()
+    return names
 tmp = tempfile.mkdtemp(prefix="launch_")
 MARK = str(7000 + os.getpid() % 1000)  # sleep duration that marks our helper processes
 
@@ -161,7 +174,7 @@ nodes:
     check("renamed" in got, f"nothing on /renamed (remap); got {got}\n{la.output()[-3000:]}")
     check("from_cli" in got["renamed"], f"label from the launch argument: {got['renamed']!r}")
     check("true" in got.get("chatter", ""), f"string 'true' kept as a string: {got.get('chatter')!r}")
-    names = node.get_node_names_and_namespaces()
+    names = graph_with(node, [("talker", "/ns"), ("other", "/")])
     check(("talker", "/ns") in names and ("other", "/") in names, f"graph: {names}")
 
     cli = node.create_client(GetParameters, "/ns/talker/get_parameters")
@@ -272,7 +285,7 @@ nodes:
     check("first" in got["one"] and "second" in got["two"], f"{got}")
     kids = descendants(la.p.pid)
     check(not kids, f"single process: no children, got {kids}")
-    names = node.get_node_names_and_namespaces()
+    names = graph_with(node, [("one", "/"), ("two", "/")])
     check(("one", "/") in names and ("two", "/") in names, f"graph {names}")
     la.p.send_signal(signal.SIGINT)
     code = la.wait(20)
