@@ -366,26 +366,17 @@ fn render_with(
         scene_of.push(si as u32);
         // A sphere, cylinder or capsule: within its screen box, only the tiles whose cone of
         // rays it can reach (an arm link seen at a slant covers a thin diagonal of its box).
-        let segment = match prim.shape {
-            Shape::Box { .. } => None,
-            Shape::Sphere { radius_m } => Some((0.0, radius_m)),
-            Shape::Cylinder {
-                radius_m,
-                half_len_m,
-            }
-            | Shape::Capsule {
-                radius_m,
-                half_len_m,
-            } => Some((half_len_m, radius_m)),
-        }
-        .filter(|_| cull_curved)
-        .map(|(hl, r)| {
-            (
-                in_cam * Point3::new(0.0, 0.0, -hl),
-                in_cam * Point3::new(0.0, 0.0, hl),
-                r,
-            )
-        });
+        let segment = prim
+            .shape
+            .bounding_capsule()
+            .filter(|_| cull_curved)
+            .map(|(hl, r)| {
+                (
+                    in_cam * Point3::new(0.0, 0.0, -hl),
+                    in_cam * Point3::new(0.0, 0.0, hl),
+                    r,
+                )
+            });
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 let t = ty * tiles_x + tx;
@@ -592,6 +583,39 @@ impl TileHits {
     }
 }
 
+/// The camera rays (a, b, 1) of a tile's pixels in a shape frame: (m0 a + m1 b) + m2 per row of
+/// the rotation m, the a products shared down the columns and the b products along a row (the
+/// same operations as `Prepared::dir`, so the same bits).
+struct TileRays<'a> {
+    m: &'a [[f32; 3]; 3],
+    ma: [[f32; TILE]; 3],
+}
+
+impl<'a> TileRays<'a> {
+    #[inline(always)]
+    fn new(m: &'a [[f32; 3]; 3], as_: &[f32; TILE]) -> Self {
+        let ma = std::array::from_fn(|i| std::array::from_fn(|c| m[i][0] * as_[c]));
+        TileRays { m, ma }
+    }
+
+    /// The b products of one pixel row.
+    #[inline(always)]
+    fn row(&self, b: f32) -> [f32; 3] {
+        let m = self.m;
+        [m[0][1] * b, m[1][1] * b, m[2][1] * b]
+    }
+
+    #[inline(always)]
+    fn dir(&self, mb: &[f32; 3], c: usize) -> [f32; 3] {
+        let (m, ma) = (self.m, &self.ma);
+        [
+            ma[0][c] + mb[0] + m[0][2],
+            ma[1][c] + mb[1] + m[1][2],
+            ma[2][c] + mb[2] + m[2][2],
+        ]
+    }
+}
+
 /// Slab test of one box against every pixel of a tile, branch-free so that the column loop
 /// vectorises: per pixel the nearest positive entry `tmin` wins if it beats the tile's best.
 /// Same operations, in the same order, as a per-pixel scalar slab test (bit-identical).
@@ -608,20 +632,14 @@ fn box_tile(
     let o = p.origin;
     let lo = [-h[0] - o[0], -h[1] - o[1], -h[2] - o[2]];
     let hi = [h[0] - o[0], h[1] - o[1], h[2] - o[2]];
-    // Camera ray (a, b, 1) in the shape frame is (m0 a + m1 b) + m2 per row of m: the a and b
-    // products are shared along rows and columns.
-    let ma: [[f32; TILE]; 3] = std::array::from_fn(|i| std::array::from_fn(|c| m[i][0] * as_[c]));
+    let rays = TileRays::new(m, as_);
     for (r, &b) in bs.iter().enumerate().take(TILE) {
-        let mb = [m[0][1] * b, m[1][1] * b, m[2][1] * b];
+        let mb = rays.row(b);
         let best = &mut hits.best[r];
         let id = &mut hits.id[r];
         let face = &mut hits.face[r];
         for c in 0..TILE {
-            let d = [
-                ma[0][c] + mb[0] + m[0][2],
-                ma[1][c] + mb[1] + m[1][2],
-                ma[2][c] + mb[2] + m[2][2],
-            ];
+            let d = rays.dir(&mb, c);
             let mut tn = [0.0f32; 3];
             let mut tf = [0.0f32; 3];
             for i in 0..3 {
@@ -656,20 +674,15 @@ fn box_tile(
 /// the tile per loop.
 #[inline(always)]
 fn curved_tile(p: &Prepared, pi: u32, as_: &[f32; TILE], bs: &[f32], hits: &mut TileHits) {
-    let m = &p.rot;
-    let ma: [[f32; TILE]; 3] = std::array::from_fn(|i| std::array::from_fn(|c| m[i][0] * as_[c]));
+    let rays = TileRays::new(&p.rot, as_);
     for (r, &b) in bs.iter().enumerate().take(TILE) {
-        let mb = [m[0][1] * b, m[1][1] * b, m[2][1] * b];
+        let mb = rays.row(b);
         let best = &mut hits.best[r];
         let id = &mut hits.id[r];
         let face = &mut hits.face[r];
         let normal = &mut hits.normal[r];
         for c in 0..TILE {
-            let d = [
-                ma[0][c] + mb[0] + m[0][2],
-                ma[1][c] + mb[1] + m[1][2],
-                ma[2][c] + mb[2] + m[2][2],
-            ];
+            let d = rays.dir(&mb, c);
             let (ok, t, n) = curved_hit(p.shape, p.origin, d);
             let hit = ok & (t < best[c]);
             best[c] = if hit { t } else { best[c] };

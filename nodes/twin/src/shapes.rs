@@ -44,6 +44,23 @@ impl Shape {
         }
     }
 
+    /// A capsule that contains a sphere, cylinder or capsule, as (half length along z, radius);
+    /// None for a box.
+    pub fn bounding_capsule(&self) -> Option<(f64, f64)> {
+        match *self {
+            Shape::Box { .. } => None,
+            Shape::Sphere { radius_m } => Some((0.0, radius_m)),
+            Shape::Cylinder {
+                radius_m,
+                half_len_m,
+            }
+            | Shape::Capsule {
+                radius_m,
+                half_len_m,
+            } => Some((half_len_m, radius_m)),
+        }
+    }
+
     pub fn is_valid(&self) -> bool {
         let ok = |x: f64| x.is_finite() && x > 0.0;
         match *self {
