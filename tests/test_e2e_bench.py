@@ -23,6 +23,10 @@ def test_e2e_bench_smoke():
     # The fusion's own report (/fusion/timing) splits the camera -> cloud time.
     assert d["fusion_pipeline_ms"]["samples"] > 0, d
     assert 0 < d["fusion_pipeline_ms"]["p50"] <= d["fusion_stamp_to_publish_ms"]["p50"], d
+    # Fusion projects each camera as it arrives: the completed sets reuse those projections.
+    assert d["fusion_stream"] and d["fusion_sets_streamed"] > 0, d
+    assert 0 < d["fusion_set_to_publish_ms"]["p50"] <= d["fusion_stamp_to_publish_ms"]["p50"], d
+    assert len(d["fusion_received_ms"]) == 3, d
     assert isinstance(d["missed_control_periods_by_stamp"], int), d
     assert d["longest_tick_gap_ms"] > 0, d
     assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller"}, d

@@ -21,6 +21,8 @@ args:
   self_filter: true
   # Per-set fusion stage timings on /fusion/timing (the end-to-end benchmark reads them).
   fusion_timing: false
+  # Project each camera as it arrives instead of after the whole set (same clouds).
+  fusion_stream: true
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -38,7 +40,7 @@ nodes:
     required: true
   - name: fusion
     command: fusion
-    parameters: {self_filter: "${self_filter}", publish_timing: "${fusion_timing}"}
+    parameters: {self_filter: "${self_filter}", publish_timing: "${fusion_timing}", stream_frames: "${fusion_stream}"}
     restart: on-failure
   - name: policy
     command: policy

@@ -44,6 +44,8 @@ policy = sys.argv[2] if len(sys.argv) > 2 else (
     "policies/student" if os.path.exists(os.path.join(ROOT, "policies/student/policy.toml"))
     else "tests/policy/fixtures/pointnet")
 camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
+# Fusion projects each camera as it arrives (the default); E2E_FUSION_STREAM=false for comparison.
+fusion_stream = os.environ.get("E2E_FUSION_STREAM", "true")
 CONTROL_HZ = 100.0  # the controller's default rate_hz
 TICK = os.sysconf("SC_CLK_TCK")
 
@@ -91,7 +93,8 @@ node.create_subscription(PointCloud2, "/fusion/points",
 node.create_subscription(String, "/policy/latency", lambda m: steps_ms.append(json.loads(m.data).get("step_ms")), 100)
 fusion = []  # (camera stamp -> cloud published ms, pipeline ms) from the fusion's own report
 node.create_subscription(String, "/fusion/timing",
-                         lambda m: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"])))(json.loads(m.data)),
+                         lambda m: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"], d["set_to_publish_ms"],
+                                                              d["streamed_frames"], d["received_ms"])))(json.loads(m.data)),
                          100)
 
 
@@ -112,7 +115,7 @@ def trained_without_self_filter(policy_dir):
 self_filter = "false" if trained_without_self_filter(policy) else "true"
 launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
                            f"camera_hz:={camera_hz}", "record:=false", f"self_filter:={self_filter}",
-                           "fusion_timing:=true"],
+                           "fusion_timing:=true", f"fusion_stream:={fusion_stream}"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
 log = []
 threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
@@ -195,6 +198,14 @@ result = {
     "fusion_stamp_to_publish_ms": {"p50": pct([f[0] for f in fusion], 50), "p99": pct([f[0] for f in fusion], 99)},
     "fusion_pipeline_ms": {"p50": pct([f[1] for f in fusion], 50), "p99": pct([f[1] for f in fusion], 99),
                            "samples": len(fusion)},
+    # From the set's completion to the cloud's publication: with streaming, only the frames not
+    # yet projected (normally the last camera), the voxel centroids and FPS.
+    "fusion_set_to_publish_ms": {"p50": pct([f[2] for f in fusion], 50), "p99": pct([f[2] for f in fusion], 99)},
+    "fusion_stream": fusion_stream == "true",
+    # Camera stamp -> each camera's pair complete in fusion, by position in the set.
+    "fusion_received_ms": [{"p50": pct(r, 50), "p99": pct(r, 99)} for r in
+                           ([f[4][i] for f in fusion if len(f[4]) > i] for i in range(3))],
+    "fusion_sets_streamed": sum(1 for f in fusion if f[3] > 0),
     "commands": len(commands),
     "command_rate_hz": round(len(commands) / wall, 1),
     # As this probe received the commands (its own lateness included) ...

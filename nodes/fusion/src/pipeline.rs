@@ -57,6 +57,15 @@ pub struct FusionPipeline {
     cloud: Cloud,
     timings: StageTimings,
     portable: bool,
+    /// The cloud between `begin` and `finish`.
+    open: Option<Open>,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Open {
+    grid: Grid,
+    frames: usize,
+    stamp_ns: Option<i64>,
 }
 
 /// The crop box and voxel grid in f32, shared by every frame of a run.
@@ -93,6 +102,7 @@ impl FusionPipeline {
             cloud: Cloud::default(),
             timings: StageTimings::default(),
             portable: false,
+            open: None,
         })
     }
 
@@ -114,13 +124,27 @@ impl FusionPipeline {
 
     /// Fuses `frames` (any subset of the cameras) into exactly `num_points` points in the base
     /// frame, removing points inside `robot` shapes (pass `&[]` to skip the self-filter).
-    /// The same inputs always give the same cloud.
+    /// The same inputs always give the same cloud. Equivalent to [`FusionPipeline::begin`],
+    /// [`FusionPipeline::add`] for each frame in order, then [`FusionPipeline::finish`].
     pub fn run(
         &mut self,
         frames: &[CameraFrame<'_>],
         robot: &[RobotShape],
     ) -> Result<&Cloud, FusionError> {
+        self.begin(robot)?;
+        for f in frames {
+            self.add(f);
+        }
+        self.finish()
+    }
+
+    /// Starts a cloud: the self-filter from `robot`, an empty voxel grid. Frames are then
+    /// projected one by one with [`FusionPipeline::add`] as they arrive, so a live node can
+    /// project the first cameras of a set while the last is still on its way; the result is
+    /// bit-identical to [`FusionPipeline::run`] on the same frames in the same order.
+    pub fn begin(&mut self, robot: &[RobotShape]) -> Result<(), FusionError> {
         let t0 = Instant::now();
+        self.open = None;
         let c = &self.config;
         self.filter.rebuild(
             robot,
@@ -128,7 +152,6 @@ impl FusionPipeline {
             c.workspace_min_m,
             c.workspace_max_m,
         )?;
-        let t1 = Instant::now();
         // Validation keeps the grid under 2^32 cells, so each axis fits an i32.
         let dims = [0, 1, 2].map(|a| {
             (((c.workspace_max_m[a] - c.workspace_min_m[a]) / c.voxel_size_m).ceil() as u32)
@@ -144,23 +167,53 @@ impl FusionPipeline {
             max_depth: c.max_depth_m as f32,
         };
         self.voxels.reset();
-        for f in frames {
-            self.project(f, &grid);
-        }
+        self.open = Some(Open {
+            grid,
+            frames: 0,
+            stamp_ns: None,
+        });
+        self.timings = StageTimings {
+            self_filter_setup: t0.elapsed(),
+            ..StageTimings::default()
+        };
+        Ok(())
+    }
+
+    /// Projects one more frame into the cloud begun by [`FusionPipeline::begin`] (ignored when
+    /// none is open).
+    pub fn add(&mut self, f: &CameraFrame<'_>) {
+        let t0 = Instant::now();
+        let Some(open) = self.open.as_mut() else {
+            return;
+        };
+        open.frames += 1;
+        open.stamp_ns = open.stamp_ns.max(Some(f.stamp_ns()));
+        let grid = open.grid;
+        self.project(f, &grid);
+        self.timings.project_voxelize += t0.elapsed();
+    }
+
+    /// Frames projected into the open cloud so far.
+    pub fn frames_added(&self) -> usize {
+        self.open.as_ref().map_or(0, |o| o.frames)
+    }
+
+    /// Voxel centroids and FPS over the frames added since [`FusionPipeline::begin`]; closes
+    /// the cloud (the next one starts with `begin`).
+    pub fn finish(&mut self) -> Result<&Cloud, FusionError> {
         let t2 = Instant::now();
+        let Some(open) = self.open.take() else {
+            return Err(FusionError::NoPoints { frames: 0 });
+        };
         let kept = self.voxels.finish(&mut self.voxel_xyz, &mut self.voxel_rgb);
         let t3 = Instant::now();
+        self.timings.voxel_finish = t3 - t2;
         let n = self.voxel_xyz.len();
         if n == 0 {
-            self.timings = StageTimings {
-                self_filter_setup: t1 - t0,
-                project_voxelize: t2 - t1,
-                voxel_finish: t3 - t2,
-                fps: Duration::ZERO,
-                total: t3 - t0,
-            };
+            let t = &mut self.timings;
+            t.total = t.self_filter_setup + t.project_voxelize + t.voxel_finish;
             return Err(FusionError::NoPoints {
-                frames: frames.len(),
+                frames: open.frames,
             });
         }
         let want = self.config.num_points;
@@ -178,18 +231,15 @@ impl FusionPipeline {
             cloud.points.push(self.voxel_xyz[i as usize]);
             cloud.colors.push(self.voxel_rgb[i as usize]);
         }
-        cloud.stamp_ns = frames.iter().map(|f| f.stamp_ns()).max().unwrap_or(0);
+        cloud.stamp_ns = open.stamp_ns.unwrap_or(0);
         cloud.distinct_points = n;
         cloud.kept_points = kept;
         cloud.coverage_radius_m = self.fps.coverage_radius();
-        let t4 = Instant::now();
-        self.timings = StageTimings {
-            self_filter_setup: t1 - t0,
-            project_voxelize: t2 - t1,
-            voxel_finish: t3 - t2,
-            fps: t4 - t3,
-            total: t4 - t0,
-        };
+        let t = &mut self.timings;
+        t.fps = t3.elapsed();
+        // The stages' sum, not begin-to-finish wall time: a streamed cloud waits for frames
+        // in between.
+        t.total = t.self_filter_setup + t.project_voxelize + t.voxel_finish + t.fps;
         Ok(&self.cloud)
     }
 

@@ -288,6 +288,25 @@ fn self_filter_removes_points_inside_robot_shapes() {
         portable.run(&frames, &shapes).unwrap(),
         "AVX2 and baseline builds differ"
     );
+    // Frames projected one by one as they arrive give the batch's cloud, bit for bit; an
+    // abandoned partial cloud leaves nothing behind.
+    let mut streamed = FusionPipeline::new(bench_config()).unwrap();
+    streamed.begin(&[]).unwrap();
+    streamed.add(&frames[0]);
+    streamed.begin(&shapes).unwrap();
+    for (i, f) in frames.iter().enumerate() {
+        assert_eq!(streamed.frames_added(), i);
+        streamed.add(f);
+    }
+    assert_eq!(
+        &cloud,
+        streamed.finish().unwrap(),
+        "streamed and batch differ"
+    );
+    assert!(
+        matches!(streamed.finish(), Err(FusionError::NoPoints { frames: 0 })),
+        "finish closes the cloud"
+    );
     assert!(
         cloud.distinct_points < unfiltered - 500,
         "{} vs {unfiltered}",

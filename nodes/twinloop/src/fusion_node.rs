@@ -47,6 +47,9 @@ pub struct FusionNodeConfig {
     pub output_topic: String,
     /// Per-set stage timings as JSON (std_msgs/String) on `~/timing`.
     pub publish_timing: bool,
+    /// Project each camera's frame as soon as its pair arrives, so a set's cloud needs only its
+    /// last frame projected once the set is complete (same cloud as fusing the set at once).
+    pub stream_frames: bool,
     /// Remove points inside the robot's collision shapes posed from `joint_states_topic`.
     pub self_filter: bool,
     pub joint_states_topic: String,
@@ -71,6 +74,7 @@ impl Default for FusionNodeConfig {
             fallback_extrinsics: vec![],
             output_topic: "/fusion/points".into(),
             publish_timing: false,
+            stream_frames: true,
             self_filter: false,
             joint_states_topic: "/joint_states".into(),
             urdf_path: String::new(),
@@ -137,12 +141,25 @@ impl NodeConfig for FusionNodeConfig {
     }
 }
 
+/// The frames of a set already projected into the pipeline's open cloud as they arrived. The set
+/// that completes reuses them when they are its first frames and the self-filter was posed from
+/// the same joint state; otherwise it is fused from scratch, so the cloud never depends on
+/// whether frames were streamed (`twinloop replay` fuses whole sets and gets the same bytes).
+struct Streamed {
+    /// (camera index, stamp) of each frame added, in order.
+    frames: Vec<(usize, i64)>,
+    /// The joint state (`JointsByStamp` sequence number) the self-filter was posed from.
+    posed: Option<u64>,
+}
+
 /// A camera's validated color + depth pair, posed, waiting for the other cameras.
 struct Pending {
     color: Image,
     depth: Image,
     info: CameraInfo,
     base_t_optical: Isometry3<f64>,
+    /// When the pair was complete here (node clock), for `~/timing`.
+    received_ns: i64,
 }
 
 fn raw(img: &Image) -> RawImage<'_> {
@@ -232,6 +249,9 @@ fn timing_json(
     partial: bool,
     t: &twinloop_fusion::StageTimings,
     counts: (u64, u64, u64),
+    streamed_frames: usize,
+    set_to_publish: Duration,
+    received_ms: &[f64],
 ) -> String {
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let mut s = format!("{{\"stamp_ns\":{stamp},\"latency_ms\":{latency_ms:.3},\"cameras\":[");
@@ -246,7 +266,8 @@ fn timing_json(
     let _ = write!(
         s,
         "],\"partial\":{partial},\"stages_ms\":{{\"self_filter_setup\":{:.3},\"project_voxelize\":{:.3},\
-         \"voxel_finish\":{:.3},\"fps\":{:.3},\"total\":{:.3}}},\"sets\":{},\"published\":{},\"skipped_stale\":{}}}",
+         \"voxel_finish\":{:.3},\"fps\":{:.3},\"total\":{:.3}}},\"sets\":{},\"published\":{},\"skipped_stale\":{},\
+         \"streamed_frames\":{},\"set_to_publish_ms\":{:.3},\"received_ms\":[",
         ms(t.self_filter_setup),
         ms(t.project_voxelize),
         ms(t.voxel_finish),
@@ -254,8 +275,14 @@ fn timing_json(
         ms(t.total),
         counts.0,
         counts.1,
-        counts.2
+        counts.2,
+        streamed_frames,
+        ms(set_to_publish)
     );
+    for (i, r) in received_ms.iter().enumerate() {
+        let _ = write!(s, "{}{r:.3}", if i > 0 { "," } else { "" });
+    }
+    s.push_str("]}");
     s
 }
 
@@ -313,6 +340,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
     let mut shapes: Vec<RobotShape> = Vec::new();
 
     let mut pipeline = FusionPipeline::new(cfg.fusion.clone())?;
+    let mut streamed: Option<Streamed> = None;
     let mut sync: ApproxSync<Pending> =
         ApproxSync::new(cams.len(), cfg.sync.clone(), node.now_ns())?;
     let mut fallbacks = cfg.fallbacks().map_err(anyhow::Error::msg)?;
@@ -347,6 +375,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
             ) {
                 (Ok(p), Ok(s), Ok(f)) => {
                     (pipeline, sync, fallbacks) = (p, s, f);
+                    streamed = None;
                     limiter = LogLimiter::new(new.log_interval_s);
                     cfg = new;
                     node.log
@@ -476,13 +505,44 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                     depth,
                     info,
                     base_t_optical,
+                    received_ns: node.now_ns(),
                 };
-                if let Err(e) = pending.frame(stamp) {
-                    warn(
-                        format!("{name}/pair/{}", kind_of(&e)),
-                        format!("camera `{name}`: dropped an image pair: {e}"),
-                    );
-                    continue;
+                let frame = match pending.frame(stamp) {
+                    Ok(f) => f,
+                    Err(e) => {
+                        warn(
+                            format!("{name}/pair/{}", kind_of(&e)),
+                            format!("camera `{name}`: dropped an image pair: {e}"),
+                        );
+                        continue;
+                    }
+                };
+                // Only the newest pair: older ones queued up mean a burst, of which only the
+                // newest set is fused.
+                if cfg.stream_frames && cam.colors.is_empty() && cam.depths.is_empty() {
+                    let extends = streamed.as_ref().is_some_and(|s| {
+                        s.frames.first().is_some_and(|f| f.1 == stamp)
+                            && s.frames.last().is_some_and(|f| f.0 < ci)
+                    });
+                    if !extends {
+                        streamed = None;
+                        if let Some(r) = robot.as_mut() {
+                            // Problems are reported when the set is fused, which poses again.
+                            let _ = joints.pose_at(stamp, r, &mut shapes);
+                        }
+                        let robot_shapes: &[RobotShape] =
+                            if robot.is_some() { &shapes } else { &[] };
+                        if pipeline.begin(robot_shapes).is_ok() {
+                            streamed = Some(Streamed {
+                                frames: Vec::new(),
+                                posed: joints.posed(),
+                            });
+                        }
+                    }
+                    if let Some(s) = streamed.as_mut() {
+                        pipeline.add(&frame);
+                        s.frames.push((ci, stamp));
+                    }
                 }
                 match sync.push(ci, stamp, pending, now) {
                     Ok(ev) => events.extend(ev),
@@ -526,11 +586,12 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                     node.log.info(&format!("camera `{c}` resumed"));
                 }
                 SyncEvent::Set(set) => {
-                    let frames: Vec<CameraFrame<'_>> = set
+                    let set_at = Instant::now();
+                    let (ids, frames): (Vec<(usize, i64)>, Vec<CameraFrame<'_>>) = set
                         .frames
                         .iter()
-                        .filter_map(|(_, stamp, p)| p.frame(*stamp).ok())
-                        .collect();
+                        .filter_map(|(ci, stamp, p)| Some(((*ci, *stamp), p.frame(*stamp).ok()?)))
+                        .unzip();
                     if let Some(r) = robot.as_mut() {
                         match joints.pose_at(set.stamp_ns, r, &mut shapes) {
                             Ok(true) => {}
@@ -543,7 +604,21 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                         }
                     }
                     let robot_shapes: &[RobotShape] = if robot.is_some() { &shapes } else { &[] };
-                    let cloud = match pipeline.run(&frames, robot_shapes) {
+                    let reuse = streamed.take().filter(|s| {
+                        s.posed == joints.posed()
+                            && ids.starts_with(&s.frames)
+                            && pipeline.frames_added() == s.frames.len()
+                    });
+                    let streamed_frames = reuse.as_ref().map_or(0, |s| s.frames.len());
+                    let result = if reuse.is_some() {
+                        for f in &frames[streamed_frames..] {
+                            pipeline.add(f);
+                        }
+                        pipeline.finish()
+                    } else {
+                        pipeline.run(&frames, robot_shapes)
+                    };
+                    let cloud = match result {
                         Ok(c) => c,
                         Err(e) => {
                             warn(
@@ -595,6 +670,12 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
                             set.partial,
                             pipeline.timings(),
                             (sets, published, skipped),
+                            streamed_frames,
+                            set_at.elapsed(),
+                            &set.frames
+                                .iter()
+                                .map(|(_, stamp, p)| (p.received_ns - stamp) as f64 * 1e-6)
+                                .collect::<Vec<_>>(),
                         );
                         let _ = timing_pub.publish(StringMsg { data });
                     }

@@ -173,6 +173,11 @@ impl JointsByStamp {
             .or(self.items.back())
     }
 
+    /// The joint state (sequence number) the shapes were last posed from.
+    pub fn posed(&self) -> Option<u64> {
+        self.posed
+    }
+
     /// Re-poses `shapes` for a set stamped `stamp_ns` when that picks another joint state than
     /// last time. `Ok(false)`: no joint state yet.
     pub fn pose_at(
