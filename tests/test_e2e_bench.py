@@ -20,6 +20,11 @@ def test_e2e_bench_smoke():
     lat = d["camera_stamp_to_command_ms"]
     assert lat["samples"] > 0 and 0 < lat["p50"] <= lat["p99"] <= lat["max"], d
     assert d["camera_stamp_to_cloud_received_ms"]["samples"] > 0, d
+    # The controller's own report (/controller/timing): stamp -> published, no probe hop.
+    pub = d["camera_stamp_to_command_published_ms"]
+    assert pub["samples"] > 0 and 0 < pub["p50"] <= pub["p99"] <= pub["max"], d
+    assert 0 <= d["controller_target_wait_ms"]["p50"] <= 15, d
+    assert 0 < d["controller_tick_to_publish_ms"]["p50"] < pub["p50"], d
     # The fusion's own report (/fusion/timing) splits the camera -> cloud time.
     assert d["fusion_pipeline_ms"]["samples"] > 0, d
     assert 0 < d["fusion_pipeline_ms"]["p50"] <= d["fusion_stamp_to_publish_ms"]["p50"], d
@@ -29,4 +34,4 @@ def test_e2e_bench_smoke():
     assert len(d["fusion_received_ms"]) == 3, d
     assert isinstance(d["missed_control_periods_by_stamp"], int), d
     assert d["longest_tick_gap_ms"] > 0, d
-    assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller"}, d
+    assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller", "probe"}, d

@@ -23,6 +23,8 @@ args:
   fusion_timing: false
   # Project each camera as it arrives instead of after the whole set (same clouds).
   fusion_stream: true
+  # The controller's per-command timing on /controller/timing (for the end-to-end benchmark).
+  controller_timing: false
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -48,6 +50,7 @@ nodes:
     restart: on-failure
   - name: controller
     command: controller
+    parameters: {publish_timing: "${controller_timing}"}
     restart: on-failure
   - name: recorder
     command: bag record

@@ -9,9 +9,12 @@ RGB-D cameras, fusion, policy, controller; no recorder), so the nodes' writers s
 reader already there:
 - /policy/target_pose: its stamp is the stamp of the data the policy stepped on (the fused
   cloud's = the camera frames', for a policy that reads points);
-- /panda_arm_controller/joint_trajectory: the first command that arrives after target k is the
-  one carrying it; latency = its arrival - target k's stamp (arrival in this peer, so the figure
-  includes one DDS hop to rclpy);
+- /controller/timing (the controller's own report, `publish_timing`): for each command that
+  carries a new target, camera stamp -> command published on the controller's clock, the
+  target's wait for the tick and the tick's work: the headline figure;
+- /panda_arm_controller/joint_trajectory: the first command that arrives after target k is
+  taken as the one carrying it; latency = its arrival - target k's stamp (so it includes one
+  DDS hop to rclpy; it reads low when this peer gets target k before the controller does);
 - missed control periods: gaps between commands longer than 1.5 controller periods, as they
   arrived here and as the controller stamped them (its tick times);
 - /fusion/points: arrival - stamp (camera set stamp -> fused cloud received), and the policy's
@@ -24,12 +27,14 @@ CPU per node: utime + stime from /proc over the window, as % of one core.
 """
 import json
 import os
+import struct
 import subprocess
 import sys
 import threading
 import time
 
 import rclpy
+import rclpy.executors
 from rclpy.node import Node
 from geometry_msgs.msg import PoseStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -77,25 +82,48 @@ def cpu_ticks(pid):
 
 rclpy.init()
 node = Node("e2e_latency")
+# One executor that keeps the node: rclpy.spin_once(node) adds and removes the node on every
+# call, rebuilding its wait set each time.
+executor = rclpy.executors.SingleThreadedExecutor()
+executor.add_node(node)
 targets = []   # (arrival s, stamp s)
 commands = []  # arrival s
 clouds = []    # (arrival s, stamp s)
 steps_ms = []  # the policy's own step time
-node.create_subscription(PoseStamped, "/policy/target_pose",
-                         lambda m: targets.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
+
+
+# Raw (CDR) subscriptions: the probe reads only the header stamps and the JSON reports, so it
+# skips rclpy's Python deserialization. With both, this probe takes about 17 % of a core of the
+# 2-core machine the loop fills, against 22 % with rclpy.spin_once and typed messages.
+def stamp_of(raw):
+    """header.stamp (s) of a CDR message that starts with std_msgs/Header."""
+    sec, nsec = struct.unpack_from("<iI" if raw[1] == 1 else ">iI", raw, 4)
+    return sec + nsec * 1e-9
+
+
+def text_of(raw):
+    """std_msgs/String's data."""
+    (n,) = struct.unpack_from("<I" if raw[1] == 1 else ">I", raw, 4)
+    return raw[8:8 + n - 1].decode()
+
+
+def raw_sub(msg_type, topic, on_raw, qos=100):
+    node.create_subscription(msg_type, topic, on_raw, qos, raw=True)
+
+
+raw_sub(PoseStamped, "/policy/target_pose", lambda r: targets.append((time.time(), stamp_of(r))))
 command_stamps = []  # the controller's tick times (header stamps)
-node.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory",
-                         lambda m: (commands.append(time.time()),
-                                    command_stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 100)
-node.create_subscription(PointCloud2, "/fusion/points",
-                         lambda m: clouds.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)),
-                         QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
-node.create_subscription(String, "/policy/latency", lambda m: steps_ms.append(json.loads(m.data).get("step_ms")), 100)
+raw_sub(JointTrajectory, "/panda_arm_controller/joint_trajectory",
+        lambda r: (commands.append(time.time()), command_stamps.append(stamp_of(r))))
+raw_sub(PointCloud2, "/fusion/points", lambda r: clouds.append((time.time(), stamp_of(r))),
+        QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
+raw_sub(String, "/policy/latency", lambda r: steps_ms.append(json.loads(text_of(r)).get("step_ms")))
 fusion = []  # (camera stamp -> cloud published ms, pipeline ms) from the fusion's own report
-node.create_subscription(String, "/fusion/timing",
-                         lambda m: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"], d["set_to_publish_ms"],
-                                                              d["streamed_frames"], d["received_ms"])))(json.loads(m.data)),
-                         100)
+raw_sub(String, "/fusion/timing",
+        lambda r: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"], d["set_to_publish_ms"],
+                                           d["streamed_frames"], d["received_ms"])))(json.loads(text_of(r))))
+controller = []  # the controller's own report per command with a new target (/controller/timing)
+raw_sub(String, "/controller/timing", lambda r: controller.append(json.loads(text_of(r))))
 
 
 def trained_without_self_filter(policy_dir):
@@ -115,7 +143,8 @@ def trained_without_self_filter(policy_dir):
 self_filter = "false" if trained_without_self_filter(policy) else "true"
 launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
                            f"camera_hz:={camera_hz}", "record:=false", f"self_filter:={self_filter}",
-                           "fusion_timing:=true", f"fusion_stream:={fusion_stream}"],
+                           "fusion_timing:=true", f"fusion_stream:={fusion_stream}",
+                           "controller_timing:=true"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
 log = []
 threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
@@ -123,7 +152,7 @@ threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=T
 
 t0 = time.time()
 while time.time() - t0 < 90 and not (targets and commands):
-    rclpy.spin_once(node, timeout_sec=0.05)
+    executor.spin_once(timeout_sec=0.05)
 if not (targets and commands):
     launch.terminate()
     print("".join(log[-60:]))
@@ -135,18 +164,19 @@ if not (targets and commands):
 # Warm-up, then the measured window.
 t_warm = time.time()
 while time.time() - t_warm < 5:
-    rclpy.spin_once(node, timeout_sec=0.01)
+    executor.spin_once(timeout_sec=0.01)
 targets.clear()
 commands.clear()
 command_stamps.clear()
 clouds.clear()
 steps_ms.clear()
 fusion.clear()
-pids = node_pids()
+controller.clear()
+pids = {**node_pids(), "probe": os.getpid()}  # the probe's own share, to see what it takes
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
 while time.time() - w0 < seconds:
-    rclpy.spin_once(node, timeout_sec=0.005)
+    executor.spin_once(timeout_sec=0.005)
 wall = time.time() - w0
 cpu = {}
 for n, p in pids.items():
@@ -180,6 +210,11 @@ target_gaps = [b[0] - a[0] for a, b in zip(targets, targets[1:])]
 cloud_ms = [(a - st) * 1e3 for a, st in clouds]
 steps_ms = [x for x in steps_ms if isinstance(x, (int, float))]
 target_ms = [(a - st) * 1e3 for a, st in targets]
+# On the controller's clock: camera stamp -> command published (the figure the issue names,
+# without the hop to this probe), the target's wait for a tick, and the tick's own work.
+published_ms = [(c["published_ns"] - c["target_stamp_ns"]) * 1e-6 for c in controller]
+wait_ms = [(c["tick_ns"] - c["target_received_ns"]) * 1e-6 for c in controller if c["target_received_ns"]]
+tick_work_ms = [(c["published_ns"] - c["tick_ns"]) * 1e-6 for c in controller]
 result = {
     "policy": policy,
     "self_filter": self_filter == "true",
@@ -189,6 +224,11 @@ result = {
     "policy_rate_hz": round(len(targets) / wall, 2),
     "camera_stamp_to_command_ms": {"p50": pct(lat, 50), "p99": pct(lat, 99), "max": max(lat) if lat else None,
                                    "samples": len(lat)},
+    "camera_stamp_to_command_published_ms": {"p50": pct(published_ms, 50), "p99": pct(published_ms, 99),
+                                             "max": max(published_ms) if published_ms else None,
+                                             "samples": len(published_ms)},
+    "controller_target_wait_ms": {"p50": pct(wait_ms, 50), "p99": pct(wait_ms, 99)},
+    "controller_tick_to_publish_ms": {"p50": pct(tick_work_ms, 50), "p99": pct(tick_work_ms, 99)},
     "camera_stamp_to_cloud_received_ms": {"p50": pct(cloud_ms, 50), "p99": pct(cloud_ms, 99),
                                           "samples": len(cloud_ms), "rate_hz": round(len(cloud_ms) / wall, 2)},
     "stamp_to_policy_target_received_ms": {"p50": pct(target_ms, 50), "p99": pct(target_ms, 99)},
@@ -202,6 +242,7 @@ result = {
     # yet projected (normally the last camera), the voxel centroids and FPS.
     "fusion_set_to_publish_ms": {"p50": pct([f[2] for f in fusion], 50), "p99": pct([f[2] for f in fusion], 99)},
     "fusion_stream": fusion_stream == "true",
+    "fusion_clouds_published_hz": round(len(fusion) / wall, 2),
     # Camera stamp -> each camera's pair complete in fusion, by position in the set.
     "fusion_received_ms": [{"p50": pct(r, 50), "p99": pct(r, 99)} for r in
                            ([f[4][i] for f in fusion if len(f[4]) > i] for i in range(3))],
@@ -218,4 +259,10 @@ result = {
     "cpu_percent_of_one_core": {n: (round(c, 1) if c is not None else None) for n, c in sorted(cpu.items())},
     "load_average": os.getloadavg(),
 }
+if os.environ.get("E2E_CONTROLLER_TIMING"):  # the controller's reports, one JSON per line
+    with open(os.environ["E2E_CONTROLLER_TIMING"], "w") as f:
+        f.writelines(json.dumps(c) + "\n" for c in controller)
+if os.environ.get("E2E_LOG"):  # the launched nodes' log, for reading what they said
+    with open(os.environ["E2E_LOG"], "w") as f:
+        f.write("".join(log))
 print(json.dumps(result, indent=1))

@@ -30,6 +30,10 @@ pub struct ControllerNodeConfig {
     /// SCHED_FIFO priority of the control loop, 1-99 (ros2_control's controller_manager asks
     /// for 50 too); 0 keeps normal scheduling. Refused (no rtprio): a warning, normal scheduling.
     pub thread_priority: i64,
+    /// Per command that carries a new target, its timing as JSON (std_msgs/String) on
+    /// `~/timing`: the target's stamp, its DDS arrival (system clock), the tick and when the
+    /// command was published (this node's clock), all ns; as the fusion's `~/timing`.
+    pub publish_timing: bool,
 }
 
 impl Default for ControllerNodeConfig {
@@ -38,6 +42,7 @@ impl Default for ControllerNodeConfig {
             core: ControllerConfig::default(),
             topics: Topics::default(),
             thread_priority: 50,
+            publish_timing: false,
         }
     }
 }
@@ -209,6 +214,7 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         "~/inputs",
         qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 200 }),
     )?;
+    let timing_pub = node.publisher::<StringMsg>("~/timing", qos::reliable())?;
     let mut status_key = String::new();
     let mut status_at = Instant::now();
     let mut was_halted = false;
@@ -234,6 +240,8 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     while node.ok() {
         let now_ns = node.now_ns();
         let now = secs(now_ns);
+        // The newest target taken this tick: (stamp, arrival), both ns, for `~/timing`.
+        let mut newest: Option<(i64, i64)> = None;
         let mut consumed = TickInputs {
             now_ns,
             ..Default::default()
@@ -262,8 +270,14 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
                 warn("joint_states", format!("joint_states: {e}"));
             }
         }
-        while let Ok(Some((p, _))) = targets.take() {
+        while let Ok(Some((p, info))) = targets.take() {
             consumed.targets.push(p.header.stamp.as_nanos());
+            // RustDDS's receive stamp (system clock), for `~/timing`.
+            let received = info.received_timestamp();
+            newest = Some((
+                p.header.stamp.as_nanos(),
+                received.map_or(0, |r| r.to_nanos() as i64),
+            ));
             let frame = p.header.frame_id.trim_start_matches('/');
             let base = twinloop_robot::panda::BASE_LINK;
             let in_base = match target_in_base(&p.pose, frame, &tfs) {
@@ -355,6 +369,19 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
                         .log(LogLevel::Info, &format!("not commanding: {reason}"));
                 }
             }
+        }
+        if let (true, Some((stamp_ns, received_ns)), ArmTick::Command(_) | ArmTick::Hold(..)) =
+            (cfg.publish_timing, newest, &tick.arm)
+        {
+            let data = serde_json::json!({
+                "target_stamp_ns": stamp_ns,
+                "target_received_ns": received_ns,
+                "tick_ns": now_ns,
+                "published_ns": node.now_ns(),
+            });
+            let _ = timing_pub.publish(StringMsg {
+                data: data.to_string(),
+            });
         }
         if let Some(g) = tick.gripper {
             let finger = g.finger_m;
