@@ -25,6 +25,8 @@ args:
   fusion_stream: true
   # The controller's per-command timing on /controller/timing (for the end-to-end benchmark).
   controller_timing: false
+  # The controller's tick rate (a new target waits for the next tick: up to one period).
+  controller_rate_hz: 100
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -50,7 +52,7 @@ nodes:
     restart: on-failure
   - name: controller
     command: controller
-    parameters: {publish_timing: "${controller_timing}"}
+    parameters: {publish_timing: "${controller_timing}", rate_hz: "${controller_rate_hz}"}
     restart: on-failure
   - name: recorder
     command: bag record

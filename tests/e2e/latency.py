@@ -51,7 +51,8 @@ policy = sys.argv[2] if len(sys.argv) > 2 else (
 camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
 # Fusion projects each camera as it arrives (the default); E2E_FUSION_STREAM=false for comparison.
 fusion_stream = os.environ.get("E2E_FUSION_STREAM", "true")
-CONTROL_HZ = 100.0  # the controller's default rate_hz
+# The controller's tick rate (sim.yaml's default 100 Hz); E2E_CONTROL_HZ=200 halves the wait.
+CONTROL_HZ = float(os.environ.get("E2E_CONTROL_HZ", "100"))
 TICK = os.sysconf("SC_CLK_TCK")
 
 def node_pids():
@@ -144,7 +145,7 @@ self_filter = "false" if trained_without_self_filter(policy) else "true"
 launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
                            f"camera_hz:={camera_hz}", "record:=false", f"self_filter:={self_filter}",
                            "fusion_timing:=true", f"fusion_stream:={fusion_stream}",
-                           "controller_timing:=true"],
+                           "controller_timing:=true", f"controller_rate_hz:={CONTROL_HZ:g}"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
 log = []
 threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
@@ -242,6 +243,7 @@ result = {
     # yet projected (normally the last camera), the voxel centroids and FPS.
     "fusion_set_to_publish_ms": {"p50": pct([f[2] for f in fusion], 50), "p99": pct([f[2] for f in fusion], 99)},
     "fusion_stream": fusion_stream == "true",
+    "controller_rate_hz": CONTROL_HZ,
     "fusion_clouds_published_hz": round(len(fusion) / wall, 2),
     # Camera stamp -> each camera's pair complete in fusion, by position in the set.
     "fusion_received_ms": [{"p50": pct(r, 50), "p99": pct(r, 99)} for r in
