@@ -25,6 +25,8 @@ def test_e2e_bench_smoke():
     assert pub["samples"] > 0 and 0 < pub["p50"] <= pub["p99"] <= pub["max"], d
     assert 0 <= d["controller_target_wait_ms"]["p50"] <= 15, d
     assert 0 < d["controller_tick_to_publish_ms"]["p50"] < pub["p50"], d
+    # Early ticks: targets commanded on their arrival, not at the next tick.
+    assert d["controller_tick_on_target"] and d["controller_targets_on_arrival"] > 0, d
     # The fusion's own report (/fusion/timing) splits the camera -> cloud time.
     assert d["fusion_pipeline_ms"]["samples"] > 0, d
     assert 0 < d["fusion_pipeline_ms"]["p50"] <= d["fusion_stamp_to_publish_ms"]["p50"], d

@@ -25,8 +25,10 @@ args:
   fusion_stream: true
   # The controller's per-command timing on /controller/timing (for the end-to-end benchmark).
   controller_timing: false
-  # The controller's tick rate (a new target waits for the next tick: up to one period).
+  # The controller's tick rate.
   controller_rate_hz: 100
+  # Command each target on arrival (an early tick) instead of at the next tick (up to a period).
+  controller_tick_on_target: true
   record: true
   bag: bags/sim.mcap
 nodes:
@@ -52,7 +54,7 @@ nodes:
     restart: on-failure
   - name: controller
     command: controller
-    parameters: {publish_timing: "${controller_timing}", rate_hz: "${controller_rate_hz}"}
+    parameters: {publish_timing: "${controller_timing}", rate_hz: "${controller_rate_hz}", tick_on_target: "${controller_tick_on_target}"}
     restart: on-failure
   - name: recorder
     command: bag record

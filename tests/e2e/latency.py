@@ -11,7 +11,8 @@ reader already there:
   cloud's = the camera frames', for a policy that reads points);
 - /controller/timing (the controller's own report, `publish_timing`): for each command that
   carries a new target, camera stamp -> command published on the controller's clock, the
-  target's wait for the tick and the tick's work: the headline figure;
+  target's wait for the tick (an early tick on its arrival, the default, or the next regular
+  one) and the tick's work: the headline figure;
 - /panda_arm_controller/joint_trajectory: the first command that arrives after target k is
   taken as the one carrying it; latency = its arrival - target k's stamp (so it includes one
   DDS hop to rclpy; it reads low when this peer gets target k before the controller does);
@@ -53,6 +54,9 @@ camera_hz = sys.argv[3] if len(sys.argv) > 3 else "30"
 fusion_stream = os.environ.get("E2E_FUSION_STREAM", "true")
 # The controller's tick rate (sim.yaml's default 100 Hz); E2E_CONTROL_HZ=200 halves the wait.
 CONTROL_HZ = float(os.environ.get("E2E_CONTROL_HZ", "100"))
+# The controller commands each target on arrival (the default); E2E_TICK_ON_TARGET=false waits
+# for its next tick, for comparison.
+TICK_ON_TARGET = os.environ.get("E2E_TICK_ON_TARGET", "true")
 TICK = os.sysconf("SC_CLK_TCK")
 
 def node_pids():
@@ -145,7 +149,8 @@ self_filter = "false" if trained_without_self_filter(policy) else "true"
 launch = subprocess.Popen([BIN, "launch", os.path.join(ROOT, "assets/launch/sim.yaml"), f"policy:={policy}",
                            f"camera_hz:={camera_hz}", "record:=false", f"self_filter:={self_filter}",
                            "fusion_timing:=true", f"fusion_stream:={fusion_stream}",
-                           "controller_timing:=true", f"controller_rate_hz:={CONTROL_HZ:g}"],
+                           "controller_timing:=true", f"controller_rate_hz:={CONTROL_HZ:g}",
+                           f"controller_tick_on_target:={TICK_ON_TARGET}"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
 log = []
 threading.Thread(target=lambda: [log.append(l) for l in launch.stdout], daemon=True).start()
@@ -216,6 +221,7 @@ target_ms = [(a - st) * 1e3 for a, st in targets]
 published_ms = [(c["published_ns"] - c["target_stamp_ns"]) * 1e-6 for c in controller]
 wait_ms = [(c["tick_ns"] - c["target_received_ns"]) * 1e-6 for c in controller if c["target_received_ns"]]
 tick_work_ms = [(c["published_ns"] - c["tick_ns"]) * 1e-6 for c in controller]
+on_arrival = sum(1 for c in controller if c.get("early"))
 result = {
     "policy": policy,
     "self_filter": self_filter == "true",
@@ -244,6 +250,9 @@ result = {
     "fusion_set_to_publish_ms": {"p50": pct([f[2] for f in fusion], 50), "p99": pct([f[2] for f in fusion], 99)},
     "fusion_stream": fusion_stream == "true",
     "controller_rate_hz": CONTROL_HZ,
+    "controller_tick_on_target": TICK_ON_TARGET == "true",
+    # Targets commanded by an early tick, on their arrival (the rest waited for a tick).
+    "controller_targets_on_arrival": on_arrival,
     "fusion_clouds_published_hz": round(len(fusion) / wall, 2),
     # Camera stamp -> each camera's pair complete in fusion, by position in the set.
     "fusion_received_ms": [{"p50": pct(r, 50), "p99": pct(r, 99)} for r in

@@ -7,6 +7,7 @@ commands with its own FK (tests/robot/panda_fk.py, pinocchio) and limits.
                                           | unreachable | midmotion | enable
 """
 import bisect
+import json
 import math
 import sys
 import time
@@ -17,7 +18,7 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, String
 from std_srvs.srv import SetBool
 from trajectory_msgs.msg import JointTrajectory
 
@@ -75,8 +76,17 @@ class Robot(Node):
         self.grip_pub = self.create_publisher(Float64, "/policy/gripper_target", 10)
         self.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory", self.on_cmd, deep)
         self.create_subscription(JointTrajectory, "/panda_gripper/joint_trajectory", lambda m: self.grip.append(m), deep)
+        # The controller's journal says which ticks came early, on a target's arrival (their
+        # step is the time since the previous command instead of the period).
+        self.early = set()  # header stamps (ns) of early ticks
+        self.create_subscription(String, "/controller/inputs", self.on_inputs, deep)
         self.create_timer(0.005, self.step)
         self.create_timer(0.02, self.policy)
+
+    def on_inputs(self, m):
+        tick = json.loads(m.data)
+        if tick.get("e"):
+            self.early.add(tick["t"])
 
     def on_cmd(self, m):
         now = time.monotonic()
@@ -169,54 +179,63 @@ class Robot(Node):
 
 def check_limits():
     """Every point within the position limits less the margin, its velocities within the velocity
-    limits, and across consecutive commands (period DT) the finite-difference velocity,
-    acceleration and jerk within limits. Only after a tick without a command (a header stamp gap)
-    may a command instead start a new run from rest where the arm was when it came."""
+    limits, and across consecutive commands the finite-difference velocity, acceleration and jerk
+    within limits, each difference over its command's interval: the period DT, or for an early
+    tick (on a target's arrival, per the controller's journal) the time since the previous
+    command. Only after a tick without a command (a header stamp gap) may a command instead
+    start a new run from rest where the arm was when it came."""
     tol = 1e-6
     lo, hi = LIM["lower"] + MARGIN - 1e-9, LIM["upper"] - MARGIN + 1e-9
     worst = {"vel": 0.0, "acc": 0.0, "jerk": 0.0}
 
-    def ratios(h):
+    def ratios(h, dts):
         q0, q1, q2, q3 = h
-        d = {"vel": (q3 - q2) / DT, "acc": (q3 - 2 * q2 + q1) / DT**2, "jerk": (q3 - 3 * q2 + 3 * q1 - q0) / DT**3}
+        h1, h2, h3 = dts
+        v1, v2, v3 = (q1 - q0) / h1, (q2 - q1) / h2, (q3 - q2) / h3
+        a2, a3 = (v2 - v1) / h2, (v3 - v2) / h3
+        d = {"vel": v3, "acc": a3, "jerk": (a3 - a2) / h3}
         lim = {"vel": LIM["velocity"], "acc": LIM["acceleration"], "jerk": LIM["jerk"]}
         return {k: float(np.max(np.abs(v) / lim[k])) for k, v in d.items()}
 
-    hist, stamp_prev, restarts, tracking_holds = None, None, 0, 0
+    hist, hist_dts, stamp_prev, prev_ns, restarts, tracking_holds = None, None, None, None, 0, 0
     for k, ((t, m), q_arm) in enumerate(zip(robot.cmds, robot.q_at_cmd)):
         p = m.points[0]
         q = np.array(p.positions)
         stamp = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
+        stamp_ns = m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+        # The controller's clock is f64 seconds (stamp_ns * 1e-9, 0.24 us resolution today):
+        # the early step as it computes it, not from the exact ns.
+        step = min(stamp_ns * 1e-9 - prev_ns * 1e-9, DT) if stamp_ns in robot.early and prev_ns is not None else DT
         check(len(q) == 7 and np.all(np.isfinite(q)), f"bad command {p}")
         check(np.all(q >= lo) and np.all(q <= hi), f"position outside limits less margin: {q}")
         v_field = np.abs(np.array(p.velocities)) if len(p.velocities) else np.zeros(7)
         check(np.all(v_field <= LIM["velocity"] * (1 + tol)), f"velocity field over limit: {v_field}")
-        cand = [(hist[-3:] + [q], False)] if hist is not None else []
+        cand = [(hist[-3:] + [q], hist_dts[-2:] + [step], False)] if hist is not None else []
         # A restart from rest where the arm was: as it was when the command came, or as a
         # recent state said (the controller measures what DDS brought it, late when loaded).
         seen = robot.state_near(stamp, q)
         q_from = q_arm if seen is None or np.abs(q - q_arm).max() <= np.abs(q - seen).max() else seen
         if hist is None or stamp - stamp_prev > 1.5 * DT:
-            cand.append(([q_from] * 3 + [q], True))
+            cand.append(([q_from] * 3 + [q], [DT] * 3, True))
         # The arm stayed farther than max_tracking_error_rad from the commands (this test's
         # processes stalled on a loaded machine): the controller stopped, then holds where the
         # arm is, at rest, by design.
         if hist is not None and v_field.max() == 0.0 and np.abs(q - q_from).max() < 1e-6 and log_count(ctl, "then holding where it is"):
-            cand.append(([q] * 4, "tracking"))
-        results = [(max(ratios(h).values()), h, fresh) for h, fresh in cand]
+            cand.append(([q] * 4, [DT] * 3, "tracking"))
+        results = [(max(ratios(h, dts).values()), h, dts, fresh) for h, dts, fresh in cand]
         best = next((r for r in results if r[0] <= 1 + tol), results[0])  # continuity first
         if best[0] > 1 + tol:
-            r = ratios(results[0][1])
+            r = ratios(results[0][1], results[0][2])
             around = "\n".join(f"  {i}: arrived {robot.cmds[i][0] - t:+.3f} s, stamp {robot.cmds[i][1].header.stamp.sec % 1000}.{robot.cmds[i][1].header.stamp.nanosec:09d} "
                                 f"q {np.round(robot.cmds[i][1].points[0].positions, 4)} arm {np.round(robot.q_at_cmd[i], 4)}"
                                 for i in range(max(0, k - 4), min(len(robot.cmds), k + 3)))
             fail(f"command {k} of {len(robot.cmds)} ({t - robot.cmds[0][0]:.3f} s, stamp gap {stamp - (stamp_prev or stamp):.3f} s) "
                  f"breaks a limit: vel/acc/jerk as fraction of limit {r}; commands around it:\n{around}\ncontroller log:\n"
                  + "\n".join(ctl.err[-12:]))
-        hist, stamp_prev = best[1], stamp
-        restarts += best[2] is True and k > 0
-        tracking_holds += best[2] == "tracking"
-        for name, val in ratios(hist).items():
+        hist, hist_dts, stamp_prev, prev_ns = best[1], best[2], stamp, stamp_ns
+        restarts += best[3] is True and k > 0
+        tracking_holds += best[3] == "tracking"
+        for name, val in ratios(hist, hist_dts).items():
             worst[name] = max(worst[name], val)
     worst["restarts"], worst["tracking_holds"] = restarts, tracking_holds
     return worst
@@ -278,8 +297,11 @@ if CASE in ("reach", "prefix"):
     for i, (dp, dr) in enumerate(errs):
         check(dp < 1e-3 and dr < 0.01, f"target {i}: final TCP error {dp} m, {dr} rad")
     worst = check_limits()
+    # Targets come at 50 Hz, half of them on a 100 Hz tick's heels (too soon for an early one,
+    # the next tick takes them): the limits above were checked across early ticks too.
+    check(len(robot.early) >= 20, f"{len(robot.early)} early ticks of {len(robot.cmds)} commands")
     print(f"reached {len(errs)} targets: worst TCP error {max(e[0] for e in errs):.2e} m, {max(e[1] for e in errs):.2e} rad; "
-          f"{len(robot.cmds)} commands, worst vel/acc/jerk as fraction of limit "
+          f"{len(robot.cmds)} commands ({len(robot.early)} early, on a target's arrival), worst vel/acc/jerk as fraction of limit "
           f"{worst['vel']:.3f}/{worst['acc']:.3f}/{worst['jerk']:.3f}, {worst['restarts']} restarts from rest, {worst['tracking_holds']} tracking-error holds")
 
 elif CASE == "timeout":

@@ -1,7 +1,8 @@
 //! The position controller's core, without DDS: joint states, target poses (already in the base
 //! frame) and gripper targets go in with their stamps; `tick(now)` returns the next arm
-//! trajectory point, a hold, or nothing, each with a typed reason. The node adapter subscribes,
-//! converts, calls this, and publishes `trajectory_msgs/JointTrajectory`.
+//! trajectory point, a hold, or nothing, each with a typed reason; `tick_on_target(now)` steps
+//! toward a target that arrived between ticks at once. The node adapter subscribes, converts,
+//! calls these, and publishes `trajectory_msgs/JointTrajectory`.
 
 use crate::collision::{CollisionConfig, CollisionModel};
 use crate::divergence::{nearest_command, DivergenceConfig, DivergenceMonitor, Halt};
@@ -14,6 +15,11 @@ use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use thiserror::Error;
+
+/// An early tick ([`ControllerCore::tick_on_target`]) comes at least this fraction of a period
+/// after the last command: a shorter step could hardly move, and its finite differences would
+/// amplify the rounding of the positions.
+pub const MIN_EARLY_TICK: f64 = 0.1;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
@@ -186,6 +192,10 @@ pub struct ControllerCore {
     held_stale: bool,
     /// The last command that passed the safety filter (the filter's state).
     last: Option<SafetyState>,
+    /// When `last` was emitted: an early tick's interval is measured from it.
+    last_at_s: Option<f64>,
+    /// The target (`seq`) the last tick saw: a newer one may take an early tick.
+    ticked_seq: u64,
     /// Commands of the last `joint_state_timeout_s`, for the tracking check.
     recent: VecDeque<(f64, [f64; DOF])>,
     gripper_pending: Option<GripperTarget>,
@@ -274,6 +284,8 @@ impl ControllerCore {
             target: None,
             held_stale: false,
             last: None,
+            last_at_s: None,
+            ticked_seq: 0,
             recent: VecDeque::new(),
             gripper_pending: None,
             ik_calls: 0,
@@ -451,29 +463,37 @@ impl ControllerCore {
     /// Keeps the last safe command: while it still moves, the next step of a stop as fast as the
     /// limits allow (a hold at its position would be an instant stop, far past the acceleration
     /// limit), then its position at rest.
-    fn keep_last(&mut self, reason: Reason) -> ArmTick {
+    ///
+    /// An early tick (`early`: its interval) holds only when the filter allows that step, and
+    /// otherwise gives `None` (the regular tick comes).
+    fn keep_last(&mut self, reason: Reason, early: Option<f64>) -> Option<ArmTick> {
         let Some(s) = self.last.clone() else {
-            return ArmTick::Nothing(reason);
+            return early.is_none().then_some(ArmTick::Nothing(reason));
         };
-        match self.safety.filter(&s, &s.q, self.dt) {
+        match self
+            .safety
+            .filter_step(&s, &s.q, early.unwrap_or(self.dt), self.dt)
+        {
             Ok(cmd) => {
                 let point = self.point(
                     std::array::from_fn(|i| cmd.q[i]),
                     std::array::from_fn(|i| cmd.qd[i]),
                 );
                 self.last = Some(cmd.state());
-                ArmTick::Hold(point, reason)
+                Some(ArmTick::Hold(point, reason))
             }
-            Err(_) => ArmTick::Hold(
+            Err(_) if early.is_some() => None,
+            Err(_) => Some(ArmTick::Hold(
                 self.point(std::array::from_fn(|i| s.q[i]), [0.0; DOF]),
                 reason,
-            ),
+            )),
         }
     }
 
     /// Forget the command history: the next command starts from the measured position.
     fn restart(&mut self) {
         self.last = None;
+        self.last_at_s = None;
         self.recent.clear();
     }
 
@@ -504,15 +524,11 @@ impl ControllerCore {
 
     /// One control period at time `now_s` (same clock as the stamps).
     pub fn tick(&mut self, now_s: f64) -> Tick {
-        let arm = self.arm_tick(now_s);
-        if let ArmTick::Command(p) | ArmTick::Hold(p, _) = &arm {
-            self.monitor.on_command(now_s, &p.positions);
-            let keep_after = now_s - self.cfg.joint_state_timeout_s;
-            while self.recent.front().is_some_and(|(t, _)| *t < keep_after) {
-                self.recent.pop_front();
-            }
-            self.recent.push_back((now_s, p.positions));
-        }
+        // A regular tick always decides (`arm_tick` gives `None` only to early ticks).
+        let arm = self
+            .arm_tick(now_s, None)
+            .unwrap_or(ArmTick::Nothing(Reason::NoTarget));
+        self.commanded(now_s, &arm);
         let gripper = if self.enabled {
             self.gripper_pending.take()
         } else {
@@ -521,45 +537,97 @@ impl ControllerCore {
         Tick { arm, gripper }
     }
 
-    fn arm_tick(&mut self, now_s: f64) -> ArmTick {
+    /// A tick taken early, at `now_s`, because a target arrived after the last tick: it steps
+    /// toward it at once instead of at the next period (the adapter then restarts its period
+    /// from here). The step covers the time since the last command (at most a period, at least
+    /// [`MIN_EARLY_TICK`] of one) and keeps a safe stop at the period
+    /// ([`SafetyLimits::filter_step`]). `None` when there is no new target, it is too soon,
+    /// or the tick would not command it (holding or idle for any reason, or the filter finds
+    /// no such step): the regular tick then runs as it would have, and decides.
+    pub fn tick_on_target(&mut self, now_s: f64) -> Option<Tick> {
+        let seq = self.target.as_ref()?.seq;
+        if seq == self.ticked_seq {
+            return None;
+        }
+        let step = match (&self.last, self.last_at_s) {
+            (Some(_), Some(t)) => (now_s - t).min(self.dt),
+            // From rest at the measured position: any interval is a whole period.
+            _ => self.dt,
+        };
+        if step.is_nan() || step < MIN_EARLY_TICK * self.dt {
+            return None;
+        }
+        let arm = self.arm_tick(now_s, Some(step))?;
+        self.commanded(now_s, &arm);
+        Some(Tick { arm, gripper: None })
+    }
+
+    /// Bookkeeping after a tick: the command history and the target it saw.
+    fn commanded(&mut self, now_s: f64, arm: &ArmTick) {
+        if let Some(t) = &self.target {
+            self.ticked_seq = t.seq;
+        }
+        if let ArmTick::Command(p) | ArmTick::Hold(p, _) = arm {
+            self.last_at_s = Some(now_s);
+            self.monitor.on_command(now_s, &p.positions);
+            let keep_after = now_s - self.cfg.joint_state_timeout_s;
+            while self.recent.front().is_some_and(|(t, _)| *t < keep_after) {
+                self.recent.pop_front();
+            }
+            self.recent.push_back((now_s, p.positions));
+        }
+    }
+
+    /// The arm's part of a tick. `early`: an early tick's step (see [`Self::tick_on_target`]),
+    /// which gives `None` instead of anything but a command or a hold toward the new target,
+    /// before changing any state the regular tick would (it changes only what that tick's
+    /// checks at `now_s` would: a divergence halt, the IK memo).
+    fn arm_tick(&mut self, now_s: f64, early: Option<f64>) -> Option<ArmTick> {
+        let idle = |reason: Reason| early.is_none().then_some(ArmTick::Nothing(reason));
         if !self.enabled {
-            return ArmTick::Nothing(Reason::Disabled);
+            return idle(Reason::Disabled);
         }
         let (stamp, measured) = match &self.joints {
             Ok(j) => *j,
-            Err(_) if !self.have_joints => return ArmTick::Nothing(Reason::NoJointState),
-            Err(missing) => return ArmTick::Nothing(Reason::MissingJoints(missing.clone())),
+            Err(_) if !self.have_joints => return idle(Reason::NoJointState),
+            Err(missing) => return idle(Reason::MissingJoints(missing.clone())),
         };
         if let Some(h) = self.monitor.halted() {
-            return ArmTick::Nothing(Reason::Halted(h.clone()));
+            return idle(Reason::Halted(h.clone()));
         }
         if let Some(h) = self.monitor.check_fresh(now_s) {
-            return ArmTick::Nothing(Reason::Halted(h.clone()));
+            return idle(Reason::Halted(h.clone()));
         }
         let age_s = now_s - stamp;
+        if early.is_some() && (age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s) {
+            return None;
+        }
         if age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s {
             // Commanding from an old state could jump; the filter restarts from a fresh one.
             self.restart();
             self.monitor.forget_commands();
-            return ArmTick::Nothing(Reason::StaleJointState { age_s });
+            return Some(ArmTick::Nothing(Reason::StaleJointState { age_s }));
         }
         if let Some(h) = self
             .monitor
             .check_following(now_s, &measured, &self.arm_joints)
         {
-            return ArmTick::Nothing(Reason::Halted(h.clone()));
+            return idle(Reason::Halted(h.clone()));
         }
         let Some(target) = self.target.clone() else {
-            return ArmTick::Nothing(Reason::NoTarget);
+            return idle(Reason::NoTarget);
         };
         let t_age = now_s - target.stamp_s;
+        if early.is_some() && (t_age.is_nan() || t_age > self.cfg.command_timeout_s) {
+            return None;
+        }
         if t_age.is_nan() || t_age > self.cfg.command_timeout_s {
             if self.held_stale {
-                return ArmTick::Nothing(Reason::AlreadyHeld);
+                return Some(ArmTick::Nothing(Reason::AlreadyHeld));
             }
             let reason = Reason::TargetTimeout { age_s: t_age };
             if self.moving() {
-                return self.keep_last(reason); // stop first, within the limits
+                return self.keep_last(reason, None); // stop first, within the limits
             }
             self.held_stale = true;
             // At rest: hold the last command (where the arm is, within tracking error), or
@@ -573,24 +641,27 @@ impl ControllerCore {
                 }
             };
             self.last = Some(SafetyState::at_rest(&q));
-            return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
+            return Some(ArmTick::Hold(self.point(q, [0.0; DOF]), reason));
         }
         // With the divergence monitor on, it judges following (and halts) instead.
         let far = (!self.cfg.divergence.enabled)
             .then(|| self.tracking_error(now_s, &measured))
             .flatten();
         if let Some((joint, error_rad)) = far {
+            if early.is_some() {
+                return None;
+            }
             let reason = Reason::TrackingError { joint, error_rad };
             if self.moving() {
                 // Stop first: a jump to the measured position would break the limits, and it
                 // could be a late sample of an arm that does follow.
-                return self.keep_last(reason);
+                return self.keep_last(reason, None);
             }
             let mut q = measured;
             self.safety.clamp_position(&mut q);
             self.restart();
             self.last = Some(SafetyState::at_rest(&q));
-            return ArmTick::Hold(self.point(q, [0.0; DOF]), reason);
+            return Some(ArmTick::Hold(self.point(q, [0.0; DOF]), reason));
         }
         let state = match &self.last {
             Some(s) => s.clone(),
@@ -628,16 +699,18 @@ impl ControllerCore {
         };
         let goal = match goal {
             Ok(q) => q,
-            Err(e) => return self.keep_last(Reason::Ik(e)),
+            Err(e) => return self.keep_last(Reason::Ik(e), early),
         };
-        match self.safety.filter(&state, &goal, self.dt) {
+        let step = early.unwrap_or(self.dt);
+        match self.safety.filter_step(&state, &goal, step, self.dt) {
             Ok(cmd) => {
                 let q = std::array::from_fn(|i| cmd.q[i]);
                 let v = std::array::from_fn(|i| cmd.qd[i]);
                 self.last = Some(cmd.state());
-                ArmTick::Command(self.point(q, v))
+                Some(ArmTick::Command(self.point(q, v)))
             }
-            Err(e) => self.keep_last(Reason::Safety(e)),
+            Err(_) if early.is_some() => None,
+            Err(e) => self.keep_last(Reason::Safety(e), None),
         }
     }
 }

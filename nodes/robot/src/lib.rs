@@ -16,7 +16,7 @@ pub mod safety;
 pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
 pub use controller::{
     ArmTick, ControllerConfig, ControllerCore, ControllerError, GripperTarget, IkMode, InputError,
-    LogLimiter, Reason, Tick, TrajectoryPoint,
+    LogLimiter, Reason, Tick, TrajectoryPoint, MIN_EARLY_TICK,
 };
 pub use divergence::{DivergenceConfig, DivergenceMonitor, Halt};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};

@@ -7,6 +7,11 @@
 //! exists (checked by simulating a fixed braking policy). Because that policy is deterministic,
 //! its own next step is always such a state again, so with a constant `dt` the filter never runs
 //! out of safe commands; anything it cannot make safe is an error, never an emitted command.
+//!
+//! [`SafetyLimits::filter_step`] emits one command after a shorter interval `h` (a tick taken
+//! early, on a new target's arrival) with the finite differences over `h`, and checks the
+//! braking at the period `dt` that follows it, so the next `dt` call has a safe command again.
+//! It may find none (then it is an error and the caller waits for its regular tick).
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -189,6 +194,20 @@ impl SafetyLimits {
         requested: &[f64],
         dt: f64,
     ) -> Result<Command, SafetyError> {
+        self.filter_step(state, requested, dt, dt)
+    }
+
+    /// Filters one command emitted `step_dt` after the previous one (`0 < step_dt <= dt`), the
+    /// commands after it coming every `dt`: its velocity, acceleration and jerk are the finite
+    /// differences over `step_dt`, and a stop from it must exist at period `dt`. Only
+    /// `step_dt == dt` is sure to have a safe command ([`SafetyError::Infeasible`] otherwise).
+    pub fn filter_step(
+        &self,
+        state: &SafetyState,
+        requested: &[f64],
+        step_dt: f64,
+        dt: f64,
+    ) -> Result<Command, SafetyError> {
         let n = self.dof();
         for len in [
             requested.len(),
@@ -205,6 +224,9 @@ impl SafetyLimits {
         }
         if !(dt.is_finite() && dt > 0.0) {
             return Err(SafetyError::BadDt(dt));
+        }
+        if !(step_dt.is_finite() && step_dt > 0.0 && step_dt <= dt) {
+            return Err(SafetyError::BadDt(step_dt));
         }
         if let Some(joint) = requested.iter().position(|v| !v.is_finite()) {
             return Err(SafetyError::NonFinite { joint });
@@ -237,7 +259,7 @@ impl SafetyLimits {
                 return Err(SafetyError::StateOutsideLimits { joint: i, what });
             }
             let (next, limited) = self
-                .joint_step(lim, s, requested[i], dt)
+                .joint_step(lim, s, requested[i], step_dt, dt)
                 .ok_or(SafetyError::Infeasible { joint: i })?;
             out.q[i] = next.q;
             out.qd[i] = next.v;
@@ -250,9 +272,14 @@ impl SafetyLimits {
     /// Best acceleration command for one joint toward `target`: the one nearest the exact
     /// one-step `want` that can still stop by the target (a virtual limit there, so the joint
     /// does not overshoot) and inside the limits; when stopping by the target is no longer
-    /// possible, the braking policy's own choice, which is safe by construction.
-    fn joint_step(&self, lim: &Joint, s: St, target: f64, dt: f64) -> Option<(St, bool)> {
-        let want = ((target - s.q) / dt - s.v) / dt;
+    /// possible, the braking policy's own choice, which is safe by construction (when
+    /// `h == dt`). The step lasts `h`; the stops are checked at period `dt`.
+    fn joint_step(&self, lim: &Joint, s: St, target: f64, h: f64, dt: f64) -> Option<(St, bool)> {
+        let safe_step = |lim: &Joint, s: St, a_cmd: f64| {
+            let n = step(lim, s, a_cmd, h)?;
+            can_stop(lim, n, dt).then_some(n)
+        };
+        let want = ((target - s.q) / h - s.v) / h;
         let goal = target.clamp(lim.lo, lim.hi);
         let mut virt = *lim;
         if goal >= s.q {
@@ -260,25 +287,25 @@ impl SafetyLimits {
         } else {
             virt.lo = goal.min(s.q);
         }
-        if let Some(n) = safe_step(&virt, s, want, dt) {
+        if let Some(n) = safe_step(&virt, s, want) {
             return Some((n, goal != target));
         }
         // Cheap bounds first (jerk, acceleration, velocity), then the search.
-        let (jdt, amax, vmax) = (INNER * lim.j * dt, INNER * lim.a, INNER * lim.v);
-        let lo = (s.a - jdt).max(-amax).max((-vmax - s.v) / dt);
-        let hi = (s.a + jdt).min(amax).min((vmax - s.v) / dt);
+        let (jdt, amax, vmax) = (INNER * lim.j * h, INNER * lim.a, INNER * lim.v);
+        let lo = (s.a - jdt).max(-amax).max((-vmax - s.v) / h);
+        let hi = (s.a + jdt).min(amax).min((vmax - s.v) / h);
         let want = if lo <= hi { want.clamp(lo, hi) } else { want };
-        if let Some(n) = safe_step(&virt, s, want, dt) {
+        if let Some(n) = safe_step(&virt, s, want) {
             return Some((n, true));
         }
-        let brake = brake_accel(lim, s, dt);
-        let Some(mut good) = safe_step(&virt, s, brake, dt) else {
-            return safe_step(lim, s, brake, dt).map(|n| (n, true));
+        let brake = brake_accel(lim, s, h);
+        let Some(mut good) = safe_step(&virt, s, brake) else {
+            return safe_step(lim, s, brake).map(|n| (n, true));
         };
         let (mut ok, mut bad) = (brake, want);
         for _ in 0..40 {
             let mid = 0.5 * (ok + bad);
-            match safe_step(&virt, s, mid, dt) {
+            match safe_step(&virt, s, mid) {
                 Some(n) => {
                     ok = mid;
                     good = n;
@@ -308,12 +335,6 @@ fn step(lim: &Joint, s: St, a_cmd: f64, dt: f64) -> Option<St> {
         && a.abs() <= lim.a
         && jerk.abs() <= lim.j;
     ok.then_some(St { q, v, a })
-}
-
-/// `a_cmd` is safe when its step is within limits and the braking policy then stops in range.
-fn safe_step(lim: &Joint, s: St, a_cmd: f64, dt: f64) -> Option<St> {
-    let n = step(lim, s, a_cmd, dt)?;
-    can_stop(lim, n, dt).then_some(n)
 }
 
 /// Stopped: the next command can hold velocity at zero (and then acceleration) within the

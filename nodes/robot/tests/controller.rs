@@ -508,3 +508,144 @@ fn an_arm_moved_during_a_long_hold_is_held_where_it_is() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Finite-difference velocity, acceleration and jerk of commands at their own times (each
+/// difference over its own interval) as a fraction of the Panda's limits; from rest at `q0`.
+fn worst_ratio_at_times(q0: &[f64; DOF], cmds: &[(f64, [f64; DOF])]) -> f64 {
+    let (vl, al, jl) = (
+        [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61],
+        [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0],
+        [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0],
+    );
+    let (mut q, mut v, mut a) = (*q0, [0.0; DOF], [0.0; DOF]);
+    let mut t = cmds[0].0 - 0.01;
+    let mut worst: f64 = 0.0;
+    for (tk, qk) in cmds {
+        let h = tk - t;
+        for i in 0..DOF {
+            let vk = (qk[i] - q[i]) / h;
+            let ak = (vk - v[i]) / h;
+            let jk = (ak - a[i]) / h;
+            worst = worst
+                .max((vk / vl[i]).abs())
+                .max((ak / al[i]).abs())
+                .max((jk / jl[i]).abs() / (1.0 + 1e-5));
+            (v[i], a[i]) = (vk, ak);
+        }
+        (q, t) = (*qk, *tk);
+    }
+    worst
+}
+
+/// The adapter's loop, simulated: a 100 Hz grid, targets arriving between its ticks (some
+/// unreachable), each taken by an early tick at its arrival that restarts the grid from there.
+fn run_with_early_ticks(
+    targets: &[(f64, [f64; DOF])],
+    unreachable_every: usize,
+) -> (Vec<(f64, [f64; DOF])>, Vec<f64>) {
+    let mut c = core();
+    let (mut cmds, mut first_command_after) = (Vec::new(), Vec::new());
+    let mut q = READY;
+    let mut next = 0.0;
+    let mut pending = targets.iter().enumerate().peekable();
+    // A perfect follower: the arm is where it was last commanded.
+    let mut handle = |arm: &ArmTick, now: f64, q: &mut [f64; DOF]| {
+        if let ArmTick::Command(pt) | ArmTick::Hold(pt, _) = arm {
+            cmds.push((now, pt.positions));
+            *q = pt.positions;
+        }
+    };
+    while next < 4.0 {
+        if let Some((k, (t, goal))) = pending.next_if(|(_, (t, _))| *t < next) {
+            js(&mut c, *t, &q);
+            let (p, r) = if unreachable_every > 0 && k % unreachable_every == 1 {
+                ([3.0, 0.0, 0.5], target_of(goal).1)
+            } else {
+                target_of(goal)
+            };
+            c.on_target(*t, "panda_link0", p, r).unwrap();
+            if let Some(tick) = c.tick_on_target(*t) {
+                handle(&tick.arm, *t, &mut q);
+                first_command_after.push(0.0);
+                next = t + 0.01;
+            } else {
+                first_command_after.push(next - t);
+            }
+            // Nothing new arrived: no second early tick.
+            assert!(c.tick_on_target(*t + 0.005).is_none());
+            continue;
+        }
+        js(&mut c, next, &q);
+        let tick = c.tick(next);
+        handle(&tick.arm, next, &mut q);
+        next += 0.01;
+    }
+    (cmds, first_command_after)
+}
+
+#[test]
+fn early_ticks_on_target_arrival_stay_within_limits() {
+    // Targets at ~10 Hz, arriving at varied phases of the grid, far enough apart to move fast.
+    let goals = [
+        [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5],
+        [-0.4, -0.2, -0.3, -2.4, -0.2, 2.2, 1.2],
+        [0.6, -0.9, 0.4, -1.7, 0.5, 1.4, 0.1],
+    ];
+    let targets: Vec<(f64, [f64; DOF])> = (0..35)
+        .map(|k| {
+            let t = 0.05 + k as f64 * 0.1 + 0.0013 * ((k * 7) % 9) as f64;
+            (t, goals[(k / 3) % goals.len()])
+        })
+        .collect();
+    for unreachable_every in [0, 4] {
+        let (cmds, waits) = run_with_early_ticks(&targets, unreachable_every);
+        let ratio = worst_ratio_at_times(&READY, &cmds);
+        assert!(
+            ratio <= 1.0 + 1e-6,
+            "unreachable_every {unreachable_every}: {ratio} of a limit"
+        );
+        // No interval longer than the period, and most targets commanded on arrival.
+        assert!(cmds.windows(2).all(|w| w[1].0 - w[0].0 <= 0.01 + 1e-9));
+        let on_arrival = waits.iter().filter(|w| **w == 0.0).count();
+        assert!(
+            on_arrival * 10 >= waits.len() * 8,
+            "unreachable_every {unreachable_every}: {on_arrival} of {} on arrival",
+            waits.len()
+        );
+    }
+}
+
+#[test]
+fn no_early_tick_without_a_new_commandable_target() {
+    let mut c = core();
+    let (p, r) = target_of(&READY);
+    assert!(c.tick_on_target(0.0).is_none(), "no target");
+    js(&mut c, 0.0, &READY);
+    c.on_target(0.0, "panda_link0", p, r).unwrap();
+    assert!(matches!(
+        c.tick_on_target(0.0).map(|t| t.arm),
+        Some(ArmTick::Command(_))
+    ));
+    assert!(c.tick_on_target(0.001).is_none(), "the same target again");
+    c.on_target(0.0005, "panda_link0", p, r).unwrap();
+    assert!(
+        c.tick_on_target(0.0005).is_none(),
+        "too soon after the last command"
+    );
+    assert!(matches!(c.tick(0.01).arm, ArmTick::Command(_)));
+    // Stale joint states, disabled: the regular tick decides (and says why).
+    c.on_target(0.5, "panda_link0", p, r).unwrap();
+    assert!(c.tick_on_target(0.5).is_none(), "stale joint state");
+    assert!(matches!(
+        c.tick(0.5).arm,
+        ArmTick::Nothing(Reason::StaleJointState { .. })
+    ));
+    js(&mut c, 0.6, &READY);
+    c.set_enabled(false);
+    c.on_target(0.6, "panda_link0", p, r).unwrap();
+    assert!(c.tick_on_target(0.6).is_none(), "disabled");
+    assert!(matches!(
+        c.tick(0.6).arm,
+        ArmTick::Nothing(Reason::Disabled)
+    ));
+}

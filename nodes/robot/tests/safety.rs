@@ -123,6 +123,54 @@ proptest! {
         }
     }
 
+    /// Early steps (a tick on a target's arrival, `h` < `dt` after the last command) mixed in:
+    /// each emitted command is within the limits over its own interval, an early step may be
+    /// refused only as `Infeasible` (the caller then waits for its tick), and a period-`dt` call
+    /// after any of them still always has a safe command.
+    #[test]
+    fn early_steps_keep_every_period_safe(
+        dt in prop::sample::select(vec![0.004, 0.01, 1.0 / 30.0]),
+        margin in 0.0f64..0.1,
+        step in 0.005f64..0.5,
+        start in prop::collection::vec(0.0f64..1.0, 7),
+        reqs in prop::collection::vec((req(), prop::option::weighted(0.3, 0.1f64..1.0)), 1..300),
+    ) {
+        let cfg = panda_config(margin, step);
+        let lim = SafetyLimits::new(cfg.clone()).unwrap();
+        let mut q0: Vec<f64> = (0..7).map(|i| {
+            let lo = cfg.lower_rad[i] + margin;
+            let hi = cfg.upper_rad[i] - margin;
+            lo + start[i] * (hi - lo)
+        }).collect();
+        lim.clamp_position(&mut q0);
+        let mut state = SafetyState::at_rest(&q0);
+        for (r, early) in reqs {
+            let requested: Vec<f64> = match &r {
+                Req::Near(d) => state.q.iter().zip(d).map(|(q, d)| q + d).collect(),
+                Req::Anywhere(v) => v.clone(),
+                Req::Special(j, k) => {
+                    let mut v = state.q.clone();
+                    v[*j] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300][*k as usize];
+                    v
+                }
+                Req::WrongLen(n) => vec![0.0; *n],
+            };
+            let h = early.map_or(dt, |f| f * dt);
+            match lim.filter_step(&state, &requested, h, dt) {
+                Ok(cmd) => {
+                    assert_within(&cfg, &state, &cmd.q, h);
+                    state = cmd.state();
+                }
+                Err(SafetyError::Infeasible { .. }) if early.is_some() => {}
+                Err(e) => {
+                    let bad_input = matches!(r, Req::WrongLen(_))
+                        || matches!(r, Req::Special(_, k) if k < 3);
+                    prop_assert!(bad_input, "refused valid input {:?} (early {:?}): {}", r, early, e);
+                }
+            }
+        }
+    }
+
     #[test]
     fn reaches_a_reachable_target(
         dt in prop::sample::select(vec![0.001, 0.01]),

@@ -13,6 +13,7 @@ pub mod raw;
 pub mod realtime;
 pub mod tf;
 pub mod transport;
+pub mod wake;
 
 pub use args::{LogLevel, RosArgs};
 pub use node::{
@@ -21,3 +22,4 @@ pub use node::{
 };
 pub use params::{NodeConfig, ParamBinding, ParamValue};
 pub use ros2_client::{Publisher, Subscription};
+pub use wake::Wake;

@@ -1,7 +1,10 @@
 //! `twinloop controller`: the ROS adapter around `twinloop_robot::ControllerCore`. It turns
 //! target TCP poses (geometry_msgs/PoseStamped, any frame TF can express in `panda_link0`) into
 //! trajectory_msgs/JointTrajectory for franka_ros2's joint_trajectory_controller, at a fixed
-//! rate, through the core's IK and safety filter.
+//! rate, through the core's IK and safety filter. With `tick_on_target` (the default) a target
+//! arriving between ticks is commanded at once (`ControllerCore::tick_on_target`, the filter
+//! stepping over the shorter interval), and the period restarts from that command: no target
+//! waits for the grid, and no interval is longer than the period.
 //!
 //! Staleness is judged by arrival time on this node's clock, so clock offsets between the robot
 //! PC and this one cannot make fresh data look old (or old data fresh); the header stamp only
@@ -19,7 +22,7 @@ use std::time::{Duration, Instant};
 use twinloop_msgs::*;
 use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore, InputError, LogLimiter, Reason};
 use twinloop_runtime::tf::TfBuffer;
-use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode};
+use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode, Wake};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(default)]
@@ -32,8 +35,12 @@ pub struct ControllerNodeConfig {
     pub thread_priority: i64,
     /// Per command that carries a new target, its timing as JSON (std_msgs/String) on
     /// `~/timing`: the target's stamp, its DDS arrival (system clock), the tick and when the
-    /// command was published (this node's clock), all ns; as the fusion's `~/timing`.
+    /// command was published (this node's clock), all ns, and whether an early tick sent it;
+    /// as the fusion's `~/timing`.
     pub publish_timing: bool,
+    /// Command a target when it arrives (an early tick; the period restarts from it) instead
+    /// of at the next tick of the fixed grid (false: up to a period later).
+    pub tick_on_target: bool,
 }
 
 impl Default for ControllerNodeConfig {
@@ -43,6 +50,7 @@ impl Default for ControllerNodeConfig {
             topics: Topics::default(),
             thread_priority: 50,
             publish_timing: false,
+            tick_on_target: true,
         }
     }
 }
@@ -128,6 +136,9 @@ pub(crate) struct TickInputs {
     pub gripper: Vec<f64>,
     #[serde(rename = "en", default, skip_serializing_if = "Vec::is_empty")]
     pub enable: Vec<bool>,
+    /// An early tick (`ControllerCore::tick_on_target`), woken by a target's arrival.
+    #[serde(rename = "e", default, skip_serializing_if = "std::ops::Not::not")]
+    pub early: bool,
 }
 
 #[derive(Debug, Default, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -187,6 +198,24 @@ fn secs(ns: i64) -> f64 {
     ns as f64 * 1e-9
 }
 
+/// Sleeps until `deadline`; true when a target arrived first (`wake` watches the target
+/// subscription, when early ticks are on), false at the deadline or on shutdown.
+fn wait_for_target<C: NodeConfig>(node: &RosNode<C>, wake: &mut Wake, deadline: Instant) -> bool {
+    while node.ok() {
+        let left = deadline.saturating_duration_since(Instant::now());
+        if left < Duration::from_millis(1) {
+            // epoll waits whole milliseconds: the last one is slept precisely (a target in it
+            // is taken by that tick anyway).
+            std::thread::sleep(left);
+            return false;
+        }
+        if wake.wait(left.min(Duration::from_millis(50))) {
+            return true;
+        }
+    }
+    false
+}
+
 pub fn run(ros_args: RosArgs) -> Result<()> {
     let mut node: RosNode<ControllerNodeConfig> =
         RosNode::new("controller", ros_args, ControllerNodeConfig::default())?;
@@ -195,7 +224,13 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let t = &cfg.topics;
     let joint_states =
         node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
-    let targets = node.subscription::<PoseStamped>(&t.target_pose, qos::reliable())?;
+    let mut targets = node.subscription::<PoseStamped>(&t.target_pose, qos::reliable())?;
+    // Wakes the loop when a target arrives.
+    let mut wake = Wake::new().context("controller: event poll")?;
+    if cfg.tick_on_target {
+        wake.watch(&mut targets)
+            .context("controller: watching the target subscription")?;
+    }
     let gripper = node.subscription::<Float64>(&t.gripper_target, qos::reliable())?;
     let tf = node.subscription::<TFMessage>(
         "/tf",
@@ -222,9 +257,27 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let mut limiter = LogLimiter::new(2.0);
     let period = Duration::from_secs_f64(1.0 / cfg.core.rate_hz);
     let mut next = Instant::now();
+    // This pass is an early tick (a target arrived before `next`).
+    let mut early = false;
+    // When the last tick that sent an arm command started (its `now`).
+    let mut last_sent: Option<Instant> = None;
+    // An early tick comes at least this long after the last command (the core's minimum, and
+    // a margin for its clock being the system clock).
+    let min_gap = period.mul_f64(twinloop_robot::MIN_EARLY_TICK) + Duration::from_micros(50);
+    // The newest target taken and not yet carried by a command: (stamp, arrival), both ns,
+    // for `~/timing`.
+    let mut newest: Option<(i64, i64)> = None;
     node.log.info(&format!(
-        "controller at {} Hz: {} -> {} (joints {}joint1..7)",
-        cfg.core.rate_hz, t.target_pose, t.arm_command, cfg.core.joint_prefix
+        "controller at {} Hz{}: {} -> {} (joints {}joint1..7)",
+        cfg.core.rate_hz,
+        if cfg.tick_on_target {
+            ", and on each target's arrival"
+        } else {
+            ""
+        },
+        t.target_pose,
+        t.arm_command,
+        cfg.core.joint_prefix
     ));
     // After the DDS threads exist, so that only this loop runs at real-time priority.
     match twinloop_runtime::realtime::set_thread_fifo(cfg.thread_priority as i32) {
@@ -238,12 +291,19 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         )),
     }
     while node.ok() {
+        if let Some(at) = last_sent
+            .map(|t| t + min_gap)
+            .filter(|at| early && *at < next)
+        {
+            // A target on the last tick's heels: commanded a moment later, not a period.
+            std::thread::sleep(at.saturating_duration_since(Instant::now()));
+        }
+        let started = Instant::now();
         let now_ns = node.now_ns();
         let now = secs(now_ns);
-        // The newest target taken this tick: (stamp, arrival), both ns, for `~/timing`.
-        let mut newest: Option<(i64, i64)> = None;
         let mut consumed = TickInputs {
             now_ns,
+            early,
             ..Default::default()
         };
         let mut warn = |key: &str, msg: String| {
@@ -322,10 +382,19 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             );
         }
 
-        let tick = core.tick(now);
+        let tick = if early {
+            core.tick_on_target(now)
+        } else {
+            Some(core.tick(now))
+        };
         if let Ok(data) = serde_json::to_string(&consumed) {
             let _ = inputs_pub.publish(StringMsg { data });
         }
+        let Some(tick) = tick else {
+            // Not commanded early: it waits for the regular tick, on the same grid.
+            early = wait_for_target(&node, &mut wake, next);
+            continue;
+        };
         if let (false, ArmTick::Nothing(reason @ Reason::Halted(_))) = (was_halted, &tick.arm) {
             node.log.error(&reason.to_string());
         }
@@ -345,6 +414,9 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             ..Default::default()
         };
         let names = core.joint_names().to_vec();
+        if let ArmTick::Command(_) | ArmTick::Hold(..) = &tick.arm {
+            last_sent = Some(started);
+        }
         match &tick.arm {
             ArmTick::Command(tp) => {
                 let _ = arm_pub.publish(JointTrajectory {
@@ -370,14 +442,16 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
                 }
             }
         }
+        // A tick that ran reports the target it carried, or forgets it (nothing was sent).
         if let (true, Some((stamp_ns, received_ns)), ArmTick::Command(_) | ArmTick::Hold(..)) =
-            (cfg.publish_timing, newest, &tick.arm)
+            (cfg.publish_timing, newest.take(), &tick.arm)
         {
             let data = serde_json::json!({
                 "target_stamp_ns": stamp_ns,
                 "target_received_ns": received_ns,
                 "tick_ns": now_ns,
                 "published_ns": node.now_ns(),
+                "early": early,
             });
             let _ = timing_pub.publish(StringMsg {
                 data: data.to_string(),
@@ -396,13 +470,16 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
                 }],
             });
         }
-        next += period;
-        if !node.sleep_until(next) {
-            break;
-        }
+        // An early tick's command restarts the period; a regular one keeps the grid.
+        next = if early {
+            started + period
+        } else {
+            next + period
+        };
         if Instant::now() > next + period * 10 {
             next = Instant::now(); // fell far behind (suspended?): do not burst to catch up
         }
+        early = wait_for_target(&node, &mut wake, next);
     }
     node.log.info("controller stopped");
     Ok(())
@@ -431,9 +508,11 @@ mod tests {
             targets: vec![7, 8],
             gripper: awkward[2..].to_vec(),
             enable: vec![],
+            early: true,
         };
         let text = serde_json::to_string(&t).unwrap();
         assert!(!text.contains("\"en\""), "{text}");
+        assert!(text.contains("\"e\":true"), "{text}");
         let back: TickInputs = serde_json::from_str(&text).unwrap();
         assert_eq!(back, t);
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -442,6 +521,8 @@ mod tests {
         // A tick that took nothing is a bare time.
         let idle: TickInputs = serde_json::from_str(r#"{"t":5}"#).unwrap();
         assert_eq!(idle.now_ns, 5);
-        assert!(idle.joint_states.is_empty() && idle.targets.is_empty());
+        assert!(idle.joint_states.is_empty() && idle.targets.is_empty() && !idle.early);
+        let regular = TickInputs { early: false, ..t };
+        assert!(!serde_json::to_string(&regular).unwrap().contains("\"e\""));
     }
 }

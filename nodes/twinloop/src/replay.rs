@@ -313,7 +313,15 @@ impl Replay {
         for on in &inputs.enable {
             self.core.set_enabled(*on);
         }
-        self.tick(inputs.now_ns, log_ns, out)
+        if inputs.early {
+            self.ticks += 1;
+            match self.core.tick_on_target(now_s) {
+                Some(tick) => self.emit_tick(&tick, inputs.now_ns, log_ns, out),
+                None => Ok(()),
+            }
+        } else {
+            self.tick(inputs.now_ns, log_ns, out)
+        }
     }
 
     /// Whether the policy steps on a driving message stamped `stamp_ns`.
@@ -358,6 +366,17 @@ impl Replay {
     fn tick(&mut self, now_ns: i64, log_ns: i64, out: &mut Out) -> Result<()> {
         self.ticks += 1;
         let tick = self.core.tick(now_ns as f64 * 1e-9);
+        self.emit_tick(&tick, now_ns, log_ns, out)
+    }
+
+    /// A tick's commands, stamped `now_ns`, logged at `log_ns`.
+    fn emit_tick(
+        &mut self,
+        tick: &twinloop_robot::Tick,
+        now_ns: i64,
+        log_ns: i64,
+        out: &mut Out,
+    ) -> Result<()> {
         let header = Header::new(now_ns, "");
         let point = |tp: &twinloop_robot::TrajectoryPoint| JointTrajectoryPoint {
             positions: tp.positions.to_vec(),
