@@ -26,7 +26,7 @@ use twinloop_msgs::{
     CameraInfo, Header, Image, JointState, PointCloud2, PointField, StringMsg, TFMessage,
 };
 use twinloop_runtime::tf::TfBuffer;
-use twinloop_runtime::{qos, NodeConfig, RosArgs, RosNode, Subscription};
+use twinloop_runtime::{qos, NodeConfig, RosArgs, RosNode, Subscription, Wake};
 
 #[derive(Args)]
 pub struct FusionArgs {}
@@ -310,6 +310,13 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
             depths: VecDeque::new(),
             source: None,
         });
+    }
+    // The loop wakes when an image arrives, else after a millisecond.
+    let mut wake = Wake::new().context("fusion: event poll")?;
+    for cam in &mut cams {
+        wake.watch(&mut cam.color_sub)
+            .and_then(|()| wake.watch(&mut cam.depth_sub))
+            .context("fusion: watching the cameras")?;
     }
     let deep =
         |q: ros2_client::QosProfile| q.history(ros2_client::qos::History::KeepLast { depth: 100 });
@@ -683,7 +690,7 @@ pub fn run(_args: FusionArgs, ros_args: RosArgs) -> Result<()> {
             }
         }
         if !busy {
-            std::thread::sleep(Duration::from_millis(1));
+            wake.wait(Duration::from_millis(1));
         }
     }
     Ok(())

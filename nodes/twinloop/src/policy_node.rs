@@ -24,7 +24,7 @@ use twinloop_msgs::*;
 use twinloop_policy::manifest::{InputSource, PolicyKind};
 use twinloop_policy::{CloudRef, Observation, PolicyError, PolicyRunner};
 use twinloop_runtime::tf::TfBuffer;
-use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode};
+use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode, Wake};
 
 const BASE_FRAME: &str = "panda_link0";
 /// How often one kind of complaint may be logged.
@@ -181,12 +181,20 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
         StepTrigger::JointStates => false,
     };
     let t = &cfg.topics;
-    let cloud_sub = if reads_points || on_cloud {
+    let mut cloud_sub = if reads_points || on_cloud {
         Some(node.subscription::<PointCloud2>(&t.cloud, qos::sensor())?)
     } else {
         None
     };
-    let joint_sub = node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
+    let mut joint_sub =
+        node.subscription::<JointState>(&t.joint_states, qos::state_subscription())?;
+    // The loop wakes when its driver (what it steps on) brings data, else after `poll`.
+    let mut wake = Wake::new().context("policy: event poll")?;
+    match (&mut cloud_sub, on_cloud) {
+        (Some(sub), true) => wake.watch(sub),
+        _ => wake.watch(&mut joint_sub),
+    }
+    .context("policy: watching its driver")?;
     let indicator_sub = node.subscription::<PointStamped>(&t.indicator, qos::latched())?;
     let clicked_sub = node.subscription::<PointStamped>(&t.clicked_point, qos::reliable())?;
     let deep = |n| qos::reliable().history(ros2_client::qos::History::KeepLast { depth: n });
@@ -471,7 +479,7 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
                 joints.clear();
             }
         }
-        std::thread::sleep(poll);
+        wake.wait(poll);
     }
     node.log.info("policy stopped");
     Ok(())
