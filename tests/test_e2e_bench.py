@@ -37,3 +37,7 @@ def test_e2e_bench_smoke():
     assert isinstance(d["missed_control_periods_by_stamp"], int), d
     assert d["longest_tick_gap_ms"] > 0, d
     assert set(d["cpu_percent_of_one_core"]) >= {"twin", "fusion", "policy", "controller", "probe"}, d
+    # Per minute (one here): the figure, late periods and the host's steal side by side.
+    m = d["per_minute"]
+    assert len(m) == 1 and m[0]["published_p99_ms"] > 0 and m[0]["host_steal_percent"] >= 0, d
+    assert 0 <= d["host_steal_percent"] <= 100, d

@@ -24,7 +24,9 @@ The default policy is the trained student when policies/student/policy.toml exis
 random-weight PointNet fixture (tests/policy/fixtures/pointnet: the student's shapes, 4096 x 6
 points + state), so the measured path runs through the cameras and fusion; the scripted expert
 steps on /joint_states and would bypass them.
-CPU per node: utime + stime from /proc over the window, as % of one core.
+CPU per node: utime + stime from /proc over the window, as % of one core. Per minute: the
+headline figure, the late periods by stamp and the host's steal (/proc/stat), so a minute where
+the hypervisor took the CPU shows as such.
 """
 import json
 import os
@@ -83,6 +85,14 @@ def cpu_ticks(pid):
     with open(f"/proc/{pid}/stat") as f:
         fields = f.read().rsplit(")", 1)[1].split()
     return int(fields[11]) + int(fields[12])
+
+
+def host_ticks():
+    """(all, steal) ticks of the whole machine from /proc/stat: steal is time the hypervisor
+    ran something else while this VM had work."""
+    with open("/proc/stat") as f:
+        v = [int(x) for x in f.readline().split()[1:9]]
+    return sum(v), v[7]
 
 
 rclpy.init()
@@ -181,9 +191,13 @@ controller.clear()
 pids = {**node_pids(), "probe": os.getpid()}  # the probe's own share, to see what it takes
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
+host = [(w0, *host_ticks())]  # (time, all, steal), every 5 s
 while time.time() - w0 < seconds:
     executor.spin_once(timeout_sec=0.005)
+    if time.time() - host[-1][0] >= 5:
+        host.append((time.time(), *host_ticks()))
 wall = time.time() - w0
+host.append((time.time(), *host_ticks()))
 cpu = {}
 for n, p in pids.items():
     try:
@@ -222,6 +236,26 @@ published_ms = [(c["published_ns"] - c["target_stamp_ns"]) * 1e-6 for c in contr
 wait_ms = [(c["tick_ns"] - c["target_received_ns"]) * 1e-6 for c in controller if c["target_received_ns"]]
 tick_work_ms = [(c["published_ns"] - c["tick_ns"]) * 1e-6 for c in controller]
 on_arrival = sum(1 for c in controller if c.get("early"))
+
+
+def per_minute():
+    """Per minute of the window: camera stamp -> command published (controller's clock, by the
+    camera stamp), periods late by the command stamps, and the host's steal, to tell the
+    minutes the host took the CPU from the others."""
+    out = []
+    for m in range(max(1, round(wall / 60))):
+        a, b = w0 + 60 * m, w0 + 60 * (m + 1) if m + 1 < round(wall / 60) else w0 + wall
+        pub = [(c["published_ns"] - c["target_stamp_ns"]) * 1e-6 for c in controller
+               if a <= c["target_stamp_ns"] * 1e-9 < b]
+        late = sum(1 for x, y in zip(stamps, stamps[1:]) if a <= y < b and y - x > 1.5 / CONTROL_HZ)
+        h = [x for x in host if a - 2.5 <= x[0] <= b + 2.5]
+        steal = 100.0 * (h[-1][2] - h[0][2]) / max(1, h[-1][1] - h[0][1]) if len(h) > 1 else None
+        out.append({"minute": m, "published_p50_ms": pct(pub, 50), "published_p99_ms": pct(pub, 99),
+                    "published_max_ms": max(pub) if pub else None, "late_periods_by_stamp": late,
+                    "host_steal_percent": round(steal, 1) if steal is not None else None})
+    return out
+
+
 result = {
     "policy": policy,
     "self_filter": self_filter == "true",
@@ -268,6 +302,8 @@ result = {
     "longest_tick_gap_ms": round(max(stamp_gaps) * 1e3, 1) if stamp_gaps else None,
     "longest_policy_gap_ms": round(max(target_gaps) * 1e3, 1) if target_gaps else None,
     "cpu_percent_of_one_core": {n: (round(c, 1) if c is not None else None) for n, c in sorted(cpu.items())},
+    "host_steal_percent": round(100.0 * (host[-1][2] - host[0][2]) / max(1, host[-1][1] - host[0][1]), 1),
+    "per_minute": per_minute(),
     "load_average": os.getloadavg(),
 }
 if os.environ.get("E2E_CONTROLLER_TIMING"):  # the controller's reports, one JSON per line
