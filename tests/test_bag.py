@@ -1,5 +1,9 @@
 """`twinloop bag record | play | info | recover` against rclpy, mcap_ros2 and rosbags; each
 scenario in its own loopback-only network namespace (see tests/interop/scenario_bag_*.py)."""
+import json
+import re
+
+import pytest
 
 
 def test_bag_record_decodes_with_python_readers(scenario):
@@ -15,7 +19,17 @@ def test_bag_play_python_written_files(scenario):
 def test_bag_record_twin_camera_load_loses_nothing(scenario):
     # The twin's three 640x480 color + depth cameras at 30 Hz and 1 kHz joint states, with the
     # twin's QoS (reliable keep-last-10), for 10 s: the CI version of the 60 s README figure.
-    out = scenario("scenario_bag_load.py", "10", "3", "zstd", timeout=240)
+    try:
+        out = scenario("scenario_bag_load.py", "10", "3", "zstd", timeout=240)
+    except pytest.fail.Exception as e:
+        # When the host starves the load generator itself (it published under 80 % of the
+        # joint states due), that run did not apply the load it claims: run it once more.
+        load = re.search(r"LOAD (\{.*?\})", str(e))
+        d = json.loads(load.group(1)) if load else None
+        if not d or d["joint_ticks"] >= 0.8 * d["due_joint_states"]:
+            raise
+        print(f"load generator starved ({d['joint_ticks']} of {d['due_joint_states']} joint states): again")
+        out = scenario("scenario_bag_load.py", "10", "3", "zstd", timeout=240)
     assert "OK recorded all" in out, out
 
 
