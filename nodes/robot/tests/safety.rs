@@ -73,6 +73,38 @@ fn req() -> impl Strategy<Value = Req> {
     ]
 }
 
+impl Req {
+    /// The requested positions, relative to the current command where it says so.
+    fn from(&self, state: &SafetyState) -> Vec<f64> {
+        match self {
+            Req::Near(d) => state.q.iter().zip(d).map(|(q, d)| q + d).collect(),
+            Req::Anywhere(v) => v.clone(),
+            Req::Special(j, k) => {
+                let mut v = state.q.clone();
+                v[*j] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300][*k as usize];
+                v
+            }
+            Req::WrongLen(n) => vec![0.0; *n],
+        }
+    }
+}
+
+/// Limits with `margin` and `step`, and a start at rest at fractions `start` of each range.
+fn start_at(margin: f64, step: f64, start: &[f64]) -> (SafetyConfig, SafetyLimits, SafetyState) {
+    let cfg = panda_config(margin, step);
+    let lim = SafetyLimits::new(cfg.clone()).unwrap();
+    let mut q0: Vec<f64> = (0..7)
+        .map(|i| {
+            let lo = cfg.lower_rad[i] + margin;
+            let hi = cfg.upper_rad[i] - margin;
+            lo + start[i] * (hi - lo)
+        })
+        .collect();
+    lim.clamp_position(&mut q0);
+    let state = SafetyState::at_rest(&q0);
+    (cfg, lim, state)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
@@ -84,26 +116,9 @@ proptest! {
         start in prop::collection::vec(0.0f64..1.0, 7),
         reqs in prop::collection::vec(req(), 1..300),
     ) {
-        let cfg = panda_config(margin, step);
-        let lim = SafetyLimits::new(cfg.clone()).unwrap();
-        let mut q0: Vec<f64> = (0..7).map(|i| {
-            let lo = cfg.lower_rad[i] + margin;
-            let hi = cfg.upper_rad[i] - margin;
-            lo + start[i] * (hi - lo)
-        }).collect();
-        lim.clamp_position(&mut q0);
-        let mut state = SafetyState::at_rest(&q0);
+        let (cfg, lim, mut state) = start_at(margin, step, &start);
         for r in reqs {
-            let requested: Vec<f64> = match &r {
-                Req::Near(d) => state.q.iter().zip(d).map(|(q, d)| q + d).collect(),
-                Req::Anywhere(v) => v.clone(),
-                Req::Special(j, k) => {
-                    let mut v = state.q.clone();
-                    v[*j] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300][*k as usize];
-                    v
-                }
-                Req::WrongLen(n) => vec![0.0; *n],
-            };
+            let requested = r.from(&state);
             match lim.filter(&state, &requested, dt) {
                 Ok(cmd) => {
                     assert_within(&cfg, &state, &cmd.q, dt);
@@ -135,26 +150,9 @@ proptest! {
         start in prop::collection::vec(0.0f64..1.0, 7),
         reqs in prop::collection::vec((req(), prop::option::weighted(0.3, 0.1f64..1.0)), 1..300),
     ) {
-        let cfg = panda_config(margin, step);
-        let lim = SafetyLimits::new(cfg.clone()).unwrap();
-        let mut q0: Vec<f64> = (0..7).map(|i| {
-            let lo = cfg.lower_rad[i] + margin;
-            let hi = cfg.upper_rad[i] - margin;
-            lo + start[i] * (hi - lo)
-        }).collect();
-        lim.clamp_position(&mut q0);
-        let mut state = SafetyState::at_rest(&q0);
+        let (cfg, lim, mut state) = start_at(margin, step, &start);
         for (r, early) in reqs {
-            let requested: Vec<f64> = match &r {
-                Req::Near(d) => state.q.iter().zip(d).map(|(q, d)| q + d).collect(),
-                Req::Anywhere(v) => v.clone(),
-                Req::Special(j, k) => {
-                    let mut v = state.q.clone();
-                    v[*j] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300][*k as usize];
-                    v
-                }
-                Req::WrongLen(n) => vec![0.0; *n],
-            };
+            let requested = r.from(&state);
             let h = early.map_or(dt, |f| f * dt);
             match lim.filter_step(&state, &requested, h, dt) {
                 Ok(cmd) => {
