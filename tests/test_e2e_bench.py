@@ -41,3 +41,4 @@ def test_e2e_bench_smoke():
     m = d["per_minute"]
     assert len(m) == 1 and m[0]["published_p99_ms"] > 0 and m[0]["host_steal_percent"] >= 0, d
     assert 0 <= d["host_steal_percent"] <= 100, d
+    assert 0 < d["core_speed_ms"]["min"] <= m[0]["core_speed_ms"] <= d["core_speed_ms"]["max"], d

@@ -25,8 +25,9 @@ random-weight PointNet fixture (tests/policy/fixtures/pointnet: the student's sh
 points + state), so the measured path runs through the cameras and fusion; the scripted expert
 steps on /joint_states and would bypass them.
 CPU per node: utime + stime from /proc over the window, as % of one core. Per minute: the
-headline figure, the late periods by stamp and the host's steal (/proc/stat), so a minute where
-the hypervisor took the CPU shows as such.
+headline figure, the late periods by stamp, the host's steal (/proc/stat) and the time of a fixed
+computation (`core_speed_ms`), so a minute where the hypervisor took the CPU, or ran this VM's
+cores slower, shows as such.
 """
 import json
 import os
@@ -93,6 +94,17 @@ def host_ticks():
     with open("/proc/stat") as f:
         v = [int(x) for x in f.readline().split()[1:9]]
     return sum(v), v[7]
+
+
+def core_speed_ms():
+    """A fixed pure-Python computation, timed: the host's speed for this VM's core, which varies
+    by 2x between stretches of a day with no steal to show for it (frequency, a busy sibling
+    hyperthread). The minimum over a minute's samples leaves out this probe's own preemption."""
+    t = time.perf_counter()
+    x = 0
+    for i in range(30000):
+        x += i * i
+    return (time.perf_counter() - t) * 1e3
 
 
 rclpy.init()
@@ -191,13 +203,13 @@ controller.clear()
 pids = {**node_pids(), "probe": os.getpid()}  # the probe's own share, to see what it takes
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
-host = [(w0, *host_ticks())]  # (time, all, steal), every 5 s
+host = [(w0, *host_ticks(), core_speed_ms())]  # (time, all, steal, core speed ms), every 5 s
 while time.time() - w0 < seconds:
     executor.spin_once(timeout_sec=0.005)
     if time.time() - host[-1][0] >= 5:
-        host.append((time.time(), *host_ticks()))
+        host.append((time.time(), *host_ticks(), core_speed_ms()))
 wall = time.time() - w0
-host.append((time.time(), *host_ticks()))
+host.append((time.time(), *host_ticks(), core_speed_ms()))
 cpu = {}
 for n, p in pids.items():
     try:
@@ -252,7 +264,8 @@ def per_minute():
         steal = 100.0 * (h[-1][2] - h[0][2]) / max(1, h[-1][1] - h[0][1]) if len(h) > 1 else None
         out.append({"minute": m, "published_p50_ms": pct(pub, 50), "published_p99_ms": pct(pub, 99),
                     "published_max_ms": max(pub) if pub else None, "late_periods_by_stamp": late,
-                    "host_steal_percent": round(steal, 1) if steal is not None else None})
+                    "host_steal_percent": round(steal, 1) if steal is not None else None,
+                    "core_speed_ms": round(min(x[3] for x in h), 2) if h else None})
     return out
 
 
@@ -303,6 +316,9 @@ result = {
     "longest_policy_gap_ms": round(max(target_gaps) * 1e3, 1) if target_gaps else None,
     "cpu_percent_of_one_core": {n: (round(c, 1) if c is not None else None) for n, c in sorted(cpu.items())},
     "host_steal_percent": round(100.0 * (host[-1][2] - host[0][2]) / max(1, host[-1][1] - host[0][1]), 1),
+    # The fixed computation's time (`core_speed_ms`), lowest and highest of the samples: how
+    # fast the host ran this VM's cores through the run.
+    "core_speed_ms": {"min": round(min(x[3] for x in host), 2), "max": round(max(x[3] for x in host), 2)},
     "per_minute": per_minute(),
     "load_average": os.getloadavg(),
 }
