@@ -97,14 +97,19 @@ def host_ticks():
 
 
 def core_speed_ms():
-    """A fixed pure-Python computation, timed: the host's speed for this VM's core, which varies
-    by 2x between stretches of a day with no steal to show for it (frequency, a busy sibling
-    hyperthread). The minimum over a minute's samples leaves out this probe's own preemption."""
+    """A fixed pure-Python computation, timed: how fast the host runs this VM's cores, which
+    varied up to 2.4x between stretches of one day with no steal to show for it. The minimum
+    over a minute's samples leaves out this probe's own preemption."""
     t = time.perf_counter()
     x = 0
     for i in range(30000):
         x += i * i
     return (time.perf_counter() - t) * 1e3
+
+
+def host_sample():
+    """(time, all ticks, steal ticks, core speed ms): taken every 5 s through the window."""
+    return (time.time(), *host_ticks(), core_speed_ms())
 
 
 rclpy.init()
@@ -203,13 +208,13 @@ controller.clear()
 pids = {**node_pids(), "probe": os.getpid()}  # the probe's own share, to see what it takes
 cpu0 = {n: cpu_ticks(p) for n, p in pids.items()}
 w0 = time.time()
-host = [(w0, *host_ticks(), core_speed_ms())]  # (time, all, steal, core speed ms), every 5 s
+host = [host_sample()]
 while time.time() - w0 < seconds:
     executor.spin_once(timeout_sec=0.005)
     if time.time() - host[-1][0] >= 5:
-        host.append((time.time(), *host_ticks(), core_speed_ms()))
+        host.append(host_sample())
 wall = time.time() - w0
-host.append((time.time(), *host_ticks(), core_speed_ms()))
+host.append(host_sample())
 cpu = {}
 for n, p in pids.items():
     try:
