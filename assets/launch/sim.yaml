@@ -61,7 +61,8 @@ nodes:
     enabled: "${record}"
     # The robot (URDF on /robot_description from the demo, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
     # the part indicator, task status and the commands: enough for Foxglove and for replay
-    # (/controller/inputs: what each controller tick took, so a replay repeats its commands exactly).
+    # (/policy/inputs and /controller/inputs: what each policy step read and each controller tick
+    # took, so a replay repeats their targets and commands exactly).
     arguments:
       - -o
       - "${bag}"
@@ -83,5 +84,6 @@ nodes:
       - /panda_arm_controller/joint_trajectory
       - /panda_gripper/joint_trajectory
       - /controller/inputs
+      - /policy/inputs
       - -e
       - "^/camera_(top|left|right)/"

@@ -29,6 +29,7 @@ import json
 import math
 import os
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -647,7 +648,7 @@ def case_determinism(peer):
     with --expect-recorded (the commands recorded there are reproduced byte for byte). Against
     the live recording: every live cloud the replay fused at the same stamp is the live one byte
     for byte (the self-filter poses the arm by stamp, so the cloud depends on the messages
-    alone), the live targets (the policy steps at the live step stamps, inputs by stamp) and
+    alone), every live target (the policy steps as `/policy/inputs` says the live one did) and
     every live arm command (the controller ticks as `/controller/inputs` says the live one did)."""
     tmp = Path(tempfile.mkdtemp(prefix="deploy_determinism_"))
     live = tmp / "live.mcap"
@@ -655,7 +656,7 @@ def case_determinism(peer):
                           "-p", "camera_height_px:=120", "-p", "split:=train", "-p", "object_index:=1"])
     twin.wait_for("twin (", timeout=60)
     topics = ["/tf", "/tf_static", "/joint_states", "/twin/task", "/twin/gaparts", "/twin/object_joint_states",
-              "/twin/point_indicator", "/controller/inputs", *CAMERA_TOPICS, *REPLAY_PRODUCED]
+              "/twin/point_indicator", "/controller/inputs", "/policy/inputs", *CAMERA_TOPICS, *REPLAY_PRODUCED]
     rec = start("recorder", [BIN, "bag", "record", "-o", str(live), *topics])
     for t in ["/joint_states", "/twin/task", "/twin/gaparts", *CAMERA_TOPICS]:
         rec.wait_for(f"Subscribed to topic '{t}'", timeout=40)
@@ -664,6 +665,9 @@ def case_determinism(peer):
     start("controller", [BIN, "controller"])
     rec.wait_for("Subscribed to topic '/controller/inputs'", timeout=40)
     start("policy", [BIN, "policy"])
+    # The policy's record of what each step read is transient local: all of it from the first
+    # step on, even when the recorder subscribes after that step.
+    rec.wait_for("Subscribed to topic '/policy/inputs'", timeout=40)
     peer.wait("/policy/target_pose", timeout=60)
     n0 = len(peer.cmds)
     # Enough of both to mean something; a loaded machine steps the policy less often per second.
@@ -687,9 +691,9 @@ def case_determinism(peer):
     arm = live_pairs(out_a, "/panda_arm_controller/joint_trajectory")
     check(clouds[1] >= 5 and clouds[2] == clouds[1],
           f"live clouds (recorded, at a replayed stamp, identical) {clouds}:\n{out_a}")
-    # The policy reads every input by stamp; a live step that ran before a part message it needed
-    # had arrived is the one way left to differ (the expert's phases then follow another path).
-    check(targets[1] >= 50 and targets[2] >= targets[1] // 2,
+    # The policy steps where the live one did, on the inputs its /policy/inputs says it read
+    # (which of the twin's part messages had arrived when the live step ran varies with load).
+    check(targets[1] >= 50 and targets[2] == targets[1],
           f"live targets (recorded, at a replayed stamp, identical) {targets}:\n{out_a}")
     # The controller ticks where the live one did, on the inputs its /controller/inputs says it took.
     check(arm[1] >= 300 and arm[2] == arm[1],
@@ -698,7 +702,34 @@ def case_determinism(peer):
           f"({n_arm} arm commands, {a['/fusion/points'][0]} clouds, {a['/policy/target_pose'][0]} targets); "
           f"replaying the output bag reproduced its recorded commands byte for byte; vs the live recording: "
           f"clouds {clouds[2]}/{clouds[1]} identical at the same stamp ({clouds[0]} live), targets "
-          f"{targets[2]}/{targets[1]} ({targets[0]} live), arm commands {arm[2]}/{arm[1]} ({arm[0]} live)", flush=True)
+          f"{targets[2]}/{targets[1]} ({targets[0]} live), arm commands {arm[2]}/{arm[1]} ({arm[0]} live); "
+          f"{out_of_order_steps(live)} live steps read part messages other than the newest the recorder had "
+          f"logged before their joint state (what a replay in bag order would have read)", flush=True)
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+def out_of_order_steps(bag):
+    """'N of M': live policy steps (/policy/inputs) whose object joint state and GAPart stamps
+    are not the newest ones at or before the step that the bag logged before its joint state."""
+    from mcap_ros2.reader import read_ros2_messages
+    ns = lambda t: t.sec * 10**9 + t.nanosec
+    newest = {"oj": [], "gp": []}
+    in_bag_order, steps = {}, []
+    topics = ["/joint_states", "/twin/object_joint_states", "/twin/gaparts", "/policy/inputs"]
+    for m in read_ros2_messages(str(bag), topics=topics):
+        t, r = m.channel.topic, m.ros_msg
+        if t == "/policy/inputs":
+            steps.append(json.loads(r.data))
+        elif t == "/twin/gaparts":
+            if r.markers:
+                newest["gp"].append(ns(r.markers[0].header.stamp))
+        elif t == "/twin/object_joint_states":
+            newest["oj"].append(ns(r.header.stamp))
+        else:
+            s = ns(r.header.stamp)
+            in_bag_order[s] = tuple(max((x for x in newest[k] if x <= s), default=None) for k in ("oj", "gp"))
+    n = sum(1 for st in steps if in_bag_order.get(st["t"]) != (st.get("oj"), st.get("gp")))
+    return f"{n} of {len(steps)}"
 
 
 def live_pairs(out, topic):

@@ -6,16 +6,17 @@
 //!
 //! Steps are triggered by messages, not by a timer: by each new cloud when the policy reads
 //! points, else by joint states, at most once per control period by their stamps, with `now`
-//! = the triggering stamp and the other inputs taken as the newest stamped at or before it.
-//! So the outputs depend only on the messages (a replayed bag gives the same commands), and
-//! under `use_sim_time` everything follows the sim's stamps.
+//! = the triggering stamp and the other inputs taken as the newest received stamped at or
+//! before it. Which ones those were goes out on `~/inputs` with every target (`StepInputs`),
+//! so `twinloop replay` repeats each step on the same inputs; under `use_sim_time` everything
+//! follows the sim's stamps.
 
 pub(crate) mod inputs;
 pub(crate) mod part;
 
 use anyhow::{Context as _, Result};
 use clap::Args;
-use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock};
+use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock, StepInputs};
 use part::PartTracker;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -215,6 +216,12 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
     let pose_pub = node.publisher::<PoseStamped>(&t.target_pose, qos::command())?;
     let grip_pub = node.publisher::<Float64>(&t.gripper_target, qos::command())?;
     let latency_pub = node.publisher::<StringMsg>("~/latency", qos::reliable())?;
+    // What each step read (see `StepInputs`): with it a bag replays the policy exactly.
+    // Transient local, so a recorder that subscribes after the first steps still gets them.
+    let inputs_pub = node.publisher::<StringMsg>(
+        "~/inputs",
+        qos::latched().history(ros2_client::qos::History::KeepLast { depth: 200 }),
+    )?;
     let reset_srv = node.server::<Trigger>("~/reset")?;
 
     let names = JointNames::new(&cfg.joint_prefix);
@@ -384,16 +391,27 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
                 }
             }
             let now_s = now_ns as f64 * 1e-9;
-            let part_obs = if expert {
-                match parts.observation(now_ns) {
-                    Ok(p) => Some(p),
+            let (part_obs, part_in) = if expert {
+                match parts
+                    .inputs_at(now_ns)
+                    .and_then(|i| Ok((parts.observation_from(&i)?, i)))
+                {
+                    Ok((p, i)) => (Some(p), Some(i)),
                     Err(e) => {
                         warn("part", &format!("not publishing: no part state ({e})"));
                         continue;
                     }
                 }
             } else {
-                None
+                (None, None)
+            };
+            let joint = joints.at_stamped(now_ns);
+            let took = StepInputs {
+                stamp_ns: now_ns,
+                joints_ns: joint.map(|(s, _)| s),
+                cloud_ns: have_cloud.then_some(cloud.stamp_ns),
+                object_joints_ns: part_in.map(|i| i.joint_ns),
+                gaparts_ns: part_in.map(|i| i.snapshot_ns),
             };
             let obs = Observation {
                 cloud: have_cloud.then_some(CloudRef {
@@ -401,7 +419,7 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
                     xyz_m: &cloud.xyz_m,
                     rgb: &cloud.rgb,
                 }),
-                joints: joints.at(now_ns),
+                joints: joint.map(|(_, j)| j),
                 indicator_m: indicator.as_ref().map(|(_, p)| *p),
                 part: part_obs.as_ref(),
             };
@@ -443,6 +461,9 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
             let _ = grip_pub.publish(Float64 {
                 data: action.gripper_width_m,
             });
+            if let Ok(data) = serde_json::to_string(&took) {
+                let _ = inputs_pub.publish(StringMsg { data });
+            }
             published += 1;
             if published == 1 {
                 node.log.info("first target published");

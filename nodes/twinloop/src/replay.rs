@@ -18,10 +18,14 @@
 //!
 //! Against a live recording, clouds and targets are compared by header stamp. Fusion poses the
 //! self-filter's arm from the joint state at the camera set's stamp, live and here, so a live
-//! cloud is reproduced byte for byte. The policy steps at the live policy's step stamps (its
-//! recorded targets; `--own-schedule` to step on its own clock) and reads its inputs by stamp,
-//! so its episode memory starts and advances with the live one's. The live controller ticks on
-//! the wall clock on whatever arrived last; it publishes what each tick took on
+//! cloud is reproduced byte for byte. The live policy reads, at each step, the newest inputs
+//! that had arrived (which of the twin's part messages had, varies with load); it publishes
+//! what each step read on `/policy/inputs` (`StepInputs`), and when the bag holds that, the
+//! policy core here steps at the same stamps on exactly those inputs, waiting in bag order for
+//! one logged after the record. Without it the policy steps at the live step stamps (its
+//! recorded targets) on the newest inputs in bag order (`--own-schedule`: on its own clock).
+//! Either way its episode memory starts and advances with the live one's. The live controller
+//! ticks on the wall clock on whatever arrived last; it publishes what each tick took on
 //! `/controller/inputs` (`TickInputs`), and when the bag holds that, the controller core here
 //! ticks at the same times on the same inputs (the targets being the replayed policy's), so
 //! the live commands come out again bit for bit. Without it (or with `--own-schedule`) the
@@ -38,8 +42,8 @@ use crate::fusion_node::{extrinsics, robot_shapes};
 use crate::policy_node::{inputs, part};
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
-use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock};
-use part::PartTracker;
+use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock, StepInputs};
+use part::{PartInputs, PartTracker};
 use std::collections::{BTreeMap, HashMap, HashSet, VecDeque};
 use std::path::{Path, PathBuf};
 use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
@@ -67,6 +71,13 @@ const TICK_INPUTS: &str = "/controller/inputs";
 const JOURNAL_WAIT_NS: i64 = 1_000_000_000;
 /// Targets kept for the controller's journal to pick by stamp.
 const JOURNAL_KEEP: usize = 4096;
+/// The live policy's record of what each step read (`StepInputs`).
+const STEP_INPUTS: &str = "/policy/inputs";
+/// With the policy's record, inputs are kept longer (its steps can be logged after them):
+/// joint states (4 s at 1 kHz), clouds, GAPart snapshots and object joint states.
+const STEP_KEEP_JOINTS: usize = 4096;
+const STEP_KEEP_CLOUDS: usize = 64;
+const STEP_KEEP_PARTS: (usize, usize) = (40, 1024);
 const PAIR_TOLERANCE_NS: i64 = 1_000_000;
 const PAIR_QUEUE: usize = 4;
 
@@ -85,7 +96,8 @@ pub struct ReplayArgs {
     /// input), else on, as in sim.yaml and twin.yaml].
     #[arg(long, action = ArgAction::Set)]
     pub self_filter: Option<bool>,
-    /// The policy's max_delay_s (log time minus the triggering stamp); 0: off.
+    /// The policy's max_delay_s (log time minus the triggering stamp); 0: off. Not applied to
+    /// the steps of a `/policy/inputs` record (the live policy published those).
     #[arg(long, default_value_t = 1.0)]
     pub max_delay_s: f64,
     /// Controller parameters as JSON, named as the node's (e.g. `{"rate_hz": 100}`).
@@ -97,9 +109,9 @@ pub struct ReplayArgs {
     pub expect_recorded: bool,
     /// Step the policy on its own schedule (every control period from the bag's first driving
     /// message) and tick the controller at `rate_hz` on bag time, even when the bag holds the
-    /// live policy's targets and the live controller's `/controller/inputs`. By default the
-    /// policy steps at the recorded targets' stamps and the controller ticks as its record says,
-    /// as the live nodes did.
+    /// live nodes' records (`/policy/inputs`, `/controller/inputs`) or targets. By default the
+    /// policy steps as its record says (else at the recorded targets' stamps) and the
+    /// controller ticks as its record says, as the live nodes did.
     #[arg(long)]
     pub own_schedule: bool,
 }
@@ -242,6 +254,12 @@ struct Replay {
     history: JointHistory,
     cloud: CloudBuf,
     have_cloud: bool,
+    /// The bag holds the live policy's `~/inputs`: step where it stepped, on what it read.
+    step_journal: bool,
+    /// Its steps waiting for an input they read (logged after the step's record).
+    pending_steps: VecDeque<(i64, StepInputs)>,
+    /// The newest clouds, for the steps of the record to pick by stamp.
+    clouds: VecDeque<CloudBuf>,
     parts: PartTracker,
     indicator: Option<(PointStamped, [f64; 3])>,
     max_delay_ns: i64,
@@ -262,6 +280,77 @@ struct Replay {
 }
 
 impl Replay {
+    /// The policy record's steps, in order, once every input each read is held (or the bag,
+    /// now at `now_ns`, has moved `JOURNAL_WAIT_NS` past it; at the end, all of them).
+    fn run_pending_steps(&mut self, now_ns: i64, at_end: bool, out: &mut Out) -> Result<()> {
+        while let Some((logged_ns, took)) = self.pending_steps.front() {
+            if !self.holds(took) && !at_end && now_ns < logged_ns + JOURNAL_WAIT_NS {
+                break;
+            }
+            let (_, took) = self.pending_steps.pop_front().expect("front");
+            self.journal_step(&took, now_ns, out)?;
+        }
+        Ok(())
+    }
+
+    fn part_inputs(took: &StepInputs) -> Option<PartInputs> {
+        Some(PartInputs {
+            joint_ns: took.object_joints_ns?,
+            snapshot_ns: took.gaparts_ns?,
+        })
+    }
+
+    /// Whether every input a recorded step read is here.
+    fn holds(&self, took: &StepInputs) -> bool {
+        took.joints_ns
+            .is_none_or(|s| self.history.exact(s).is_some())
+            && took
+                .cloud_ns
+                .is_none_or(|s| self.clouds.iter().any(|c| c.stamp_ns == s))
+            && Self::part_inputs(took).is_none_or(|i| self.parts.observation_from(&i).is_ok())
+    }
+
+    /// A step of the live policy, repeated on the inputs it read (found by stamp); one not in
+    /// the bag is replaced by the newest at or before the step's stamp, and counted.
+    fn journal_step(&mut self, took: &StepInputs, now: i64, out: &mut Out) -> Result<()> {
+        let step_ns = took.stamp_ns;
+        let mut missing = false;
+        let joints = took.joints_ns.map(|s| {
+            self.history.exact(s).or_else(|| {
+                missing = true;
+                self.history.at(step_ns)
+            })
+        });
+        let cloud = match took.cloud_ns {
+            Some(s) => match self.clouds.iter().find(|c| c.stamp_ns == s) {
+                Some(c) => Some(c.clone()),
+                None => {
+                    missing = true;
+                    self.have_cloud.then(|| self.cloud.clone())
+                }
+            },
+            None => None,
+        };
+        let part = match Self::part_inputs(took) {
+            Some(i) => match self.parts.observation_from(&i) {
+                Ok(p) => Some(p),
+                Err(_) => {
+                    missing = true;
+                    self.parts.observation(step_ns).ok()
+                }
+            },
+            None => None,
+        };
+        if missing {
+            self.problem("policy: an input a live step read is not in the bag");
+        }
+        if self.expert && part.is_none() {
+            self.problem("policy: no part state");
+            return Ok(());
+        }
+        self.step_on(step_ns, now, joints.flatten(), cloud.as_ref(), part, out)
+    }
+
     /// The journal's ticks, in order, once every target each took has been made again (or the
     /// bag, now at `now_ns`, has moved `JOURNAL_WAIT_NS` past it; at the end, all of them).
     /// Their commands are logged at `now_ns`.
@@ -432,6 +521,13 @@ impl Replay {
                 }
             }
             "/joint_states" => self.on_joint_state(from_cdr(&m.data)?, now, out)?,
+            STEP_INPUTS if self.step_journal => {
+                let s: StringMsg = from_cdr(&m.data)?;
+                match serde_json::from_str::<StepInputs>(&s.data) {
+                    Ok(took) => self.pending_steps.push_back((now, took)),
+                    Err(_) => self.problem("policy: step inputs unreadable"),
+                }
+            }
             TICK_INPUTS if self.journal => {
                 let s: StringMsg = from_cdr(&m.data)?;
                 match serde_json::from_str::<TickInputs>(&s.data) {
@@ -496,7 +592,7 @@ impl Replay {
         match joint_obs(&js, &self.names) {
             Ok(j) => {
                 self.history.push(header_ns, j);
-                if !self.reads_points && self.due(header_ns) {
+                if !self.reads_points && !self.step_journal && self.due(header_ns) {
                     self.step(header_ns, now, out)?;
                 }
             }
@@ -665,7 +761,12 @@ impl Replay {
             match self.cloud.fill(&msg, BASE_FRAME) {
                 Ok(()) => {
                     self.have_cloud = true;
-                    if self.due(self.cloud.stamp_ns) {
+                    if self.step_journal {
+                        self.clouds.push_back(self.cloud.clone());
+                        if self.clouds.len() > STEP_KEEP_CLOUDS {
+                            self.clouds.pop_front();
+                        }
+                    } else if self.due(self.cloud.stamp_ns) {
                         self.step(self.cloud.stamp_ns, now, out)?;
                     }
                 }
@@ -678,14 +779,14 @@ impl Replay {
         Ok(())
     }
 
-    /// One policy step at `step_ns` (the triggering stamp), handled at log time `now`; its
-    /// target and gripper go to the controller at once.
+    /// One policy step at `step_ns` (the triggering stamp), handled at log time `now`, on the
+    /// newest inputs stamped at or before it.
     fn step(&mut self, step_ns: i64, now: i64, out: &mut Out) -> Result<()> {
         if self.max_delay_ns > 0 && now - step_ns > self.max_delay_ns {
             self.problem("policy: trigger too late (max_delay_s)");
             return Ok(());
         }
-        let part_obs = if self.expert {
+        let part = if self.expert {
             match self.parts.observation(step_ns) {
                 Ok(p) => Some(p),
                 Err(_) => {
@@ -696,15 +797,30 @@ impl Replay {
         } else {
             None
         };
+        let cloud = self.have_cloud.then(|| self.cloud.clone());
+        let joints = self.history.at(step_ns);
+        self.step_on(step_ns, now, joints, cloud.as_ref(), part, out)
+    }
+
+    /// One policy step on these inputs; its target and gripper go to the controller at once.
+    fn step_on(
+        &mut self,
+        step_ns: i64,
+        now: i64,
+        joints: Option<twinloop_policy::JointObs>,
+        cloud: Option<&CloudBuf>,
+        part: Option<twinloop_policy::PartObservation>,
+        out: &mut Out,
+    ) -> Result<()> {
         let obs = Observation {
-            cloud: self.have_cloud.then_some(CloudRef {
-                stamp_s: self.cloud.stamp_s,
-                xyz_m: &self.cloud.xyz_m,
-                rgb: &self.cloud.rgb,
+            cloud: cloud.map(|c| CloudRef {
+                stamp_s: c.stamp_s,
+                xyz_m: &c.xyz_m,
+                rgb: &c.rgb,
             }),
-            joints: self.history.at(step_ns),
+            joints,
             indicator_m: self.indicator.as_ref().map(|(_, p)| *p),
-            part: part_obs.as_ref(),
+            part: part.as_ref(),
         };
         let action = match self.runner.step(&obs, step_ns as f64 * 1e-9) {
             Ok(a) => a,
@@ -911,6 +1027,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         None
     };
     let (t0, t1) = reader.time_bounds_ns();
+    let step_journal = !args.own_schedule && has_topic(&reader, STEP_INPUTS);
     let mut st = Replay {
         tfs: TfBuffer::default(),
         cams: CAMERAS.iter().map(|_| Camera::default()).collect(),
@@ -930,10 +1047,21 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         } else {
             recorded_stamps(&reader, TARGET)?
         },
-        history: JointHistory::default(),
+        history: if step_journal {
+            JointHistory::keeping(STEP_KEEP_JOINTS)
+        } else {
+            JointHistory::default()
+        },
         cloud: CloudBuf::default(),
         have_cloud: false,
-        parts: PartTracker::default(),
+        step_journal,
+        pending_steps: VecDeque::new(),
+        clouds: VecDeque::new(),
+        parts: if step_journal {
+            PartTracker::keeping(STEP_KEEP_PARTS.0, STEP_KEEP_PARTS.1)
+        } else {
+            PartTracker::default()
+        },
         indicator: None,
         max_delay_ns: (args.max_delay_s * 1e9) as i64,
         core,
@@ -996,10 +1124,16 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         }
         st.on_message(&m, &mut out)
             .with_context(|| format!("decoding a message of {}", m.topic))?;
+        if st.step_journal {
+            st.run_pending_steps(now, false, &mut out)?;
+        }
         if st.journal {
             st.run_pending_ticks(now, false, &mut out)?;
         }
         last = now;
+    }
+    if st.step_journal {
+        st.run_pending_steps(last, true, &mut out)?;
     }
     if st.journal {
         st.run_pending_ticks(last, true, &mut out)?;

@@ -73,18 +73,32 @@ pub fn joint_obs(js: &JointState, names: &JointNames) -> Result<JointObs, String
 }
 
 /// Recent joint states by stamp.
-#[derive(Default)]
 pub struct JointHistory {
+    keep: usize,
     items: VecDeque<(i64, JointObs)>,
 }
 
+impl Default for JointHistory {
+    fn default() -> Self {
+        JointHistory::keeping(JOINT_HISTORY)
+    }
+}
+
 impl JointHistory {
+    /// A history of the newest `keep` states.
+    pub fn keeping(keep: usize) -> JointHistory {
+        JointHistory {
+            keep: keep.max(1),
+            items: VecDeque::new(),
+        }
+    }
+
     pub fn push(&mut self, stamp_ns: i64, j: JointObs) {
         if self.items.back().is_some_and(|(s, _)| *s > stamp_ns) {
             self.items.clear(); // time went back: another run
         }
         self.items.push_back((stamp_ns, j));
-        while self.items.len() > JOINT_HISTORY {
+        while self.items.len() > self.keep {
             self.items.pop_front();
         }
     }
@@ -92,11 +106,25 @@ impl JointHistory {
     /// The newest state stamped at or before `now_ns` (else the oldest one: the runner then
     /// judges its age).
     pub fn at(&self, now_ns: i64) -> Option<JointObs> {
+        self.at_stamped(now_ns).map(|(_, j)| j)
+    }
+
+    /// [`JointHistory::at`] with the state's header stamp.
+    pub fn at_stamped(&self, now_ns: i64) -> Option<(i64, JointObs)> {
         self.items
             .iter()
             .rev()
             .find(|(s, _)| *s <= now_ns)
             .or(self.items.front())
+            .copied()
+    }
+
+    /// The state stamped exactly `stamp_ns`.
+    pub fn exact(&self, stamp_ns: i64) -> Option<JointObs> {
+        self.items
+            .iter()
+            .rev()
+            .find(|(s, _)| *s == stamp_ns)
             .map(|(_, j)| *j)
     }
 
@@ -105,8 +133,29 @@ impl JointHistory {
     }
 }
 
+/// What one policy step read, published on `~/inputs` beside its target: the step's stamp
+/// and the header stamps of the inputs it took. Live, an input stamped at or before the step
+/// may not have arrived when the step runs (the twin's part topics and its joint states are
+/// separate writers, and the step runs as soon as its driver arrives); with this record
+/// `twinloop replay` reads exactly the inputs the live step read, whatever order a recorder
+/// logged them in.
+#[derive(Debug, Default, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StepInputs {
+    #[serde(rename = "t")]
+    pub stamp_ns: i64,
+    #[serde(rename = "js", default, skip_serializing_if = "Option::is_none")]
+    pub joints_ns: Option<i64>,
+    #[serde(rename = "pc", default, skip_serializing_if = "Option::is_none")]
+    pub cloud_ns: Option<i64>,
+    /// The expert's part state: object joint state and GAPart snapshot stamps.
+    #[serde(rename = "oj", default, skip_serializing_if = "Option::is_none")]
+    pub object_joints_ns: Option<i64>,
+    #[serde(rename = "gp", default, skip_serializing_if = "Option::is_none")]
+    pub gaparts_ns: Option<i64>,
+}
+
 /// The fused cloud, unpacked into buffers reused from step to step.
-#[derive(Default)]
+#[derive(Default, Clone)]
 pub struct CloudBuf {
     pub stamp_s: f64,
     pub stamp_ns: i64,
@@ -188,6 +237,46 @@ mod tests {
             position: pos.to_vec(),
             ..Default::default()
         }
+    }
+
+    #[test]
+    fn step_inputs_round_trip_and_leave_out_what_was_not_read() {
+        let took = StepInputs {
+            stamp_ns: 1_700_000_000_123_456_789,
+            joints_ns: Some(1_700_000_000_123_000_000),
+            cloud_ns: None,
+            object_joints_ns: Some(5),
+            gaparts_ns: Some(-3),
+        };
+        let text = serde_json::to_string(&took).unwrap();
+        assert!(!text.contains("pc"), "{text}");
+        assert_eq!(serde_json::from_str::<StepInputs>(&text).unwrap(), took);
+        let bare: StepInputs = serde_json::from_str(r#"{"t":7}"#).unwrap();
+        assert_eq!(
+            bare,
+            StepInputs {
+                stamp_ns: 7,
+                ..Default::default()
+            }
+        );
+        assert!(serde_json::from_str::<StepInputs>(r#"{"js":1}"#).is_err());
+    }
+
+    #[test]
+    fn joint_history_by_stamp() {
+        let names = JointNames::new("panda_");
+        let mut n: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+        n.push("panda_finger_joint1".into());
+        let refs: Vec<&str> = n.iter().map(|s| s.as_str()).collect();
+        let j = joint_obs(&js(&refs, &[0.0; 8]), &names).unwrap();
+        let mut h = JointHistory::keeping(3);
+        for s in [10, 20, 30, 40] {
+            h.push(s, j);
+        }
+        assert_eq!(h.at_stamped(35).map(|(s, _)| s), Some(30));
+        assert_eq!(h.at_stamped(5).map(|(s, _)| s), Some(20)); // oldest kept
+        assert!(h.exact(30).is_some());
+        assert!(h.exact(10).is_none() && h.exact(35).is_none());
     }
 
     #[test]

@@ -146,16 +146,41 @@ struct Task {
     revolute: bool,
 }
 
+/// The stamps of the object joint state and the box snapshot a part state is made of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PartInputs {
+    pub joint_ns: i64,
+    pub snapshot_ns: i64,
+}
+
 /// Collects the twin's part topics and builds [`PartObservation`]s at a given `now`.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct PartTracker {
+    /// How many box snapshots and object joint states are kept.
+    keep: (usize, usize),
     task: Option<Task>,
     snapshots: VecDeque<Snapshot>,
     /// (stamp, position) of the task's joint, oldest first.
     joint: VecDeque<(i64, f64)>,
 }
 
+impl Default for PartTracker {
+    fn default() -> Self {
+        PartTracker::keeping(SNAPSHOTS, JOINT_HISTORY)
+    }
+}
+
 impl PartTracker {
+    /// A tracker keeping this many box snapshots and object joint states.
+    pub fn keeping(snapshots: usize, joints: usize) -> PartTracker {
+        PartTracker {
+            keep: (snapshots.max(1), joints.max(1)),
+            task: None,
+            snapshots: VecDeque::new(),
+            joint: VecDeque::new(),
+        }
+    }
+
     /// A new `/twin/task` JSON. Returns true when it starts a new episode.
     pub fn on_task(&mut self, json: &str) -> Result<bool, String> {
         let info: TaskInfo =
@@ -196,7 +221,7 @@ impl PartTracker {
             self.snapshots.clear();
         }
         self.snapshots.push_back(snap);
-        while self.snapshots.len() > SNAPSHOTS {
+        while self.snapshots.len() > self.keep.0 {
             self.snapshots.pop_front();
         }
         bad
@@ -227,7 +252,7 @@ impl PartTracker {
             self.joint.clear();
         }
         self.joint.push_back((stamp, q));
-        while self.joint.len() > JOINT_HISTORY {
+        while self.joint.len() > self.keep.1 {
             self.joint.pop_front();
         }
         Ok(())
@@ -235,8 +260,15 @@ impl PartTracker {
 
     /// The part state at `now_ns` from the newest inputs stamped at or before it.
     pub fn observation(&self, now_ns: i64) -> Result<PartObservation, String> {
-        let t = self.task.as_ref().ok_or("no /twin/task yet")?;
-        let &(stamp_ns, q) = self
+        self.observation_from(&self.inputs_at(now_ns)?)
+    }
+
+    /// Which inputs the part state at `now_ns` is made of: the newest object joint state and
+    /// the newest box snapshot (with a joint state of its stamp) stamped at or before `now_ns`,
+    /// else the oldest ones.
+    pub fn inputs_at(&self, now_ns: i64) -> Result<PartInputs, String> {
+        self.task.as_ref().ok_or("no /twin/task yet")?;
+        let &(joint_ns, _) = self
             .joint
             .iter()
             .rev()
@@ -255,6 +287,25 @@ impl PartTracker {
                     .find(|s| self.joint_at(s.stamp_ns).is_some())
             })
             .ok_or("no GAPart markers matching an object joint state yet")?;
+        Ok(PartInputs {
+            joint_ns,
+            snapshot_ns: snap.stamp_ns,
+        })
+    }
+
+    /// The part state made of exactly these inputs (an error when one is not held).
+    pub fn observation_from(&self, inputs: &PartInputs) -> Result<PartObservation, String> {
+        let t = self.task.as_ref().ok_or("no /twin/task yet")?;
+        let stamp_ns = inputs.joint_ns;
+        let q = self
+            .joint_at(stamp_ns)
+            .ok_or_else(|| format!("no object joint state stamped {stamp_ns} ns"))?;
+        let snap = self
+            .snapshots
+            .iter()
+            .rev()
+            .find(|s| s.stamp_ns == inputs.snapshot_ns)
+            .ok_or_else(|| format!("no GAPart markers stamped {} ns", inputs.snapshot_ns))?;
         let q_snap = self.joint_at(snap.stamp_ns).unwrap_or(q);
         let find = |name: &str| {
             snap.boxes
@@ -414,6 +465,81 @@ mod tests {
             (early.handle.pose.translation.vector - handle_at(0.1).translation.vector).norm()
                 < 1e-9
         );
+    }
+
+    /// A step's inputs are named by stamp, and the same inputs give the same observation even
+    /// after newer ones arrived (what `twinloop replay` relies on); unknown stamps are errors.
+    #[test]
+    fn observation_from_named_inputs() {
+        let mut tr = PartTracker::keeping(2, 8);
+        tr.on_task(&task_json("prismatic", "open_drawer")).unwrap();
+        let drawer = |stamp| {
+            let mut ma = gapart_markers(
+                stamp,
+                &[
+                    twin_box(
+                        "door_0",
+                        PartKind::Door,
+                        Isometry3::identity(),
+                        Vector3::repeat(0.1),
+                    ),
+                    twin_box(
+                        "handle_0",
+                        PartKind::Handle,
+                        Isometry3::identity(),
+                        Vector3::repeat(0.02),
+                    ),
+                ],
+            );
+            ma.markers.extend(joint_markers(
+                stamp,
+                &[JointAxis {
+                    name: "j0".into(),
+                    revolute: false,
+                    origin_m: [0.0; 3],
+                    axis: [1.0, 0.0, 0.0],
+                }],
+            ));
+            ma
+        };
+        tr.on_gaparts(&drawer(1_000));
+        tr.on_object_joints(&joints(1_000, 0.0)).unwrap();
+        tr.on_object_joints(&joints(2_000, 0.1)).unwrap();
+        let took = tr.inputs_at(2_500).unwrap();
+        assert_eq!(
+            took,
+            PartInputs {
+                joint_ns: 2_000,
+                snapshot_ns: 1_000
+            }
+        );
+        let before = tr.observation_from(&took).unwrap();
+        tr.on_gaparts(&drawer(3_000));
+        tr.on_object_joints(&joints(3_000, 0.2)).unwrap();
+        assert_ne!(tr.inputs_at(3_000).unwrap(), took);
+        let again = tr.observation_from(&took).unwrap();
+        assert_eq!(again.handle.pose, before.handle.pose);
+        assert!((again.handle.pose.translation.x - 0.1).abs() < 1e-12);
+        let gone = PartInputs {
+            joint_ns: 2_000,
+            snapshot_ns: 999,
+        };
+        assert!(tr
+            .observation_from(&gone)
+            .unwrap_err()
+            .contains("no GAPart markers stamped 999"));
+        let gone = PartInputs {
+            joint_ns: 1_500,
+            snapshot_ns: 1_000,
+        };
+        assert!(tr
+            .observation_from(&gone)
+            .unwrap_err()
+            .contains("no object joint state stamped"));
+        // Kept: the newest 2 snapshots.
+        tr.on_gaparts(&drawer(4_000));
+        tr.on_object_joints(&joints(4_000, 0.3)).unwrap();
+        assert!(tr.observation_from(&took).is_err());
     }
 
     #[test]
