@@ -67,6 +67,9 @@ except subprocess.TimeoutExpired:
     pass
 check(load.stop(timeout=10) == 0, f"load-pub failed:\n{load.output()}")
 time.sleep(1.0)
+# The recorder's peak resident memory: its readers hold a bounded number of frames
+# (--large-reader-depth), so it does not grow with the recording's length.
+rec_peak_mb = next(int(l.split()[1]) for l in open(f"/proc/{rec.p.pid}/status") if l.startswith("VmHWM:")) / 1024
 check(rec.stop(signal.SIGINT, timeout=60) == 0, f"recorder failed:\n{rec.output()}")
 sent = json.loads(sent_line.split("SENT ", 1)[1])
 load_line = load.wait_for("LOAD ", timeout=5)
@@ -88,6 +91,27 @@ for t in topics:
     print(f"{t}, {sent.get(t, 0)}, {recorded.get(t, 0)}, {lost}")
 print("\n".join(l for l in rec.err if "recording:" in l)[-400:])
 print("\n".join(rec.out[-3:]))
-print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size})}")
+if recorded.get("/joint_states", 0) < sent.get("/joint_states", 0):
+    # load-pub's joint state #i carries position[0] = i * 1e-3: which ones are missing says how
+    # they were lost (a block at the start: the writer matched the recorder late; spread out:
+    # the recorder fell behind).
+    from mcap_ros2.reader import read_ros2_messages
+    got = sorted({round(m.ros_msg.position[0] * 1e3) for m in read_ros2_messages(str(out), topics=["/joint_states"])})
+    have, missing, i = set(got), [], 0
+    n = sent["/joint_states"]
+    while i < n:
+        if i in have:
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and j + 1 not in have:
+            j += 1
+        missing.append(f"{i}-{j}" if j > i else str(i))
+        i = j + 1
+    print(f"joint states missing (by index, of {n}): {', '.join(missing[:40])}{' ...' if len(missing) > 40 else ''}")
+print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size, 'recorder_peak_rss_mb': round(rec_peak_mb)})}")
 check(lost_total == 0, f"{lost_total} messages lost")
+# 60 frames x 2 images x CAMERAS, plus the write queue and socket buffers; it was 140 MB per
+# second of recording when the readers kept 2000 frames.
+check(rec_peak_mb < 200 + 150 * cameras, f"recorder peak RSS {rec_peak_mb:.0f} MB")
 print(f"OK recorded all {sum(recorded.values())} messages")

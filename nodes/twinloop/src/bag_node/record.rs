@@ -50,6 +50,11 @@ pub struct RecordArgs {
     /// Messages each subscription may hold before the recorder takes them.
     #[arg(long = "reader-depth", default_value_t = 2000)]
     reader_depth: usize,
+    /// The same for image and point cloud topics (see `LARGE_TYPES`). RustDDS keeps a topic's
+    /// newest `depth` samples in memory even once they are taken, so 2000 camera frames would
+    /// hold 1.8 GB per 640x480 topic; 60 ride out a 2 s stall at 30 Hz.
+    #[arg(long = "large-reader-depth", default_value_t = 60)]
+    large_reader_depth: usize,
     /// Include hidden topics with --all / --regex.
     #[arg(long)]
     include_hidden_topics: bool,
@@ -59,6 +64,15 @@ pub struct RecordArgs {
     #[arg(long = "receive-buffer-mib", default_value_t = 128)]
     receive_buffer_mib: usize,
 }
+
+/// Types whose messages are large (images, clouds): their readers get `--large-reader-depth`.
+const LARGE_TYPES: [&str; 5] = [
+    "sensor_msgs/msg/Image",
+    "sensor_msgs/msg/CompressedImage",
+    "sensor_msgs/msg/PointCloud2",
+    "sensor_msgs/msg/PointCloud",
+    "nav_msgs/msg/OccupancyGrid",
+];
 
 /// Which discovered topics to record.
 struct TopicSelection {
@@ -223,11 +237,17 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 let offered: Vec<QosProfile> = t.publishers.iter().map(offered_profile).collect();
                 let handle = queue.add_topic(&t.name, &ty, &schema, &offered)?;
                 // A deep reader history rides out stalls of this process (a loaded machine
-                // can pause it for 100 ms: 100 joint states) without dropping reliable samples.
+                // can pause it for 100 ms: 100 joint states) without dropping reliable samples;
+                // a shallower one for large messages bounds the memory RustDDS holds.
+                let depth = if LARGE_TYPES.contains(&ty.as_str()) {
+                    args.large_reader_depth
+                } else {
+                    args.reader_depth
+                };
                 let qos = t
                     .compatible_qos()
                     .history(ros2_client::qos::History::KeepLast {
-                        depth: args.reader_depth.max(1),
+                        depth: depth.max(1),
                     });
                 let sub = RawSubscription::new(&ctx, &t.name, &ty, &qos)?;
                 println!(
