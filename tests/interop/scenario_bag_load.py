@@ -111,7 +111,8 @@ if recorded.get("/joint_states", 0) < sent.get("/joint_states", 0):
     print(f"joint states missing (by index, of {n}): {', '.join(missing[:40])}{' ...' if len(missing) > 40 else ''}")
 print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size, 'recorder_peak_rss_mb': round(rec_peak_mb)})}")
 check(lost_total == 0, f"{lost_total} messages lost")
-# 60 frames x 2 images x CAMERAS, plus the write queue and socket buffers; it was 140 MB per
-# second of recording when the readers kept 2000 frames.
-check(rec_peak_mb < 200 + 150 * cameras, f"recorder peak RSS {rec_peak_mb:.0f} MB")
+# 60 frames x 2 images per camera, plus the write queue and reassembly (340 MB for 3 cameras
+# here, 640 MB after a 1.8 s SIGSTOP); it was 1,380 MB after 10 s, growing 130 MB/s, when the
+# readers kept 2000 frames.
+check(rec_peak_mb < 250 + 250 * cameras, f"recorder peak RSS {rec_peak_mb:.0f} MB")
 print(f"OK recorded all {sum(recorded.values())} messages")

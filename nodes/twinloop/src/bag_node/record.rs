@@ -74,6 +74,10 @@ const LARGE_TYPES: [&str; 5] = [
     "nav_msgs/msg/OccupancyGrid",
 ];
 
+/// What one pass of the recording loop takes from one topic at most.
+const PASS_MAX_BYTES: usize = 2 << 20;
+const PASS_MAX_MESSAGES: usize = 4096;
+
 /// Which discovered topics to record.
 struct TopicSelection {
     names: BTreeSet<String>,
@@ -267,9 +271,16 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         }
         let mut got = 0usize;
         for r in recorded.values_mut() {
-            // Bounded per topic and pass, so one busy topic cannot starve the others.
-            for _ in 0..64 {
+            // Bounded per topic and pass by bytes, so a backlog of images cannot starve the
+            // others, while a small-message topic (1 kHz joint states) is drained each pass: a
+            // count bound let a few slow passes leave it seconds behind, past its reader depth.
+            let mut bytes = 0usize;
+            for _ in 0..PASS_MAX_MESSAGES {
+                if bytes >= PASS_MAX_BYTES {
+                    break;
+                }
                 let Some(msg) = r.sub.take()? else { break };
+                bytes += msg.payload.len();
                 let log_ns = wall_ns();
                 let pub_ns = msg
                     .source_time_ns
