@@ -47,8 +47,9 @@ pub struct RecordArgs {
     /// Memory for payloads waiting to be written, in MiB (a full queue holds up reception).
     #[arg(long = "queue-mib", default_value_t = 512)]
     queue_mib: usize,
-    /// Messages each subscription may hold before the recorder takes them.
-    #[arg(long = "reader-depth", default_value_t = 2000)]
+    /// Messages each subscription may hold before the recorder takes them: 10 s of 1 kHz joint
+    /// states (a recorder starved by its host fell 2-3 s behind in CI runs).
+    #[arg(long = "reader-depth", default_value_t = 10000)]
     reader_depth: usize,
     /// The same for image and point cloud topics (see `LARGE_TYPES`). RustDDS keeps a topic's
     /// newest `depth` samples in memory even once they are taken, so 2000 camera frames would
