@@ -294,6 +294,12 @@ if CASE in ("reach", "prefix"):
         g = robot.grip[-1]
         check(list(g.joint_names) == ["panda_finger_joint1", "panda_finger_joint2"] and list(g.points[0].positions) == [0.03, 0.03],
               f"gripper command {g}")
+    # Whether a target lands far enough from a tick to get an early one depends on scheduling (a
+    # starved host got 7 in 246 commands): reach more targets until the limit checks below have
+    # covered enough early ticks, rather than hoping two or five targets did.
+    more = iter(random_configs(8, seed=11))
+    while len(robot.early) < 20 and (q := next(more, None)) is not None:
+        errs.append(robot.go(q))
     for i, (dp, dr) in enumerate(errs):
         check(dp < 1e-3 and dr < 0.01, f"target {i}: final TCP error {dp} m, {dr} rad")
     worst = check_limits()
