@@ -399,7 +399,15 @@ def grasp(peer, drv, centre, out, R):
     drv.go(centre + 0.10 * out, 0.01, 40, "pre-grasp")
     drv.go(centre + 0.06 * out, 0.01, 20, "pre-grasp 6 cm")
     drv.go(centre, 0.008, 20, "grasp")
-    peer.spin_for(0.5)
+    # Close only once the hand has settled there: at the door's grasp the wrist presses on the
+    # panel and the arm rings about the target (up to 15 mm, decaying over ~2 s); fingers
+    # closed mid-swing caught the handle's edge (width 3 mm) in a CI run.
+    since = [None]  # when the error last came under 3 mm and has stayed there
+
+    def settled():
+        since[0] = (since[0] or time.monotonic()) if drv.err() < 0.003 else None
+        return since[0] is not None and time.monotonic() - since[0] > 0.3
+    spin_until(peer, settled, 20, lambda: f"the hand to settle at the handle (error {drv.err():.4f} m)")
     drv.grip = 0.0
     peer.spin_for(1.5)
     fingers = dict(zip(peer.last("/joint_states").name, peer.last("/joint_states").position))
