@@ -62,7 +62,8 @@ nodes:
     # The robot (URDF on /robot_description from the demo, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
     # the part indicator, task status and the commands: enough for Foxglove and for replay
     # (/policy/inputs and /controller/inputs: what each policy step read and each controller tick
-    # took, so a replay repeats their targets and commands exactly).
+    # took, so a replay repeats their targets and commands exactly; /policy/info: which policy ran,
+    # the one `twinloop replay` then loads).
     arguments:
       - -o
       - "${bag}"
@@ -85,5 +86,6 @@ nodes:
       - /panda_gripper/joint_trajectory
       - /controller/inputs
       - /policy/inputs
+      - /policy/info
       - -e
       - "^/camera_(top|left|right)/"

@@ -656,7 +656,7 @@ def case_determinism(peer):
                           "-p", "camera_height_px:=120", "-p", "split:=train", "-p", "object_index:=1"])
     twin.wait_for("twin (", timeout=60)
     topics = ["/tf", "/tf_static", "/joint_states", "/twin/task", "/twin/gaparts", "/twin/object_joint_states",
-              "/twin/point_indicator", "/controller/inputs", "/policy/inputs", *CAMERA_TOPICS, *REPLAY_PRODUCED]
+              "/twin/point_indicator", "/controller/inputs", "/policy/inputs", "/policy/info", *CAMERA_TOPICS, *REPLAY_PRODUCED]
     rec = start("recorder", [BIN, "bag", "record", "-o", str(live), *topics])
     for t in ["/joint_states", "/twin/task", "/twin/gaparts", *CAMERA_TOPICS]:
         rec.wait_for(f"Subscribed to topic '{t}'", timeout=40)
@@ -684,6 +684,9 @@ def case_determinism(peer):
     n_arm = a["/panda_arm_controller/joint_trajectory"][0]
     check(n_arm > 300 and a["/fusion/points"][0] >= 10 and a["/policy/target_pose"][0] > 100,
           f"replay produced too little:\n{out_a}")
+    # No --policy: the replay loads the package the bag's /policy/info names, and says so.
+    check("from policies/expert, the one the bag's /policy/info says ran" in out_a,
+          f"replay did not run the recorded policy:\n{out_a}")
     c, out_c = replay(tmp / "a.mcap", tmp / "c.mcap", "--expect-recorded")
     check(c == a, f"the replay of the output bag differs from the first:\n{a}\n{c}")
     clouds = live_pairs(out_a, "/fusion/points")
@@ -698,7 +701,8 @@ def case_determinism(peer):
     # The controller ticks where the live one did, on the inputs its /controller/inputs says it took.
     check(arm[1] >= 300 and arm[2] == arm[1],
           f"live arm commands (recorded, at a replayed tick, identical) {arm}:\n{out_a}")
-    print(f"determinism: live bag {size_mb:.1f} MB ({out_a.splitlines()[0]}); two replays: identical digests "
+    summary = next(line for line in out_a.splitlines() if line.startswith("replay: "))
+    print(f"determinism: live bag {size_mb:.1f} MB ({summary}); two replays: identical digests "
           f"({n_arm} arm commands, {a['/fusion/points'][0]} clouds, {a['/policy/target_pose'][0]} targets); "
           f"replaying the output bag reproduced its recorded commands byte for byte; vs the live recording: "
           f"clouds {clouds[2]}/{clouds[1]} identical at the same stamp ({clouds[0]} live), targets "

@@ -172,7 +172,14 @@ def case_onnx(peer, pol):
     check(peer.grips and all(0.0 <= g <= 0.08 for g in peer.grips[-10:]), f"gripper targets {peer.grips[-5:]}")
     lat = json.loads(peer.latency[-1])
     check(lat["step_ms"] > 0 and lat["steps"] >= len(got), f"latency JSON {lat}")
-    print(f"onnx: {len(got)} targets in 3 s, median spacing {np.median(dts) * 1e3:.1f} ms, step p50 {lat['p50_ms']} ms", flush=True)
+    # Which policy runs, latched: a subscriber that comes after the first steps still gets it.
+    info = []
+    peer.create_subscription(String, "/policy/info", lambda m: info.append(json.loads(m.data)), LATCHED)
+    spin_until(peer, lambda: info, 10, "/policy/info")
+    check(info[0]["kind"] == "onnx" and info[0]["package"] == FIXTURE and len(info[0]["digest"]) == 16,
+          f"/policy/info {info}")
+    print(f"onnx: {len(got)} targets in 3 s, median spacing {np.median(dts) * 1e3:.1f} ms, step p50 {lat['p50_ms']} ms; "
+          f"/policy/info {info[0]}", flush=True)
 
     # Stale / missing inputs.
     s.cloud_on = False

@@ -5,6 +5,7 @@ mod bag_node;
 mod controller;
 mod ddsbench;
 mod demo;
+mod digest;
 mod eval;
 mod fusion_node;
 mod launch;

@@ -14,6 +14,7 @@
 pub(crate) mod inputs;
 pub(crate) mod part;
 
+use crate::digest::Fnv;
 use anyhow::{Context as _, Result};
 use clap::Args;
 use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock, StepInputs};
@@ -22,7 +23,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 use twinloop_msgs::*;
-use twinloop_policy::manifest::{InputSource, PolicyKind};
+use twinloop_policy::manifest::{InputSource, Manifest, PolicyKind};
 use twinloop_policy::{CloudRef, Observation, PolicyError, PolicyRunner};
 use twinloop_runtime::tf::TfBuffer;
 use twinloop_runtime::{qos, LogLevel, NodeConfig, RosArgs, RosNode, Wake};
@@ -132,6 +133,43 @@ fn package_dir(p: &str) -> PathBuf {
     path.to_path_buf()
 }
 
+/// What the node says on `~/info` (latched, once): which policy package runs, so that a bag
+/// records it and `twinloop replay` loads the same one (or says that it does not).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct PolicyInfo {
+    /// The manifest's name.
+    pub name: String,
+    /// `expert` or `onnx`.
+    pub kind: String,
+    /// The package directory as the `policy` parameter names it.
+    pub package: String,
+    /// FNV-1a 64 of `policy.toml` and the model file, hex: the same name can hold other weights.
+    pub digest: String,
+}
+
+impl PolicyInfo {
+    pub(crate) fn of(package: &str, dir: &Path, manifest: &Manifest) -> Result<PolicyInfo> {
+        let mut files = vec![dir.join(twinloop_policy::manifest::MANIFEST_FILE)];
+        let kind = match &manifest.policy {
+            PolicyKind::Expert(_) => "expert",
+            PolicyKind::Onnx { model, .. } => {
+                files.push(dir.join(model));
+                "onnx"
+            }
+        };
+        let mut d = Fnv::new();
+        for f in files {
+            d.eat(&std::fs::read(&f).with_context(|| format!("reading {}", f.display()))?);
+        }
+        Ok(PolicyInfo {
+            name: manifest.name.clone(),
+            kind: kind.into(),
+            package: package.into(),
+            digest: format!("{:016x}", d.0),
+        })
+    }
+}
+
 /// Logger key for a step error: its kind and input, so one trouble cannot hide another.
 fn error_key(e: &PolicyError) -> String {
     match e {
@@ -223,6 +261,14 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
         qos::latched().history(ros2_client::qos::History::KeepLast { depth: 200 }),
     )?;
     let reset_srv = node.server::<Trigger>("~/reset")?;
+    let info = PolicyInfo::of(&cfg.policy, &dir, &manifest)?;
+    // Kept to the end: a recorder that subscribes later still gets it (transient local).
+    let info_pub = node.publisher::<StringMsg>("~/info", qos::latched())?;
+    if let Err(e) = info_pub.publish(StringMsg {
+        data: serde_json::to_string(&info)?,
+    }) {
+        node.log.warn(&format!("policy: publishing ~/info: {e:?}"));
+    }
 
     let names = JointNames::new(&cfg.joint_prefix);
     let driver = if on_cloud {

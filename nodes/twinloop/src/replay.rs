@@ -38,8 +38,9 @@
 //! wall-clock "quiet driver" check.
 
 use crate::controller::TickInputs;
+use crate::digest::Fnv;
 use crate::fusion_node::{extrinsics, robot_shapes};
-use crate::policy_node::{inputs, part};
+use crate::policy_node::{inputs, part, PolicyInfo};
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
 use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock, StepInputs};
@@ -73,6 +74,10 @@ const JOURNAL_WAIT_NS: i64 = 1_000_000_000;
 const JOURNAL_KEEP: usize = 4096;
 /// The live policy's record of what each step read (`StepInputs`).
 const STEP_INPUTS: &str = "/policy/inputs";
+/// Which policy ran (`PolicyInfo`, latched).
+const POLICY_INFO: &str = "/policy/info";
+/// The policy replayed when neither `--policy` nor the bag names one.
+const DEFAULT_POLICY: &str = "policies/expert";
 /// With the policy's record, inputs are kept longer (its steps can be logged after them):
 /// joint states (4 s at 1 kHz), clouds, GAPart snapshots and object joint states.
 const STEP_KEEP_JOINTS: usize = 4096;
@@ -89,9 +94,10 @@ pub struct ReplayArgs {
     /// Write the input messages and the produced ones to this bag.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// Policy package directory.
-    #[arg(long, default_value = "policies/expert")]
-    pub policy: String,
+    /// Policy package directory [default: the one the bag's `/policy/info` names (the live
+    /// policy's), else policies/expert].
+    #[arg(long)]
+    pub policy: Option<String>,
     /// Fusion's self-filter [default: as the policy's manifest asks (`robot` on its points
     /// input), else on, as in sim.yaml and twin.yaml].
     #[arg(long, action = ArgAction::Set)]
@@ -114,22 +120,6 @@ pub struct ReplayArgs {
     /// controller ticks as its record says, as the live nodes did.
     #[arg(long)]
     pub own_schedule: bool,
-}
-
-/// FNV-1a, 64 bit: a digest of the produced stream to compare runs by.
-#[derive(Clone, Copy)]
-struct Fnv(u64);
-
-impl Fnv {
-    fn new() -> Fnv {
-        Fnv(0xcbf2_9ce4_8422_2325)
-    }
-    fn eat(&mut self, bytes: &[u8]) {
-        for b in bytes {
-            self.0 ^= u64::from(*b);
-            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
 }
 
 /// The produced messages of one topic: (log time, CDR).
@@ -911,6 +901,42 @@ fn camera_topic(topic: &str) -> Option<(usize, CamTopic)> {
     })
 }
 
+/// The live policy's `/policy/info` in the bag; `None` when it has none.
+fn recorded_policy(reader: &BagReader) -> Result<Option<PolicyInfo>> {
+    let filter = ReadFilter {
+        topics: Some(vec![POLICY_INFO.to_string()]),
+        ..Default::default()
+    };
+    let Some(m) = reader.messages(&filter)?.next() else {
+        return Ok(None);
+    };
+    let s: StringMsg = from_cdr(&m?.data).with_context(|| format!("decoding {POLICY_INFO}"))?;
+    serde_json::from_str(&s.data).map(Some).with_context(|| {
+        format!(
+            "the bag's {POLICY_INFO} is not a policy record: {:?}",
+            s.data
+        )
+    })
+}
+
+/// Which policy this replay runs, against the one the bag says ran.
+fn policy_line(running: &PolicyInfo, recorded: Option<&PolicyInfo>) -> String {
+    let this = format!(
+        "`{}` ({}, digest {}) from {}",
+        running.name, running.kind, running.digest, running.package
+    );
+    match recorded {
+        None => format!("policy: {this}; the bag does not say which policy ran (no {POLICY_INFO})"),
+        Some(r) if r.digest == running.digest => {
+            format!("policy: {this}, the one the bag's {POLICY_INFO} says ran")
+        }
+        Some(r) => format!(
+            "policy: {this}, NOT the one that ran: the bag's {POLICY_INFO} says `{}` ({}, digest {}) from {}; the replayed targets are not the live policy's",
+            r.name, r.kind, r.digest, r.package
+        ),
+    }
+}
+
 fn has_topic(reader: &BagReader, topic: &str) -> bool {
     reader.topics().any(|t| t.topic == topic)
 }
@@ -998,11 +1024,32 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         .context("--controller: controller parameters as JSON")?;
     let core = ControllerCore::new(ccfg.clone()).context("controller config")?;
     // policy
-    let dir = package_dir(&args.policy);
+    let recorded_policy = match recorded_policy(&reader) {
+        Ok(info) => info,
+        Err(e) if args.policy.is_some() => {
+            println!("policy: {e:#} (ignored: --policy given)");
+            None
+        }
+        Err(e) => return Err(e.context("pass --policy")),
+    };
+    let package = args
+        .policy
+        .clone()
+        .or_else(|| recorded_policy.as_ref().map(|i| i.package.clone()))
+        .unwrap_or_else(|| DEFAULT_POLICY.into());
+    let dir = package_dir(&package);
     let runner = PolicyRunner::load(&dir)
         .map_err(|e| anyhow::anyhow!("{e}"))
-        .with_context(|| format!("policy package {}", dir.display()))?;
+        .with_context(|| match (&args.policy, &recorded_policy) {
+            (None, Some(_)) => format!(
+                "policy package {} (the bag's {POLICY_INFO} names it; pass --policy)",
+                dir.display()
+            ),
+            _ => format!("policy package {}", dir.display()),
+        })?;
     let manifest = runner.manifest().clone();
+    let info = PolicyInfo::of(&package, &dir, &manifest)?;
+    println!("{}", policy_line(&info, recorded_policy.as_ref()));
     let (expert, reads_points) = match &manifest.policy {
         PolicyKind::Expert(_) => (true, false),
         PolicyKind::Onnx { inputs, .. } => (
@@ -1269,6 +1316,37 @@ mod tests {
         let mut d = Fnv::new();
         d.eat(b"a");
         assert_eq!(d.0, 0xaf63_dc4c_8601_ec8c);
+    }
+
+    fn info(package: &str) -> PolicyInfo {
+        let dir = package_dir(package);
+        let m = PolicyRunner::load(&dir).unwrap().manifest().clone();
+        PolicyInfo::of(package, &dir, &m).unwrap()
+    }
+
+    #[test]
+    fn the_bag_says_which_policy_ran_and_replay_checks_it() {
+        let (expert, student) = (info("policies/expert"), info("policies/student"));
+        assert_eq!((&*expert.kind, &*student.kind), ("expert", "onnx"));
+        assert_ne!(expert.digest, student.digest);
+        let path =
+            std::env::temp_dir().join(format!("twinloop_policy_info_{}.mcap", std::process::id()));
+        let mut w = BagWriter::create(&path, WriterOptions::default()).unwrap();
+        let schema = twinloop_msgs::schema::ros2msg_schema(StringMsg::TYPE_NAME).unwrap();
+        let h = w
+            .add_topic(POLICY_INFO, StringMsg::TYPE_NAME, &schema, &[])
+            .unwrap();
+        let data = serde_json::to_string(&student).unwrap();
+        w.write(h, 1, 1, &to_cdr(&StringMsg { data }).unwrap())
+            .unwrap();
+        w.finish().unwrap();
+        let recorded = recorded_policy(&BagReader::open(&path).unwrap()).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(recorded.as_ref(), Some(&student));
+        assert!(policy_line(&student, recorded.as_ref())
+            .contains("the one the bag's /policy/info says ran"));
+        assert!(policy_line(&expert, recorded.as_ref()).contains("NOT the one that ran"));
+        assert!(policy_line(&expert, None).contains("does not say which policy ran"));
     }
 
     #[test]
