@@ -70,6 +70,7 @@ class Robot(Node):
         self.drop = None  # a joint name left out of /joint_states
         self.target = None  # (frame, xyz, quat) published at 50 Hz, or None
         self.extra_targets = []  # also published each policy period (bad input)
+        self.last_target_stamp = None  # header stamp (s) of the last target published
         deep = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
         self.js_pub = self.create_publisher(JointState, "/joint_states", 10)
         self.target_pub = self.create_publisher(PoseStamped, "/policy/target_pose", 10)
@@ -120,6 +121,7 @@ class Robot(Node):
         o = m.pose.orientation
         o.x, o.y, o.z, o.w = map(float, quat)
         self.target_pub.publish(m)
+        self.last_target_stamp = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
 
     def policy(self):
         if self.target is not None:
@@ -317,14 +319,18 @@ elif CASE == "timeout":
     robot.spin_for(1.5)
     after = [(t, m) for t, m in robot.cmds if t > t_stop]
     check(after, "no command after the policy stopped")
-    t_last = after[-1][0]
-    check(0.1 < t_last - t_stop < 0.6, f"last command {t_last - t_stop:.3f} s after the target stopped (timeout 0.2 s)")
+    # By stamps (both wall time here): when this script is starved, commands arrive late, but
+    # the controller stamps each when it ticks.
+    m_last = after[-1][1]
+    dt = m_last.header.stamp.sec + m_last.header.stamp.nanosec * 1e-9 - robot.last_target_stamp
+    check(0.1 < dt < 0.6, f"last command stamped {dt:.3f} s after the last target (timeout 0.2 s)")
     hold_at_rest(t_stop)
     check(log_count(ctl, "(command_timeout_s): holding position") == 1, f"hold log line:\n{ctl.output()[-2000:]}")
     # A fresh target resumes commanding.
     robot.go(random_configs(1, seed=2)[0])
     check_limits()
-    print(f"timeout: last command {t_last - t_stop:.3f} s after the policy stopped, then silence for {t_stop + 1.5 - t_last:.2f} s")
+    t_last = after[-1][0]
+    print(f"timeout: last command stamped {dt:.3f} s after the last target, then silence for {t_stop + 1.5 - t_last:.2f} s")
 
 elif CASE == "joint_states":
     robot.go(random_configs(1, seed=3)[0])
