@@ -120,7 +120,8 @@ impl NodeConfig for PolicyNodeConfig {
     }
 }
 
-fn package_dir(p: &str) -> PathBuf {
+/// A policy package directory: as given, else (relative and missing) under the repository root.
+pub(crate) fn package_dir(p: &str) -> PathBuf {
     let path = Path::new(p);
     if path.is_relative() && !path.exists() {
         let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -131,6 +132,20 @@ fn package_dir(p: &str) -> PathBuf {
         }
     }
     path.to_path_buf()
+}
+
+/// (the expert, reads points): the expert reads the twin's part state, a network that reads
+/// points steps on clouds.
+pub(crate) fn roles(manifest: &Manifest) -> (bool, bool) {
+    match &manifest.policy {
+        PolicyKind::Expert(_) => (true, false),
+        PolicyKind::Onnx { inputs, .. } => (
+            false,
+            inputs
+                .iter()
+                .any(|i| matches!(i.source, InputSource::Points { .. })),
+        ),
+    }
 }
 
 /// What the node says on `~/info` (latched, once): which policy package runs, so that a bag
@@ -205,15 +220,7 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("{e}"))
         .with_context(|| format!("policy package {}", dir.display()))?;
     let manifest = runner.manifest().clone();
-    let (expert, reads_points) = match &manifest.policy {
-        PolicyKind::Expert(_) => (true, false),
-        PolicyKind::Onnx { inputs, .. } => (
-            false,
-            inputs
-                .iter()
-                .any(|i| matches!(i.source, InputSource::Points { .. })),
-        ),
-    };
+    let (expert, reads_points) = roles(&manifest);
     let on_cloud = match cfg.trigger {
         StepTrigger::Auto => reads_points,
         StepTrigger::Cloud => true,

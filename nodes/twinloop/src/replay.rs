@@ -40,20 +40,19 @@
 use crate::controller::TickInputs;
 use crate::digest::Fnv;
 use crate::fusion_node::{extrinsics, robot_shapes};
-use crate::policy_node::{inputs, part, PolicyInfo};
+use crate::policy_node::{inputs, package_dir, part, roles, PolicyInfo};
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
 use inputs::{joint_obs, CloudBuf, JointHistory, JointNames, StepClock, StepInputs};
 use part::{PartInputs, PartTracker};
 use std::collections::{BTreeMap, HashMap, HashSet, VecDeque};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
 use twinloop_fusion::{
     validate_camera_info, validate_color, validate_depth, ApproxSync, CameraFrame, FusionConfig,
     FusionPipeline, InputError, RawImage, RobotShape, SyncConfig, SyncEvent, BASE_FRAME,
 };
 use twinloop_msgs::*;
-use twinloop_policy::manifest::{InputSource, PolicyKind};
 use twinloop_policy::{CloudRef, Observation, PolicyRunner};
 use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore};
 use twinloop_runtime::tf::TfBuffer;
@@ -208,19 +207,6 @@ fn take_pair(cam: &mut Camera) -> Option<(Image, Image)> {
     cam.colors.drain(..ci);
     cam.depths.drain(..di);
     Some((cam.colors.pop_front()?, cam.depths.pop_front()?))
-}
-
-fn package_dir(p: &str) -> PathBuf {
-    let path = Path::new(p);
-    if path.is_relative() && !path.exists() {
-        let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../..")
-            .join(path);
-        if repo.exists() {
-            return repo;
-        }
-    }
-    path.to_path_buf()
 }
 
 struct Replay {
@@ -1050,15 +1036,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
     let manifest = runner.manifest().clone();
     let info = PolicyInfo::of(&package, &dir, &manifest)?;
     println!("{}", policy_line(&info, recorded_policy.as_ref()));
-    let (expert, reads_points) = match &manifest.policy {
-        PolicyKind::Expert(_) => (true, false),
-        PolicyKind::Onnx { inputs, .. } => (
-            false,
-            inputs
-                .iter()
-                .any(|i| matches!(i.source, InputSource::Points { .. })),
-        ),
-    };
+    let (expert, reads_points) = roles(&manifest);
     // fusion
     let self_filter = args.self_filter.or(manifest.self_filter()).unwrap_or(true);
     let robot = if self_filter {
