@@ -3,7 +3,7 @@
     .venv/bin/python policies/student/pipeline.py            # full run, writes policies/student/
     .venv/bin/python policies/student/pipeline.py --smoke --out /tmp/student   # minutes (CI)
 
-Every stage runs the Rust collector (`nodes/policy/examples/collect.rs`) in the twin core:
+Every stage runs the Rust collector (`nodes/core/policy/examples/collect.rs`) in the twin core:
 three cameras rendered and fused by the fusion core into the 4096-point cloud, inputs built by
 `PolicyRunner::build_inputs` of the student package, labels from the scripted expert
 (`policies/expert`) in the same state. Round 0 acts with the expert and keeps only successful
@@ -557,7 +557,7 @@ whole pipeline {info['total_s'] / 60:.1f} min wall. Final BC loss (normalised MS
 {rows}
 
 Evaluation command: `{info.get('eval_command', info['command'])}` (`collect --act student` episodes of the pipeline (twin core -> render -> fusion ->
-runner (tract) -> controller core)), the same loop as `nodes/policy/tests/common`; object index
+runner (tract) -> controller core)), the same loop as `nodes/core/policy/tests/common`; object index
 cycles through the split's objects with the task's part, placement seed = episode number
 (training used seeds >= 100000). Targets: >= 85 % train, >= 80 % heldout_intra, >= 60 % heldout_inter.
 

@@ -1,4 +1,4 @@
-"""The PyPI `mcap` writer on the same load as nodes/bag/examples/write_throughput.rs.
+"""The PyPI `mcap` writer on the same load as nodes/core/bag/examples/write_throughput.rs.
 Usage: bench_write.py OUT.mcap SECONDS none|zstd|lz4   (prints one JSON line)"""
 
 import json

@@ -22,24 +22,7 @@ use twinloop_runtime::RosArgs;
 
 use self::core::{EpisodeResult, Event, LoopOptions, Outcome};
 
-/// The repository root (launch files, policies and objects are found from here when the
-/// working directory is elsewhere).
-pub fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// `path` as given if it exists, else under the repository root.
-pub fn find(path: &Path) -> PathBuf {
-    if path.exists() || path.is_absolute() {
-        return path.to_path_buf();
-    }
-    let in_repo = repo_root().join(path);
-    if in_repo.exists() {
-        in_repo
-    } else {
-        path.to_path_buf()
-    }
-}
+pub use twinloop_common::find_in_repo as find;
 
 /// `expert`, `student` or a package directory -> the directory, plus a notice when the
 /// default student is missing and the expert stands in.

@@ -122,16 +122,7 @@ impl NodeConfig for PolicyNodeConfig {
 
 /// A policy package directory: as given, else (relative and missing) under the repository root.
 pub(crate) fn package_dir(p: &str) -> PathBuf {
-    let path = Path::new(p);
-    if path.is_relative() && !path.exists() {
-        let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../..")
-            .join(path);
-        if repo.exists() {
-            return repo;
-        }
-    }
-    path.to_path_buf()
+    twinloop_common::find_in_repo(Path::new(p))
 }
 
 /// (the expert, reads points): the expert reads the twin's part state, a network that reads

@@ -695,7 +695,7 @@ nodes:
 
     #[test]
     fn shipped_launch_files_parse() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/launch");
+        let dir = twinloop_common::repo_root().join("assets/launch");
         for name in ["sim.yaml", "replay.yaml"] {
             let path = dir.join(name);
             let over = if name == "replay.yaml" {
