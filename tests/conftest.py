@@ -39,7 +39,8 @@ def run_scenario(script, *args, timeout=120, env=None):
     e.update({
         "TWINLOOP_BIN": twinloop_bin(),
         "ROS_DOMAIN_ID": str(next(_domain) % 200),
-        "PYTHONPATH": str(ROOT / "tests" / "interop") + os.pathsep + str(ROOT / "tests"),
+        "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT / "tests" / "interop"), str(ROOT / "tests"),
+                                                    os.environ.get("PYTHONPATH")])),
         "PYTHONUNBUFFERED": "1",
     })
     e.update(env or {})

@@ -24,3 +24,5 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   .venv/bin/pip install -q $(cat tests/requirements/*.txt | sed 's/#.*//' | tr '\n' ' ')
   echo "$want" > "$stamp"
 fi
+# rclpy typesupport for twinloop_msgs and the real cell's interfaces (not on PyPI).
+bash tests/typesupport.sh .venv

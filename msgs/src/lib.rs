@@ -9,10 +9,15 @@ pub mod cdr;
 pub mod convert;
 pub mod dynamic;
 pub mod schema;
+pub mod twinloop;
 mod types;
 pub mod yaml;
 
 pub use cdr::{from_cdr, to_cdr, CdrError};
+pub use twinloop::{
+    ControllerStatus, ControllerTickInputs, ControllerTiming, FusionTiming, JointSample,
+    PolicyInfo, PolicyStepInputs, PolicyStepTiming, TaskInfo,
+};
 pub use types::*;
 
 /// A message type with its ROS identity.
@@ -96,6 +101,15 @@ messages! {
     TriggerResponse => "std_srvs/srv/Trigger_Response",
     SetBoolRequest => "std_srvs/srv/SetBool_Request",
     SetBoolResponse => "std_srvs/srv/SetBool_Response",
+    JointSample => "twinloop_msgs/msg/JointSample",
+    ControllerTickInputs => "twinloop_msgs/msg/ControllerTickInputs",
+    PolicyStepInputs => "twinloop_msgs/msg/PolicyStepInputs",
+    PolicyInfo => "twinloop_msgs/msg/PolicyInfo",
+    PolicyStepTiming => "twinloop_msgs/msg/PolicyStepTiming",
+    TaskInfo => "twinloop_msgs/msg/TaskInfo",
+    ControllerStatus => "twinloop_msgs/msg/ControllerStatus",
+    ControllerTiming => "twinloop_msgs/msg/ControllerTiming",
+    FusionTiming => "twinloop_msgs/msg/FusionTiming",
 }
 
 /// Invokes `$mac!(ARGS.. T1, T2, ..)` with every message type (not the service halves), so
@@ -103,7 +117,7 @@ messages! {
 #[macro_export]
 macro_rules! with_message_types {
     ($mac:ident!($($args:tt)*)) => {
-        $mac!($($args)* $crate::Time, $crate::Duration, $crate::Header, $crate::StringMsg, $crate::Float64, $crate::Bool, $crate::ColorRGBA, $crate::Point, $crate::Vector3, $crate::Quaternion, $crate::Pose, $crate::PointStamped, $crate::PoseStamped, $crate::Transform, $crate::TransformStamped, $crate::Image, $crate::CompressedImage, $crate::RegionOfInterest, $crate::CameraInfo, $crate::PointField, $crate::PointCloud2, $crate::JointState, $crate::JointTrajectoryPoint, $crate::JointTrajectory, $crate::TFMessage, $crate::Clock, $crate::UVCoordinate, $crate::MeshFile, $crate::Marker, $crate::MarkerArray)
+        $mac!($($args)* $crate::Time, $crate::Duration, $crate::Header, $crate::StringMsg, $crate::Float64, $crate::Bool, $crate::ColorRGBA, $crate::Point, $crate::Vector3, $crate::Quaternion, $crate::Pose, $crate::PointStamped, $crate::PoseStamped, $crate::Transform, $crate::TransformStamped, $crate::Image, $crate::CompressedImage, $crate::RegionOfInterest, $crate::CameraInfo, $crate::PointField, $crate::PointCloud2, $crate::JointState, $crate::JointTrajectoryPoint, $crate::JointTrajectory, $crate::TFMessage, $crate::Clock, $crate::UVCoordinate, $crate::MeshFile, $crate::Marker, $crate::MarkerArray, $crate::JointSample, $crate::ControllerTickInputs, $crate::PolicyStepInputs, $crate::PolicyInfo, $crate::PolicyStepTiming, $crate::TaskInfo, $crate::ControllerStatus, $crate::ControllerTiming, $crate::FusionTiming)
     };
 }
 

@@ -98,15 +98,18 @@ pub fn normalize_type_name(name: &str) -> String {
 /// The definition text of a known type (either `pkg/msg/Name` or `pkg/Name`).
 pub fn definition(type_name: &str) -> Option<&'static str> {
     let full = normalize_type_name(type_name);
-    DEFINITIONS
-        .iter()
+    all_definitions()
         .find(|(n, _)| *n == full)
         .map(|(_, d)| *d)
 }
 
 /// All known full type names with definitions (message types plus their nested types).
 pub fn known_types() -> impl Iterator<Item = &'static str> {
-    DEFINITIONS.iter().map(|(n, _)| *n)
+    all_definitions().map(|(n, _)| *n)
+}
+
+fn all_definitions() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
+    DEFINITIONS.iter().chain(crate::twinloop::DEFINITIONS)
 }
 
 /// A parsed field (constants are skipped).

@@ -1,0 +1,14 @@
+# What one controller tick consumed, in order (/controller/inputs). The controller's commands
+# are a function of these, so `twinloop replay` repeats a recorded bag's commands bit for bit.
+# The tick's time on the controller's clock.
+builtin_interfaces/Time stamp
+# An early tick: woken by a target's arrival instead of the fixed grid.
+bool early
+# Joint states taken since the last tick (whole: a recorder may drop best-effort samples).
+JointSample[] joint_states
+# Header stamps of the target poses taken (the replayed policy makes them again).
+builtin_interfaces/Time[] targets
+# Gripper opening targets taken, m.
+float64[] gripper_widths
+# ~/enable calls.
+bool[] enable

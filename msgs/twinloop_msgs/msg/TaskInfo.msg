@@ -1,0 +1,21 @@
+# The twin's current episode (/twin/task, latched).
+# Counts resets since the twin started: a new value is a new episode.
+uint64 episode
+string object_id
+string split
+uint64 object_index
+uint64 seed
+# open_drawer | close_drawer | open_door | close_door
+string task
+# GAPart box names (marker text on /twin/gaparts).
+string target_part
+string handle
+# The part's joint (on /twin/object_joint_states and the ARROW marker's text).
+string joint
+# prismatic | revolute
+string joint_type
+# Joint limits, m or rad; positive motion opens, 0 is closed.
+float64 lower
+float64 upper
+# Motion in the task's direction that counts as success, m or rad.
+float64 target_motion
