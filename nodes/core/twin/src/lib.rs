@@ -4,6 +4,7 @@
 //! - [`model`]: URDF -> rigid-body model (primitive shapes, fixed links merged).
 //! - [`world`]: rapier3d world with the Panda multibody, one articulated object, the table.
 //! - [`camera`]: ray-cast RGB-D cameras (RealSense-style u16 millimetre depth).
+//! - [`script`]: a scripted grasp-and-move expert for tests and benchmarks.
 
 pub mod camera;
 pub mod model;
@@ -30,4 +31,13 @@ pub enum TwinError {
     Command(String),
     #[error("physics blow-up: {0}")]
     BlowUp(String),
+}
+
+impl From<twinloop_robot::ModelError> for TwinError {
+    fn from(e: twinloop_robot::ModelError) -> TwinError {
+        match e {
+            twinloop_robot::ModelError::Parse(m) => TwinError::Urdf(m),
+            e => TwinError::Urdf(e.to_string()),
+        }
+    }
 }

@@ -4,14 +4,11 @@
 
 use crate::shapes::Shape;
 use crate::TwinError;
-use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
+use twinloop_robot::UrdfModel;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointKind {
-    Revolute,
-    Prismatic,
-}
+pub use twinloop_robot::JointKind;
 
 #[derive(Clone, Debug)]
 pub struct ModelJoint {
@@ -84,6 +81,8 @@ pub struct Model {
     pub skipped_meshes: usize,
 }
 
+type Inertial = (f64, Vector3<f64>, Matrix3<f64>);
+
 fn pose_of(p: &urdf_rs::Pose) -> Isometry3<f64> {
     Isometry3::from_parts(
         Translation3::new(p.xyz[0], p.xyz[1], p.xyz[2]),
@@ -98,7 +97,10 @@ fn finite_pose(p: &Isometry3<f64>) -> bool {
 
 impl Model {
     pub fn from_urdf_str(text: &str) -> Result<Model, TwinError> {
-        let robot = urdf_rs::read_from_string(text).map_err(|e| TwinError::Urdf(e.to_string()))?;
+        Model::from_urdf(&UrdfModel::from_str(text, &[])?.robot)
+    }
+
+    pub fn from_urdf(robot: &urdf_rs::Robot) -> Result<Model, TwinError> {
         let link_index: HashMap<&str, usize> = robot
             .links
             .iter()
@@ -140,8 +142,9 @@ impl Model {
             links: vec![],
             skipped_meshes: 0,
         };
-        // Accumulated (mass, com*mass, inertia parts) per body: merged after the walk.
-        let mut inertials: Vec<Vec<(f64, Vector3<f64>, Matrix3<f64>)>> = vec![];
+        // Per body, each merged link's mass, centre of mass and inertia about it (body axes):
+        // combined after the walk.
+        let mut inertials: Vec<Vec<Inertial>> = vec![];
         // (urdf link index, body, offset of link in body)
         let mut stack = vec![(
             root,
@@ -307,6 +310,14 @@ impl Model {
         self.links.iter().find(|l| l.name == name)
     }
 
+    /// Name of the URDF link a collider came from.
+    pub fn link_name(&self, collider: &ModelCollider) -> &str {
+        self.links
+            .get(collider.link)
+            .map(|l| l.name.as_str())
+            .unwrap_or("")
+    }
+
     pub fn joint_body(&self, joint_name: &str) -> Option<usize> {
         self.bodies
             .iter()
@@ -339,12 +350,6 @@ impl Body {
             inertia: Matrix3::zeros(),
         }
     }
-}
-
-/// Point helper for tests and callers.
-pub fn transform_point(t: &Isometry3<f64>, p: [f64; 3]) -> [f64; 3] {
-    let q = t * Point3::new(p[0], p[1], p[2]);
-    [q.x, q.y, q.z]
 }
 
 #[cfg(test)]

@@ -417,6 +417,30 @@ fn aabb_corners(lo: Vector3<f64>, hi: Vector3<f64>) -> [[f64; 3]; 8] {
     )
 }
 
+/// Link axis of a handle's long side: z for vertical (door) handles, y otherwise.
+fn long_axis(vertical: bool) -> Vector3<f64> {
+    if vertical {
+        Vector3::z()
+    } else {
+        Vector3::y()
+    }
+}
+
+/// Size of a bar `depth` out of the front, `len` along `long` and `thick` across.
+fn bar_size(depth: f64, long: &Vector3<f64>, len: f64, thick: f64) -> Vector3<f64> {
+    Vector3::new(depth, 0.0, 0.0) + long * len + (Vector3::new(0.0, 1.0, 1.0) - long) * thick
+}
+
+/// Handle box frame in the link frame: box y along the long axis (for vertical handles, box y
+/// along link z and box z = x × y = -link y).
+fn box_rotation(vertical: bool) -> UnitQuaternion<f64> {
+    if vertical {
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2)
+    } else {
+        UnitQuaternion::identity()
+    }
+}
+
 /// Handle geometry in the handle link frame (origin on the front surface it is mounted on).
 /// `vertical`: the long axis runs along z (door bars) instead of y.
 /// Returns boxes, cylinders and the handle box (frame per the module docs: x out, y long axis).
@@ -430,11 +454,9 @@ fn handle_geometry(
             let len = rng.random_range(0.08..0.16);
             let thick = rng.random_range(0.012..0.02);
             let standoff = rng.random_range(0.03..0.045);
-            let long = if vertical { Vector3::z() } else { Vector3::y() };
+            let long = long_axis(vertical);
             let grip_c = Vector3::new(standoff + thick / 2.0, 0.0, 0.0);
-            let grip_size = Vector3::new(thick, 0.0, 0.0)
-                + long * len
-                + (Vector3::new(0.0, 1.0, 1.0) - long) * thick;
+            let grip_size = bar_size(thick, &long, len, thick);
             let post = |s: f64| BoxGeom {
                 centre: Vector3::new(standoff / 2.0, 0.0, 0.0) + long * s * (len / 2.0 - thick),
                 size: Vector3::new(standoff, 0.0, 0.0)
@@ -449,14 +471,8 @@ fn handle_geometry(
                 post(-1.0),
             ];
             // The annotated handle box is the graspable bar itself.
-            let rot = if vertical {
-                // box y along link z; box z = x × y = -link y
-                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2)
-            } else {
-                UnitQuaternion::identity()
-            };
             let frame = PartFrame {
-                pose: Isometry3::from_parts(Translation3::from(grip_c), rot),
+                pose: Isometry3::from_parts(Translation3::from(grip_c), box_rotation(vertical)),
                 size_m: Vector3::new(thick, len, thick),
             };
             (boxes, vec![], frame)
@@ -483,18 +499,10 @@ fn handle_geometry(
             let len = rng.random_range(0.10..0.2);
             let out = rng.random_range(0.025..0.035);
             let thick = rng.random_range(0.008..0.012);
-            let long = if vertical { Vector3::z() } else { Vector3::y() };
             let c = Vector3::new(out / 2.0, 0.0, 0.0);
-            let size = Vector3::new(out, 0.0, 0.0)
-                + long * len
-                + (Vector3::new(0.0, 1.0, 1.0) - long) * thick;
-            let rot = if vertical {
-                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2)
-            } else {
-                UnitQuaternion::identity()
-            };
+            let size = bar_size(out, &long_axis(vertical), len, thick);
             let frame = PartFrame {
-                pose: Isometry3::from_parts(Translation3::from(c), rot),
+                pose: Isometry3::from_parts(Translation3::from(c), box_rotation(vertical)),
                 size_m: Vector3::new(out, len, thick),
             };
             (vec![BoxGeom { centre: c, size }], vec![], frame)
@@ -539,6 +547,55 @@ impl Gen<'_> {
             related_part: Some(parent.to_string()),
         });
         name
+    }
+
+    /// The joint of drawer or door `part` to the cabinet base (closed at 0, open up to
+    /// `upper`), written to the URDF; returned as annotated.
+    fn part_joint(
+        &mut self,
+        part: &str,
+        joint_type: JointType,
+        origin: Vector3<f64>,
+        axis: Vector3<f64>,
+        upper: f64,
+    ) -> JointAnnotation {
+        let name = format!("{part}_joint");
+        let kind = match joint_type {
+            JointType::Prismatic => "prismatic",
+            JointType::Revolute => "revolute",
+        };
+        let limits = Some((0.0, upper));
+        self.urdf
+            .joint(&name, kind, "base", part, &origin, &axis, limits);
+        JointAnnotation {
+            name,
+            joint_type,
+            axis: [axis.x, axis.y, axis.z],
+            origin_m: [origin.x, origin.y, origin.z],
+            parent_link: "base".into(),
+            lower: 0.0,
+            upper,
+        }
+    }
+
+    /// Annotate drawer or door `name` (its link has the same name) with its handle.
+    fn push_part(
+        &mut self,
+        name: String,
+        kind: PartKind,
+        bbox_link_m: [[f64; 3]; 8],
+        joint: JointAnnotation,
+        handle: String,
+    ) {
+        self.parts.push(PartAnnotation {
+            link: name.clone(),
+            name,
+            kind,
+            bbox_link_m,
+            joint: Some(joint),
+            handle_kind: None,
+            related_part: Some(handle),
+        });
     }
 
     /// A drawer whose front is centred at (depth/2, y, z) in the body frame.
@@ -587,41 +644,18 @@ impl Gen<'_> {
         self.urdf.link(&name, &boxes, &[], 500.0);
         let origin = Vector3::new(depth / 2.0, y, z);
         let upper = (0.85 * tray_d).min(0.45);
-        self.urdf.joint(
-            &format!("{name}_joint"),
-            "prismatic",
-            "base",
-            &name,
-            &origin,
-            &Vector3::x(),
-            Some((0.0, upper)),
-        );
+        let joint = self.part_joint(&name, JointType::Prismatic, origin, Vector3::x(), upper);
         let handle_z = match handle {
             // Edge handles sit on the top edge of the front.
             HandleKind::Line => h / 2.0 - 0.02,
             _ => self.rng.random_range(-0.2..0.25) * h,
         };
         let hname = self.handle(idx, &name, handle, false, Vector3::new(0.0, 0.0, handle_z));
-        self.parts.push(PartAnnotation {
-            name: name.clone(),
-            kind: PartKind::Drawer,
-            link: name.clone(),
-            bbox_link_m: aabb_corners(
-                Vector3::new(-t - tray_d, -w / 2.0, -h / 2.0),
-                Vector3::new(0.0, w / 2.0, h / 2.0),
-            ),
-            joint: Some(JointAnnotation {
-                name: format!("{name}_joint"),
-                joint_type: JointType::Prismatic,
-                axis: [1.0, 0.0, 0.0],
-                origin_m: [origin.x, origin.y, origin.z],
-                parent_link: "base".into(),
-                lower: 0.0,
-                upper,
-            }),
-            handle_kind: None,
-            related_part: Some(hname),
-        });
+        let bbox = aabb_corners(
+            Vector3::new(-t - tray_d, -w / 2.0, -h / 2.0),
+            Vector3::new(0.0, w / 2.0, h / 2.0),
+        );
+        self.push_part(name, PartKind::Drawer, bbox, joint, hname);
     }
 
     /// A door covering the front opening between heights z0..z0+h; `left`: hinged on -y.
@@ -650,15 +684,7 @@ impl Gen<'_> {
         // Positive angle swings the free edge outward (+x) for both hinge sides.
         let axis = Vector3::new(0.0, 0.0, side);
         let upper = 1.6;
-        self.urdf.joint(
-            &format!("{name}_joint"),
-            "revolute",
-            "base",
-            &name,
-            &origin,
-            &axis,
-            Some((0.0, upper)),
-        );
+        let joint = self.part_joint(&name, JointType::Revolute, origin, axis, upper);
         let edge = self.rng.random_range(0.05..0.08);
         let hz = h * self.rng.random_range(0.4..0.6);
         let mount = match handle {
@@ -667,26 +693,9 @@ impl Gen<'_> {
             _ => Vector3::new(t, -side * (w - edge), hz),
         };
         let hname = self.handle(idx, &name, handle, handle != HandleKind::Round, mount);
-        self.parts.push(PartAnnotation {
-            name: name.clone(),
-            kind: PartKind::Door,
-            link: name.clone(),
-            bbox_link_m: {
-                let (ylo, yhi) = if left { (0.0, w) } else { (-w, 0.0) };
-                aabb_corners(Vector3::new(0.0, ylo, 0.0), Vector3::new(t, yhi, h))
-            },
-            joint: Some(JointAnnotation {
-                name: format!("{name}_joint"),
-                joint_type: JointType::Revolute,
-                axis: [axis.x, axis.y, axis.z],
-                origin_m: [origin.x, origin.y, origin.z],
-                parent_link: "base".into(),
-                lower: 0.0,
-                upper,
-            }),
-            handle_kind: None,
-            related_part: Some(hname),
-        });
+        let (ylo, yhi) = if left { (0.0, w) } else { (-w, 0.0) };
+        let bbox = aabb_corners(Vector3::new(0.0, ylo, 0.0), Vector3::new(t, yhi, h));
+        self.push_part(name, PartKind::Door, bbox, joint, hname);
     }
 }
 

@@ -1,140 +1,77 @@
-//! Scripted expert for tests and benchmarks: damped-least-squares IK on the twin's own model
-//! and a grasp-and-pull joint trajectory planned from the GAPart annotation.
+//! Scripted expert for tests and benchmarks: a grasp-and-move joint trajectory planned from
+//! the GAPart annotation, with the robot crate's IK on the arm's chain.
 
-use crate::model::Model;
 use crate::objects::{PartFrame, PartKind};
 use crate::world::{World, ARM_DOF, MAX_GRIPPER_WIDTH_M};
 use crate::TwinError;
-use nalgebra::{Isometry3, Matrix3, SMatrix, SVector, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
+use twinloop_robot::{pose_error, Chain, IkConfig, IkSolver};
 
-const ROT_WEIGHT: f64 = 0.5;
+/// Damping of the least-squares steps where no exact solution exists (PartManip's IK step).
+const DLS_LAMBDA: f64 = 0.05;
+const DLS_STEPS: usize = 200;
+/// Seed of the IK's random restarts (fixed: plans are deterministic).
+const IK_RNG_SEED: u64 = 7;
 
-/// Mid-range posture for the IK null space (elbow up, wrist mid-range).
-const POSTURE: [f64; ARM_DOF] = [0.0, 0.0, 0.0, -1.9, 0.0, 2.0, std::f64::consts::FRAC_PI_4];
-
-/// Forward/inverse kinematics of the arm to the TCP on the twin's model.
+/// Forward/inverse kinematics of the arm to the TCP.
 pub struct Kinematics {
-    model: Model,
-    arm_bodies: [usize; ARM_DOF],
-    tcp_body: usize,
-    tcp_offset: Isometry3<f64>,
-    limits: [(f64, f64); ARM_DOF],
+    solver: IkSolver<ARM_DOF>,
 }
 
 impl Kinematics {
-    pub fn new(model: &Model, joint_prefix: &str) -> Result<Kinematics, TwinError> {
-        let mut arm_bodies = [0; ARM_DOF];
-        let mut limits = [(0.0, 0.0); ARM_DOF];
-        for i in 0..ARM_DOF {
-            let name = format!("{joint_prefix}joint{}", i + 1);
-            arm_bodies[i] = model
-                .joint_body(&name)
-                .ok_or_else(|| TwinError::Urdf(format!("no joint {name}")))?;
-            limits[i] = model.bodies[arm_bodies[i]]
-                .joint
-                .as_ref()
-                .map(|j| (j.lower, j.upper))
-                .unwrap_or((-3.0, 3.0));
-        }
-        let tcp = model
-            .link(&format!("{joint_prefix}hand_tcp"))
-            .ok_or_else(|| TwinError::Urdf("no TCP link".into()))?;
-        Ok(Kinematics {
-            model: model.clone(),
-            arm_bodies,
-            tcp_body: tcp.body,
-            tcp_offset: tcp.offset,
-            limits,
-        })
+    pub fn new(chain: &Chain) -> Result<Kinematics, TwinError> {
+        let arm = chain.to_arm::<ARM_DOF>()?;
+        let solver = IkSolver::new(arm, IkConfig::default()).map_err(TwinError::Config)?;
+        Ok(Kinematics { solver })
     }
 
     pub fn fk(&self, q: &[f64; ARM_DOF]) -> Isometry3<f64> {
-        let mut full = vec![0.0; self.model.bodies.len()];
-        for (k, b) in self.arm_bodies.iter().enumerate() {
-            full[*b] = q[k];
-        }
-        self.model.body_poses(&Isometry3::identity(), &full)[self.tcp_body] * self.tcp_offset
+        self.solver.arm().fk(q)
     }
 
-    /// IK from `seed`, retrying from fixed pseudo-random seeds when it gets stuck; returns the
-    /// converged solution closest to `seed`.
-    pub fn ik_global(
+    /// IK from `seed`: the exact solution from the seed, or where it does not converge
+    /// there, the exact solution closest to the seed among those from random restarts; where
+    /// there is none, damped least-squares steps from the seed towards the target. Returns
+    /// the solution and its position / rotation error.
+    pub fn ik(&self, target: &Isometry3<f64>, seed: &[f64; ARM_DOF]) -> ([f64; ARM_DOF], f64, f64) {
+        let q = match self.solver.solve(target, seed, IK_RNG_SEED) {
+            Ok(s) if s.restarts == 0 => s.q,
+            Ok(s) => self.closest_restart(target, seed).unwrap_or(s.q),
+            Err(_) => self.damped_steps(target, seed),
+        };
+        let e = pose_error(&self.fk(&q), target);
+        (q, e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm())
+    }
+
+    /// The converged solution closest to `seed` over all of the solver's random restarts
+    /// (each is rejected so that the search goes on through all of them).
+    fn closest_restart(
         &self,
         target: &Isometry3<f64>,
         seed: &[f64; ARM_DOF],
-    ) -> ([f64; ARM_DOF], f64, f64) {
-        let first = self.ik(target, seed);
-        if first.1 < 1e-3 && first.2 < 1e-2 {
-            return first;
-        }
-        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(7);
-        let mut best = first;
-        let mut best_dist = f64::INFINITY;
-        for _ in 0..24 {
-            let s: [f64; ARM_DOF] = std::array::from_fn(|i| {
-                let (lo, hi) = self.limits[i];
-                let mid = (lo + hi) / 2.0;
-                mid + (rand::Rng::random::<f64>(&mut rng) - 0.5) * (hi - lo) * 0.8
-            });
-            let r = self.ik(target, &s);
-            let dist: f64 = r.0.iter().zip(seed).map(|(a, b)| (a - b).powi(2)).sum();
-            let ok = r.1 < 1e-3 && r.2 < 1e-2;
-            let best_ok = best.1 < 1e-3 && best.2 < 1e-2;
-            if (ok && (!best_ok || dist < best_dist)) || (!best_ok && r.1 + r.2 < best.1 + best.2) {
-                best = r;
-                if ok {
-                    best_dist = dist;
-                }
-            }
-        }
-        best
+    ) -> Option<[f64; ARM_DOF]> {
+        let found = std::cell::RefCell::new(vec![]);
+        let _ = self.solver.solve_checked(target, seed, IK_RNG_SEED, &|q| {
+            found.borrow_mut().push(*q);
+            false
+        });
+        let dist =
+            |q: &[f64; ARM_DOF]| -> f64 { q.iter().zip(seed).map(|(a, b)| (a - b).powi(2)).sum() };
+        found
+            .into_inner()
+            .into_iter()
+            .min_by(|a, b| dist(a).total_cmp(&dist(b)))
     }
 
-    /// Iterated damped least squares (lambda 0.05, as PartManip's IK step) on the 6-D pose
-    /// error; returns the solution and its position / rotation error.
-    pub fn ik(&self, target: &Isometry3<f64>, seed: &[f64; ARM_DOF]) -> ([f64; ARM_DOF], f64, f64) {
+    fn damped_steps(&self, target: &Isometry3<f64>, seed: &[f64; ARM_DOF]) -> [f64; ARM_DOF] {
         let mut q = *seed;
-        let err = |q: &[f64; ARM_DOF]| -> SVector<f64, 6> {
-            let p = self.fk(q);
-            let dp = target.translation.vector - p.translation.vector;
-            // Orientation weighs less than position: handles tolerate some hand rotation.
-            let dr = (target.rotation * p.rotation.inverse()).scaled_axis() * ROT_WEIGHT;
-            SVector::<f64, 6>::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
-        };
-        for it in 0..400 {
-            let e = err(&q);
-            if it >= 200 && e.fixed_rows::<3>(0).norm() < 1e-5 && e.fixed_rows::<3>(3).norm() < 1e-4
-            {
-                break;
-            }
-            let mut jac = SMatrix::<f64, 6, ARM_DOF>::zeros();
-            let h = 1e-6;
-            for i in 0..ARM_DOF {
-                let mut qp = q;
-                qp[i] += h;
-                // err(q) - err(q + h) = J h for the pose moving towards the target.
-                jac.set_column(i, &((e - err(&qp)) / h));
-            }
-            let lambda2 = 0.05 * 0.05;
-            let jjt = jac * jac.transpose() + SMatrix::<f64, 6, 6>::identity() * lambda2;
-            let Some(inv) = jjt.try_inverse() else { break };
-            let pinv = jac.transpose() * inv;
-            // Null-space pull towards a mid-range posture keeps the elbow and wrist away
-            // from their limits and off odd branches.
-            // Faded out for the last iterations, where damping would let it bias the pose.
-            let gain = if it < 200 { 0.05 } else { 0.0 };
-            let bias = SVector::<f64, ARM_DOF>::from_fn(|i, _| gain * (POSTURE[i] - q[i]));
-            let dq = pinv * e + (SMatrix::<f64, ARM_DOF, ARM_DOF>::identity() - pinv * jac) * bias;
-            for i in 0..ARM_DOF {
-                q[i] = (q[i] + dq[i].clamp(-0.2, 0.2)).clamp(self.limits[i].0, self.limits[i].1);
+        for _ in 0..DLS_STEPS {
+            match self.solver.dls_step(target, &q, DLS_LAMBDA) {
+                Ok(next) => q = next,
+                Err(_) => break,
             }
         }
-        let e = err(&q);
-        (
-            q,
-            e.fixed_rows::<3>(0).norm(),
-            e.fixed_rows::<3>(3).norm() / ROT_WEIGHT,
-        )
+        q
     }
 }
 
@@ -188,7 +125,7 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
         .iter()
         .find(|b| b.name == handle.name)
         .ok_or_else(|| TwinError::Config("handle box missing".into()))?;
-    let kin = Kinematics::new(world.robot_model(), &world.config().joint_prefix)?;
+    let kin = Kinematics::new(world.arm_chain())?;
     let q_now: [f64; ARM_DOF] = {
         let s = world.robot_joint_state();
         std::array::from_fn(|i| s.position.get(i).copied().unwrap_or(0.0))
@@ -241,7 +178,7 @@ pub fn plan_grasp_and_move(world: &World, motion: f64) -> Result<Vec<Waypoint>, 
                     gripper: f64,
                     wps: &mut Vec<Waypoint>|
      -> Result<(), TwinError> {
-        let (q, ep, er) = kin.ik_global(target, &seed);
+        let (q, ep, er) = kin.ik(target, &seed);
         if ep > 0.012 || er > 0.25 {
             return Err(TwinError::Geometry(format!(
                 "IK failed at t = {t:.2} s: {ep:.4} m, {er:.4} rad"

@@ -125,6 +125,19 @@ fn sphere_hit(o: [f32; 3], d: [f32; 3], c: [f32; 3], r: f32) -> Option<(f32, [f3
     Some((t, p))
 }
 
+/// The round side (radius `r`, half length `hl` along z) of a cylinder or capsule.
+#[cfg(test)]
+fn side_hit(o: [f32; 3], d: [f32; 3], r: f32, hl: f32) -> Option<(f32, [f32; 3])> {
+    let a = d[0] * d[0] + d[1] * d[1];
+    let b = o[0] * d[0] + o[1] * d[1];
+    let c = o[0] * o[0] + o[1] * o[1] - r * r;
+    let disc = b * b - a * c;
+    let t = (-b - disc.sqrt()) / a;
+    let z = o[2] + t * d[2];
+    (a > 0.0 && disc >= 0.0 && t > 0.0 && z.abs() <= hl)
+        .then(|| (t, [o[0] + t * d[0], o[1] + t * d[1], 0.0]))
+}
+
 /// Closest hit `t > 0` of the ray `o + t d` (shape frame, d need not be unit) and the local
 /// normal (not normalised). Rays starting inside a shape report no hit. The scalar reference
 /// that the renderer's tile kernels are checked against, bit for bit.
@@ -157,21 +170,7 @@ pub(crate) fn ray_hit(shape: &RayShape, o: [f32; 3], d: [f32; 3]) -> Option<(f32
         }
         RayShape::Sphere(r) => sphere_hit(o, d, [0.0; 3], r),
         RayShape::Cylinder(r, hl) => {
-            let mut best: Option<(f32, [f32; 3])> = None;
-            // Side
-            let a = d[0] * d[0] + d[1] * d[1];
-            if a > 0.0 {
-                let b = o[0] * d[0] + o[1] * d[1];
-                let c = o[0] * o[0] + o[1] * o[1] - r * r;
-                let disc = b * b - a * c;
-                if disc >= 0.0 {
-                    let t = (-b - disc.sqrt()) / a;
-                    let z = o[2] + t * d[2];
-                    if t > 0.0 && z.abs() <= hl {
-                        best = Some((t, [o[0] + t * d[0], o[1] + t * d[1], 0.0]));
-                    }
-                }
-            }
+            let mut best = side_hit(o, d, r, hl);
             // Caps
             if d[2] != 0.0 {
                 for s in [-1.0f32, 1.0] {
@@ -188,20 +187,7 @@ pub(crate) fn ray_hit(shape: &RayShape, o: [f32; 3], d: [f32; 3]) -> Option<(f32
             best
         }
         RayShape::Capsule(r, hl) => {
-            let mut best: Option<(f32, [f32; 3])> = None;
-            let a = d[0] * d[0] + d[1] * d[1];
-            if a > 0.0 {
-                let b = o[0] * d[0] + o[1] * d[1];
-                let c = o[0] * o[0] + o[1] * o[1] - r * r;
-                let disc = b * b - a * c;
-                if disc >= 0.0 {
-                    let t = (-b - disc.sqrt()) / a;
-                    let z = o[2] + t * d[2];
-                    if t > 0.0 && z.abs() <= hl {
-                        best = Some((t, [o[0] + t * d[0], o[1] + t * d[1], 0.0]));
-                    }
-                }
-            }
+            let mut best = side_hit(o, d, r, hl);
             for s in [-1.0f32, 1.0] {
                 if let Some((t, n)) = sphere_hit(o, d, [0.0, 0.0, s * hl], r) {
                     if best.is_none_or(|(bt, _)| t < bt) {
