@@ -98,6 +98,53 @@ impl InputSpec {
             shape: self.shape.clone(),
         }
     }
+
+    /// Why the source cannot fill this input as declared, if it cannot.
+    fn check(&self) -> Result<(), String> {
+        let name = &self.name;
+        match &self.source {
+            InputSource::Points {
+                count,
+                channels,
+                camera_px,
+                crop_radius_m,
+                ..
+            } => {
+                if crop_radius_m.is_some_and(|r| !(r.is_finite() && r > 0.0)) {
+                    return Err(format!(
+                        "input `{name}`: crop_radius_m {} must be a finite distance > 0 m",
+                        crop_radius_m.unwrap_or_default()
+                    ));
+                }
+                if *count == 0 || channels.is_empty() {
+                    return Err(format!("input `{name}`: count and channels must be > 0"));
+                }
+                if camera_px.is_some_and(|p| p.iter().any(|v| !CAMERA_PX.contains(v))) {
+                    return Err(format!(
+                        "input `{name}`: camera_px {:?} must be [width, height], 16-4096 px each",
+                        camera_px.unwrap_or_default()
+                    ));
+                }
+            }
+            InputSource::State {
+                fields,
+                joint_vel_scale,
+            } => {
+                if fields.is_empty() || !joint_vel_scale.is_finite() {
+                    return Err(format!(
+                        "input `{name}`: fields must not be empty, joint_vel_scale finite"
+                    ));
+                }
+            }
+            InputSource::Indicator => {}
+        }
+        let t = self.tensor();
+        if t.len() != self.source.len() {
+            let needs = format!("its source builds {}", self.source.len());
+            return Err(shape_mismatch("input", &t, &needs));
+        }
+        Ok(())
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -406,75 +453,34 @@ impl Manifest {
                     return bad("policy.inputs is empty".into());
                 }
                 for (i, inp) in inputs.iter().enumerate() {
-                    let t = inp.tensor();
-                    if inputs[..i].iter().any(|o| o.name == t.name) {
-                        return bad(format!("input `{}` is listed twice", t.name));
+                    if inputs[..i].iter().any(|o| o.name == inp.name) {
+                        return bad(format!("input `{}` is listed twice", inp.name));
                     }
-                    if let InputSource::Points {
-                        count,
-                        channels,
-                        camera_px,
-                        crop_radius_m,
-                        ..
-                    } = &inp.source
-                    {
-                        if crop_radius_m.is_some_and(|r| !(r.is_finite() && r > 0.0)) {
-                            return bad(format!(
-                                "input `{}`: crop_radius_m {} must be a finite distance > 0 m",
-                                t.name,
-                                crop_radius_m.unwrap_or_default()
-                            ));
-                        }
-                        if *count == 0 || channels.is_empty() {
-                            return bad(format!(
-                                "input `{}`: count and channels must be > 0",
-                                t.name
-                            ));
-                        }
-                        if camera_px.is_some_and(|p| p.iter().any(|v| !CAMERA_PX.contains(v))) {
-                            return bad(format!(
-                                "input `{}`: camera_px {:?} must be [width, height], 16-4096 px each",
-                                t.name,
-                                camera_px.unwrap_or_default()
-                            ));
-                        }
-                    }
-                    if let InputSource::State {
-                        fields,
-                        joint_vel_scale,
-                    } = &inp.source
-                    {
-                        if fields.is_empty() || !joint_vel_scale.is_finite() {
-                            return bad(format!(
-                                "input `{}`: fields must not be empty, joint_vel_scale finite",
-                                t.name
-                            ));
-                        }
-                    }
-                    if t.len() != inp.source.len() {
-                        return bad(format!(
-                            "input `{}`: shape {:?} holds {} values but its source builds {}",
-                            t.name,
-                            t.shape,
-                            t.len(),
-                            inp.source.len()
-                        ));
-                    }
+                    inp.check().map_err(PolicyError::Manifest)?;
                 }
                 if output.len() != self.output.len() {
-                    return bad(format!(
-                        "output `{}`: shape {:?} holds {} values but position + {:?} + {:?} needs {}",
-                        output.name,
-                        output.shape,
-                        output.len(),
-                        self.output.rotation,
-                        self.output.gripper,
-                        self.output.len()
-                    ));
+                    let o = &self.output;
+                    let needs = format!(
+                        "position + {:?} + {:?} needs {}",
+                        o.rotation,
+                        o.gripper,
+                        o.len()
+                    );
+                    return bad(shape_mismatch("output", output, &needs));
                 }
             }
             PolicyKind::Expert(cfg) => cfg.validate()?,
         }
         Ok(())
     }
+}
+
+/// "`kind` `name`: shape [..] holds N values but `needs`".
+fn shape_mismatch(kind: &str, t: &TensorSpec, needs: &str) -> String {
+    format!(
+        "{kind} `{}`: shape {:?} holds {} values but {needs}",
+        t.name,
+        t.shape,
+        t.len()
+    )
 }

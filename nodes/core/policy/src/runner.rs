@@ -8,6 +8,7 @@ use crate::onnx::OnnxModel;
 use crate::PolicyError;
 use std::path::Path;
 use std::time::{Duration, Instant};
+use twinloop_common::stats::percentile_sorted;
 use twinloop_robot::Arm;
 
 enum Engine {
@@ -39,15 +40,15 @@ impl Latency {
         self.next = (self.next + 1) % Self::WINDOW;
     }
 
-    /// Percentile (0..=100) over the window; zero before the first step.
+    /// Nearest-rank percentile (0..=100) over the window, as the workspace's other reports
+    /// compute it; zero before the first step.
     pub fn percentile(&self, p: f64) -> Duration {
         if self.samples.is_empty() {
             return Duration::ZERO;
         }
         let mut s = self.samples.clone();
         s.sort_unstable();
-        let k = ((p.clamp(0.0, 100.0) / 100.0) * (s.len() - 1) as f64).round() as usize;
-        s[k.min(s.len() - 1)]
+        percentile_sorted(&s, p)
     }
 }
 
@@ -208,5 +209,30 @@ impl PolicyRunner {
                 Ok(clip(target, width, &robot.tcp, clip_cfg))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latency_percentiles_over_the_window() {
+        let mut l = Latency::default();
+        assert_eq!(l.percentile(50.0), Duration::ZERO);
+        for ms in [40, 10, 30, 20] {
+            l.record(Duration::from_millis(ms));
+        }
+        let ms = |p| l.percentile(p).as_millis();
+        assert_eq!((ms(0.0), ms(50.0), ms(99.0), ms(100.0)), (10, 20, 40, 40));
+        // The window keeps the last WINDOW steps: 4 ms ones push out all the early ones.
+        for _ in 0..Latency::WINDOW {
+            l.record(Duration::from_millis(4));
+        }
+        assert_eq!(
+            (l.percentile(100.0), l.steps),
+            (Duration::from_millis(4), 4100)
+        );
+        assert_eq!(l.last, Duration::from_millis(4));
     }
 }
