@@ -3,7 +3,7 @@
     .venv/bin/python policies/student/pipeline.py            # full run, writes policies/student/
     .venv/bin/python policies/student/pipeline.py --smoke --out /tmp/student   # minutes (CI)
 
-Every stage runs the Rust collector (`nodes/core/policy/examples/collect.rs`) in the twin core:
+Every stage runs the Rust collector (`twinloop collect`) in the twin core:
 three cameras rendered and fused by the fusion core into the 4096-point cloud, inputs built by
 `PolicyRunner::build_inputs` of the student package, labels from the scripted expert
 (`policies/expert`) in the same state. Round 0 acts with the expert and keeps only successful
@@ -116,7 +116,7 @@ def binaries(work: str, do_build: bool, cfg: "Config | None" = None) -> dict:
     the same moment (the expert's code and manifest change together while it is improved)."""
     if do_build:
         build()
-    ex = os.path.join(target_dir(), "release", "examples")
+    twinloop = os.path.join(target_dir(), "release", "twinloop")
     expert = os.path.join(work, "expert")
     shutil.copytree(os.path.join(ROOT, "policies", "expert"), expert)
     if cfg is not None and cfg.expert_fingers:
@@ -129,15 +129,14 @@ def binaries(work: str, do_build: bool, cfg: "Config | None" = None) -> dict:
             f.write(text.replace('\nkind = "expert"\n', f'\nkind = "expert"\nprefer_fingers_along = [{u}]\n', 1))
     logs = os.path.join(work, "logs")
     os.makedirs(logs, exist_ok=True)
-    return {"collect": os.path.join(ex, "collect"), "dump": os.path.join(ex, "dump_observation"),
+    return {"collect": [twinloop, "collect"], "dump": [twinloop, "dump-observation"],
             "expert": expert, "logs": logs}
 
 
 def build():
     # --workspace: the features unified over the whole workspace, as `cargo test --release
-    # --workspace` builds them; `-p twinloop-policy` alone resolves other features and rebuilds
-    # tract and friends (minutes on 2 cores).
-    cmd = ["cargo", "build", "--release", "--workspace", "--example", "collect", "--example", "dump_observation"]
+    # --workspace` builds them (another feature set rebuilds tract and friends: minutes).
+    cmd = ["cargo", "build", "--release", "--workspace", "--bins"]
     log(" ".join(cmd))
     subprocess.run(cmd, cwd=ROOT, check=True)
 
@@ -164,7 +163,7 @@ def start_collect(bins, cfg: Config, package: str, act: str, split: str, episode
     for j in range(jobs):
         if per[j] == 0:
             continue
-        cmd = [bins["collect"], "--student", package, "--act", act, "--split", split, "--task", cfg.task,
+        cmd = [*bins["collect"], "--student", package, "--act", act, "--split", split, "--task", cfg.task,
                "--episodes", str(per[j]), "--seed0", str(seed0 + 10000 * j), "--object0", str(7 * j),
                "--width", str(cfg.camera[0]), "--height", str(cfg.camera[1]),
                "--duration", str(duration_s), "--record-every", str(record_every), "--label", cfg.label]
@@ -437,7 +436,7 @@ def check_runtimes(bins, package: str, p, arch, norm, data) -> dict:
                               for i in range(m)])
         res["numpy_vs_onnxruntime_max_abs"] = float(np.abs(ref - got).max())
     dump = os.path.join(package, "..", f".dump_{os.getpid()}.json")
-    subprocess.run([bins["dump"], package, dump, "3"], cwd=ROOT, check=True)
+    subprocess.run([*bins["dump"], package, dump, "3"], cwd=ROOT, check=True)
     with open(dump) as f:
         d = json.load(f)
     os.remove(dump)

@@ -43,7 +43,7 @@ from rclpy.node import Node
 from geometry_msgs.msg import PoseStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import PointCloud2
-from std_msgs.msg import String
+from twinloop_msgs.msg import ControllerTiming, FusionTiming, PolicyStepTiming
 from trajectory_msgs.msg import JointTrajectory
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -124,19 +124,13 @@ clouds = []    # (arrival s, stamp s)
 steps_ms = []  # the policy's own step time
 
 
-# Raw (CDR) subscriptions: the probe reads only the header stamps and the JSON reports, so it
+# Raw (CDR) subscriptions for the loop's messages: the probe reads only their header stamps, so it
 # skips rclpy's Python deserialization. With both, this probe takes about 17 % of a core of the
 # 2-core machine the loop fills, against 22 % with rclpy.spin_once and typed messages.
 def stamp_of(raw):
     """header.stamp (s) of a CDR message that starts with std_msgs/Header."""
     sec, nsec = struct.unpack_from("<iI" if raw[1] == 1 else ">iI", raw, 4)
     return sec + nsec * 1e-9
-
-
-def text_of(raw):
-    """std_msgs/String's data."""
-    (n,) = struct.unpack_from("<I" if raw[1] == 1 else ">I", raw, 4)
-    return raw[8:8 + n - 1].decode()
 
 
 def raw_sub(msg_type, topic, on_raw, qos=100):
@@ -149,13 +143,17 @@ raw_sub(JointTrajectory, "/panda_arm_controller/joint_trajectory",
         lambda r: (commands.append(time.time()), command_stamps.append(stamp_of(r))))
 raw_sub(PointCloud2, "/fusion/points", lambda r: clouds.append((time.time(), stamp_of(r))),
         QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
-raw_sub(String, "/policy/latency", lambda r: steps_ms.append(json.loads(text_of(r)).get("step_ms")))
+# The nodes' own reports (twinloop_msgs), a few tens a second: typed.
+node.create_subscription(PolicyStepTiming, "/policy/latency", lambda m: steps_ms.append(m.step_ms), 100)
 fusion = []  # (camera stamp -> cloud published ms, pipeline ms) from the fusion's own report
-raw_sub(String, "/fusion/timing",
-        lambda r: (lambda d: fusion.append((d["latency_ms"], d["stages_ms"]["total"], d["set_to_publish_ms"],
-                                           d["streamed_frames"], d["received_ms"])))(json.loads(text_of(r))))
+node.create_subscription(FusionTiming, "/fusion/timing",
+                         lambda m: fusion.append((m.latency_ms, m.total_ms, m.set_to_publish_ms,
+                                                  m.streamed_frames, list(m.received_ms))), 100)
 controller = []  # the controller's own report per command with a new target (/controller/timing)
-raw_sub(String, "/controller/timing", lambda r: controller.append(json.loads(text_of(r))))
+ns = lambda t: t.sec * 1_000_000_000 + t.nanosec  # noqa: E731
+node.create_subscription(ControllerTiming, "/controller/timing", lambda m: controller.append({
+    "target_stamp_ns": ns(m.target_stamp), "target_received_ns": ns(m.target_received), "tick_ns": ns(m.tick),
+    "published_ns": ns(m.published), "early": m.early}), 100)
 
 
 def trained_without_self_filter(policy_dir):

@@ -83,7 +83,7 @@ def measure(seconds, rate_hz):
     from peer import Proc
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import PointCloud2
-    from std_msgs.msg import String
+    from twinloop_msgs.msg import FusionTiming
 
     fallback = [v for cam in cameras().values() for v in cam.pose7()]
     os.environ.setdefault("TWINLOOP_BIN", str(ROOT / "target" / "release" / "twinloop"))
@@ -102,7 +102,9 @@ def measure(seconds, rate_hz):
         arrivals.append((now - (m.header.stamp.sec * 10**9 + m.header.stamp.nanosec)) * 1e-6)
 
     node.create_subscription(PointCloud2, "/fusion/points", on_cloud, deep)
-    node.create_subscription(String, "/fusion/timing", lambda m: timings.append(json.loads(m.data)), deep)
+    node.create_subscription(FusionTiming, "/fusion/timing", lambda m: timings.append({
+        "partial": m.partial, "stamp_ns": m.stamp.sec * 10**9 + m.stamp.nanosec, "latency_ms": m.latency_ms,
+        "total_ms": m.total_ms, "sets": m.sets, "published": m.published, "skipped_stale": m.skipped_stale}), deep)
     pub = subprocess.Popen([sys.executable, __file__, "--publish", str(seconds), str(rate_hz)],
                            stdout=subprocess.PIPE, text=True)
     t_end = time.time() + seconds + 15
@@ -120,14 +122,14 @@ def measure(seconds, rate_hz):
     stamps = np.array([t["stamp_ns"] for t in timings]) * 1e-9
     span = stamps.max() - stamps.min()
     node_lat = np.array([t["latency_ms"] for t in timings])
-    total = np.array([t["stages_ms"]["total"] for t in timings])
+    total = np.array([t["total_ms"] for t in timings])
     pct = lambda a, q: float(np.percentile(a, q)) if len(a) else float("nan")  # noqa: E731
     drops = [line for line in fusion.err if "dropped" in line or "silent" in line]
     print(json.dumps({
         "camera_sets_sent": sent["sent"], "publisher_late_ticks": sent["late_ticks"],
         "publisher_rate_hz": sent["sent"] / sent["elapsed_s"],
         "sets_synced_by_node": timings[-1]["sets"], "clouds_published": timings[-1]["published"],
-        "stale_sets_skipped": timings[-1].get("skipped_stale", 0),
+        "stale_sets_skipped": timings[-1]["skipped_stale"],
         "clouds_received": len(arrivals), "full_sets": len(full), "partial_sets": len(timings) - len(full),
         "output_rate_hz": (len(timings) - 1) / span if span > 0 else 0.0,
         "latency_stamp_to_publish_ms": {"p50": pct(node_lat, 50), "p99": pct(node_lat, 99)},

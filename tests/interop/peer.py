@@ -96,3 +96,13 @@ def run_cli(*args, timeout=30):
     if r.returncode != 0:
         fail(f"twinloop {' '.join(args)} exited {r.returncode}: {r.stderr[-2000:]}")
     return r.stdout
+
+
+def fields(msg):
+    """A message's fields as a dict (twinloop_msgs reports read like the JSON they once were)."""
+    return {k: getattr(msg, k) for k in msg.get_fields_and_field_types()}
+
+
+def stamp_ns(t):
+    """builtin_interfaces/Time -> ns."""
+    return t.sec * 1_000_000_000 + t.nanosec

@@ -7,7 +7,6 @@ commands with its own FK (tests/robot/panda_fk.py, pinocchio) and limits.
                                           | unreachable | midmotion | enable
 """
 import bisect
-import json
 import math
 import sys
 import time
@@ -18,9 +17,10 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, String
+from std_msgs.msg import Float64
 from std_srvs.srv import SetBool
 from trajectory_msgs.msg import JointTrajectory
+from twinloop_msgs.msg import ControllerTickInputs
 
 from peer import Proc, check, fail, spin_until
 from robot.panda_fk import PandaFk
@@ -80,14 +80,13 @@ class Robot(Node):
         # The controller's journal says which ticks came early, on a target's arrival (their
         # step is the time since the previous command instead of the period).
         self.early = set()  # header stamps (ns) of early ticks
-        self.create_subscription(String, "/controller/inputs", self.on_inputs, deep)
+        self.create_subscription(ControllerTickInputs, "/controller/inputs", self.on_inputs, deep)
         self.create_timer(0.005, self.step)
         self.create_timer(0.02, self.policy)
 
     def on_inputs(self, m):
-        tick = json.loads(m.data)
-        if tick.get("e"):
-            self.early.add(tick["t"])
+        if m.early:
+            self.early.add(m.stamp.sec * 1_000_000_000 + m.stamp.nanosec)
 
     def on_cmd(self, m):
         now = time.monotonic()

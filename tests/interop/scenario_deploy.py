@@ -48,6 +48,7 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Bool, Float64, String
 from std_srvs.srv import SetBool
 from trajectory_msgs.msg import JointTrajectory
+from twinloop_msgs.msg import ControllerStatus
 from visualization_msgs.msg import MarkerArray
 
 from peer import BIN, check, fail, spin_until
@@ -119,6 +120,11 @@ class Child:
 
 
 CHILDREN = []
+
+
+def status_text(m):
+    """A ControllerStatus as one line: `state` or `state: reason`."""
+    return f"{m.state}: {m.reason}" if m.reason else m.state
 
 
 def start(name, argv, prefix=(), env=None):
@@ -239,7 +245,7 @@ class Checker(Node):
         keep("/twin/task_progress", Float64, 10)
         keep("/fusion/points", PointCloud2, SENSOR, 5)
         keep("/policy/target_pose", PoseStamped, 10)
-        keep("/controller/status", String, LATCHED, 1000)
+        keep("/controller/status", ControllerStatus, LATCHED, 1000)
         keep("/standin/status", String, 10)
         keep("/twin/gaparts", MarkerArray, 10, 5)
         self.cmds = []  # arrival times of arm commands
@@ -295,7 +301,7 @@ class Checker(Node):
 
     def status(self):
         m = self.last("/controller/status")
-        return m.data if m else ""
+        return status_text(m) if m else ""
 
     def standin_status(self):
         m = self.last("/standin/status")
@@ -455,7 +461,7 @@ def case_halt(peer):
         t_fault = time.monotonic()
         peer.fault_pub.publish(String(data=fault))
         spin_until(peer, lambda: peer.status().startswith("halted:"), 5, f"a halt after `{fault}` (status `{peer.status()}`)\n{logs()}")
-        t_halt = next(t for t, m in peer.msgs["/controller/status"] if m.data.startswith("halted:") and t >= t_fault)
+        t_halt = next(t for t, m in peer.msgs["/controller/status"] if m.state == "halted" and t >= t_fault)
         text = peer.status()
         check(any(w in text for w in words), f"{fault}: halt says `{text}`")
         check("/enable" in text, f"the halt does not say how to resume: `{text}`")
@@ -723,7 +729,8 @@ def out_of_order_steps(bag):
     for m in read_ros2_messages(str(bag), topics=topics):
         t, r = m.channel.topic, m.ros_msg
         if t == "/policy/inputs":
-            steps.append(json.loads(r.data))
+            first = lambda v: ns(v[0]) if len(v) else None
+            steps.append({"t": ns(r.stamp), "oj": first(r.object_joint_state), "gp": first(r.gaparts)})
         elif t == "/twin/gaparts":
             if r.markers:
                 newest["gp"].append(ns(r.markers[0].header.stamp))
@@ -862,7 +869,7 @@ def two_hosts_robot(use_policy):
     print(f"LOOP CLOSED: {len(peer.msgs['/fusion/points'])} clouds and {len(peer.since('/policy/target_pose', t0))} targets "
           f"from the compute host, {len(peer.cmds) - c0} trajectories to the stand-in (moved {moved:.3f} rad in 2 s), "
           f"controller `{peer.status()}` (states since the first target: "
-          f"{sorted({m.data.split(':')[0] for m in peer.since('/controller/status', t0)})})", flush=True)
+          f"{sorted({m.state for m in peer.since('/controller/status', t0)})})", flush=True)
     peer.destroy_node()
     rclpy.shutdown()
 

@@ -7,7 +7,7 @@ rendered with numpy) and checks the fused /fusion/points against the scene geome
 geometry:  extrinsics from the config fallback; every point within 2 mm of a scene surface,
            colors of points away from surface edges exactly their surface's paint, exactly
            4096 points, x/y/z/rgb float32 fields, frame panda_link0, stamp of a published set;
-           16UC1+rgb8 and 32FC1+bgr8 cameras mixed; ~/timing JSON.
+           16UC1+rgb8 and 32FC1+bgr8 cameras mixed; ~/timing.
 bad_input: while the good streams run, camera `top` also gets messages with a wrong encoding,
            wrong step, short data, singular and NaN K, and an unknown frame; each is dropped
            with its log line (rate-limited) and the clouds stay right; NaN or non-unit fallback
@@ -43,11 +43,11 @@ from rcl_interfaces.srv import SetParameters  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
 from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2  # noqa: E402
-from std_msgs.msg import String  # noqa: E402
+from twinloop_msgs.msg import FusionTiming, TaskInfo  # noqa: E402
 from visualization_msgs.msg import MarkerArray  # noqa: E402
 
 import scene  # noqa: E402
-from peer import Proc, check, fail, spin_until  # noqa: E402
+from peer import Proc, check, fail, fields, spin_until, stamp_ns  # noqa: E402
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "geometry"
 NAMES = ["top", "left", "right"]
@@ -132,13 +132,18 @@ class Cameras(Node):
             self.pubs[n][which].publish(m)
 
 
+def timing(m):
+    """The parts of a FusionTiming report the checks read."""
+    return {"stamp_ns": stamp_ns(m.stamp), "cameras": list(m.cameras), "partial": m.partial, "total_ms": m.total_ms}
+
+
 class Clouds(Node):
     def __init__(self):
         super().__init__("cloud_checker")
         deep = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
         self.clouds, self.timings = [], []
         self.create_subscription(PointCloud2, "/fusion/points", lambda m: self.clouds.append((time.time(), m)), deep)
-        self.create_subscription(String, "/fusion/timing", lambda m: self.timings.append(json.loads(m.data)), deep)
+        self.create_subscription(FusionTiming, "/fusion/timing", lambda m: self.timings.append(timing(m)), deep)
 
 
 def check_cloud(msg, published_stamps, surfaces_needed=(0,)):
@@ -202,7 +207,7 @@ def twin_case():
     latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=rclpy.qos.DurabilityPolicy.TRANSIENT_LOCAL)
     sink.create_subscription(MarkerArray, "/twin/gaparts", parts.append, 10)
-    sink.create_subscription(String, "/twin/task", lambda m: tasks.append(json.loads(m.data)), latched)
+    sink.create_subscription(TaskInfo, "/twin/task", lambda m: tasks.append(fields(m)), latched)
 
     def spin(cond, timeout, what):
         t0 = time.time()
@@ -356,7 +361,7 @@ def main():
         print(f"box-top points under the (absent) hand: {min(under)}..{max(under)} per cloud")
         spin(lambda: len(sink.timings) >= 3, 10, "~/timing")
         t = sink.timings[-1]
-        check(t["cameras"] == NAMES and not t["partial"] and t["stages_ms"]["total"] > 0, f"timing {t}")
+        check(t["cameras"] == NAMES and not t["partial"] and t["total_ms"] > 0, f"timing {t}")
         check(log_lines("extrinsics panda_link0 <- camera_top_color_optical_frame from the fallback pose"),
               "no log line says where top's extrinsics came from")
     elif CASE == "self_filter":

@@ -5,7 +5,7 @@
 onnx:      the PointNet fixture (tests/policy/fixtures/pointnet): rclpy publishes a 4096-point
            cloud at 30 Hz, joint states at 100 Hz and a latched indicator; targets appear on
            /policy/target_pose (panda_link0, stamped with the cloud stamps, ~30 Hz) and
-           /policy/gripper_target, latency JSON on /policy/latency. Stopping the cloud, then
+           /policy/gripper_target, step timing on /policy/latency. Stopping the cloud, then
            the joint states, stops the targets with a log line saying why; NaN clouds, joint
            states and indicators and malformed clouds are rejected without a crash; a new
            /clicked_point resets the episode; ~/reset answers.
@@ -19,7 +19,6 @@ expert:    `twinloop twin` (camera_hz 0, publish_clock) + `twinloop controller` 
            policy` (expert), both on sim time, open train #1's drawer; success on
            /twin/task_success.
 """
-import json
 import math
 import os
 import sys
@@ -35,7 +34,8 @@ from sensor_msgs.msg import JointState, PointCloud2, PointField
 from std_msgs.msg import Bool, Float64, String
 from std_srvs.srv import Trigger
 
-from peer import Proc, check, fail, spin_until
+from peer import Proc, check, fail, fields, spin_until
+from twinloop_msgs.msg import PolicyInfo, PolicyStepTiming
 from robot.panda_fk import PandaFk
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "onnx"
@@ -95,7 +95,7 @@ class Peer(Node):
         self.targets, self.grips, self.latency = [], [], []
         self.create_subscription(PoseStamped, "/policy/target_pose", lambda m: self.targets.append((time.monotonic(), m)), 50)
         self.create_subscription(Float64, "/policy/gripper_target", lambda m: self.grips.append(m.data), 50)
-        self.create_subscription(String, "/policy/latency", lambda m: self.latency.append(m.data), 50)
+        self.create_subscription(PolicyStepTiming, "/policy/latency", lambda m: self.latency.append(fields(m)), 50)
         self.cloud_pub = self.create_publisher(PointCloud2, "/fusion/points", SENSOR)
         self.js_pub = self.create_publisher(JointState, "/joint_states", 10)
         self.ind_pub = self.create_publisher(PointStamped, "/twin/point_indicator", LATCHED)
@@ -170,11 +170,11 @@ def case_onnx(peer, pol):
     check(all(st in clouds for st in stamps), "a target stamp is not a cloud stamp")
     check(all(m.header.frame_id == "panda_link0" and finite_target(m) for m in got), "bad target")
     check(peer.grips and all(0.0 <= g <= 0.08 for g in peer.grips[-10:]), f"gripper targets {peer.grips[-5:]}")
-    lat = json.loads(peer.latency[-1])
-    check(lat["step_ms"] > 0 and lat["steps"] >= len(got), f"latency JSON {lat}")
+    lat = peer.latency[-1]
+    check(lat["step_ms"] > 0 and lat["steps"] >= len(got), f"latency {lat}")
     # Which policy runs, latched: a subscriber that comes after the first steps still gets it.
     info = []
-    peer.create_subscription(String, "/policy/info", lambda m: info.append(json.loads(m.data)), LATCHED)
+    peer.create_subscription(PolicyInfo, "/policy/info", lambda m: info.append(fields(m)), LATCHED)
     spin_until(peer, lambda: info, 10, "/policy/info")
     check(info[0]["kind"] == "onnx" and info[0]["package"] == FIXTURE and len(info[0]["digest"]) == 16,
           f"/policy/info {info}")
@@ -351,7 +351,7 @@ def case_replay(peer, pol_args):
         out = {stamp_ns(m.header): (m.pose.position.x, m.pose.position.y, m.pose.position.z,
                                     m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w)
                for _, m in peer.targets}
-        lat = json.loads(peer.latency[-1]) if peer.latency else {}
+        lat = peer.latency[-1] if peer.latency else {}
         print(f"run {run}: {len(out)} targets received for {len(sent)} clouds; node: {lat}", flush=True)
         check(len(out) >= 15, f"run {run}: only {len(out)} targets for {len(sent)} clouds\n" + "\n".join(pol.err[-15:]))
         runs.append(out)
@@ -360,7 +360,7 @@ def case_replay(peer, pol_args):
     check(len(common) >= 15, f"only {len(common)} cloud stamps answered in both runs")
     diff = [s for s in common if runs[0][s] != runs[1][s]]
     check(not diff, f"{len(diff)} of {len(common)} targets differ between runs: {diff[:3]}")
-    lat = json.loads(peer.latency[-1]) if peer.latency else {}
+    lat = peer.latency[-1] if peer.latency else {}
     print(f"replay: {len(common)} targets identical in both runs (step p50 {lat.get('p50_ms')} ms)", flush=True)
 
 
@@ -375,7 +375,7 @@ def case_expert(peer, _pol):
     spin_until(peer, lambda: len(peer.targets) >= 10, 60, "expert targets")
     spin_until(peer, lambda: success and success[-1], 90,
                f"/twin/task_success (progress {progress[-1] if progress else None})")
-    phases = [json.loads(l).get("phase") for l in peer.latency[-5:]]
+    phases = [l["phase"] for l in peer.latency[-5:]]
     print(f"expert opened the drawer in {time.monotonic() - t0:.1f} s: progress {progress[-1]:.3f} m, phases {phases}", flush=True)
 
 

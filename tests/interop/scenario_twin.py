@@ -22,7 +22,6 @@ twin_push: mode twin on close_drawer (the drawer starts open): an rclpy stand-in
          twin mirrors it, so TCP targets sent to the controller push the open drawer closed
          through the mirrored arm; the object joint must move.
 """
-import json
 import math
 import sys
 import time
@@ -35,13 +34,14 @@ from rcl_interfaces.srv import SetParameters
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import CameraInfo, Image, JointState
-from std_msgs.msg import Bool, Float64, String
+from std_msgs.msg import Bool, Float64
+from twinloop_msgs.msg import TaskInfo
 from trajectory_msgs.msg import JointTrajectory
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
 import yaml
-from peer import Proc, check, fail, run_cli, spin_until
+from peer import Proc, check, fail, fields, run_cli, spin_until
 from robot.panda_fk import PandaFk
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "streams"
@@ -124,7 +124,7 @@ class Peer(Node):
         keep("/twin/task_progress", Float64, 10)
         keep("/twin/tracking_error", JointState, 10)
         keep("/twin/real_state_stale", Bool, 10)
-        keep("/twin/task", String, LATCHED)
+        keep("/twin/task", TaskInfo, LATCHED)
 
     def last(self, topic):
         lst = self.msgs[topic]
@@ -273,7 +273,7 @@ def case_streams(peer, twin):
             check(m.type == 0 and len(m.points) == 2 and m.text in oj.name, f"joint arrow {m.text} {m.type} {len(m.points)}")
         else:
             check(m.type == 5 and len(m.points) == 24 and m.header.frame_id == "panda_link0", f"marker {m.ns} {m.type} {len(m.points)}")
-    task = json.loads(peer.wait("/twin/task").data)
+    task = fields(peer.wait("/twin/task"))
     check(task["task"] == "open_drawer" and task["joint_type"] == "prismatic" and task["joint"] in oj.name,
           f"/twin/task {task}")
     check({task["target_part"], task["handle"]} <= {m.text for m in ma.markers}, f"/twin/task parts {task} not on /twin/gaparts")
@@ -440,7 +440,7 @@ def case_door(peer, twin):
     ctl = Proc("controller")
     drv = TcpDriver(peer, ctl)
     peer.wait("/joint_states", count=5)
-    task = json.loads(peer.wait("/twin/task").data)
+    task = fields(peer.wait("/twin/task"))
     check(task["joint_type"] == "revolute", f"not a door: {task}")
     origin, axis = joint_arrow(peer, task["joint"])
     c = corners(handle_box(peer))
@@ -501,7 +501,7 @@ def case_twin_push(peer, twin):
     robot = StandInRobot(peer)
     peer.wait("/joint_states", count=5)
     oj = peer.wait("/twin/object_joint_states")
-    task = json.loads(peer.wait("/twin/task").data)
+    task = fields(peer.wait("/twin/task"))
     check(task["task"] == "close_drawer", f"task {task}")
     k = list(oj.name).index(task["joint"])
     q0 = oj.position[k]

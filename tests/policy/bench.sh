@@ -11,11 +11,11 @@ py="${TWINLOOP_PYTHON:-$root/.venv/bin/python}"
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$root/target}"
 cd "$root"
 # --workspace: the same features as `cargo test --release --workspace`, so its build is reused.
-cargo build -q --release --workspace --example bench_policy --example dump_observation
+cargo build -q --release --workspace --bins --example bench_policy
 bin="$CARGO_TARGET_DIR/release/examples"
 dump="$(mktemp --suffix .json)"
 trap 'rm -f "$dump"' EXIT
-"$bin/dump_observation" "$dir" "$dump"
+"$CARGO_TARGET_DIR/release/twinloop" dump-observation "$dir" "$dump"
 model="$dir/$(sed -n 's/^model = "\(.*\)"/\1/p' "$dir/policy.toml")"
 # Alternate the engines so both see the same machine load; this machine's neighbours come and
 # go within a round, so the summary takes each engine's best minimum and the median of the

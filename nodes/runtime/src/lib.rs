@@ -11,7 +11,6 @@ pub mod params;
 pub mod qos;
 pub mod raw;
 pub mod realtime;
-pub mod tf;
 pub mod transport;
 pub mod wake;
 

@@ -9,7 +9,6 @@ use ros2_client::{
     Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher, QosProfile,
     RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
 };
-use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
@@ -104,13 +103,19 @@ pub fn shared_context() -> Result<Context, RuntimeError> {
     Ok(ctx)
 }
 
+/// The process's monotonic time origin (rate limiting of log lines counts from it).
+fn process_epoch() -> Instant {
+    static EPOCH: OnceLock<Instant> = OnceLock::new();
+    *EPOCH.get_or_init(Instant::now)
+}
+
 /// Logging for one node: ROS's console format on stderr, and `/rosout`.
 #[derive(Clone)]
 pub struct Logger {
     name: String,
     level: LogLevel,
     rosout: Arc<ros2_client::NodeLoggingHandle>,
-    throttle: Arc<Mutex<HashMap<String, Instant>>>,
+    throttle: Arc<Mutex<twinloop_common::LogLimiter>>,
 }
 
 impl Logger {
@@ -144,19 +149,20 @@ impl Logger {
             .rosout_raw(stamp, ros_level, &self.name, msg, "", "", 0);
     }
 
-    /// Logs at most once per `period` for each `key` (a rate-limited warning).
+    /// Logs at most once per `period` for each `key` (a rate-limited warning), saying how
+    /// many lines of that key were held back since the last one.
     pub fn throttled(&self, key: &str, period: Duration, level: LogLevel, msg: &str) {
-        let mut last = self.throttle.lock().unwrap_or_else(|e| e.into_inner());
-        let now = Instant::now();
-        if last
-            .get(key)
-            .is_some_and(|t| now.duration_since(*t) < period)
-        {
-            return;
+        let now_ns = process_epoch().elapsed().as_nanos() as i64;
+        let held = self
+            .throttle
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .allow_every(key, now_ns, period.as_nanos() as i64);
+        match held {
+            Some(0) => self.log(level, msg),
+            Some(n) => self.log(level, &format!("{msg} ({n} more like it since the last report)")),
+            None => {}
         }
-        last.insert(key.to_string(), now);
-        drop(last);
-        self.log(level, msg);
     }
 
     pub fn debug(&self, msg: &str) {

@@ -4,7 +4,6 @@
 //! its `validate`, so a node never sees an invalid config; rejections carry the reason.
 
 pub use ros2_client::ParameterValue as ParamValue;
-use serde::{de::DeserializeOwned, Serialize};
 use serde_json::{Number, Value as Json};
 use std::sync::{
     atomic::{AtomicU64, Ordering},
@@ -28,18 +27,7 @@ pub enum ParamError {
     Invalid { name: String, reason: String },
 }
 
-/// A node's configuration: serde struct with defaults, plus semantic checks.
-pub trait NodeConfig:
-    Serialize + DeserializeOwned + Default + Clone + Send + Sync + 'static
-{
-    /// Checks beyond types (ranges, consistency). The message is shown to whoever set it.
-    fn validate(&self) -> Result<(), String> {
-        Ok(())
-    }
-}
-
-/// Tools without parameters.
-impl NodeConfig for () {}
+pub use twinloop_common::NodeConfig;
 
 /// Parses a `-p name:=value` value with YAML scalar/list rules, as rcl does.
 pub fn parse_cli_value(raw: &str) -> ParamValue {
@@ -352,7 +340,7 @@ impl<T: NodeConfig> ParamBinding<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use serde::Deserialize;
+    use serde::{Deserialize, Serialize};
 
     #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
     #[serde(deny_unknown_fields, default)]

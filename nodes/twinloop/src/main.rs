@@ -2,19 +2,17 @@
 //! are split off before the subcommand's own flags are parsed, as ros2 run does.
 
 mod bag_node;
-mod controller;
+mod collect;
+mod dds;
 mod ddsbench;
+mod dump_observation;
 mod demo;
-mod digest;
 mod eval;
-mod fusion_node;
 mod launch;
-mod policy_node;
 mod probe;
 mod replay;
 mod tfpub;
 mod topic;
-mod twin_node;
 
 use clap::{Parser, Subcommand};
 use twinloop_runtime::RosArgs;
@@ -36,13 +34,13 @@ enum Command {
     /// for franka_ros2's joint_trajectory_controller.
     Controller,
     /// Point-cloud fusion: N RGB-D cameras -> one colored PointCloud2 in panda_link0.
-    Fusion(fusion_node::FusionArgs),
+    Fusion(dds::fusion::FusionArgs),
     /// The digital twin: rapier Panda, articulated GAPart objects, three RGB-D cameras.
-    Twin(twin_node::TwinArgs),
+    Twin(dds::twin::TwinArgs),
     /// Record, play and inspect MCAP bags (like `ros2 bag`).
     Bag(bag_node::BagArgs),
     /// The policy runner: cloud + joint states + indicator -> TCP target and gripper opening.
-    Policy(policy_node::PolicyArgs),
+    Policy(dds::policy::PolicyArgs),
     /// Inspect topics in the ROS 2 graph (like `ros2 topic`).
     #[command(subcommand)]
     Topic(topic::TopicCommand),
@@ -65,6 +63,11 @@ enum Command {
     Eval(eval::EvalArgs),
     /// A bag through the fusion, policy and controller cores on bag time (deterministic).
     Replay(replay::ReplayArgs),
+    /// Demonstrations and closed-loop evaluation in the twin core, for training a student.
+    Collect(collect::CollectArgs),
+    /// A policy package's input tensors, raw output and action for a synthetic observation, as
+    /// JSON (to check another engine against tract on the same tensors).
+    DumpObservation(dump_observation::DumpObservationArgs),
 }
 
 fn main() {
@@ -88,11 +91,11 @@ fn run_command(command: Command, ros_args: RosArgs) -> anyhow::Result<()> {
     match command {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
-        Command::Controller => controller::run(ros_args),
-        Command::Fusion(args) => fusion_node::run(args, ros_args),
-        Command::Twin(args) => twin_node::run(args, ros_args),
+        Command::Controller => dds::controller::run(ros_args),
+        Command::Fusion(args) => dds::fusion::run(args, ros_args),
+        Command::Twin(args) => dds::twin::run(args, ros_args),
         Command::Bag(args) => bag_node::run(args, ros_args),
-        Command::Policy(args) => policy_node::run(args, ros_args),
+        Command::Policy(args) => dds::policy::run(args, ros_args),
         Command::Probe(args) => probe::run(args, ros_args),
         Command::DdsBench(args) => ddsbench::run(args, ros_args),
         Command::TfStatic(args) => tfpub::run(args, ros_args),
@@ -100,5 +103,7 @@ fn run_command(command: Command, ros_args: RosArgs) -> anyhow::Result<()> {
         Command::Demo(args) => demo::run(args, ros_args),
         Command::Eval(args) => eval::run(args, ros_args),
         Command::Replay(args) => replay::run(args, ros_args),
+        Command::Collect(args) => collect::run(args).map_err(anyhow::Error::msg),
+        Command::DumpObservation(args) => dump_observation::run(args).map_err(anyhow::Error::msg),
     }
 }

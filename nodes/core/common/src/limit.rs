@@ -21,8 +21,13 @@ impl LogLimiter {
     /// `Some(suppressed)` when a line for `key` (say, topic + error kind) may be logged at
     /// `now_ns`, with how many were held back since the last one; `None` to stay quiet.
     pub fn allow(&mut self, key: &str, now_ns: i64) -> Option<u64> {
+        self.allow_every(key, now_ns, self.interval_ns)
+    }
+
+    /// [`LogLimiter::allow`] with this key's own interval.
+    pub fn allow_every(&mut self, key: &str, now_ns: i64, interval_ns: i64) -> Option<u64> {
         match self.keys.get_mut(key) {
-            Some((last, held)) if now_ns.saturating_sub(*last) < self.interval_ns => {
+            Some((last, held)) if now_ns.saturating_sub(*last) < interval_ns => {
                 *held += 1;
                 None
             }

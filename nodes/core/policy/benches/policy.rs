@@ -1,7 +1,6 @@
 //! Criterion: the whole policy step on the PointNet-style fixture (4096 x 6 points + state).
 
-#[path = "../tests/common/synthetic.rs"]
-mod synthetic;
+use twinloop_policy::synthetic;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use twinloop_policy::PolicyRunner;

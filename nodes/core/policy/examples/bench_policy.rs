@@ -4,8 +4,7 @@
 //! `cargo run --release -p twinloop-policy --example bench_policy -- [POLICY_DIR] [REPS]`
 //! Prints one JSON line (milliseconds).
 
-#[path = "../tests/common/synthetic.rs"]
-mod synthetic;
+use twinloop_policy::synthetic;
 
 use std::time::Instant;
 use twinloop_policy::manifest::PolicyKind;

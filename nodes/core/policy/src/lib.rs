@@ -8,6 +8,7 @@
 //! - [`action`]: output decoding and clipping into a TCP target + gripper width.
 //! - [`expert`]: the scripted part-canonicalised expert.
 //! - [`runner`]: [`PolicyRunner`], what the node adapter calls.
+//! - [`synthetic`]: a deterministic observation for cross-engine checks and benchmarks.
 
 pub mod action;
 pub mod expert;
@@ -16,6 +17,7 @@ pub mod obs;
 pub mod onnx;
 pub mod onnx_ops;
 pub mod runner;
+pub mod synthetic;
 
 pub use action::Action;
 pub use expert::{ExpertConfig, ExpertTask, PartBox, PartJoint, PartObservation, Phase};

@@ -1,8 +1,7 @@
 //! Manifest checks against the model, observation building, bad inputs, decoding, and the
 //! onnxruntime peer on the torch.onnx.export-style fixture.
 
-#[path = "common/synthetic.rs"]
-mod synthetic;
+use twinloop_policy::synthetic;
 
 use std::path::PathBuf;
 use synthetic::Synthetic;

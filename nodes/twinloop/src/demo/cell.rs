@@ -13,6 +13,7 @@ use ros2_client::rcl_interfaces::{SetParametersRequest, SetParametersResponse};
 use ros2_client::{Client, Name, ServiceMapping, ServiceTypeName};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
+use twinloop_graph::interfaces as io;
 use twinloop_msgs::*;
 use twinloop_runtime::{qos, Publisher, RosArgs, RosNode, Subscription};
 
@@ -27,9 +28,9 @@ pub struct CellNames {
 impl Default for CellNames {
     fn default() -> Self {
         CellNames {
-            twin: "/twin".into(),
-            policy: "/policy".into(),
-            controller: "/controller".into(),
+            twin: format!("/{}", io::nodes::TWIN),
+            policy: format!("/{}", io::nodes::POLICY),
+            controller: format!("/{}", io::nodes::CONTROLLER),
         }
     }
 }
@@ -96,17 +97,17 @@ impl DdsCell {
         let twin_reset = node.client::<Trigger>(&format!("{}/reset", names.twin))?;
         let policy_reset = node.client::<Trigger>(&format!("{}/reset", names.policy))?;
         let controller_enable = node.client::<SetBool>(&format!("{}/enable", names.controller))?;
-        let success = node.subscription::<Bool>("/twin/task_success", qos::reliable())?;
-        let progress = node.subscription::<Float64>("/twin/task_progress", qos::reliable())?;
-        let targets = node.subscription::<PoseStamped>("/policy/target_pose", qos::reliable())?;
+        let success = node.subscription::<Bool>(io::TASK_SUCCESS.name, qos::reliable())?;
+        let progress = node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?;
+        let targets = node.subscription::<PoseStamped>(io::TARGET_POSE.name, qos::reliable())?;
         let arm = node.subscription::<JointTrajectory>(
-            "/panda_arm_controller/joint_trajectory",
+            io::ARM_COMMAND.name,
             qos::reliable(),
         )?;
         let urdf_path = super::find(std::path::Path::new("assets/panda/panda.urdf"));
         let robot_description = match std::fs::read_to_string(&urdf_path) {
             Ok(data) => {
-                let p = node.publisher::<StringMsg>("/robot_description", qos::latched())?;
+                let p = node.publisher::<StringMsg>(io::ROBOT_DESCRIPTION.name, qos::latched())?;
                 p.publish(StringMsg { data })
                     .map_err(|e| anyhow::anyhow!("publishing /robot_description: {e:?}"))?;
                 Some(p)

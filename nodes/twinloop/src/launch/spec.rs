@@ -707,4 +707,36 @@ nodes:
             assert!(spec.is_ok(), "{name}: {}", spec.unwrap_err());
         }
     }
+
+    /// The closed-loop recording holds what the registry says it needs, cameras included, so
+    /// a demo bag replays (`twinloop replay`) and opens in Foxglove.
+    #[test]
+    fn sim_launch_records_the_registrys_loop_topics() {
+        let path = twinloop_common::repo_root().join("assets/launch/sim.yaml");
+        let spec = load(&path, &BTreeMap::new()).unwrap();
+        let rec = spec
+            .nodes
+            .iter()
+            .find(|n| n.program == Program::Twinloop(vec!["bag".into(), "record".into()]))
+            .expect("sim.yaml has a recorder");
+        let listed: Vec<&str> = rec
+            .args
+            .iter()
+            .skip_while(|a| !a.starts_with('/'))
+            .take_while(|a| a.starts_with('/'))
+            .map(String::as_str)
+            .collect();
+        let want = twinloop_graph::interfaces::loop_recording();
+        assert_eq!(listed, want.iter().map(String::as_str).collect::<Vec<_>>());
+        let regex = rec
+            .args
+            .iter()
+            .skip_while(|a| *a != "-e")
+            .nth(1)
+            .expect("a camera regex");
+        let re = regex::Regex::new(regex).unwrap();
+        for t in twinloop_graph::interfaces::camera_topics() {
+            assert!(re.is_match(&t.name), "{} not recorded by {regex}", t.name);
+        }
+    }
 }

@@ -7,10 +7,10 @@
 //! joint position at the snapshot's stamp (the twin publishes an object joint state with the
 //! same stamp as every marker array) to the position at the step's `now`.
 
-use crate::twin_node::msgs::{box_edges, TaskInfo};
+use crate::twin::msgs::box_edges;
 use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use std::collections::VecDeque;
-use twinloop_msgs::{JointState, Marker, MarkerArray};
+use twinloop_msgs::{JointState, Marker, MarkerArray, TaskInfo};
 use twinloop_policy::{ExpertTask, PartBox, PartJoint, PartObservation};
 use twinloop_twin::objects::PartFrame;
 
@@ -106,7 +106,7 @@ pub fn parse_gaparts(ma: &MarkerArray) -> (Snapshot, Vec<String>) {
     let mut bad = vec![];
     for m in &ma.markers {
         let frame = m.header.frame_id.trim_start_matches('/');
-        if !(frame.is_empty() || frame == twinloop_robot::panda::BASE_LINK) {
+        if !(frame.is_empty() || frame == crate::BASE_FRAME) {
             bad.push(format!("{} `{}`: frame {frame}", m.ns, m.text));
             continue;
         }
@@ -181,10 +181,9 @@ impl PartTracker {
         }
     }
 
-    /// A new `/twin/task` JSON. Returns true when it starts a new episode.
-    pub fn on_task(&mut self, json: &str) -> Result<bool, String> {
-        let info: TaskInfo =
-            serde_json::from_str(json).map_err(|e| format!("/twin/task JSON: {e}"))?;
+    /// A new `/twin/task`. Returns true when it starts a new episode.
+    pub fn on_task(&mut self, info: &TaskInfo) -> Result<bool, String> {
+        let info = info.clone();
         let task = expert_task(&info.task)?;
         let revolute = match info.joint_type.as_str() {
             "revolute" => true,
@@ -372,7 +371,7 @@ fn joint_motion(revolute: bool, j: &JointArrow, delta: f64) -> Isometry3<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::twin_node::msgs::{gapart_markers, joint_markers, JointAxis};
+    use crate::twin::msgs::{gapart_markers, joint_markers, JointAxis};
     use twinloop_msgs::Header;
     use twinloop_twin::objects::PartKind;
     use twinloop_twin::world::PartBox as TwinBox;
@@ -387,8 +386,8 @@ mod tests {
         }
     }
 
-    fn task_json(joint_type: &str, task: &str) -> String {
-        serde_json::to_string(&TaskInfo {
+    fn task_info(joint_type: &str, task: &str) -> TaskInfo {
+        TaskInfo {
             episode: 1,
             object_id: "obj".into(),
             split: "train".into(),
@@ -402,8 +401,7 @@ mod tests {
             lower: 0.0,
             upper: 1.5,
             target_motion: 0.53,
-        })
-        .unwrap()
+        }
     }
 
     fn joints(stamp_ns: i64, q: f64) -> JointState {
@@ -420,8 +418,8 @@ mod tests {
     #[test]
     fn carries_boxes_along_a_revolute_joint() {
         let mut tr = PartTracker::default();
-        assert!(tr.on_task(&task_json("revolute", "open_door")).unwrap());
-        assert!(!tr.on_task(&task_json("revolute", "open_door")).unwrap());
+        assert!(tr.on_task(&task_info("revolute", "open_door")).unwrap());
+        assert!(!tr.on_task(&task_info("revolute", "open_door")).unwrap());
         let hinge = Point3::new(0.5, 0.2, 0.3);
         let axis = Vector3::z_axis();
         let door_at = |q: f64| {
@@ -472,7 +470,7 @@ mod tests {
     #[test]
     fn observation_from_named_inputs() {
         let mut tr = PartTracker::keeping(2, 8);
-        tr.on_task(&task_json("prismatic", "open_drawer")).unwrap();
+        tr.on_task(&task_info("prismatic", "open_drawer")).unwrap();
         let drawer = |stamp| {
             let mut ma = gapart_markers(
                 stamp,
@@ -546,10 +544,9 @@ mod tests {
     fn rejects_bad_inputs_without_panicking() {
         let mut tr = PartTracker::default();
         assert!(tr.observation(0).is_err());
-        assert!(tr.on_task("{").is_err());
-        assert!(tr.on_task(&task_json("screw", "open_door")).is_err());
-        assert!(tr.on_task(&task_json("prismatic", "fly")).is_err());
-        tr.on_task(&task_json("prismatic", "open_drawer")).unwrap();
+        assert!(tr.on_task(&task_info("screw", "open_door")).is_err());
+        assert!(tr.on_task(&task_info("prismatic", "fly")).is_err());
+        tr.on_task(&task_info("prismatic", "open_drawer")).unwrap();
         let mut nan = joints(1, f64::NAN);
         assert!(tr.on_object_joints(&nan).is_err());
         nan.position.clear();

@@ -133,27 +133,6 @@ impl JointHistory {
     }
 }
 
-/// What one policy step read, published on `~/inputs` beside its target: the step's stamp
-/// and the header stamps of the inputs it took. Live, an input stamped at or before the step
-/// may not have arrived when the step runs (the twin's part topics and its joint states are
-/// separate writers, and the step runs as soon as its driver arrives); with this record
-/// `twinloop replay` reads exactly the inputs the live step read, whatever order a recorder
-/// logged them in.
-#[derive(Debug, Default, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct StepInputs {
-    #[serde(rename = "t")]
-    pub stamp_ns: i64,
-    #[serde(rename = "js", default, skip_serializing_if = "Option::is_none")]
-    pub joints_ns: Option<i64>,
-    #[serde(rename = "pc", default, skip_serializing_if = "Option::is_none")]
-    pub cloud_ns: Option<i64>,
-    /// The expert's part state: object joint state and GAPart snapshot stamps.
-    #[serde(rename = "oj", default, skip_serializing_if = "Option::is_none")]
-    pub object_joints_ns: Option<i64>,
-    #[serde(rename = "gp", default, skip_serializing_if = "Option::is_none")]
-    pub gaparts_ns: Option<i64>,
-}
-
 /// The fused cloud, unpacked into buffers reused from step to step.
 #[derive(Default, Clone)]
 pub struct CloudBuf {
@@ -237,29 +216,6 @@ mod tests {
             position: pos.to_vec(),
             ..Default::default()
         }
-    }
-
-    #[test]
-    fn step_inputs_round_trip_and_leave_out_what_was_not_read() {
-        let took = StepInputs {
-            stamp_ns: 1_700_000_000_123_456_789,
-            joints_ns: Some(1_700_000_000_123_000_000),
-            cloud_ns: None,
-            object_joints_ns: Some(5),
-            gaparts_ns: Some(-3),
-        };
-        let text = serde_json::to_string(&took).unwrap();
-        assert!(!text.contains("pc"), "{text}");
-        assert_eq!(serde_json::from_str::<StepInputs>(&text).unwrap(), took);
-        let bare: StepInputs = serde_json::from_str(r#"{"t":7}"#).unwrap();
-        assert_eq!(
-            bare,
-            StepInputs {
-                stamp_ns: 7,
-                ..Default::default()
-            }
-        );
-        assert!(serde_json::from_str::<StepInputs>(r#"{"js":1}"#).is_err());
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! for its action in the same state (the label). Either the expert or the student acts.
 //!
 //! ```text
-//! collect --student DIR [--expert DIR] [--act expert|student|goal] [--label carrot|goal]
+//! twinloop collect --student DIR [--expert DIR] [--act expert|student|goal] [--label carrot|goal]
 //!         [--split S] [--task T]
 //!         [--episodes N] [--seed0 S] [--object0 K] [--out DIR] [--width W --height H]
 //!         [--duration S] [--record-every K] [--render-threads T] [--latency-ms L] [--stats]
@@ -23,8 +23,7 @@
 //! reasons since the last step): where an episode went wrong.
 //! `--stats` instead compares fused-cloud statistics at `--width x --height` against 640x480.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
+use twinloop_graph::core_loop as common;
 
 use nalgebra::{Isometry3, UnitQuaternion};
 use std::io::Write;
@@ -88,81 +87,100 @@ struct Args {
     trace: bool,
 }
 
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        student: String::new(),
-        expert: common::expert_dir().to_string_lossy().into_owned(),
-        acting: Acting::Expert,
-        label_goal: false,
-        split: Split::Train,
-        task: Task::OpenDrawer,
-        episodes: 10,
-        seed0: 0,
-        object0: 0,
-        out: None,
-        width: 640,
-        height: 480,
-        duration_s: 14.0,
-        record_every: 1,
-        render_threads: 1,
-        latency_s: 0.0,
-        height_jitter_m: 0.0,
-        stats: false,
-        trace: false,
+/// `twinloop collect`: demonstrations and closed-loop evaluation in the twin core.
+#[derive(clap::Args)]
+pub struct CollectArgs {
+    /// The student's package: its manifest builds the recorded inputs (and it acts with
+    /// `--act student`).
+    #[arg(long)]
+    student: String,
+    /// The expert's package [default: the repository's policies/expert].
+    #[arg(long)]
+    expert: Option<String>,
+    /// Who moves the arm: expert, student, or goal (the expert's phase goal, clipped as the
+    /// student's manifest clips its output).
+    #[arg(long, default_value = "expert")]
+    act: String,
+    /// The label: the expert's carrot, or its phase goal.
+    #[arg(long, default_value = "carrot")]
+    label: String,
+    #[arg(long, default_value = "train")]
+    split: String,
+    #[arg(long, default_value = "open_drawer")]
+    task: String,
+    #[arg(long, default_value_t = 10)]
+    episodes: usize,
+    /// Episode e gets placement seed SEED0 + e.
+    #[arg(long, default_value_t = 0)]
+    seed0: u64,
+    /// The first object index of the split.
+    #[arg(long, default_value_t = 0)]
+    object0: usize,
+    /// Write DIR/steps.f32 and DIR/meta.json (without it, only evaluate).
+    #[arg(long)]
+    out: Option<String>,
+    #[arg(long, default_value_t = 640)]
+    width: u32,
+    #[arg(long, default_value_t = 480)]
+    height: u32,
+    /// Episode length, sim seconds.
+    #[arg(long, default_value_t = 14.0)]
+    duration: f64,
+    /// Record every k-th policy step.
+    #[arg(long = "record-every", default_value_t = 1)]
+    record_every: usize,
+    #[arg(long = "render-threads", default_value_t = 1)]
+    render_threads: usize,
+    /// Sense-to-act latency, sim ms (the cloud rendered at a policy tick, the action taken
+    /// this much later, as through the nodes).
+    #[arg(long = "latency-ms", default_value_t = 0.0)]
+    latency_ms: f64,
+    /// Objects lifted on a plinth by up to this much (the twin's `height_jitter_m`).
+    #[arg(long = "height-jitter-m", default_value_t = 0.0)]
+    height_jitter_m: f64,
+    /// Compare fused-cloud statistics at --width x --height against 640x480 instead.
+    #[arg(long)]
+    stats: bool,
+    /// One JSON line per policy step on stderr: where an episode went wrong.
+    #[arg(long)]
+    trace: bool,
+}
+
+fn parse_args(c: CollectArgs) -> Result<Args, String> {
+    let acting = match c.act.as_str() {
+        "student" => Acting::Student,
+        "expert" => Acting::Expert,
+        "goal" => Acting::Goal,
+        v => return Err(format!("--act is expert, student or goal, got {v:?}")),
     };
-    let argv: Vec<String> = std::env::args().skip(1).collect();
-    let mut it = argv.iter();
-    while let Some(k) = it.next() {
-        if k == "--stats" || k == "--trace" {
-            a.stats |= k == "--stats";
-            a.trace |= k == "--trace";
-            continue;
-        }
-        let v = it.next().ok_or(format!("{k} needs a value"))?;
-        let num = |what: &str| format!("{what} must be a number, got {v:?}");
-        match k.as_str() {
-            "--student" => a.student = v.clone(),
-            "--expert" => a.expert = v.clone(),
-            "--act" => {
-                a.acting = match v.as_str() {
-                    "student" => Acting::Student,
-                    "expert" => Acting::Expert,
-                    "goal" => Acting::Goal,
-                    _ => return Err(format!("--act is expert, student or goal, got {v:?}")),
-                }
-            }
-            "--label" => {
-                a.label_goal = match v.as_str() {
-                    "goal" => true,
-                    "carrot" => false,
-                    _ => return Err(format!("--label is carrot or goal, got {v:?}")),
-                }
-            }
-            "--split" => a.split = Split::parse(v).map_err(|e| e.to_string())?,
-            "--task" => a.task = Task::parse(v).map_err(|e| e.to_string())?,
-            "--episodes" => a.episodes = v.parse().map_err(|_| num("--episodes"))?,
-            "--seed0" => a.seed0 = v.parse().map_err(|_| num("--seed0"))?,
-            "--object0" => a.object0 = v.parse().map_err(|_| num("--object0"))?,
-            "--out" => a.out = Some(v.clone()),
-            "--width" => a.width = v.parse().map_err(|_| num("--width"))?,
-            "--height" => a.height = v.parse().map_err(|_| num("--height"))?,
-            "--duration" => a.duration_s = v.parse().map_err(|_| num("--duration"))?,
-            "--record-every" => a.record_every = v.parse().map_err(|_| num("--record-every"))?,
-            "--latency-ms" => {
-                a.latency_s = v.parse::<f64>().map_err(|_| num("--latency-ms"))? / 1e3
-            }
-            "--height-jitter-m" => {
-                a.height_jitter_m = v.parse().map_err(|_| num("--height-jitter-m"))?
-            }
-            "--render-threads" => {
-                a.render_threads = v.parse().map_err(|_| num("--render-threads"))?
-            }
-            _ => return Err(format!("unknown option {k}")),
-        }
-    }
-    if a.student.is_empty() {
-        return Err("--student DIR is required (its manifest builds the inputs)".into());
-    }
+    let label_goal = match c.label.as_str() {
+        "goal" => true,
+        "carrot" => false,
+        v => return Err(format!("--label is carrot or goal, got {v:?}")),
+    };
+    let a = Args {
+        student: c.student,
+        expert: c
+            .expert
+            .unwrap_or_else(|| common::expert_dir().to_string_lossy().into_owned()),
+        acting,
+        label_goal,
+        split: Split::parse(&c.split).map_err(|e| e.to_string())?,
+        task: Task::parse(&c.task).map_err(|e| e.to_string())?,
+        episodes: c.episodes,
+        seed0: c.seed0,
+        object0: c.object0,
+        out: c.out,
+        width: c.width,
+        height: c.height,
+        duration_s: c.duration,
+        record_every: c.record_every,
+        render_threads: c.render_threads,
+        latency_s: c.latency_ms / 1e3,
+        height_jitter_m: c.height_jitter_m,
+        stats: c.stats,
+        trace: c.trace,
+    };
     if a.record_every == 0 || a.render_threads == 0 || a.width == 0 || a.height == 0 {
         return Err("--record-every, --render-threads, --width, --height must be >= 1".into());
     }
@@ -583,11 +601,11 @@ fn cloud_stats(a: &Args, world: &mut World, expert: &mut PolicyRunner) -> Result
     Ok(())
 }
 
-fn main() -> Result<(), String> {
-    let a = parse_args()?;
+pub fn run(args: CollectArgs) -> Result<(), String> {
+    let a = parse_args(args)?;
     let cfg = WorldConfig {
         height_jitter_m: a.height_jitter_m,
-        ..common::world_config()
+        ..common::world_config(true)
     };
     let mut world = World::with_default_robot(cfg).map_err(|e| e.to_string())?;
     let mut expert = PolicyRunner::load(&a.expert).map_err(|e| format!("{}: {e}", a.expert))?;

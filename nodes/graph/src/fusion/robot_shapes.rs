@@ -1,7 +1,6 @@
 //! The self-filter's robot: every URDF collision primitive attached to the arm chain, posed by
 //! forward kinematics from `/joint_states`.
 
-use anyhow::{bail, Context as _, Result};
 use nalgebra::{Isometry3, Vector3};
 use std::collections::{HashMap, VecDeque};
 use twinloop_fusion::{RobotShape, ShapeKind};
@@ -45,8 +44,10 @@ fn kind(geom: &urdf_rs::Geometry) -> Option<(ShapeKind, Isometry3<f64>)> {
 impl RobotShapes {
     /// Collision primitives of every link on `base -> tip` and of the links hanging off it
     /// (fingers, posed at their joints' upper limit: open, the larger volume).
-    pub fn new(model: &UrdfModel, base: &str, tip: &str) -> Result<Self> {
-        let chain = model.chain(base, tip).context("self-filter chain")?;
+    pub fn new(model: &UrdfModel, base: &str, tip: &str) -> Result<Self, String> {
+        let chain = model
+            .chain(base, tip)
+            .map_err(|e| format!("self-filter chain: {e}"))?;
         let on_chain: HashMap<&str, usize> = chain
             .links
             .iter()
@@ -86,11 +87,11 @@ impl RobotShapes {
             }
         }
         if parts.len() > twinloop_fusion::MAX_SHAPES {
-            bail!(
+            return Err(format!(
                 "{} collision primitives, the self-filter takes at most {}",
                 parts.len(),
                 twinloop_fusion::MAX_SHAPES
-            );
+            ));
         }
         let links = vec![Isometry3::identity(); chain.links.len()];
         let q = vec![0.0; chain.dof()];

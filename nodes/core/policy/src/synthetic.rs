@@ -1,7 +1,8 @@
-//! A deterministic synthetic observation (cloud around a cabinet front, a reachable arm pose).
-#![allow(dead_code)]
+//! A deterministic synthetic observation (a cloud around a cabinet front, a reachable arm pose):
+//! the same inputs for checking a policy package's tensors across engines (`twinloop
+//! dump-observation`, `tests/policy/ort_check.py`) and for benchmarks.
 
-use twinloop_policy::{CloudRef, JointObs, Observation};
+use crate::{CloudRef, JointObs, Observation};
 
 pub struct Synthetic {
     pub xyz: Vec<[f32; 3]>,

@@ -1,6 +1,7 @@
-//! Closed-loop episodes in the twin core: twin World -> observation -> PolicyRunner ->
-//! twinloop-robot ControllerCore (IK + safety filter, as the controller node) -> World.
-#![allow(dead_code)]
+//! Closed-loop episodes of the cores in one thread, without DDS or cameras: the twin's World
+//! -> the expert's part observation -> PolicyRunner -> ControllerCore (IK + safety filter, as
+//! the controller node) -> World, the policy at its control rate and the controller at 100 Hz.
+//! What the expert's tests and `expert_eval` run, and what `twinloop collect` builds on.
 
 use nalgebra::{Point3, Unit, Vector3};
 use twinloop_policy::{
@@ -10,6 +11,7 @@ use twinloop_robot::{ArmTick, ControllerConfig, ControllerCore};
 use twinloop_twin::objects::PartKind;
 use twinloop_twin::{EpisodeSpec, Split, Task, World, WorldConfig};
 
+/// The repository's expert package.
 pub fn expert_dir() -> std::path::PathBuf {
     twinloop_common::repo_root().join("policies/expert")
 }
@@ -332,16 +334,18 @@ pub fn controller_config() -> ControllerConfig {
     ControllerConfig::default()
 }
 
-/// The twin's configuration in the loop (grasp assist on unless `ASSIST=0`).
-pub fn world_config() -> WorldConfig {
+/// The twin's configuration in the loop: the twin node's, the grasp assist as given (on, as
+/// the expert and the student are evaluated).
+pub fn world_config(grasp_assist: bool) -> WorldConfig {
     WorldConfig {
-        grasp_assist: std::env::var("ASSIST").map(|v| v != "0").unwrap_or(true),
+        grasp_assist,
         ..WorldConfig::default()
     }
 }
 
-pub fn new_world() -> World {
-    World::with_default_robot(world_config()).expect("twin world")
+/// A world with the repository's Panda and the grasp assist on.
+pub fn new_world() -> Result<World, String> {
+    World::with_default_robot(world_config(true)).map_err(|e| e.to_string())
 }
 
 pub const SPLITS: [Split; 3] = Split::ALL;

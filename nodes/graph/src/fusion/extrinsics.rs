@@ -2,7 +2,7 @@
 //! pose for that camera's frame, else the message is dropped (unknown frame).
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
-use twinloop_runtime::tf::TfBuffer;
+use crate::tf::TfBuffer;
 
 /// `base_T_frame` from `[x, y, z, qx, qy, qz, qw]`, or why not.
 pub fn pose_from_xyz_quat(v: &[f64]) -> Result<Isometry3<f64>, String> {

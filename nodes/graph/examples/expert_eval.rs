@@ -10,8 +10,7 @@
 //!
 //! Trace one episode: `... --example expert_eval -- trace SPLIT OBJECT_INDEX TASK SEED [EVERY]`.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
+use twinloop_graph::core_loop as common;
 
 use common::EpisodeResult;
 use std::collections::BTreeMap;
@@ -58,7 +57,7 @@ fn trace(args: &[String]) -> Result<(), String> {
     let task = Task::parse(get(4)?).map_err(|e| e.to_string())?;
     let seed = get(5)?.parse().map_err(|_| "bad seed")?;
     let every = args.get(6).and_then(|s| s.parse().ok()).unwrap_or(3);
-    let mut world = common::new_world();
+    let mut world = common::new_world().expect("twin world");
     let mut runner = PolicyRunner::load(common::expert_dir()).map_err(|e| e.to_string())?;
     let spec = EpisodeSpec {
         split,
@@ -131,7 +130,7 @@ fn main() -> Result<(), String> {
             .map(|_| {
                 s.spawn(|| {
                     let mut out = vec![];
-                    let mut world = common::new_world();
+                    let mut world = common::new_world().expect("twin world");
                     let mut runner = match PolicyRunner::load(common::expert_dir()) {
                         Ok(r) => r,
                         Err(e) => return vec![(usize::MAX, Err(e.to_string()))],

@@ -2,7 +2,7 @@
 //! IK + safety filter): one episode per task and split, each asserted. The per-split success
 //! figures over many episodes come from `examples/expert_eval.rs`.
 
-mod common;
+use twinloop_graph::core_loop as common;
 
 use twinloop_policy::PolicyRunner;
 use twinloop_twin::objects::OBJECTS_PER_SPLIT;
@@ -10,7 +10,7 @@ use twinloop_twin::EpisodeSpec;
 
 #[test]
 fn expert_solves_each_task_on_each_split() {
-    let mut world = common::new_world();
+    let mut world = common::new_world().expect("twin world");
     let mut runner = PolicyRunner::load(common::expert_dir()).expect("expert package");
     let mut failures = vec![];
     let mut n = 0;

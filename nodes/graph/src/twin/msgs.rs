@@ -1,6 +1,6 @@
 //! Twin state <-> ROS messages. Pure functions: no DDS, nothing here panics on bad input.
 
-use super::BASE_FRAME;
+use crate::BASE_FRAME;
 use nalgebra::Isometry3;
 use twinloop_msgs::*;
 use twinloop_twin::camera::RgbdFrame;
@@ -8,10 +8,7 @@ use twinloop_twin::objects::PartKind;
 use twinloop_twin::world::{JointState as TwinJointState, PartBox, ARM_DOF};
 use twinloop_twin::{CameraConfig, Intrinsics};
 
-/// realsense2_camera's color optical frame for camera `name`.
-pub fn optical_frame(name: &str) -> String {
-    format!("camera_{name}_color_optical_frame")
-}
+pub use crate::interfaces::camera::optical_frame;
 
 pub fn joint_state(stamp_ns: i64, s: &TwinJointState) -> JointState {
     JointState {
@@ -206,34 +203,6 @@ pub fn joint_markers(stamp_ns: i64, joints: &[JointAxis]) -> Vec<Marker> {
             }
         })
         .collect()
-}
-
-/// The episode on `/twin/task` (std_msgs/String, JSON, latched; republished at every reset):
-/// what the target part is and how its joint moves. Geometry is on `/twin/gaparts`, the joint
-/// position on `/twin/object_joint_states`.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TaskInfo {
-    /// Counts resets since the twin started (a new value = a new episode).
-    pub episode: u64,
-    pub object_id: String,
-    pub split: String,
-    pub object_index: u64,
-    pub seed: u64,
-    /// open_drawer | close_drawer | open_door | close_door
-    pub task: String,
-    /// GAPart box names (marker `text` on `/twin/gaparts`).
-    pub target_part: String,
-    pub handle: String,
-    /// Joint name (on `/twin/object_joint_states` and the ARROW marker's `text`).
-    pub joint: String,
-    /// prismatic | revolute
-    pub joint_type: String,
-    /// Joint limits, m or rad; positive motion opens, 0 = closed.
-    pub lower: f64,
-    pub upper: f64,
-    /// Motion in the task direction that counts as success (m or rad).
-    pub target_motion: f64,
 }
 
 /// Positions of `names` in a message's name/value lists.

@@ -3,23 +3,23 @@
 //! file to check that its observation builder matches, and `tests/policy/ort_check.py` runs
 //! onnxruntime on the same tensors.
 //!
-//! `cargo run --release -p twinloop-policy --example dump_observation -- POLICY_DIR OUT.json [SEED]`
+//! `twinloop dump-observation POLICY_DIR OUT.json [SEED]`
 
-#[path = "../tests/common/synthetic.rs"]
-mod synthetic;
+use twinloop_policy::{synthetic, PolicyRunner};
 
-use twinloop_policy::PolicyRunner;
+#[derive(clap::Args)]
+pub struct DumpObservationArgs {
+    /// The policy package.
+    dir: String,
+    /// Where the JSON goes.
+    out: String,
+    /// Seeds the synthetic observation.
+    #[arg(default_value_t = 0)]
+    seed: u64,
+}
 
-fn main() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().collect();
-    let (Some(dir), Some(out)) = (args.get(1), args.get(2)) else {
-        return Err("usage: dump_observation POLICY_DIR OUT.json [SEED]".into());
-    };
-    let seed: u64 = args
-        .get(3)
-        .map(|s| s.parse().map_err(|_| "seed must be a number"))
-        .transpose()?
-        .unwrap_or(0);
+pub fn run(a: DumpObservationArgs) -> Result<(), String> {
+    let (dir, out, seed) = (&a.dir, &a.out, a.seed);
     let mut runner = PolicyRunner::load(dir).map_err(|e| e.to_string())?;
     let s = synthetic::Synthetic::new(seed, 4096);
     let obs = s.observation();

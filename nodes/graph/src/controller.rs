@@ -1,0 +1,665 @@
+//! The controller node as a state machine around `twinloop_robot::ControllerCore`: target TCP
+//! poses (any frame TF can express in `panda_link0`) become trajectory_msgs/JointTrajectory for
+//! the robot's joint_trajectory_controller, through the core's IK and safety filter.
+//!
+//! Inputs are queued as they arrive ([`ControllerNode::on`]) and consumed by the next tick
+//! ([`ControllerNode::tick`]), on the tick's clock: the tick's outputs are a function of what it
+//! consumed, which it reports ([`ControllerOut::Inputs`], `~/inputs`), so `twinloop replay`
+//! repeats a recorded bag's commands bit for bit by feeding those records to this same machine.
+//! When ticks happen is [`TickSchedule`]'s business: a fixed grid at `rate_hz` and, with
+//! `tick_on_target`, an early tick as soon as a target arrives (the period restarts there).
+//!
+//! Staleness is judged by the tick's clock, so clock offsets between the robot PC and this one
+//! cannot make fresh data look old; a joint state's header stamp only tells the divergence
+//! monitor whether a sample is new (a frozen driver repeats it).
+
+use crate::interfaces;
+use crate::log::Log;
+use crate::tf::{TfBuffer, TfError};
+use nalgebra::Isometry3;
+use serde::{Deserialize, Serialize};
+use twinloop_common::{kind_of, NodeConfig};
+use twinloop_msgs::*;
+use twinloop_robot::{
+    ArmTick, ControllerConfig, ControllerCore, InputError, Reason, TrajectoryPoint,
+    MIN_EARLY_TICK,
+};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ControllerNodeConfig {
+    #[serde(flatten)]
+    pub core: ControllerConfig,
+    pub topics: Topics,
+    /// SCHED_FIFO priority of the control loop, 1-99 (ros2_control's controller_manager asks
+    /// for 50 too); 0 keeps normal scheduling. Refused (no rtprio): a warning, normal scheduling.
+    pub thread_priority: i64,
+    /// Per command that carries a new target, its timing on `~/timing`.
+    pub publish_timing: bool,
+    /// Command a target when it arrives (an early tick; the period restarts from it) instead
+    /// of at the next tick of the fixed grid (false: up to a period later).
+    pub tick_on_target: bool,
+}
+
+impl Default for ControllerNodeConfig {
+    fn default() -> Self {
+        ControllerNodeConfig {
+            core: ControllerConfig::default(),
+            topics: Topics::default(),
+            thread_priority: 50,
+            publish_timing: false,
+            tick_on_target: true,
+        }
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Topics {
+    pub joint_states: String,
+    /// geometry_msgs/PoseStamped of the TCP (`panda_hand_tcp`).
+    pub target_pose: String,
+    /// std_msgs/Float64: gripper opening, both fingers together, metres.
+    pub gripper_target: String,
+    pub arm_command: String,
+    /// trajectory_msgs/JointTrajectory for the finger joints.
+    pub gripper_command: String,
+}
+
+impl Default for Topics {
+    fn default() -> Self {
+        Topics {
+            joint_states: interfaces::JOINT_STATES.name.into(),
+            target_pose: interfaces::TARGET_POSE.name.into(),
+            gripper_target: interfaces::GRIPPER_TARGET.name.into(),
+            arm_command: interfaces::ARM_COMMAND.name.into(),
+            gripper_command: interfaces::GRIPPER_COMMAND.name.into(),
+        }
+    }
+}
+
+impl NodeConfig for ControllerNodeConfig {
+    fn validate(&self) -> Result<(), String> {
+        if !(0..=99).contains(&self.thread_priority) {
+            return Err(format!(
+                "thread_priority must be in 0..=99 (0: normal scheduling), got {}",
+                self.thread_priority
+            ));
+        }
+        // The core checks its own numbers; building one is the validation.
+        ControllerCore::new(self.core.clone())
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// What arrives for the controller.
+#[derive(Clone, Debug)]
+pub enum ControllerIn {
+    JointState(JointState),
+    /// A target pose and when it arrived (system clock, ns; 0 when unknown), for `~/timing`.
+    Target { pose: PoseStamped, received_ns: i64 },
+    /// Gripper opening, m.
+    Gripper(f64),
+    Tf(TFMessage),
+    /// `~/enable` with its value; the tick answers with [`ControllerOut::EnableReply`].
+    Enable(bool),
+}
+
+/// What the controller sends.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ControllerOut {
+    Arm(JointTrajectory),
+    Gripper(JointTrajectory),
+    Status(ControllerStatus),
+    /// What the tick consumed (`~/inputs`).
+    Inputs(ControllerTickInputs),
+    /// The timing of a command that carried a new target; the adapter sets `published` when
+    /// it has published the command.
+    Timing(ControllerTiming),
+    /// The answer to each `~/enable` call the tick applied, in order.
+    EnableReply(String),
+    Log(Log),
+}
+
+/// The target pose in the robot base frame, or a log key and a message saying why not.
+pub fn target_in_base(
+    pose: &Pose,
+    frame: &str,
+    tfs: &TfBuffer,
+) -> Result<Isometry3<f64>, (&'static str, String)> {
+    let (p, o) = (pose.position, pose.orientation);
+    if ![p.x, p.y, p.z, o.x, o.y, o.z, o.w]
+        .iter()
+        .all(|v| v.is_finite())
+    {
+        let e = InputError::NonFinite {
+            what: "target pose",
+        };
+        return Err((
+            "target_nonfinite",
+            format!(
+                "{e}: position ({}, {}, {}), orientation ({}, {}, {}, {})",
+                p.x, p.y, p.z, o.x, o.y, o.z, o.w
+            ),
+        ));
+    }
+    let Some(iso) = pose.to_isometry() else {
+        let norm = (o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w).sqrt();
+        return Err((
+            "target_quaternion",
+            InputError::BadQuaternion { norm }.to_string(),
+        ));
+    };
+    let base = crate::BASE_FRAME;
+    if frame.is_empty() || frame == base {
+        return Ok(iso);
+    }
+    if !tfs.knows(frame) {
+        // Say which frame is missing: the lookup names the base first when TF is empty.
+        return Err(("target_frame", TfError::UnknownFrame(frame.into()).to_string()));
+    }
+    tfs.lookup(base, frame)
+        .map(|b_t_f| b_t_f * iso)
+        .map_err(|e| ("target_frame", e.to_string()))
+}
+
+/// `~/status` for a tick: the state and why.
+fn status_of(arm: &ArmTick, stamp: Time) -> ControllerStatus {
+    let (state, reason) = match arm {
+        ArmTick::Command(_) => ("commanding", String::new()),
+        ArmTick::Hold(_, reason) => ("holding", reason.to_string()),
+        ArmTick::Nothing(Reason::Disabled) => ("disabled", String::new()),
+        ArmTick::Nothing(Reason::Halted(h)) => (
+            "halted",
+            format!("{h}; call ~/enable with true to resume"),
+        ),
+        ArmTick::Nothing(reason) => ("idle", reason.to_string()),
+    };
+    ControllerStatus {
+        stamp,
+        state: state.into(),
+        reason,
+    }
+}
+
+fn secs(ns: i64) -> f64 {
+    ns as f64 * 1e-9
+}
+
+/// The status is sent on a change of state and at least this often.
+const STATUS_EVERY_NS: i64 = 1_000_000_000;
+
+pub struct ControllerNode {
+    core: ControllerCore,
+    publish_timing: bool,
+    tfs: TfBuffer,
+    /// Inputs since the last tick, in arrival order per kind (the tick takes TF first, then
+    /// joint states, targets, gripper targets and enable calls, as they arrived).
+    joint_states: Vec<JointState>,
+    targets: Vec<(PoseStamped, i64)>,
+    gripper: Vec<f64>,
+    enable: Vec<bool>,
+    /// The last status sent: its state and when.
+    status: Option<(String, i64)>,
+    was_halted: bool,
+    /// The newest target taken and not yet carried by a command: (stamp, arrival), for
+    /// `~/timing`.
+    newest: Option<(i64, i64)>,
+}
+
+impl ControllerNode {
+    pub fn new(cfg: &ControllerNodeConfig) -> Result<ControllerNode, String> {
+        Ok(ControllerNode {
+            core: ControllerCore::new(cfg.core.clone()).map_err(|e| e.to_string())?,
+            publish_timing: cfg.publish_timing,
+            tfs: TfBuffer::default(),
+            joint_states: vec![],
+            targets: vec![],
+            gripper: vec![],
+            enable: vec![],
+            status: None,
+            was_halted: false,
+            newest: None,
+        })
+    }
+
+    pub fn core(&self) -> &ControllerCore {
+        &self.core
+    }
+
+    /// Queues an input for the next tick (TF is taken at once: it only poses targets).
+    pub fn on(&mut self, input: ControllerIn) {
+        match input {
+            ControllerIn::JointState(js) => self.joint_states.push(js),
+            ControllerIn::Target { pose, received_ns } => self.targets.push((pose, received_ns)),
+            ControllerIn::Gripper(w) => self.gripper.push(w),
+            ControllerIn::Tf(tf) => {
+                self.tfs.insert(&tf);
+            }
+            ControllerIn::Enable(on) => self.enable.push(on),
+        }
+    }
+
+    /// One tick at `now_ns` (the controller's clock): consumes the queued inputs, then steps
+    /// the core (`early`: an early tick, [`ControllerCore::tick_on_target`]). Returns whether
+    /// the tick ran (an early tick declines when it would not command the new target: the
+    /// regular tick then decides) and, if so, whether it sent an arm command.
+    pub fn tick(&mut self, now_ns: i64, early: bool, out: &mut Vec<ControllerOut>) -> Tick {
+        let now = secs(now_ns);
+        let mut consumed = ControllerTickInputs {
+            stamp: Time::from_nanos(now_ns),
+            early,
+            ..Default::default()
+        };
+        for js in std::mem::take(&mut self.joint_states) {
+            let header_ns = js.header.stamp.as_nanos();
+            let header_s = (header_ns != 0).then(|| secs(header_ns));
+            if let Err(e) = self
+                .core
+                .on_joint_state_sample(now, header_s, &js.name, &js.position)
+            {
+                out.push(ControllerOut::Log(Log::warn(
+                    "joint_states",
+                    format!("joint_states: {e}"),
+                )));
+            }
+            consumed.joint_states.push(JointSample {
+                stamp: js.header.stamp,
+                name: js.name,
+                position: js.position,
+            });
+        }
+        for (pose, received_ns) in std::mem::take(&mut self.targets) {
+            consumed.targets.push(pose.header.stamp);
+            self.newest = Some((pose.header.stamp.as_nanos(), received_ns));
+            let frame = pose.header.frame_id.trim_start_matches('/');
+            let in_base = match target_in_base(&pose.pose, frame, &self.tfs) {
+                Ok(iso) => iso,
+                Err((key, msg)) => {
+                    out.push(ControllerOut::Log(Log::warn(
+                        key,
+                        format!("target pose in frame `{frame}` rejected: {msg}"),
+                    )));
+                    continue;
+                }
+            };
+            let (q, t) = (in_base.rotation, in_base.translation.vector);
+            if let Err(e) =
+                self.core
+                    .on_target(now, crate::BASE_FRAME, [t.x, t.y, t.z], [q.i, q.j, q.k, q.w])
+            {
+                out.push(ControllerOut::Log(Log::warn(
+                    "target",
+                    format!("target pose rejected: {e}"),
+                )));
+            }
+        }
+        for w in std::mem::take(&mut self.gripper) {
+            consumed.gripper_widths.push(w);
+            if let Err(e) = self.core.on_gripper(w) {
+                out.push(ControllerOut::Log(Log::warn(
+                    "gripper",
+                    format!("gripper target rejected: {e}"),
+                )));
+            }
+        }
+        for on in std::mem::take(&mut self.enable) {
+            let cleared = on && self.core.halted().is_some();
+            consumed.enable.push(on);
+            self.core.set_enabled(on);
+            let msg = match (on, cleared) {
+                (true, true) => {
+                    "commanding enabled: divergence halt cleared, resuming from the measured position"
+                }
+                (true, false) => "commanding enabled",
+                _ => "commanding disabled",
+            };
+            out.push(ControllerOut::Log(Log::info(msg)));
+            out.push(ControllerOut::EnableReply(msg.into()));
+        }
+        out.push(ControllerOut::Inputs(consumed));
+
+        let tick = if early {
+            self.core.tick_on_target(now)
+        } else {
+            Some(self.core.tick(now))
+        };
+        let Some(tick) = tick else {
+            return Tick::Declined;
+        };
+        self.outputs(&tick, now_ns, early, out)
+    }
+
+    /// The messages of a tick the core decided.
+    fn outputs(
+        &mut self,
+        tick: &twinloop_robot::Tick,
+        now_ns: i64,
+        early: bool,
+        out: &mut Vec<ControllerOut>,
+    ) -> Tick {
+        if let (false, ArmTick::Nothing(reason @ Reason::Halted(_))) = (self.was_halted, &tick.arm)
+        {
+            out.push(ControllerOut::Log(Log::error("halt", reason.to_string())));
+        }
+        self.was_halted = self.core.halted().is_some();
+        let status = status_of(&tick.arm, Time::from_nanos(now_ns));
+        let due = match &self.status {
+            Some((state, at)) => *state != status.state || now_ns - at >= STATUS_EVERY_NS,
+            None => true,
+        };
+        if due {
+            self.status = Some((status.state.clone(), now_ns));
+            out.push(ControllerOut::Status(status));
+        }
+        let header = Header::new(now_ns, "");
+        let sent = match &tick.arm {
+            ArmTick::Command(tp) => {
+                out.push(ControllerOut::Arm(self.arm_command(header.clone(), tp)));
+                true
+            }
+            ArmTick::Hold(tp, reason) => {
+                out.push(ControllerOut::Arm(self.arm_command(header.clone(), tp)));
+                out.push(ControllerOut::Log(Log::warn(
+                    kind_of(reason),
+                    format!("holding: {reason}"),
+                )));
+                true
+            }
+            ArmTick::Nothing(reason) => {
+                out.push(ControllerOut::Log(Log::new(
+                    crate::Level::Info,
+                    kind_of(reason),
+                    format!("not commanding: {reason}"),
+                )));
+                false
+            }
+        };
+        // A tick that sent reports the target it carried, or forgets it (nothing was sent).
+        if let (true, Some((stamp_ns, received_ns)), true) =
+            (self.publish_timing, self.newest.take(), sent)
+        {
+            out.push(ControllerOut::Timing(ControllerTiming {
+                target_stamp: Time::from_nanos(stamp_ns),
+                target_received: Time::from_nanos(received_ns),
+                tick: Time::from_nanos(now_ns),
+                published: Time::default(),
+                early,
+            }));
+        }
+        if let Some(g) = tick.gripper {
+            out.push(ControllerOut::Gripper(JointTrajectory {
+                header,
+                joint_names: self.core.finger_joint_names().to_vec(),
+                points: vec![JointTrajectoryPoint {
+                    positions: vec![g.finger_m, g.finger_m],
+                    time_from_start: Duration::from_secs_f64(0.1),
+                    ..Default::default()
+                }],
+            }));
+        }
+        Tick::Ran { sent }
+    }
+
+    fn arm_command(&self, header: Header, tp: &TrajectoryPoint) -> JointTrajectory {
+        JointTrajectory {
+            header,
+            joint_names: self.core.joint_names().to_vec(),
+            points: vec![JointTrajectoryPoint {
+                positions: tp.positions.to_vec(),
+                velocities: tp.velocities.to_vec(),
+                time_from_start: Duration::from_secs_f64(tp.time_from_start_s),
+                ..Default::default()
+            }],
+        }
+    }
+
+    /// Feeds a recorded tick (`~/inputs`) and runs it: the joint states, gripper targets and
+    /// enable calls it took, and the targets it took found by stamp through `target` (the
+    /// replayed policy's; one not found is left out and counted in the returned number).
+    pub fn replay_tick(
+        &mut self,
+        rec: &ControllerTickInputs,
+        mut target: impl FnMut(i64) -> Option<PoseStamped>,
+        out: &mut Vec<ControllerOut>,
+    ) -> usize {
+        let mut missing = 0;
+        for js in &rec.joint_states {
+            self.on(ControllerIn::JointState(JointState {
+                header: Header {
+                    stamp: js.stamp,
+                    frame_id: String::new(),
+                },
+                name: js.name.clone(),
+                position: js.position.clone(),
+                ..Default::default()
+            }));
+        }
+        for stamp in &rec.targets {
+            match target(stamp.as_nanos()) {
+                Some(pose) => self.on(ControllerIn::Target {
+                    pose,
+                    received_ns: 0,
+                }),
+                None => missing += 1,
+            }
+        }
+        for w in &rec.gripper_widths {
+            self.on(ControllerIn::Gripper(*w));
+        }
+        for on in &rec.enable {
+            self.on(ControllerIn::Enable(*on));
+        }
+        self.tick(rec.stamp.as_nanos(), rec.early, out);
+        missing
+    }
+}
+
+/// What a tick did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tick {
+    /// An early tick that would not command its target: the regular tick decides.
+    Declined,
+    /// It ran; `sent`: an arm command (or hold) went out.
+    Ran { sent: bool },
+}
+
+/// When the controller ticks, on a monotonic clock (ns): a fixed grid at the rate and, with
+/// early ticks on, one as soon as a target arrives, no sooner than [`MIN_EARLY_TICK`] of a
+/// period after the last command (the core's minimum, plus a margin for its clock being the
+/// system clock); an early tick's command restarts the period.
+#[derive(Clone, Debug)]
+pub struct TickSchedule {
+    period_ns: i64,
+    min_gap_ns: i64,
+    next_ns: i64,
+    last_sent_ns: Option<i64>,
+}
+
+impl TickSchedule {
+    pub fn new(rate_hz: f64, start_ns: i64) -> TickSchedule {
+        let period_ns = ((1e9 / rate_hz).round() as i64).max(1);
+        TickSchedule {
+            period_ns,
+            min_gap_ns: (period_ns as f64 * MIN_EARLY_TICK) as i64 + 50_000,
+            next_ns: start_ns,
+            last_sent_ns: None,
+        }
+    }
+
+    /// The next regular tick.
+    pub fn next_ns(&self) -> i64 {
+        self.next_ns
+    }
+
+    /// When an early tick woken at `now_ns` should run: at once, or a moment later when a
+    /// command went out just before (a target on the last tick's heels).
+    pub fn early_start_ns(&self, now_ns: i64) -> i64 {
+        match self.last_sent_ns {
+            Some(t) if t + self.min_gap_ns < self.next_ns => now_ns.max(t + self.min_gap_ns),
+            _ => now_ns,
+        }
+    }
+
+    /// After a tick that started at `started_ns` ran: an early tick's command restarts the
+    /// period, a regular one keeps the grid; far behind (a suspended process), the grid
+    /// restarts at `now_ns` instead of bursting to catch up.
+    pub fn ran(&mut self, started_ns: i64, early: bool, sent: bool, now_ns: i64) {
+        if sent {
+            self.last_sent_ns = Some(started_ns);
+        }
+        self.next_ns = if early {
+            started_ns + self.period_ns
+        } else {
+            self.next_ns + self.period_ns
+        };
+        if now_ns > self.next_ns + 10 * self.period_ns {
+            self.next_ns = now_ns;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn joint_state(stamp_ns: i64, q: f64) -> JointState {
+        let mut name: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+        name.extend(["panda_finger_joint1".into(), "panda_finger_joint2".into()]);
+        let mut position = twinloop_robot::panda::READY.to_vec();
+        position[0] = q;
+        position.extend([0.02, 0.02]);
+        JointState {
+            header: Header::new(stamp_ns, ""),
+            name,
+            position,
+            ..Default::default()
+        }
+    }
+
+    fn target(stamp_ns: i64) -> PoseStamped {
+        PoseStamped {
+            header: Header::new(stamp_ns, crate::BASE_FRAME),
+            pose: Pose {
+                position: Point {
+                    x: 0.45,
+                    y: 0.05,
+                    z: 0.45,
+                },
+                orientation: Quaternion {
+                    x: 1.0,
+                    y: 0.0,
+                    z: 0.0,
+                    w: 0.0,
+                },
+            },
+        }
+    }
+
+    fn arm(out: &[ControllerOut]) -> Vec<JointTrajectory> {
+        out.iter()
+            .filter_map(|o| match o {
+                ControllerOut::Arm(a) => Some(a.clone()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn record(out: &[ControllerOut]) -> ControllerTickInputs {
+        out.iter()
+            .find_map(|o| match o {
+                ControllerOut::Inputs(r) => Some(r.clone()),
+                _ => None,
+            })
+            .unwrap()
+    }
+
+    /// A live run's records, fed to a fresh machine, give the live commands bit for bit.
+    #[test]
+    fn recorded_ticks_replay_exactly() {
+        let cfg = ControllerNodeConfig::default();
+        let mut live = ControllerNode::new(&cfg).unwrap();
+        let mut records = vec![];
+        let mut commands = vec![];
+        let mut targets = std::collections::HashMap::new();
+        for k in 0..60i64 {
+            let t = 1_000_000_000 + k * 10_000_000;
+            live.on(ControllerIn::JointState(joint_state(t - 2_000_000, 0.001 * k as f64)));
+            if k % 10 == 3 {
+                let p = target(t - 5_000_000);
+                targets.insert(p.header.stamp.as_nanos(), p.clone());
+                live.on(ControllerIn::Target {
+                    pose: p,
+                    received_ns: t,
+                });
+                live.on(ControllerIn::Gripper(0.04));
+            }
+            if k == 30 {
+                live.on(ControllerIn::Enable(false));
+            }
+            if k == 35 {
+                live.on(ControllerIn::Enable(true));
+            }
+            let mut out = vec![];
+            live.tick(t, k % 10 == 3, &mut out);
+            records.push(record(&out));
+            commands.extend(arm(&out));
+        }
+        assert!(commands.len() > 20, "{} commands", commands.len());
+        let mut again = ControllerNode::new(&cfg).unwrap();
+        let mut replayed = vec![];
+        for r in &records {
+            let mut out = vec![];
+            let missing = again.replay_tick(r, |s| targets.get(&s).cloned(), &mut out);
+            assert_eq!(missing, 0);
+            assert_eq!(&record(&out), r, "the replayed tick consumed what the live one did");
+            replayed.extend(arm(&out));
+        }
+        assert_eq!(replayed, commands);
+    }
+
+    #[test]
+    fn bad_targets_are_logged_and_dropped() {
+        let mut c = ControllerNode::new(&ControllerNodeConfig::default()).unwrap();
+        let mut p = target(1);
+        p.header.frame_id = "nowhere".into();
+        c.on(ControllerIn::Target {
+            pose: p.clone(),
+            received_ns: 0,
+        });
+        p.header.frame_id = crate::BASE_FRAME.into();
+        p.pose.position.x = f64::NAN;
+        c.on(ControllerIn::Target {
+            pose: p,
+            received_ns: 0,
+        });
+        let mut out = vec![];
+        c.tick(10, false, &mut out);
+        let keys: Vec<&str> = out
+            .iter()
+            .filter_map(|o| match o {
+                ControllerOut::Log(l) => Some(l.key.as_str()),
+                _ => None,
+            })
+            .collect();
+        assert!(keys.contains(&"target_frame"), "{keys:?}");
+        assert!(keys.contains(&"target_nonfinite"), "{keys:?}");
+        assert!(arm(&out).is_empty());
+    }
+
+    #[test]
+    fn schedule_keeps_the_grid_and_restarts_on_early_ticks() {
+        let mut s = TickSchedule::new(100.0, 0);
+        assert_eq!(s.next_ns(), 0);
+        s.ran(0, false, true, 0);
+        assert_eq!(s.next_ns(), 10_000_000);
+        // A target 0.5 ms after that command waits for the minimum gap (1 ms + margin).
+        assert_eq!(s.early_start_ns(500_000), 1_050_000);
+        s.ran(4_000_000, true, true, 4_000_000);
+        assert_eq!(s.next_ns(), 14_000_000);
+        // Far behind: restart instead of bursting.
+        s.ran(14_000_000, false, true, 500_000_000);
+        assert_eq!(s.next_ns(), 500_000_000);
+    }
+}

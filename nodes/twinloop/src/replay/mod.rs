@@ -1,0 +1,524 @@
+//! `twinloop replay BAG [-o OUT]`: a recorded bag through the fusion, policy and controller
+//! state machines (`twinloop_graph`), the same ones the live nodes run, in one thread without
+//! DDS, in bag order, on bag time. This file only schedules: which machine gets which message
+//! when, and when a recorded step or tick is repeated.
+//!
+//! The live nodes publish what each policy step read (`/policy/inputs`) and what each
+//! controller tick consumed (`/controller/inputs`). When the bag holds those, each is repeated
+//! on exactly those inputs once they are in (a record can be logged before a message it read:
+//! two writers, no order between them), so the live targets and commands come out again bit
+//! for bit. Without them (or with `--own-schedule`) the policy steps on its own clock as the
+//! live node would on these messages, and the controller ticks at `rate_hz` on bag time (a
+//! tick at T follows every message logged at or before T); the difference from the live
+//! commands is reported. Fusion poses the self-filter's arm from the joint state at the
+//! camera set's stamp, live and here, so live clouds are reproduced byte for byte.
+//!
+//! Produced, under the live topic names: the cloud, the policy's target and gripper target,
+//! the arm and gripper commands. The bag's own messages on those topics are not inputs; they
+//! are what the produced ones are compared with. With `-o` the output bag holds every other
+//! input message unchanged (same log times) plus the produced ones.
+
+mod report;
+
+use anyhow::{bail, Context as _, Result};
+use clap::{ArgAction, Args};
+use std::collections::{BTreeMap, HashMap, VecDeque};
+use std::path::PathBuf;
+use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
+use twinloop_graph::controller::{ControllerIn, ControllerNode, ControllerNodeConfig, ControllerOut};
+use twinloop_graph::fusion::{FusionIn, FusionNode, FusionNodeConfig, FusionOut};
+use twinloop_graph::interfaces::{self as io, camera, camera::Stream as Cam};
+use twinloop_graph::policy::{
+    package_dir, policy_info, roles, PolicyIn, PolicyNode, PolicyNodeConfig, PolicyOut, Stepping,
+};
+use twinloop_graph::{Level, Log};
+use twinloop_msgs::*;
+use twinloop_policy::PolicyRunner;
+use twinloop_runtime::RosArgs;
+
+/// How long (bag time) a recorded step or tick waits for an input it read to be logged.
+const RECORD_WAIT_NS: i64 = 1_000_000_000;
+/// Produced targets kept for recorded ticks to pick by stamp.
+const TARGETS_KEPT: usize = 4096;
+/// The policy replayed when neither `--policy` nor the bag names one.
+const DEFAULT_POLICY: &str = "policies/expert";
+
+#[derive(Args)]
+pub struct ReplayArgs {
+    /// The recorded bag (MCAP): cameras (color, aligned depth, camera_info), /tf_static (/tf),
+    /// /joint_states, and for the expert /twin/task, /twin/gaparts, /twin/object_joint_states.
+    pub bag: PathBuf,
+    /// Write the input messages and the produced ones to this bag.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Policy package directory [default: the one the bag's `/policy/info` names (the live
+    /// policy's), else policies/expert].
+    #[arg(long)]
+    pub policy: Option<String>,
+    /// Fusion's self-filter [default: as the policy's manifest asks (`robot` on its points
+    /// input), else on, as in sim.yaml and twin.yaml].
+    #[arg(long, action = ArgAction::Set)]
+    pub self_filter: Option<bool>,
+    /// The policy's max_delay_s (log time minus the triggering stamp); 0: off. Not applied to
+    /// recorded steps (the live policy published those).
+    #[arg(long, default_value_t = 1.0)]
+    pub max_delay_s: f64,
+    /// Controller parameters as JSON, named as the node's (e.g. `{"rate_hz": 100}`).
+    #[arg(long, default_value = "{}")]
+    pub controller: String,
+    /// Exit 1 unless the produced commands (and targets) equal those recorded in the bag byte
+    /// for byte, in order.
+    #[arg(long)]
+    pub expect_recorded: bool,
+    /// Step the policy on its own clock and tick the controller at `rate_hz` on bag time, even
+    /// when the bag holds the live nodes' records (`/policy/inputs`, `/controller/inputs`).
+    #[arg(long)]
+    pub own_schedule: bool,
+}
+
+/// The produced messages, and the bag they go to.
+struct Out {
+    writer: Option<BagWriter>,
+    handles: HashMap<String, ChannelHandle>,
+    produced: BTreeMap<&'static str, report::Stream>,
+}
+
+impl Out {
+    fn emit<T: RosMessage>(&mut self, topic: &'static str, log_ns: i64, msg: &T) -> Result<()> {
+        let cdr = to_cdr(msg)?;
+        let t = log_ns.max(0) as u64;
+        if let Some(w) = self.writer.as_mut() {
+            let h = match self.handles.get(topic) {
+                Some(h) => *h,
+                None => {
+                    let schema = twinloop_msgs::schema::ros2msg_schema(T::TYPE_NAME)?;
+                    let h = w.add_topic(topic, T::TYPE_NAME, &schema, &[])?;
+                    self.handles.insert(topic.to_string(), h);
+                    h
+                }
+            };
+            w.write(h, t, t, &cdr)?;
+        }
+        self.produced.entry(topic).or_default().push((t, cdr));
+        Ok(())
+    }
+}
+
+const CLOUD: &str = io::CLOUD.name;
+const TARGET: &str = io::TARGET_POSE.name;
+const GRIP_TARGET: &str = io::GRIPPER_TARGET.name;
+const ARM_CMD: &str = io::ARM_COMMAND.name;
+const GRIP_CMD: &str = io::GRIPPER_COMMAND.name;
+const PRODUCED: [&str; 5] = [CLOUD, TARGET, GRIP_TARGET, ARM_CMD, GRIP_CMD];
+
+/// The three machines and what the schedule holds for them.
+struct Replay {
+    fusion: FusionNode,
+    policy: PolicyNode,
+    controller: ControllerNode,
+    /// The bag holds the policy's records: it steps on them only.
+    step_records: bool,
+    /// The bag holds the controller's records: it ticks on them only.
+    tick_records: bool,
+    pending_steps: VecDeque<(i64, PolicyStepInputs)>,
+    pending_ticks: VecDeque<(i64, ControllerTickInputs)>,
+    /// The produced targets by stamp, for recorded ticks.
+    targets: BTreeMap<i64, PoseStamped>,
+    period_ns: i64,
+    next_tick_ns: Option<i64>,
+    /// The machines' warnings and errors, by node and kind.
+    problems: BTreeMap<String, u64>,
+    ticks: u64,
+    steps: u64,
+}
+
+impl Replay {
+    fn tally(&mut self, node: &str, log: &Log) {
+        if log.level >= Level::Warn {
+            *self.problems.entry(format!("{node}: {}", log.key)).or_default() += 1;
+        }
+    }
+
+    /// One bag message to the machines that read it.
+    fn on_message(&mut self, m: &BagMessage, now: i64, out: &mut Out) -> Result<()> {
+        let mut fusion_out = vec![];
+        let mut policy_out = vec![];
+        let names = io::CAMERA_NAMES;
+        match &*m.topic {
+            t if t == io::TF.name || t == io::TF_STATIC.name => {
+                let tf: TFMessage = from_cdr(&m.data)?;
+                self.controller.on(ControllerIn::Tf(tf.clone()));
+                self.policy.on(PolicyIn::Tf(tf.clone()), now, &mut policy_out);
+                self.fusion.on(FusionIn::Tf(tf), now, &mut fusion_out);
+            }
+            t if t == io::JOINT_STATES.name => {
+                let js: JointState = from_cdr(&m.data)?;
+                if !self.tick_records {
+                    self.controller.on(ControllerIn::JointState(js.clone()));
+                }
+                self.policy.on(PolicyIn::JointState(js.clone()), now, &mut policy_out);
+                self.fusion.on(FusionIn::JointState(js), now, &mut fusion_out);
+            }
+            t if self.step_records && t == io::POLICY_INPUTS.absolute() => {
+                self.pending_steps.push_back((now, from_cdr(&m.data)?));
+            }
+            t if self.tick_records && t == io::CONTROLLER_INPUTS.absolute() => {
+                self.pending_ticks.push_back((now, from_cdr(&m.data)?));
+            }
+            t if t == io::POINT_INDICATOR.name || t == io::CLICKED_POINT.name => {
+                self.policy
+                    .on(PolicyIn::Indicator(from_cdr(&m.data)?), now, &mut policy_out);
+            }
+            t if t == io::TASK.name => {
+                self.policy.on(PolicyIn::Task(from_cdr(&m.data)?), now, &mut policy_out);
+            }
+            t if t == io::GAPARTS.name => {
+                self.policy
+                    .on(PolicyIn::GaParts(from_cdr(&m.data)?), now, &mut policy_out);
+            }
+            t if t == io::OBJECT_JOINT_STATES.name => {
+                self.policy
+                    .on(PolicyIn::ObjectJoints(from_cdr(&m.data)?), now, &mut policy_out);
+            }
+            t => {
+                let input = match camera::parse(t, &names) {
+                    Some((i, Cam::Color)) => FusionIn::Color(i, from_cdr(&m.data)?),
+                    Some((i, Cam::Depth)) => FusionIn::Depth(i, from_cdr(&m.data)?),
+                    Some((i, Cam::Info)) => FusionIn::Info(i, from_cdr(&m.data)?),
+                    None => return Ok(()),
+                };
+                self.fusion.on(input, now, &mut fusion_out);
+            }
+        }
+        self.fusion.poll(now, &mut fusion_out);
+        for o in fusion_out {
+            match o {
+                FusionOut::Cloud(c) => {
+                    out.emit(CLOUD, now, &c)?;
+                    self.policy.on(PolicyIn::Cloud(c), now, &mut policy_out);
+                }
+                FusionOut::Log(l) => self.tally("fusion", &l),
+                FusionOut::Timing(_) => {}
+            }
+        }
+        if self.step_records {
+            self.run_recorded_steps(now, false, &mut policy_out);
+        } else {
+            self.policy.poll(now, &mut policy_out);
+        }
+        self.policy_outputs(policy_out, now, out)?;
+        if self.tick_records {
+            self.run_recorded_ticks(now, false, out)?;
+        }
+        Ok(())
+    }
+
+    /// The policy's targets to the bag and to the controller (as over the wire).
+    fn policy_outputs(&mut self, outs: Vec<PolicyOut>, now: i64, out: &mut Out) -> Result<()> {
+        for o in outs {
+            match o {
+                PolicyOut::Target(t) => {
+                    self.steps += 1;
+                    out.emit(TARGET, now, &t)?;
+                    if self.tick_records {
+                        self.targets.insert(t.header.stamp.as_nanos(), t);
+                        if self.targets.len() > TARGETS_KEPT {
+                            self.targets.pop_first();
+                        }
+                    } else {
+                        self.controller.on(ControllerIn::Target {
+                            pose: t,
+                            received_ns: now,
+                        });
+                    }
+                }
+                PolicyOut::Gripper(g) => {
+                    out.emit(GRIP_TARGET, now, &g)?;
+                    if !self.tick_records {
+                        self.controller.on(ControllerIn::Gripper(g.data));
+                    }
+                }
+                PolicyOut::Log(l) => self.tally("policy", &l),
+                PolicyOut::Inputs(_) | PolicyOut::Latency(_) | PolicyOut::ResetReply(_) => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// The recorded steps, in order, once every input each read is held (or the bag, now at
+    /// `now`, has moved `RECORD_WAIT_NS` past it; at the end, all of them).
+    fn run_recorded_steps(&mut self, now: i64, at_end: bool, out: &mut Vec<PolicyOut>) {
+        while let Some((logged, rec)) = self.pending_steps.front() {
+            if !(at_end || now >= logged + RECORD_WAIT_NS || self.policy.holds(rec)) {
+                break;
+            }
+            let (_, rec) = self.pending_steps.pop_front().expect("front");
+            self.policy.step_recorded(&rec, out);
+        }
+    }
+
+    /// The recorded ticks, in order, once the targets each took have been made again (or the
+    /// bag has moved `RECORD_WAIT_NS` past it); their commands are logged at `now`.
+    fn run_recorded_ticks(&mut self, now: i64, at_end: bool, out: &mut Out) -> Result<()> {
+        while let Some((logged, rec)) = self.pending_ticks.front() {
+            let ready = rec
+                .targets
+                .iter()
+                .all(|s| self.targets.contains_key(&s.as_nanos()));
+            if !(ready || at_end || now >= logged + RECORD_WAIT_NS) {
+                break;
+            }
+            let (_, rec) = self.pending_ticks.pop_front().expect("front");
+            let mut outs = vec![];
+            let targets = &self.targets;
+            let missing = self
+                .controller
+                .replay_tick(&rec, |s| targets.get(&s).cloned(), &mut outs);
+            if missing > 0 {
+                *self
+                    .problems
+                    .entry("controller: a target it took was not produced".into())
+                    .or_default() += missing as u64;
+            }
+            self.controller_outputs(outs, now, out)?;
+        }
+        Ok(())
+    }
+
+    /// Controller ticks strictly before `until` on the grid (a tick at T follows every message
+    /// logged at or before T).
+    fn tick_until(&mut self, until: i64, out: &mut Out) -> Result<()> {
+        let mut next = *self.next_tick_ns.get_or_insert(until);
+        while next < until {
+            let mut outs = vec![];
+            self.controller.tick(next, false, &mut outs);
+            self.controller_outputs(outs, next, out)?;
+            next += self.period_ns;
+        }
+        self.next_tick_ns = Some(next);
+        Ok(())
+    }
+
+    fn controller_outputs(&mut self, outs: Vec<ControllerOut>, log_ns: i64, out: &mut Out) -> Result<()> {
+        self.ticks += 1;
+        for o in outs {
+            match o {
+                ControllerOut::Arm(m) => out.emit(ARM_CMD, log_ns, &m)?,
+                ControllerOut::Gripper(m) => out.emit(GRIP_CMD, log_ns, &m)?,
+                ControllerOut::Log(l) => self.tally("controller", &l),
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether the bag has `topic` with type `T` (a record of an older twinloop is not used).
+fn has_topic<T: RosMessage>(reader: &BagReader, topic: &str) -> bool {
+    match reader.topics().find(|t| t.topic == topic) {
+        Some(t) if t.type_name == T::TYPE_NAME => true,
+        Some(t) => {
+            println!(
+                "note: the bag's {topic} is a {} (an older twinloop's), not a {}: not used",
+                t.type_name,
+                T::TYPE_NAME
+            );
+            false
+        }
+        None => false,
+    }
+}
+
+pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
+    let reader =
+        BagReader::open(&args.bag).with_context(|| format!("opening {}", args.bag.display()))?;
+    let ccfg: twinloop_robot::ControllerConfig = serde_json::from_str(&args.controller)
+        .context("--controller: controller parameters as JSON")?;
+    let controller = ControllerNode::new(&ControllerNodeConfig {
+        core: ccfg.clone(),
+        ..Default::default()
+    })
+    .map_err(anyhow::Error::msg)
+    .context("controller config")?;
+    let recorded_policy = match report::recorded_policy(&reader) {
+        Ok(info) => info,
+        Err(e) if args.policy.is_some() => {
+            println!("policy: {e:#} (ignored: --policy given)");
+            None
+        }
+        Err(e) => return Err(e.context("pass --policy")),
+    };
+    let package = args
+        .policy
+        .clone()
+        .or_else(|| recorded_policy.as_ref().map(|i| i.package.clone()))
+        .unwrap_or_else(|| DEFAULT_POLICY.into());
+    let dir = package_dir(&package);
+    let runner = PolicyRunner::load(&dir)
+        .map_err(|e| anyhow::anyhow!("{e}"))
+        .with_context(|| match (&args.policy, &recorded_policy) {
+            (None, Some(_)) => format!(
+                "policy package {} (the bag's /policy/info names it; pass --policy)",
+                dir.display()
+            ),
+            _ => format!("policy package {}", dir.display()),
+        })?;
+    let info = policy_info(&package, &dir, runner.manifest()).map_err(anyhow::Error::msg)?;
+    println!("{}", report::policy_line(&info, recorded_policy.as_ref()));
+    let self_filter = args
+        .self_filter
+        .or(runner.manifest().self_filter())
+        .unwrap_or(true);
+    let (_, reads_points) = roles(runner.manifest());
+    let step_records = !args.own_schedule
+        && has_topic::<PolicyStepInputs>(&reader, &io::POLICY_INPUTS.absolute());
+    let tick_records = !args.own_schedule
+        && has_topic::<ControllerTickInputs>(&reader, &io::CONTROLLER_INPUTS.absolute());
+    let (t0, t1) = reader.time_bounds_ns();
+    let pcfg = PolicyNodeConfig {
+        policy: package.clone(),
+        max_delay_s: args.max_delay_s,
+        joint_prefix: ccfg.joint_prefix.clone(),
+        ..Default::default()
+    };
+    let stepping = if step_records {
+        Stepping::Recorded
+    } else {
+        Stepping::Live
+    };
+    let fusion = FusionNode::new(
+        FusionNodeConfig {
+            self_filter,
+            ..Default::default()
+        },
+        t0 as i64,
+    )
+    .map_err(anyhow::Error::msg)?;
+    let mut st = Replay {
+        fusion,
+        policy: PolicyNode::new(runner, &pcfg, stepping, t0 as i64),
+        controller,
+        step_records,
+        tick_records,
+        pending_steps: VecDeque::new(),
+        pending_ticks: VecDeque::new(),
+        targets: BTreeMap::new(),
+        period_ns: ((1e9 / ccfg.rate_hz).round() as i64).max(1),
+        next_tick_ns: None,
+        problems: BTreeMap::new(),
+        ticks: 0,
+        steps: 0,
+    };
+    if !reads_points {
+        println!("note: the policy does not read the cloud; fusion runs for the comparison only");
+    }
+
+    let mut out = Out {
+        writer: None,
+        handles: HashMap::new(),
+        produced: BTreeMap::new(),
+    };
+    if let Some(p) = &args.output {
+        let mut w = BagWriter::create(p, WriterOptions::default())
+            .with_context(|| format!("creating {}", p.display()))?;
+        for t in reader.topics().filter(|t| !PRODUCED.contains(&t.topic.as_str())) {
+            let h = w.add_topic_with_qos_yaml(&t.topic, &t.type_name, &t.schema_text, t.qos_yaml.clone())?;
+            out.handles.insert(t.topic.clone(), h);
+        }
+        out.writer = Some(w);
+    }
+    let mut recorded: BTreeMap<String, report::Stream> = BTreeMap::new();
+    let (mut n_in, mut last) = (0u64, t0 as i64);
+    for m in reader.messages(&ReadFilter::default())? {
+        let m = m?;
+        if PRODUCED.contains(&&*m.topic) {
+            recorded
+                .entry(m.topic.to_string())
+                .or_default()
+                .push((m.log_time_ns, m.data));
+            continue;
+        }
+        n_in += 1;
+        let now = m.log_time_ns as i64;
+        if !st.tick_records {
+            st.tick_until(now, &mut out)?;
+        }
+        if let (Some(w), Some(h)) = (out.writer.as_mut(), out.handles.get(&*m.topic)) {
+            w.write(*h, m.log_time_ns, m.publish_time_ns, &m.data)?;
+        }
+        st.on_message(&m, now, &mut out)
+            .with_context(|| format!("decoding a message of {}", m.topic))?;
+        last = now;
+    }
+    let mut policy_out = vec![];
+    st.run_recorded_steps(last, true, &mut policy_out);
+    st.policy_outputs(policy_out, last, &mut out)?;
+    if st.tick_records {
+        st.run_recorded_ticks(last, true, &mut out)?;
+    } else {
+        st.tick_until(last + 1, &mut out)?;
+    }
+    if let Some(w) = out.writer.take() {
+        w.finish()?;
+    }
+
+    println!(
+        "replay: {n_in} input messages over {:.2} s of bag time; {} policy steps, {} controller ticks",
+        t1.saturating_sub(t0) as f64 * 1e-9,
+        st.steps,
+        st.ticks
+    );
+    for (k, n) in &st.problems {
+        println!("  skipped or held: {k}: {n}");
+    }
+    let empty = vec![];
+    let mismatch: Vec<String> = PRODUCED
+        .iter()
+        .filter_map(|topic| {
+            let produced = out.produced.get(topic).unwrap_or(&empty);
+            let by_stamp = [CLOUD, TARGET, ARM_CMD].contains(topic);
+            report::compare(topic, produced, recorded.get(*topic), by_stamp).err()
+        })
+        .collect();
+    if args.expect_recorded && !mismatch.is_empty() {
+        bail!(
+            "the produced messages are not the recorded ones: {}",
+            mismatch.join(", ")
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info(package: &str) -> PolicyInfo {
+        let dir = package_dir(package);
+        let m = PolicyRunner::load(&dir).unwrap().manifest().clone();
+        policy_info(package, &dir, &m).unwrap()
+    }
+
+    #[test]
+    fn the_bag_says_which_policy_ran_and_replay_checks_it() {
+        let (expert, student) = (info("policies/expert"), info("policies/student"));
+        assert_eq!((&*expert.kind, &*student.kind), ("expert", "onnx"));
+        assert_ne!(expert.digest, student.digest);
+        let path =
+            std::env::temp_dir().join(format!("twinloop_policy_info_{}.mcap", std::process::id()));
+        let mut w = BagWriter::create(&path, WriterOptions::default()).unwrap();
+        let schema = twinloop_msgs::schema::ros2msg_schema(PolicyInfo::TYPE_NAME).unwrap();
+        let h = w
+            .add_topic(&io::POLICY_INFO.absolute(), PolicyInfo::TYPE_NAME, &schema, &[])
+            .unwrap();
+        w.write(h, 1, 1, &to_cdr(&student).unwrap()).unwrap();
+        w.finish().unwrap();
+        let recorded = report::recorded_policy(&BagReader::open(&path).unwrap()).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(recorded.as_ref(), Some(&student));
+        assert!(report::policy_line(&student, recorded.as_ref())
+            .contains("the one the bag's /policy/info says ran"));
+        assert!(report::policy_line(&expert, recorded.as_ref()).contains("NOT the one that ran"));
+        assert!(report::policy_line(&expert, None).contains("does not say which policy ran"));
+    }
+}
