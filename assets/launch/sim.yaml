@@ -31,6 +31,10 @@ args:
   controller_tick_on_target: true
   record: true
   bag: bags/sim.mcap
+  # false: the twin streams nothing but its latched episode messages until /twin/reset is
+  # called; `twinloop demo` starts it once the recorder has subscribed to every stream, so the
+  # bag holds every message the nodes read (and `twinloop replay` reproduces them exactly).
+  twin_autostart: true
 nodes:
   - name: twin
     command: twin
@@ -43,6 +47,7 @@ nodes:
       camera_hz: "${camera_hz}"
       camera_width_px: "${camera_width_px}"
       camera_height_px: "${camera_height_px}"
+      autostart: "${twin_autostart}"
     required: true
   - name: fusion
     command: fusion

@@ -26,6 +26,8 @@ pub struct ControllerTickInputs {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PolicyStepInputs {
     pub stamp: Time,
+    pub reset: bool,
+    pub indicator: Vec<Time>,
     pub joint_state: Vec<Time>,
     pub cloud: Vec<Time>,
     pub object_joint_state: Vec<Time>,
@@ -54,6 +56,7 @@ pub struct PolicyStepTiming {
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TaskInfo {
+    pub stamp: Time,
     pub episode: u64,
     pub object_id: String,
     pub split: String,

@@ -1,7 +1,9 @@
-"""`twinloop demo --episodes 1 --policy expert`: the whole sim loop (twin, fusion, policy,
-controller, recorder) finishes with a success summary, every node is gone afterwards, and the
+"""`twinloop demo --episodes 2 --policy expert`: the whole sim loop (twin, fusion, policy,
+controller, recorder) finishes with a success summary, every node is gone afterwards, the
 bag under --bag-dir opens with the mcap reader and holds the robot, the cameras, the fused
-cloud and the GAPart boxes with their ROS 2 schemas."""
+cloud and the GAPart boxes with their ROS 2 schemas, and `twinloop replay --expect-recorded`
+reproduces every cloud, target and command of both episodes byte for byte (the twin starts
+only once the recorder has subscribed, so the bag holds every input)."""
 import glob
 import os
 import subprocess
@@ -13,11 +15,11 @@ from mcap.reader import make_reader
 
 from peer import BIN, check, fail
 
-# An episode the expert solves reliably (heldout_intra, seed chosen by trying a few).
+# Episodes the expert solves reliably (heldout_intra, seeds 0 and 1).
 SEED = os.environ.get("DEMO_SEED", "0")
 bags = tempfile.mkdtemp(prefix="demo_")
 t0 = time.time()
-r = subprocess.run([BIN, "demo", "--episodes", "1", "--policy", "expert", "--seed", SEED, "--bag-dir", bags,
+r = subprocess.run([BIN, "demo", "--episodes", "2", "--policy", "expert", "--seed", SEED, "--bag-dir", bags,
                     "--camera-hz", "5", "--episode-timeout-s", "60"],
                    capture_output=True, text=True, timeout=220)
 took = time.time() - t0
@@ -27,7 +29,7 @@ logs = glob.glob(os.path.join(bags, "*.log"))
 if r.returncode != 0:
     tail = open(logs[0]).read()[-4000:] if logs else "(no log)"
     fail(f"demo exited {r.returncode} after {took:.0f} s; node log tail:\n{tail}")
-check("success 1/1" in r.stdout, "the summary reports the episode solved")
+check("success 2/2" in r.stdout, "the summary reports both episodes solved")
 check("loop latency" in r.stdout and "over" in r.stdout, "latency line with samples")
 
 left = subprocess.run(["pgrep", "-f", BIN], capture_output=True, text=True).stdout.split()
@@ -61,4 +63,7 @@ for topic, ty in want.items():
     check(schemas.get(topic) == ty, f"{topic} schema {schemas.get(topic)}, want {ty}")
 print(f"bag {os.path.basename(files[0])}: {os.path.getsize(files[0]) / 1e6:.1f} MB, "
       f"{sum(counts.values())} messages; demo took {took:.0f} s")
+rp = subprocess.run([BIN, "replay", files[0], "--expect-recorded"], capture_output=True, text=True, timeout=120)
+print(rp.stdout[-3000:])
+check(rp.returncode == 0, f"the demo bag replays exactly (exit {rp.returncode}):\n{rp.stdout[-3000:]}\n{rp.stderr[-2000:]}")
 print("OK demo")

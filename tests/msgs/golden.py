@@ -109,7 +109,7 @@ def values():
         "twinloop_msgs/msg/ControllerTickInputs": ControllerTickInputs(
             stamp=Time(sec=1_765_000_000, nanosec=123_456_789), early=True, joint_states=[sample, JointSample()],
             targets=[Time(sec=7, nanosec=8)], gripper_widths=[0.3, NAN], enable=[False, True]),
-        "twinloop_msgs/msg/PolicyStepInputs": PolicyStepInputs(stamp=Time(sec=9, nanosec=1), joint_state=[Time(sec=9)],
+        "twinloop_msgs/msg/PolicyStepInputs": PolicyStepInputs(stamp=Time(sec=9, nanosec=1), reset=True, indicator=[Time(sec=2)], joint_state=[Time(sec=9)],
                                                                cloud=[], object_joint_state=[Time(sec=8, nanosec=5)],
                                                                gaparts=[Time(sec=0, nanosec=3)]),
         "twinloop_msgs/msg/PolicyInfo": PolicyInfo(name="student", kind="onnx", package="policies/student",
@@ -117,7 +117,7 @@ def values():
         "twinloop_msgs/msg/PolicyStepTiming": PolicyStepTiming(stamp=Time(sec=2, nanosec=3), step_ms=0.25, p50_ms=0.2,
                                                                p99_ms=0.9, steps=10, published=9, clipped=True,
                                                                phase="Insert"),
-        "twinloop_msgs/msg/TaskInfo": TaskInfo(episode=3, object_id="cab_0007", split="heldout_intra", object_index=7,
+        "twinloop_msgs/msg/TaskInfo": TaskInfo(stamp=Time(sec=6, nanosec=7), episode=3, object_id="cab_0007", split="heldout_intra", object_index=7,
                                                seed=2**40, task="open_drawer", target_part="drawer_0",
                                                handle="handle_0", joint="slide_0", joint_type="prismatic",
                                                lower=0.0, upper=0.35, target_motion=0.15),

@@ -1,4 +1,7 @@
 # The twin's current episode (/twin/task, latched).
+# When it started, on the twin's clock (also its point indicator's stamp): what the episode's
+# streams are newer than.
+builtin_interfaces/Time stamp
 # Counts resets since the twin started: a new value is a new episode.
 uint64 episode
 string object_id

@@ -179,13 +179,22 @@ pub fn qos_incompatibilities(
     out
 }
 
+/// A node as the graph knows it: its fully qualified name and the topics of its
+/// subscriptions and publishers (ROS names), from `ros_discovery_info` joined with discovery.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NodeEndpoints {
+    pub name: String,
+    pub subscriptions: Vec<String>,
+    pub publishers: Vec<String>,
+}
+
 /// Reads `ros_discovery_info` (which every ROS 2 participant publishes, latched, listing its
-/// nodes) for `wait`, and returns the fully qualified node names seen, sorted.
-pub fn node_names(
+/// nodes with their readers and writers) for `wait`, and returns the nodes seen, by name.
+pub fn nodes(
     ctx: &ros2_client::Context,
     wait: std::time::Duration,
     keep_going: impl Fn() -> bool,
-) -> Result<Vec<String>, crate::RuntimeError> {
+) -> Result<Vec<NodeEndpoints>, crate::RuntimeError> {
     use ros2_client::entities_info::ParticipantEntitiesInfo;
     use ros2_client::ros2::policy as p;
     use rustdds::CDRDeserializerAdapter;
@@ -215,18 +224,70 @@ pub fn node_names(
     while std::time::Instant::now() < deadline && keep_going() {
         while let Ok(Some(change)) = reader.try_take_one() {
             let info = change.sample;
-            let names: Vec<String> = info
-                .nodes()
-                .iter()
-                .map(|n| n.fully_qualified_name())
-                .collect();
             // A participant republishes its whole node list on every change: keep the latest.
-            by_participant.insert(info.gid(), names);
+            by_participant.insert(info.gid(), info.nodes().clone());
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    let mut all: Vec<String> = by_participant.into_values().flatten().collect();
-    all.sort();
-    all.dedup();
+    // The entities' GIDs are the DDS GUIDs' bytes; their fields are private, so read them
+    // through the type's own serde form (the .msg's field names).
+    let gids = |node: &ros2_client::entities_info::NodeEntitiesInfo, field: &str| -> Vec<Vec<u8>> {
+        serde_json::to_value(node)
+            .ok()
+            .and_then(|v| serde_json::from_value::<Vec<Vec<u8>>>(v.get(field)?.clone()).ok())
+            .unwrap_or_default()
+    };
+    let topic_of = |guid: rustdds::GUID, endpoints: &[(rustdds::GUID, String)]| {
+        endpoints.iter().find(|(g, _)| *g == guid).map(|(_, t)| t.clone())
+    };
+    let readers: Vec<(rustdds::GUID, String)> = dp
+        .discovered_readers()
+        .into_iter()
+        .filter_map(|r| {
+            let t = ros_topic_name(r.subscription_topic_data.topic_name())?.to_string();
+            Some((r.reader_proxy.remote_reader_guid, t))
+        })
+        .collect();
+    let writers: Vec<(rustdds::GUID, String)> = dp
+        .discovered_writers()
+        .into_iter()
+        .filter_map(|w| {
+            let t = ros_topic_name(&w.publication_topic_data.topic_name)?.to_string();
+            Some((w.writer_proxy.remote_writer_guid, t))
+        })
+        .collect();
+    let resolve = |list: Vec<Vec<u8>>, endpoints: &[(rustdds::GUID, String)]| -> Vec<String> {
+        let mut topics: Vec<String> = list
+            .into_iter()
+            .filter_map(|b| <[u8; 16]>::try_from(&b[..16.min(b.len())]).ok())
+            .filter_map(|b| topic_of(rustdds::GUID::from_bytes(b), endpoints))
+            .collect();
+        topics.sort();
+        topics.dedup();
+        topics
+    };
+    let mut all: Vec<NodeEndpoints> = by_participant
+        .into_values()
+        .flatten()
+        .map(|n| NodeEndpoints {
+            name: n.fully_qualified_name(),
+            subscriptions: resolve(gids(&n, "reader_gid_seq"), &readers),
+            publishers: resolve(gids(&n, "writer_gid_seq"), &writers),
+        })
+        .collect();
+    all.sort_by(|a, b| a.name.cmp(&b.name));
+    all.dedup_by(|a, b| a.name == b.name);
     Ok(all)
+}
+
+/// The fully qualified names of the nodes [`nodes`] sees, sorted.
+pub fn node_names(
+    ctx: &ros2_client::Context,
+    wait: std::time::Duration,
+    keep_going: impl Fn() -> bool,
+) -> Result<Vec<String>, crate::RuntimeError> {
+    Ok(nodes(ctx, wait, keep_going)?
+        .into_iter()
+        .map(|n| n.name)
+        .collect())
 }

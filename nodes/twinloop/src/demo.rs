@@ -106,6 +106,8 @@ pub struct Session {
     stop: Arc<AtomicBool>,
     thread: Option<std::thread::JoinHandle<()>>,
     pub state: cell::LaunchState,
+    /// The topics the launch's recorder has subscribed to (from its log lines).
+    pub recorded: Arc<Mutex<std::collections::BTreeSet<String>>>,
 }
 
 pub struct SessionOptions {
@@ -126,7 +128,17 @@ impl Session {
             .with_context(|| format!("creating {}", opts.log_file.display()))?;
         let log = Mutex::new(std::io::BufWriter::new(log));
         let verbose = opts.verbose;
+        let recorded: Arc<Mutex<std::collections::BTreeSet<String>>> = Arc::default();
+        let recorder_saw = Arc::clone(&recorded);
         let sink: launch_run::LogSink = Arc::new(move |name, line, _err| {
+            if name == twinloop_graph::interfaces::nodes::RECORDER {
+                if let Some(topic) = subscribed_topic(line) {
+                    recorder_saw
+                        .lock()
+                        .unwrap_or_else(|e| e.into_inner())
+                        .insert(topic.to_string());
+                }
+            }
             {
                 let mut f = log.lock().unwrap_or_else(|e| e.into_inner());
                 let _ = writeln!(f, "[{name}] {line}");
@@ -153,6 +165,7 @@ impl Session {
             .context("launch thread")?;
         Ok(Session {
             stop,
+            recorded,
             thread: Some(thread),
             state,
         })
@@ -174,6 +187,42 @@ impl Drop for Session {
     }
 }
 
+/// Waits until the recorder has subscribed to every one of `topics`.
+fn wait_for_recorder(
+    session: &Session,
+    dds: &mut cell::DdsCell,
+    topics: &[String],
+    timeout_s: f64,
+) -> Result<(), String> {
+    use self::core::Cell as _;
+    eprintln!("waiting for the recorder to subscribe to {} topics ...", topics.len());
+    let until = std::time::Instant::now() + std::time::Duration::from_secs_f64(timeout_s);
+    loop {
+        let missing: Vec<String> = {
+            let have = session.recorded.lock().unwrap_or_else(|e| e.into_inner());
+            topics.iter().filter(|t| !have.contains(*t)).cloned().collect()
+        };
+        if missing.is_empty() {
+            return Ok(());
+        }
+        if std::time::Instant::now() > until {
+            return Err(format!(
+                "the recorder did not subscribe to {} within {timeout_s:.0} s (see the node log)",
+                missing.join(", ")
+            ));
+        }
+        if !dds.wait(0.05) {
+            return Err(dds.failure().unwrap_or_else(|| "stopped while starting".into()));
+        }
+    }
+}
+
+/// The topic of the recorder's "Subscribed to topic '/x' ..." line.
+fn subscribed_topic(line: &str) -> Option<&str> {
+    let rest = line.strip_prefix("Subscribed to topic '")?;
+    rest.split('\'').next()
+}
+
 /// What both `demo` and `eval` run.
 pub struct RunConfig {
     pub launch_file: PathBuf,
@@ -183,6 +232,9 @@ pub struct RunConfig {
     pub plans: Vec<core::EpisodePlan>,
     pub loop_opts: LoopOptions,
     pub startup_timeout_s: f64,
+    /// What the launch's recorder records: the twin starts only once it has subscribed to all
+    /// of them (the launch file's `twin_autostart:=false`). Empty: no recorder, no wait.
+    pub recorded_topics: Vec<String>,
 }
 
 pub struct RunOutcome {
@@ -203,8 +255,15 @@ pub fn run_session(cfg: &RunConfig, report: &mut dyn FnMut(Event)) -> Result<Run
         verbose: cfg.verbose,
     })?;
     let mut dds = cell::DdsCell::new(&cell::CellNames::default(), Arc::clone(&session.state))?;
+    let startup = match cfg.recorded_topics.is_empty() {
+        true => Ok(()),
+        // The twin waits for its first reset: it comes once the recorder has subscribed to
+        // every stream, so the bag holds every message the nodes read.
+        false => wait_for_recorder(&session, &mut dds, &cfg.recorded_topics, cfg.startup_timeout_s)
+            .and_then(|()| dds.start_twin()),
+    };
     eprintln!("waiting for the loop to run (policy targets and controller commands) ...");
-    let startup = dds.wait_until_running(cfg.startup_timeout_s);
+    let startup = startup.and_then(|()| dds.wait_until_running(cfg.startup_timeout_s));
     let mut results = vec![];
     let mut startup_error = None;
     match startup {
@@ -380,10 +439,21 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     .map(|(k, v)| (k.to_string(), v))
     .collect();
     overrides.extend(needs.launch_overrides());
+    let mut recorded_topics = if args.no_bag {
+        vec![]
+    } else {
+        overrides.insert("twin_autostart".into(), "false".into());
+        let mut t = twinloop_graph::interfaces::loop_recording();
+        t.extend(twinloop_graph::interfaces::camera_topics().into_iter().map(|c| c.name));
+        t
+    };
     let launch_file = find(&args.launch);
     // A custom launch file may declare fewer arguments: pass only those it has.
     let declared = launch_spec::declared_args(&launch_file)?;
     overrides.retain(|k, _| declared.contains(k));
+    if !overrides.contains_key("twin_autostart") {
+        recorded_topics.clear(); // a launch file without the switch: its twin starts by itself
+    }
     let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
         "rad"
     } else {
@@ -418,6 +488,7 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
             poll_s: 0.05,
         },
         startup_timeout_s: 90.0,
+        recorded_topics,
     };
     let out = run_session(&cfg, &mut |e| print_event(e, unit))?;
     println!();

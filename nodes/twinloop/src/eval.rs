@@ -251,6 +251,7 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
             poll_s: 0.05,
         },
         startup_timeout_s: 90.0,
+        recorded_topics: vec![],
     };
     let out = demo::run_session(&cfg, &mut |e| demo::print_event(e, unit))?;
     if let Some(e) = &out.startup_error {

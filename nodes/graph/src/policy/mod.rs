@@ -191,6 +191,8 @@ pub enum Stepping {
     Recorded,
 }
 
+/// Point indicators kept for recorded steps to pick by stamp.
+const INDICATORS_KEPT: usize = 8;
 /// What a live node keeps: clouds, joint states, box snapshots and object joint states.
 const LIVE_KEEP: (usize, usize, (usize, usize)) = (4, 128, (4, 256));
 /// What a replay on records keeps: 64 clouds, 4 s of 1 kHz joint states.
@@ -209,7 +211,10 @@ pub struct PolicyNode {
     keep_clouds: usize,
     parts: PartTracker,
     tfs: TfBuffer,
-    indicator: Option<(PointStamped, [f64; 3])>,
+    /// The newest point indicators (message, in the base frame), oldest first.
+    indicators: VecDeque<(PointStamped, [f64; 3])>,
+    /// The next step starts from a cleared episode memory.
+    pending_reset: bool,
     /// Driving stamps due for a step.
     due: Vec<i64>,
     /// When the driver last brought data (`None`: never).
@@ -251,7 +256,8 @@ impl PolicyNode {
             keep_clouds: clouds,
             parts: PartTracker::keeping(parts.0, parts.1),
             tfs: TfBuffer::default(),
-            indicator: None,
+            indicators: VecDeque::new(),
+            pending_reset: false,
             due: vec![],
             last_driver_ns: None,
             started_ns: now_ns,
@@ -278,8 +284,9 @@ impl PolicyNode {
         roles(&self.manifest).1
     }
 
+    /// The episode memory is cleared before the next step (which records that it was).
     fn reset(&mut self, why: String, out: &mut Vec<PolicyOut>) {
-        self.runner.reset();
+        self.pending_reset = true;
         out.push(PolicyOut::Log(Log::info(why)));
     }
 
@@ -294,8 +301,8 @@ impl PolicyNode {
             }
             PolicyIn::Indicator(m) => match self.indicator_in_base(&m) {
                 // A new indicator is a new episode (the twin publishes one per reset).
-                Ok(p) if self.indicator.as_ref().is_none_or(|(old, _)| *old != m) => {
-                    if self.indicator.is_some() {
+                Ok(p) if self.indicators.back().is_none_or(|(old, _)| *old != m) => {
+                    if !self.indicators.is_empty() {
                         self.reset(
                             format!(
                                 "new point indicator ({:.3}, {:.3}, {:.3}): episode reset",
@@ -304,7 +311,10 @@ impl PolicyNode {
                             out,
                         );
                     }
-                    self.indicator = Some((m, p));
+                    self.indicators.push_back((m, p));
+                    if self.indicators.len() > INDICATORS_KEPT {
+                        self.indicators.pop_front();
+                    }
                 }
                 Ok(_) => {}
                 Err(e) => warn(out, "indicator", format!("indicator rejected: {e}")),
@@ -435,7 +445,11 @@ impl PolicyNode {
         };
         let joint = self.joints.at_stamped(stamp);
         let cloud = self.clouds.len().checked_sub(1);
-        self.step_on(stamp, joint, cloud, part, out);
+        let indicator = self.indicators.len().checked_sub(1);
+        // Cleared once a step with the reset is recorded: a step that fails after clearing
+        // the memory clears it again in the next one, which is what a replay does.
+        let reset = self.pending_reset;
+        self.step_on(stamp, reset, indicator, joint, cloud, part, out);
     }
 
     /// Whether every input a recorded step read is held (else its replay waits, or falls back).
@@ -449,24 +463,36 @@ impl PolicyNode {
     /// not held is replaced by the newest at or before the step's stamp, with a log line.
     pub fn step_recorded(&mut self, rec: &PolicyStepInputs, out: &mut Vec<PolicyOut>) {
         let stamp = rec.stamp.as_nanos();
-        let mut missing = false;
+        let mut missing = vec![];
+        let indicator = stamp_of(&rec.indicator).and_then(|s| {
+            let i = self
+                .indicators
+                .iter()
+                .position(|(m, _)| m.header.stamp.as_nanos() == s);
+            if i.is_none() {
+                missing.push(format!("point indicator {s}"));
+            }
+            i.or(self.indicators.len().checked_sub(1))
+        });
         let joint = stamp_of(&rec.joint_state).and_then(|s| match self.joints.exact(s) {
             Some(j) => Some((s, j)),
             None => {
-                missing = true;
+                missing.push(format!("joint state {s}"));
                 self.joints.at_stamped(stamp)
             }
         });
         let cloud = stamp_of(&rec.cloud).and_then(|s| {
             let i = self.clouds.iter().position(|c| c.stamp_ns == s);
-            missing |= i.is_none();
+            if i.is_none() {
+                missing.push(format!("cloud {s}"));
+            }
             i.or(self.clouds.len().checked_sub(1))
         });
         let part = match record_parts(rec) {
             Some(i) => match self.parts.observation_from(&i) {
                 Ok(p) => Some((p, i)),
-                Err(_) => {
-                    missing = true;
+                Err(e) => {
+                    missing.push(e);
                     self.parts
                         .inputs_at(stamp)
                         .and_then(|i| Ok((self.parts.observation_from(&i)?, i)))
@@ -475,11 +501,12 @@ impl PolicyNode {
             },
             None => None,
         };
-        if missing {
-            out.push(PolicyOut::Log(Log::warn(
-                "record_input_missing",
-                "an input a recorded step read is not in the bag: the newest before it stands in",
-            )));
+        if !missing.is_empty() {
+            let text = format!(
+                "the step at {stamp} ns read inputs the bag lacks ({}): the newest before it stands in",
+                missing.join("; ")
+            );
+            out.push(PolicyOut::Log(Log::warn("record_input_missing", text)));
         }
         if self.expert && part.is_none() {
             out.push(PolicyOut::Log(Log::warn(
@@ -488,19 +515,27 @@ impl PolicyNode {
             )));
             return;
         }
-        self.step_on(stamp, joint, cloud, part, out);
+        self.step_on(stamp, rec.reset, indicator, joint, cloud, part, out);
     }
 
-    /// One step on these inputs (`cloud`: an index into the kept clouds).
+    /// One step on these inputs (`indicator`, `cloud`: indices into what is kept), from a
+    /// cleared episode memory when `reset`.
+    #[allow(clippy::too_many_arguments)]
     fn step_on(
         &mut self,
         stamp: i64,
+        reset: bool,
+        indicator: Option<usize>,
         joint: Option<(i64, JointObs)>,
         cloud: Option<usize>,
         part: Option<(PartObservation, PartInputs)>,
         out: &mut Vec<PolicyOut>,
     ) {
+        if reset {
+            self.runner.reset();
+        }
         let cloud = cloud.and_then(|i| self.clouds.get(i));
+        let indicator = indicator.and_then(|i| self.indicators.get(i));
         let obs = Observation {
             cloud: cloud.map(|c| CloudRef {
                 stamp_s: c.stamp_s,
@@ -508,7 +543,7 @@ impl PolicyNode {
                 rgb: &c.rgb,
             }),
             joints: joint.map(|(_, j)| j),
-            indicator_m: self.indicator.as_ref().map(|(_, p)| *p),
+            indicator_m: indicator.map(|(_, p)| *p),
             part: part.as_ref().map(|(p, _)| p),
         };
         let action = match self.runner.step(&obs, stamp as f64 * 1e-9) {
@@ -533,6 +568,8 @@ impl PolicyNode {
         }
         let record = PolicyStepInputs {
             stamp: Time::from_nanos(stamp),
+            reset,
+            indicator: optional_stamp(indicator.map(|(m, _)| m.header.stamp.as_nanos())),
             joint_state: optional_stamp(joint.map(|(s, _)| s)),
             cloud: optional_stamp(cloud.map(|c| c.stamp_ns)),
             object_joint_state: optional_stamp(part.as_ref().map(|(_, i)| i.joint_ns)),
@@ -546,6 +583,7 @@ impl PolicyNode {
             data: action.gripper_width_m,
         }));
         out.push(PolicyOut::Inputs(record));
+        self.pending_reset &= !reset;
         self.published += 1;
         if self.published == 1 {
             out.push(PolicyOut::Log(Log::info("first target published")));

@@ -153,15 +153,18 @@ pub struct PartInputs {
     pub snapshot_ns: i64,
 }
 
-/// Collects the twin's part topics and builds [`PartObservation`]s at a given `now`.
+/// Collects the twin's part topics and builds [`PartObservation`]s at a given `now`. Messages
+/// are kept as they come, whatever their order: a box snapshot or object joint state of a new
+/// episode may arrive before its `/twin/task` (three writers, no order between them), and only
+/// what is stamped at or after the task's episode start counts for it.
 #[derive(Debug)]
 pub struct PartTracker {
     /// How many box snapshots and object joint states are kept.
     keep: (usize, usize),
     task: Option<Task>,
     snapshots: VecDeque<Snapshot>,
-    /// (stamp, position) of the task's joint, oldest first.
-    joint: VecDeque<(i64, f64)>,
+    /// Object joint states: (stamp, names, positions), oldest first.
+    joints: VecDeque<(i64, Vec<String>, Vec<f64>)>,
 }
 
 impl Default for PartTracker {
@@ -177,13 +180,12 @@ impl PartTracker {
             keep: (snapshots.max(1), joints.max(1)),
             task: None,
             snapshots: VecDeque::new(),
-            joint: VecDeque::new(),
+            joints: VecDeque::new(),
         }
     }
 
     /// A new `/twin/task`. Returns true when it starts a new episode.
     pub fn on_task(&mut self, info: &TaskInfo) -> Result<bool, String> {
-        let info = info.clone();
         let task = expert_task(&info.task)?;
         let revolute = match info.joint_type.as_str() {
             "revolute" => true,
@@ -196,17 +198,18 @@ impl PartTracker {
         {
             return Err("non-finite limits or target motion".into());
         }
-        let new = self.task.as_ref().map(|t| &t.info) != Some(&info);
-        if new {
-            self.snapshots.clear();
-            self.joint.clear();
-        }
+        let new = self.task.as_ref().map(|t| &t.info) != Some(info);
         self.task = Some(Task {
-            info,
+            info: info.clone(),
             task,
             revolute,
         });
         Ok(new)
+    }
+
+    /// Where the current episode starts: older messages belong to another one.
+    fn episode_start_ns(&self) -> i64 {
+        self.task.as_ref().map_or(i64::MIN, |t| t.info.stamp.as_nanos())
     }
 
     pub fn on_gaparts(&mut self, ma: &MarkerArray) -> Vec<String> {
@@ -227,32 +230,38 @@ impl PartTracker {
     }
 
     pub fn on_object_joints(&mut self, js: &JointState) -> Result<(), String> {
-        let Some(t) = &self.task else {
-            return Ok(());
-        };
-        let Some(k) = js.name.iter().position(|n| *n == t.info.joint) else {
+        if js.name.len() != js.position.len() {
             return Err(format!(
-                "/twin/object_joint_states has no joint `{}`",
-                t.info.joint
+                "object joint state: {} names but {} positions",
+                js.name.len(),
+                js.position.len()
             ));
-        };
-        let q = *js
-            .position
-            .get(k)
-            .ok_or("object joint state: fewer positions than names")?;
-        if !q.is_finite() {
-            return Err(format!(
-                "object joint `{}` position is not finite",
-                t.info.joint
-            ));
+        }
+        if let Some(t) = &self.task {
+            match js.name.iter().position(|n| *n == t.info.joint) {
+                None => {
+                    return Err(format!(
+                        "/twin/object_joint_states has no joint `{}`",
+                        t.info.joint
+                    ))
+                }
+                Some(k) if !js.position[k].is_finite() => {
+                    return Err(format!(
+                        "object joint `{}` position is not finite",
+                        t.info.joint
+                    ))
+                }
+                Some(_) => {}
+            }
         }
         let stamp = js.header.stamp.as_nanos();
-        if self.joint.back().is_some_and(|(s, _)| *s > stamp) {
-            self.joint.clear();
+        if self.joints.back().is_some_and(|(s, _, _)| *s > stamp) {
+            self.joints.clear();
         }
-        self.joint.push_back((stamp, q));
-        while self.joint.len() > self.keep.1 {
-            self.joint.pop_front();
+        self.joints
+            .push_back((stamp, js.name.clone(), js.position.clone()));
+        while self.joints.len() > self.keep.1 {
+            self.joints.pop_front();
         }
         Ok(())
     }
@@ -263,29 +272,32 @@ impl PartTracker {
     }
 
     /// Which inputs the part state at `now_ns` is made of: the newest object joint state and
-    /// the newest box snapshot (with a joint state of its stamp) stamped at or before `now_ns`,
-    /// else the oldest ones.
+    /// the newest box snapshot (with a joint state of its stamp) of the episode stamped at or
+    /// before `now_ns`, else its oldest ones.
     pub fn inputs_at(&self, now_ns: i64) -> Result<PartInputs, String> {
         self.task.as_ref().ok_or("no /twin/task yet")?;
-        let &(joint_ns, _) = self
-            .joint
+        let start = self.episode_start_ns();
+        let episode: Vec<i64> = self
+            .joints
+            .iter()
+            .map(|(s, _, _)| *s)
+            .filter(|s| *s >= start && self.joint_at(*s).is_some())
+            .collect();
+        let joint_ns = *episode
             .iter()
             .rev()
-            .find(|(s, _)| *s <= now_ns)
-            .or(self.joint.front())
-            .ok_or("no object joint state yet")?;
+            .find(|s| **s <= now_ns)
+            .or(episode.first())
+            .ok_or("no object joint state of this episode yet")?;
+        let usable = |s: &&Snapshot| s.stamp_ns >= start && self.joint_at(s.stamp_ns).is_some();
         let snap = self
             .snapshots
             .iter()
             .rev()
-            .find(|s| s.stamp_ns <= now_ns && self.joint_at(s.stamp_ns).is_some())
-            .or_else(|| {
-                self.snapshots
-                    .iter()
-                    .rev()
-                    .find(|s| self.joint_at(s.stamp_ns).is_some())
-            })
-            .ok_or("no GAPart markers matching an object joint state yet")?;
+            .filter(usable)
+            .find(|s| s.stamp_ns <= now_ns)
+            .or_else(|| self.snapshots.iter().filter(usable).next_back())
+            .ok_or("no GAPart markers of this episode matching an object joint state yet")?;
         Ok(PartInputs {
             joint_ns,
             snapshot_ns: snap.stamp_ns,
@@ -342,13 +354,12 @@ impl PartTracker {
         })
     }
 
-    /// The joint position stamped exactly `stamp_ns`.
+    /// The task joint's position stamped exactly `stamp_ns` (finite, or none).
     fn joint_at(&self, stamp_ns: i64) -> Option<f64> {
-        self.joint
-            .iter()
-            .rev()
-            .find(|(s, _)| *s == stamp_ns)
-            .map(|(_, q)| *q)
+        let name = &self.task.as_ref()?.info.joint;
+        let (_, names, positions) = self.joints.iter().rev().find(|(s, _, _)| *s == stamp_ns)?;
+        let k = names.iter().position(|n| n == name)?;
+        positions.get(k).copied().filter(|q| q.is_finite())
     }
 }
 
@@ -388,6 +399,7 @@ mod tests {
 
     fn task_info(joint_type: &str, task: &str) -> TaskInfo {
         TaskInfo {
+            stamp: twinloop_msgs::Time::default(),
             episode: 1,
             object_id: "obj".into(),
             split: "train".into(),
@@ -538,6 +550,52 @@ mod tests {
         tr.on_gaparts(&drawer(4_000));
         tr.on_object_joints(&joints(4_000, 0.3)).unwrap();
         assert!(tr.observation_from(&took).is_err());
+    }
+
+    fn drawer_markers(stamp: i64) -> MarkerArray {
+        let mut ma = gapart_markers(
+            stamp,
+            &[
+                twin_box("door_0", PartKind::Door, Isometry3::identity(), Vector3::repeat(0.1)),
+                twin_box("handle_0", PartKind::Handle, Isometry3::identity(), Vector3::repeat(0.02)),
+            ],
+        );
+        ma.markers.extend(joint_markers(
+            stamp,
+            &[JointAxis {
+                name: "j0".into(),
+                revolute: false,
+                origin_m: [0.0; 3],
+                axis: [1.0, 0.0, 0.0],
+            }],
+        ));
+        ma
+    }
+
+    /// A new episode's part messages count for it whether they arrive before or after its
+    /// `/twin/task`; the previous episode's never do.
+    #[test]
+    fn episodes_are_told_apart_by_stamp_not_arrival() {
+        let mut tr = PartTracker::default();
+        tr.on_task(&task_info("prismatic", "open_drawer")).unwrap();
+        tr.on_gaparts(&drawer_markers(1_000));
+        tr.on_object_joints(&joints(1_000, 0.3)).unwrap();
+        assert!(tr.observation(1_500).is_ok());
+        // Episode 2 starts at 5000: its first joint state and boxes arrive before its task.
+        tr.on_object_joints(&joints(5_000, 0.0)).unwrap();
+        tr.on_gaparts(&drawer_markers(5_000));
+        let mut second = task_info("prismatic", "open_drawer");
+        second.episode = 2;
+        second.stamp = twinloop_msgs::Time::from_nanos(5_000);
+        assert!(tr.on_task(&second).unwrap());
+        let obs = tr.observation(5_200).unwrap();
+        assert_eq!(obs.joint.position, 0.0);
+        // Before anything of episode 2 is stamped, nothing of episode 1 stands in.
+        let mut third = second.clone();
+        third.episode = 3;
+        third.stamp = twinloop_msgs::Time::from_nanos(9_000);
+        tr.on_task(&third).unwrap();
+        assert!(tr.observation(9_100).is_err());
     }
 
     #[test]

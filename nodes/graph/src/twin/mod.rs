@@ -308,13 +308,15 @@ fn joint_axes(world: &World) -> Vec<msgs::JointAxis> {
         .collect()
 }
 
-/// What `/twin/task` says about the current episode (None before the first episode).
-fn task_info(world: &World, cfg: &TwinNodeConfig, episode: u64) -> Option<TaskInfo> {
+/// What `/twin/task` says about the current episode (None before the first episode), which
+/// started at `stamp_ns`.
+fn task_info(world: &World, cfg: &TwinNodeConfig, episode: u64, stamp_ns: i64) -> Option<TaskInfo> {
     let ann = world.annotation()?;
     let status = world.task_status()?;
     let part = ann.part(&status.part)?;
     let joint = part.joint.as_ref()?;
     Some(TaskInfo {
+        stamp: Time::from_nanos(stamp_ns),
         episode,
         object_id: ann.id.clone(),
         split: cfg.split.name().into(),
@@ -399,7 +401,7 @@ impl TwinNode {
             cfg.camera_width_px,
             cfg.camera_height_px,
             if cfg.publish_clock { ", publishing /clock" } else { "" },
-        );
+        ) + if cfg.autostart { "" } else { "; waiting for ~/reset to start" };
         let node = TwinNode {
             arm_names: (1..=ARM_DOF).map(|i| format!("{prefix}joint{i}")).collect(),
             finger_names: [
@@ -458,7 +460,7 @@ impl TwinNode {
     fn latch_episode(&mut self, cfg: &TwinNodeConfig, stamp_ns: i64, out: &mut Vec<TwinOut>) {
         self.episode += 1;
         self.joints = joint_axes(&self.world);
-        if let Some(info) = task_info(&self.world, cfg, self.episode) {
+        if let Some(info) = task_info(&self.world, cfg, self.episode, stamp_ns) {
             out.push(TwinOut::Task(info));
         }
         let target = self.world.point_indicator().unwrap_or([0.6, 0.0, 0.3]);

@@ -166,6 +166,22 @@ impl DdsCell {
         }
     }
 
+    /// Starts a twin launched with `autostart` off: its first `~/reset` (the launch's episode).
+    pub fn start_twin(&mut self) -> Result<(), String> {
+        let r = Self::call(
+            &self.node,
+            &self.twin_reset,
+            TriggerRequest::default(),
+            "twin reset",
+            self.service_timeout_s,
+        )?;
+        if r.success {
+            Ok(())
+        } else {
+            Err(r.message)
+        }
+    }
+
     /// Waits until the loop runs end to end (policy targets and controller commands seen).
     pub fn wait_until_running(&mut self, timeout_s: f64) -> Result<(), String> {
         let until = Instant::now() + Duration::from_secs_f64(timeout_s);

@@ -133,9 +133,14 @@ struct Replay {
 }
 
 impl Replay {
+    /// Counts the machines' warnings and errors by kind, printing the first of each kind.
     fn tally(&mut self, node: &str, log: &Log) {
         if log.level >= Level::Warn {
-            *self.problems.entry(format!("{node}: {}", log.key)).or_default() += 1;
+            let n = self.problems.entry(format!("{node}: {}", log.key)).or_default();
+            if *n == 0 {
+                println!("  {node}: {}", log.text);
+            }
+            *n += 1;
         }
     }
 

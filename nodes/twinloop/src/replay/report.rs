@@ -134,14 +134,22 @@ pub fn compare(topic: &str, produced: &Stream, recorded: Option<&Stream>, by_sta
         println!("recorded {topic}: none in the bag");
         return Err(format!("{topic}: none recorded"));
     };
+    // The recorder stops before the nodes do: outputs produced from the bag's last inputs may
+    // never have been recorded, so the recorded ones must be a prefix of the produced ones.
     let first_diff = rec
         .iter()
         .zip(produced)
         .position(|((_, a), (_, b))| a != b)
-        .or((rec.len() != produced.len()).then_some(rec.len().min(produced.len())));
+        .or((rec.len() > produced.len()).then_some(produced.len()));
     let Some(i) = first_diff else {
+        let more = produced.len() - rec.len();
+        let tail = if more > 0 {
+            format!(" ({more} more produced from the bag's last inputs)")
+        } else {
+            String::new()
+        };
         println!(
-            "recorded {topic}: {} messages: identical to the produced ones, byte for byte",
+            "recorded {topic}: {} messages: identical to the produced ones, byte for byte{tail}",
             rec.len()
         );
         return Ok(());
