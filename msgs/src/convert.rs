@@ -167,12 +167,6 @@ pub enum CloudError {
 impl PointCloud2 {
     /// An unorganized (height 1) cloud with fields x, y, z, rgb (float32; point_step 16).
     pub fn from_xyzrgb(header: Header, points: &[XyzRgb]) -> PointCloud2 {
-        let field = |name: &str, offset| PointField {
-            name: name.into(),
-            offset,
-            datatype: PointField::FLOAT32,
-            count: 1,
-        };
         let mut data = Vec::with_capacity(points.len() * 16);
         for p in points {
             for c in p.xyz {
@@ -180,10 +174,23 @@ impl PointCloud2 {
             }
             data.extend_from_slice(&pack_rgb(p.rgb[0], p.rgb[1], p.rgb[2]).to_le_bytes());
         }
+        PointCloud2::from_packed_xyzrgb(header, data)
+    }
+
+    /// [`PointCloud2::from_xyzrgb`] of points already packed: 16 bytes each, x, y, z and rgb
+    /// as little-endian float32 (`data.len() / 16` points).
+    pub fn from_packed_xyzrgb(header: Header, data: Vec<u8>) -> PointCloud2 {
+        let field = |name: &str, offset| PointField {
+            name: name.into(),
+            offset,
+            datatype: PointField::FLOAT32,
+            count: 1,
+        };
+        let width = (data.len() / 16) as u32;
         PointCloud2 {
             header,
             height: 1,
-            width: points.len() as u32,
+            width,
             fields: vec![
                 field("x", 0),
                 field("y", 4),
@@ -192,7 +199,7 @@ impl PointCloud2 {
             ],
             is_bigendian: false,
             point_step: 16,
-            row_step: 16 * points.len() as u32,
+            row_step: 16 * width,
             data,
             is_dense: true,
         }

@@ -98,9 +98,7 @@ pub fn normalize_type_name(name: &str) -> String {
 /// The definition text of a known type (either `pkg/msg/Name` or `pkg/Name`).
 pub fn definition(type_name: &str) -> Option<&'static str> {
     let full = normalize_type_name(type_name);
-    all_definitions()
-        .find(|(n, _)| *n == full)
-        .map(|(_, d)| *d)
+    all_definitions().find(|(n, _)| *n == full).map(|(_, d)| *d)
 }
 
 /// All known full type names with definitions (message types plus their nested types).

@@ -15,6 +15,7 @@ pub struct JointSample {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ControllerTickInputs {
     pub stamp: Time,
+    pub time_origin: Time,
     pub early: bool,
     pub joint_states: Vec<JointSample>,
     pub targets: Vec<Time>,
@@ -119,7 +120,10 @@ pub fn stamp_of(field: &[Time]) -> Option<i64> {
 
 /// The .msg definitions, by full type name (for the schema table).
 pub(crate) const DEFINITIONS: &[(&str, &str)] = &[
-    ("twinloop_msgs/msg/JointSample", include_str!("../twinloop_msgs/msg/JointSample.msg")),
+    (
+        "twinloop_msgs/msg/JointSample",
+        include_str!("../twinloop_msgs/msg/JointSample.msg"),
+    ),
     (
         "twinloop_msgs/msg/ControllerTickInputs",
         include_str!("../twinloop_msgs/msg/ControllerTickInputs.msg"),
@@ -128,12 +132,18 @@ pub(crate) const DEFINITIONS: &[(&str, &str)] = &[
         "twinloop_msgs/msg/PolicyStepInputs",
         include_str!("../twinloop_msgs/msg/PolicyStepInputs.msg"),
     ),
-    ("twinloop_msgs/msg/PolicyInfo", include_str!("../twinloop_msgs/msg/PolicyInfo.msg")),
+    (
+        "twinloop_msgs/msg/PolicyInfo",
+        include_str!("../twinloop_msgs/msg/PolicyInfo.msg"),
+    ),
     (
         "twinloop_msgs/msg/PolicyStepTiming",
         include_str!("../twinloop_msgs/msg/PolicyStepTiming.msg"),
     ),
-    ("twinloop_msgs/msg/TaskInfo", include_str!("../twinloop_msgs/msg/TaskInfo.msg")),
+    (
+        "twinloop_msgs/msg/TaskInfo",
+        include_str!("../twinloop_msgs/msg/TaskInfo.msg"),
+    ),
     (
         "twinloop_msgs/msg/ControllerStatus",
         include_str!("../twinloop_msgs/msg/ControllerStatus.msg"),
@@ -142,5 +152,8 @@ pub(crate) const DEFINITIONS: &[(&str, &str)] = &[
         "twinloop_msgs/msg/ControllerTiming",
         include_str!("../twinloop_msgs/msg/ControllerTiming.msg"),
     ),
-    ("twinloop_msgs/msg/FusionTiming", include_str!("../twinloop_msgs/msg/FusionTiming.msg")),
+    (
+        "twinloop_msgs/msg/FusionTiming",
+        include_str!("../twinloop_msgs/msg/FusionTiming.msg"),
+    ),
 ];

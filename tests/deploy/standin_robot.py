@@ -3,11 +3,10 @@
 
 It is a separate rclpy process, a peer like a user's robot PC:
 
-- takes trajectory_msgs/JointTrajectory on /panda_arm_controller/joint_trajectory as
-  joint_trajectory_controller does (joints matched by name, any order; a new trajectory replaces
-  the old one and starts from the current reference; positions interpolated linearly between
-  points by time_from_start; the last point held), and the finger JointTrajectory the twinloop
-  controller publishes on /panda_gripper/joint_trajectory;
+- takes trajectory_msgs/JointTrajectory on /panda_arm_controller/joint_trajectory through a
+  stock joint_trajectory_controller (tests/cell/jtc.py: its checks with default parameters, a
+  rejected command logged and dropped; its replacement and spline), and the finger
+  JointTrajectory the twinloop controller publishes on /panda_gripper/joint_trajectory;
 - has its own dynamics, unlike the twin's: every command acts after --latency-ms; each arm joint
   follows its reference as a second-order system (--bandwidth-hz, --damping, no velocity
   feed-forward, so it lags), limited to the Panda's joint and velocity limits; the measurement
@@ -27,6 +26,7 @@ It is a separate rclpy process, a peer like a user's robot PC:
 import argparse
 import json
 import math
+import os
 import random
 import signal
 import sys
@@ -39,6 +39,9 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # tests/
+from cell.jtc import Jtc, Rejected  # noqa: E402
 
 READY = [0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4]
 # Franka's FCI limits (shared/reference/franka.md).
@@ -73,23 +76,6 @@ def parse_args(argv):
     return a
 
 
-class Trajectory:
-    """Reference positions over time: linear from `start` (at t0) through each point."""
-
-    def __init__(self, t0, start, points):
-        self.t0, self.start, self.points = t0, list(start), points  # points: [(t_rel, [q...])]
-
-    def at(self, t):
-        s, prev_t, prev_q = t - self.t0, 0.0, self.start
-        for pt, q in self.points:
-            if s <= pt:
-                a = 1.0 if pt <= prev_t else (s - prev_t) / (pt - prev_t)
-                a = min(1.0, max(0.0, a))
-                return [p + a * (x - p) for p, x in zip(prev_q, q)]
-            prev_t, prev_q = pt, q
-        return list(prev_q)
-
-
 class StandinRobot(Node):
     def __init__(self, a):
         super().__init__("standin_robot")
@@ -100,8 +86,11 @@ class StandinRobot(Node):
         self.q, self.qd = list(a.initial), [0.0] * 7
         self.finger = [a.initial_width_m / 2] * 2
         self.finger_goal = list(self.finger)
-        self.traj = Trajectory(0.0, self.q, [])
+        self.jtc = Jtc(self.arm, self.q)
         self.pending = deque()  # (apply time, kind, payload)
+        # The controller's clock is the system clock (command stamps); the dynamics run on the
+        # monotonic one.
+        self.wall_offset = time.time() - time.monotonic()
         self.t_sim = time.monotonic()
         self.t_start = self.t_sim
         self.fault = "none"
@@ -133,53 +122,49 @@ class StandinRobot(Node):
             return
         self.advance()
         if kind == "stop_following":
-            self.traj = Trajectory(self.t_sim, self.q, [])  # brakes where it is
+            self.jtc = Jtc(self.arm, self.q)  # brakes where it is
             self.qd = [0.0] * 7
         self.fault = kind
         print(f"FAULT {kind} at {time.monotonic() - self.t_start:.3f} s", flush=True)
 
+    def wall_ns(self, t_mono):
+        return int((t_mono + self.wall_offset) * 1e9)
+
     def on_traj(self, m, kind):
         now = time.monotonic()
-        names = self.arm if kind == "arm" else self.fingers
-        idx = []
-        for n in m.joint_names:
-            if n not in names:
-                self.n_rejected += 1
-                self.get_logger().warning(f"{kind} trajectory names unknown joint `{n}`: rejected")
-                return
-            idx.append(names.index(n))
-        points = []
-        for p in m.points:
-            if len(p.positions) != len(idx) or not all(math.isfinite(x) for x in p.positions):
-                self.n_rejected += 1
-                self.get_logger().warning(f"{kind} trajectory point with {len(p.positions)} positions: rejected")
-                return
-            points.append((p.time_from_start.sec + p.time_from_start.nanosec * 1e-9, idx, list(p.positions)))
-        if not points:
-            return
         if kind == "arm":
             self.n_cmds += 1
             self.last_cmd_t = now
-        else:
-            self.n_grip += 1
-        self.pending.append((now + self.a.latency_ms * 1e-3, kind, points))
+            self.pending.append((now + self.a.latency_ms * 1e-3, kind, m))
+            return
+        idx = []
+        for n in m.joint_names:
+            if n not in self.fingers:
+                self.n_rejected += 1
+                self.get_logger().warning(f"gripper trajectory names unknown joint `{n}`: rejected")
+                return
+            idx.append(self.fingers.index(n))
+        p = m.points[-1] if m.points else None
+        if p is None or len(p.positions) != len(idx) or not all(math.isfinite(x) for x in p.positions):
+            self.n_rejected += 1
+            self.get_logger().warning("gripper trajectory without a valid last point: rejected")
+            return
+        self.n_grip += 1
+        self.pending.append((now + self.a.latency_ms * 1e-3, kind, (idx, list(p.positions))))
 
-    def apply(self, t, kind, points):
+    def apply(self, t, kind, payload):
         if self.fault in ("stop_following", "freeze"):
             return
         if kind == "gripper":
-            _, idx, q = points[-1]
+            idx, q = payload
             for i, x in zip(idx, q):
                 self.finger_goal[i] = min(0.04, max(0.0, x))
             return
-        start = self.traj.at(t)
-        pts = []
-        for tr, idx, q in points:
-            full = list(pts[-1][1]) if pts else list(start)
-            for i, x in zip(idx, q):
-                full[i] = x
-            pts.append((tr, full))
-        self.traj = Trajectory(t, start, pts)
+        try:
+            self.jtc.command(payload, self.wall_ns(t))
+        except Rejected as e:
+            self.n_rejected += 1
+            self.get_logger().error(f"Rejected trajectory: {e}")
 
     def advance(self):
         """Integrates the arm and fingers up to now, applying commands as their latency expires."""
@@ -196,7 +181,7 @@ class StandinRobot(Node):
             while self.pending and self.pending[0][0] <= self.t_sim:
                 _, kind, pts = self.pending.popleft()
                 self.apply(self.t_sim, kind, pts)
-            r = self.traj.at(self.t_sim)
+            r = self.jtc.sample(self.wall_ns(self.t_sim), self.q, self.qd)[0]
             for i in range(7):
                 acc = w * w * (r[i] - self.q[i]) - 2 * z * w * self.qd[i]
                 self.qd[i] = max(-V_MAX[i], min(V_MAX[i], self.qd[i] + acc * DT))

@@ -1,7 +1,9 @@
 """`twinloop controller` driven through DDS by rclpy: this script plays the robot (publishes
-/joint_states at 200 Hz and moves its joints the way a position-controlled arm follows
-JointTrajectory points) and the policy (publishes target poses at 50 Hz), and checks the
-commands with its own FK (tests/robot/panda_fk.py, pinocchio) and limits.
+/joint_states at 200 Hz; its arm follows a stock joint_trajectory_controller, tests/cell/jtc.py,
+which checks every command with the controller's rules and plays it with its spline) and the
+policy (publishes target poses at 50 Hz), and checks the commands with its own FK
+(tests/robot/panda_fk.py, pinocchio) and the motion the controller plays at 1 kHz against the
+Panda's limits.
 
     scenario_controller.py CASE     CASE: reach | prefix | timeout | joint_states | bad_input
                                           | unreachable | midmotion | enable
@@ -22,6 +24,7 @@ from std_srvs.srv import SetBool
 from trajectory_msgs.msg import JointTrajectory
 from twinloop_msgs.msg import ControllerTickInputs
 
+from cell.jtc import Jtc, Rejected, played_limits
 from peer import Proc, check, fail, spin_until
 from robot.panda_fk import PandaFk
 
@@ -54,16 +57,17 @@ def pose_error(a, b):
 
 
 class Robot(Node):
-    """A position-controlled arm: each JointTrajectory point is reached linearly over its
-    time_from_start, starting from where the arm is when it arrives (as a trajectory controller
-    does); /joint_states at 200 Hz."""
+    """A Panda behind a stock joint_trajectory_controller, tracking perfectly: the arm is where
+    the controller's played trajectory is; /joint_states at 200 Hz (system clock stamps, as the
+    twinloop controller's clock here)."""
 
     def __init__(self):
         super().__init__("fake_panda")
         self.q = np.array(READY)
-        self.start, self.goal, self.t0, self.T = self.q.copy(), self.q.copy(), 0.0, 1e-9
-        self.cmds = []  # (arrival time, JointTrajectory)
-        self.q_at_cmd = []  # where the arm was when each came
+        self.jtc = Jtc(FK.joint_names, READY)
+        self.cmds = []  # (arrival, monotonic s, JointTrajectory)
+        self.arrival_ns = []  # the same arrivals on the system clock (the controller's clock here)
+        self.rejected = []  # (JointTrajectory, the controller's reason)
         self.states, self.state_times = [], []  # q and wall time of each /joint_states published
         self.grip = []
         self.publish_states = True
@@ -77,8 +81,7 @@ class Robot(Node):
         self.grip_pub = self.create_publisher(Float64, "/policy/gripper_target", 10)
         self.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory", self.on_cmd, deep)
         self.create_subscription(JointTrajectory, "/panda_gripper/joint_trajectory", lambda m: self.grip.append(m), deep)
-        # The controller's journal says which ticks came early, on a target's arrival (their
-        # step is the time since the previous command instead of the period).
+        # The controller's journal says which ticks came early, on a target's arrival.
         self.early = set()  # header stamps (ns) of early ticks
         self.create_subscription(ControllerTickInputs, "/controller/inputs", self.on_inputs, deep)
         self.create_timer(0.005, self.step)
@@ -89,18 +92,20 @@ class Robot(Node):
             self.early.add(m.stamp.sec * 1_000_000_000 + m.stamp.nanosec)
 
     def on_cmd(self, m):
-        now = time.monotonic()
-        self.cmds.append((now, m))
-        self.q_at_cmd.append(self.q.copy())
-        if list(m.joint_names) != FK.joint_names or len(m.points) != 1:
-            fail(f"command has joints {list(m.joint_names)} and {len(m.points)} points")
-        p = m.points[0]
-        self.start, self.goal, self.t0 = self.q.copy(), np.array(p.positions), now
-        self.T = max(p.time_from_start.sec + p.time_from_start.nanosec * 1e-9, 1e-9)
+        now = time.time_ns()
+        self.step()
+        if list(m.joint_names) != FK.joint_names:
+            fail(f"command has joints {list(m.joint_names)}")
+        try:
+            self.jtc.command(m, now)
+        except Rejected as e:
+            self.rejected.append((m, str(e)))
+            return
+        self.cmds.append((time.monotonic(), m))
+        self.arrival_ns.append(now)
 
     def step(self):
-        s = min(1.0, (time.monotonic() - self.t0) / self.T)
-        self.q = self.start + s * (self.goal - self.start)
+        self.q = np.array(self.jtc.sample(time.time_ns(), list(self.q))[0])
         if not self.publish_states:
             return
         names = list(FK.joint_names) + [f"{PREFIX}finger_joint1", f"{PREFIX}finger_joint2"]
@@ -134,11 +139,13 @@ class Robot(Node):
             rclpy.spin_once(self, timeout_sec=0.005)
 
     def moving(self):
-        """True while the last command moves or the arm has not got there yet."""
+        """True unless the last command holds the arm at rest where it is (every point)."""
         if not self.cmds:
             return True
-        p = self.cmds[-1][1].points[0]
-        return max(map(abs, p.velocities), default=0.0) > 1e-9 or np.abs(self.q - np.array(p.positions)).max() > 1e-12
+        pts = self.cmds[-1][1].points
+        final = np.array(pts[-1].positions)
+        return any(max(map(abs, p.velocities), default=0.0) > 1e-12 or np.abs(np.array(p.positions) - final).max() > 1e-12
+                   for p in pts) or np.abs(self.q - final).max() > 1e-9
 
     def go(self, q_goal, frame="panda_link0", frame_t=None, timeout=12.0):
         """Publishes FK(q_goal) (expressed in `frame` when frame_t = panda_link0_T_frame), waits
@@ -156,8 +163,9 @@ class Robot(Node):
         def arrived():
             return len(self.cmds) > n0 + 5 and not self.moving() and pose_error(FK.tcp_pose(self.q), want)[0] < 1e-3
 
-        spin_until(self, arrived, timeout=timeout, what=f"the arm to reach {list(q_goal)} (now at {list(self.q)}, "
-                   f"{len(self.cmds) - n0} commands); controller log:\n" + "\n".join((ctl.out + ctl.err)[-15:] + [f"{len(ctl.out)} out, {len(ctl.err)} err lines"]))
+        spin_until(self, arrived, timeout=timeout, what=lambda: f"the arm to reach {list(q_goal)} (now at {list(self.q)}, "
+                   f"{len(self.cmds) - n0} commands, {len(self.rejected)} rejected by the stock controller"
+                   f"{': ' + self.rejected[-1][1] if self.rejected else ''}); controller log:\n" + "\n".join((ctl.out + ctl.err)[-15:] + [f"{len(ctl.out)} out, {len(ctl.err)} err lines"]))
         self.spin_for(0.1)
         return pose_error(FK.tcp_pose(self.q), want)
 
@@ -165,7 +173,8 @@ class Robot(Node):
         return [m for t, m in self.cmds if t0 <= t < t1]
 
     def stamped_after(self, wall_s):
-        """Commands whose header stamp (the controller's clock, wall time here) is later."""
+        """Commands made after wall time `wall_s`: the controller stamps each with its first
+        knot's time, at most a period before it makes it."""
         return [m for _, m in self.cmds if m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 > wall_s]
 
     def state_near(self, t, q, window=0.5):
@@ -179,66 +188,40 @@ class Robot(Node):
 
 
 def check_limits():
-    """Every point within the position limits less the margin, its velocities within the velocity
-    limits, and across consecutive commands the finite-difference velocity, acceleration and jerk
-    within limits, each difference over its command's interval: the period DT, or for an early
-    tick (on a target's arrival, per the controller's journal) the time since the previous
-    command. Only after a tick without a command (a header stamp gap) may a command instead
-    start a new run from rest where the arm was when it came."""
-    tol = 1e-6
+    """Every command was accepted by the stock controller, every point within the position limits
+    less the margin, and the motion the controller plays at 1 kHz (the commands arriving when
+    they did) within the velocity, acceleration and jerk limits. Its played position may jump
+    only where the controller restarted from a measured position at rest (after stale joint
+    states or a tracking error: the arm is there, the reference catches up)."""
+    check(not robot.rejected, f"{len(robot.rejected)} commands rejected by the stock controller, e.g. {robot.rejected[0][1] if robot.rejected else ''}")
     lo, hi = LIM["lower"] + MARGIN - 1e-9, LIM["upper"] - MARGIN + 1e-9
-    worst = {"vel": 0.0, "acc": 0.0, "jerk": 0.0}
+    for _, m in robot.cmds:
+        for p in m.points:
+            q = np.array(p.positions)
+            check(len(q) == 7 and np.all(np.isfinite(q)), f"bad point {p}")
+            check(np.all(q >= lo) and np.all(q <= hi), f"position outside limits less margin: {q}")
 
-    def ratios(h, dts):
-        q0, q1, q2, q3 = h
-        h1, h2, h3 = dts
-        v1, v2, v3 = (q1 - q0) / h1, (q2 - q1) / h2, (q3 - q2) / h3
-        a2, a3 = (v2 - v1) / h2, (v3 - v2) / h3
-        d = {"vel": v3, "acc": a3, "jerk": (a3 - a2) / h3}
-        lim = {"vel": LIM["velocity"], "acc": LIM["acceleration"], "jerk": LIM["jerk"]}
-        return {k: float(np.max(np.abs(v) / lim[k])) for k, v in d.items()}
+    def restart_ok(t_ns, q_new):
+        seen = robot.state_near(t_ns * 1e-9, np.array(q_new))
+        return seen is not None and np.abs(seen - np.array(q_new)).max() < 1e-6
 
-    hist, hist_dts, stamp_prev, prev_ns, restarts, tracking_holds = None, None, None, None, 0, 0
-    for k, ((t, m), q_arm) in enumerate(zip(robot.cmds, robot.q_at_cmd)):
-        p = m.points[0]
-        q = np.array(p.positions)
-        stamp = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
-        stamp_ns = m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
-        # The controller's clock is f64 seconds (stamp_ns * 1e-9, 0.24 us resolution today):
-        # the early step as it computes it, not from the exact ns.
-        step = min(stamp_ns * 1e-9 - prev_ns * 1e-9, DT) if stamp_ns in robot.early and prev_ns is not None else DT
-        check(len(q) == 7 and np.all(np.isfinite(q)), f"bad command {p}")
-        check(np.all(q >= lo) and np.all(q <= hi), f"position outside limits less margin: {q}")
-        v_field = np.abs(np.array(p.velocities)) if len(p.velocities) else np.zeros(7)
-        check(np.all(v_field <= LIM["velocity"] * (1 + tol)), f"velocity field over limit: {v_field}")
-        cand = [(hist[-3:] + [q], hist_dts[-2:] + [step], False)] if hist is not None else []
-        # A restart from rest where the arm was: as it was when the command came, or as a
-        # recent state said (the controller measures what DDS brought it, late when loaded).
-        seen = robot.state_near(stamp, q)
-        q_from = q_arm if seen is None or np.abs(q - q_arm).max() <= np.abs(q - seen).max() else seen
-        if hist is None or stamp - stamp_prev > 1.5 * DT:
-            cand.append(([q_from] * 3 + [q], [DT] * 3, True))
-        # The arm stayed farther than max_tracking_error_rad from the commands (this test's
-        # processes stalled on a loaded machine): the controller stopped, then holds where the
-        # arm is, at rest, by design.
-        if hist is not None and v_field.max() == 0.0 and np.abs(q - q_from).max() < 1e-6 and log_count(ctl, "then holding where it is"):
-            cand.append(([q] * 4, [DT] * 3, "tracking"))
-        results = [(max(ratios(h, dts).values()), h, dts, fresh) for h, dts, fresh in cand]
-        best = next((r for r in results if r[0] <= 1 + tol), results[0])  # continuity first
-        if best[0] > 1 + tol:
-            r = ratios(results[0][1], results[0][2])
-            around = "\n".join(f"  {i}: arrived {robot.cmds[i][0] - t:+.3f} s, stamp {robot.cmds[i][1].header.stamp.sec % 1000}.{robot.cmds[i][1].header.stamp.nanosec:09d} "
-                                f"q {np.round(robot.cmds[i][1].points[0].positions, 4)} arm {np.round(robot.q_at_cmd[i], 4)}"
-                                for i in range(max(0, k - 4), min(len(robot.cmds), k + 3)))
-            fail(f"command {k} of {len(robot.cmds)} ({t - robot.cmds[0][0]:.3f} s, stamp gap {stamp - (stamp_prev or stamp):.3f} s) "
-                 f"breaks a limit: vel/acc/jerk as fraction of limit {r}; commands around it:\n{around}\ncontroller log:\n"
-                 + "\n".join(ctl.err[-12:]))
-        hist, hist_dts, stamp_prev, prev_ns = best[1], best[2], stamp, stamp_ns
-        restarts += best[3] is True and k > 0
-        tracking_holds += best[3] == "tracking"
-        for name, val in ratios(hist, hist_dts).items():
-            worst[name] = max(worst[name], val)
-    worst["restarts"], worst["tracking_holds"] = restarts, tracking_holds
+    # A command reaches a real controller within a millisecond or two; this script receives
+    # them late when it is starved. What is judged is what was sent: each command is played at
+    # its arrival here but no later than the end of its tick's commit window (the first knot's
+    # stamp plus a period), where the controller guarantees a seamless hand-over.
+    stamp = lambda m: m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec  # noqa: E731
+    commands = [(min(a, stamp(m) + int(DT * 1e9)), m) for a, (_, m) in zip(robot.arrival_ns, robot.cmds)]
+    limits = {"velocity": LIM["velocity"], "acceleration": LIM["acceleration"], "jerk": LIM["jerk"]}
+    try:
+        worst, restarts = played_limits(FK.joint_names, READY, commands, limits, restart_ok)
+    except Rejected as e:
+        import json, os
+        if os.environ.get("DUMP"):
+            json.dump([(a, stamp(m), [(p.time_from_start.sec * 10**9 + p.time_from_start.nanosec, list(p.positions), list(p.velocities), list(p.accelerations)) for p in m.points]) for a, m in commands[:20]], open(os.environ["DUMP"], "w"))
+        fail(f"played through a stock controller: {e}")
+    tol = 1e-6
+    check(max(worst.values()) <= 1 + tol, f"the played motion breaks a limit: vel/acc/jerk as fraction of limit {worst}")
+    worst["restarts"] = restarts
     return worst
 
 
@@ -276,12 +259,12 @@ spin_until(robot, lambda: len(robot.cmds) >= 5, timeout=10, what="commands at th
 
 
 def hold_at_rest(before):
-    """The arm stopped on the last target: the commands are its position, velocity zero."""
+    """The arm stopped on the last target: every point of the commands is its position at rest."""
     q = robot.q.copy()
     for m in robot.commands_in(before):
-        p = m.points[0]
-        check(np.abs(np.array(p.positions) - q).max() < 1e-9 and max(map(abs, p.velocities)) < 1e-12,
-              f"expected the last safe command {list(q)}, got {list(p.positions)} v={list(p.velocities)}")
+        for p in m.points:
+            check(np.abs(np.array(p.positions) - q).max() < 1e-9 and max(map(abs, p.velocities)) < 1e-12,
+                  f"expected the last safe command {list(q)}, got {list(p.positions)} v={list(p.velocities)}")
 
 
 if CASE in ("reach", "prefix"):
@@ -308,8 +291,9 @@ if CASE in ("reach", "prefix"):
     # the next tick takes them): the limits above were checked across early ticks too.
     check(len(robot.early) >= 20, f"{len(robot.early)} early ticks of {len(robot.cmds)} commands")
     print(f"reached {len(errs)} targets: worst TCP error {max(e[0] for e in errs):.2e} m, {max(e[1] for e in errs):.2e} rad; "
-          f"{len(robot.cmds)} commands ({len(robot.early)} early, on a target's arrival), worst vel/acc/jerk as fraction of limit "
-          f"{worst['vel']:.3f}/{worst['acc']:.3f}/{worst['jerk']:.3f}, {worst['restarts']} restarts from rest, {worst['tracking_holds']} tracking-error holds")
+          f"{len(robot.cmds)} commands ({len(robot.early)} early, on a target's arrival), all accepted by a stock controller, "
+          f"worst played vel/acc/jerk as fraction of limit {worst['vel']:.3f}/{worst['acc']:.3f}/{worst['jerk']:.3f}, "
+          f"{worst['restarts']} restarts from rest")
 
 elif CASE == "timeout":
     robot.go(random_configs(1, seed=1)[0])
@@ -425,7 +409,7 @@ elif CASE == "midmotion":
         robot.go(np.array(READY))
         robot.target = ("panda_link0", *FK.tcp_pose(far))
         robot.spin_for(0.25)
-        v = max(map(abs, robot.cmds[-1][1].points[0].velocities))
+        v = max(map(abs, robot.jtc.sample(time.time_ns(), list(robot.q))[1]))
         check(v > 1.0, f"only {v} rad/s after 0.25 s")
         robot.target = ("panda_link0", [1.5, 0.0, 0.5], [1.0, 0.0, 0.0, 0.0]) if what == "unreachable" else None
         t0 = time.monotonic()
@@ -433,7 +417,7 @@ elif CASE == "midmotion":
         t_end = time.monotonic()  # before the checks: they take a while on a slow machine
         last = robot.cmds[-1]
         worst = check_limits()
-        check(max(map(abs, last[1].points[0].velocities)) == 0.0, f"{what}: still moving after 1.2 s: {last[1].points[0]}")
+        check(not robot.moving(), f"{what}: still moving after 1.2 s")
         if what == "timeout":
             check(t_end - last[0] > 0.5, f"timeout: commands went on {last[0] - t0:.2f} s after the policy stopped")
         else:
@@ -446,7 +430,7 @@ elif CASE == "midmotion":
               f"last command {last[0] - t0:.2f} s after")
         robot.target = ("panda_link0", *FK.tcp_pose(READY))
         robot.cmds.clear()
-        robot.q_at_cmd.clear()
+        robot.arrival_ns.clear()
 else:
     fail(f"unknown case {CASE}")
 

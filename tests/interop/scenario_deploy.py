@@ -609,7 +609,7 @@ def case_replay(peer):
     robot = standin("--initial", *map(str, q0), "--initial-width-m", str(width0), "--bias-rad", "0.001")
     peer.fresh("/joint_states", 5)
     play = start("player", [BIN, "bag", "play", str(bag), "--topics", "/panda_arm_controller/joint_trajectory",
-                            "/panda_gripper/joint_trajectory", "--wait-for-subscribers", "--read-ahead"])
+                            "/panda_gripper/joint_trajectory", "--wait-for-subscribers", "--read-ahead", "--restamp"])
     play.wait_for("Played ", timeout=(arm_cmds[-1][0] - arm_cmds[0][0]) * 2 + 30)
     peer.spin_for(1.5)
     q_real = peer.arm()

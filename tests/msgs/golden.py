@@ -107,7 +107,7 @@ def values():
         "std_srvs/srv/SetBool_Response": SetBool.Response(success=False, message="not allowed: e-stop"),
         "twinloop_msgs/msg/JointSample": sample,
         "twinloop_msgs/msg/ControllerTickInputs": ControllerTickInputs(
-            stamp=Time(sec=1_765_000_000, nanosec=123_456_789), early=True, joint_states=[sample, JointSample()],
+            stamp=Time(sec=1_765_000_000, nanosec=123_456_789), time_origin=Time(sec=1_765_000_000), early=True, joint_states=[sample, JointSample()],
             targets=[Time(sec=7, nanosec=8)], gripper_widths=[0.3, NAN], enable=[False, True]),
         "twinloop_msgs/msg/PolicyStepInputs": PolicyStepInputs(stamp=Time(sec=9, nanosec=1), reset=True, indicator=[Time(sec=2)], joint_state=[Time(sec=9)],
                                                                cloud=[], object_joint_state=[Time(sec=8, nanosec=5)],

@@ -2,6 +2,9 @@
 # are a function of these, so `twinloop replay` repeats a recorded bag's commands bit for bit.
 # The tick's time on the controller's clock.
 builtin_interfaces/Time stamp
+# Where the controller's plan counts time from (its first tick's whole second): plan times are
+# seconds after it, exact to far below a nanosecond.
+builtin_interfaces/Time time_origin
 # An early tick: woken by a target's arrival instead of the fixed grid.
 bool early
 # Joint states taken since the last tick (whole: a recorder may drop best-effort samples).

@@ -21,8 +21,7 @@ use serde::{Deserialize, Serialize};
 use twinloop_common::{kind_of, NodeConfig};
 use twinloop_msgs::*;
 use twinloop_robot::{
-    ArmTick, ControllerConfig, ControllerCore, InputError, Reason, TrajectoryPoint,
-    MIN_EARLY_TICK,
+    ArmTick, ArmTrajectory, ControllerConfig, ControllerCore, InputError, Reason, MIN_EARLY_TICK,
 };
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -98,7 +97,10 @@ impl NodeConfig for ControllerNodeConfig {
 pub enum ControllerIn {
     JointState(JointState),
     /// A target pose and when it arrived (system clock, ns; 0 when unknown), for `~/timing`.
-    Target { pose: PoseStamped, received_ns: i64 },
+    Target {
+        pose: PoseStamped,
+        received_ns: i64,
+    },
     /// Gripper opening, m.
     Gripper(f64),
     Tf(TFMessage),
@@ -157,7 +159,10 @@ pub fn target_in_base(
     }
     if !tfs.knows(frame) {
         // Say which frame is missing: the lookup names the base first when TF is empty.
-        return Err(("target_frame", TfError::UnknownFrame(frame.into()).to_string()));
+        return Err((
+            "target_frame",
+            TfError::UnknownFrame(frame.into()).to_string(),
+        ));
     }
     tfs.lookup(base, frame)
         .map(|b_t_f| b_t_f * iso)
@@ -170,10 +175,9 @@ fn status_of(arm: &ArmTick, stamp: Time) -> ControllerStatus {
         ArmTick::Command(_) => ("commanding", String::new()),
         ArmTick::Hold(_, reason) => ("holding", reason.to_string()),
         ArmTick::Nothing(Reason::Disabled) => ("disabled", String::new()),
-        ArmTick::Nothing(Reason::Halted(h)) => (
-            "halted",
-            format!("{h}; call ~/enable with true to resume"),
-        ),
+        ArmTick::Nothing(Reason::Halted(h)) => {
+            ("halted", format!("{h}; call ~/enable with true to resume"))
+        }
         ArmTick::Nothing(reason) => ("idle", reason.to_string()),
     };
     ControllerStatus {
@@ -181,10 +185,6 @@ fn status_of(arm: &ArmTick, stamp: Time) -> ControllerStatus {
         state: state.into(),
         reason,
     }
-}
-
-fn secs(ns: i64) -> f64 {
-    ns as f64 * 1e-9
 }
 
 /// The status is sent on a change of state and at least this often.
@@ -206,6 +206,9 @@ pub struct ControllerNode {
     /// The newest target taken and not yet carried by a command: (stamp, arrival), for
     /// `~/timing`.
     newest: Option<(i64, i64)>,
+    /// The core's seconds count from here (the first tick's whole second): seconds since the
+    /// Unix epoch in f64 resolve only 0.24 us, which would shift plan knots between commands.
+    origin_ns: Option<i64>,
 }
 
 impl ControllerNode {
@@ -221,6 +224,7 @@ impl ControllerNode {
             status: None,
             was_halted: false,
             newest: None,
+            origin_ns: None,
         })
     }
 
@@ -246,9 +250,14 @@ impl ControllerNode {
     /// the tick ran (an early tick declines when it would not command the new target: the
     /// regular tick then decides) and, if so, whether it sent an arm command.
     pub fn tick(&mut self, now_ns: i64, early: bool, out: &mut Vec<ControllerOut>) -> Tick {
+        let origin = *self
+            .origin_ns
+            .get_or_insert(now_ns - now_ns.rem_euclid(1_000_000_000));
+        let secs = |ns: i64| (ns - origin) as f64 * 1e-9;
         let now = secs(now_ns);
         let mut consumed = ControllerTickInputs {
             stamp: Time::from_nanos(now_ns),
+            time_origin: Time::from_nanos(origin),
             early,
             ..Default::default()
         };
@@ -285,10 +294,12 @@ impl ControllerNode {
                 }
             };
             let (q, t) = (in_base.rotation, in_base.translation.vector);
-            if let Err(e) =
-                self.core
-                    .on_target(now, crate::BASE_FRAME, [t.x, t.y, t.z], [q.i, q.j, q.k, q.w])
-            {
+            if let Err(e) = self.core.on_target(
+                now,
+                crate::BASE_FRAME,
+                [t.x, t.y, t.z],
+                [q.i, q.j, q.k, q.w],
+            ) {
                 out.push(ControllerOut::Log(Log::warn(
                     "target",
                     format!("target pose rejected: {e}"),
@@ -355,12 +366,12 @@ impl ControllerNode {
         }
         let header = Header::new(now_ns, "");
         let sent = match &tick.arm {
-            ArmTick::Command(tp) => {
-                out.push(ControllerOut::Arm(self.arm_command(header.clone(), tp)));
+            ArmTick::Command(traj) => {
+                out.push(ControllerOut::Arm(self.arm_command(traj)));
                 true
             }
-            ArmTick::Hold(tp, reason) => {
-                out.push(ControllerOut::Arm(self.arm_command(header.clone(), tp)));
+            ArmTick::Hold(traj, reason) => {
+                out.push(ControllerOut::Arm(self.arm_command(traj)));
                 out.push(ControllerOut::Log(Log::warn(
                     kind_of(reason),
                     format!("holding: {reason}"),
@@ -402,16 +413,24 @@ impl ControllerNode {
         Tick::Ran { sent }
     }
 
-    fn arm_command(&self, header: Header, tp: &TrajectoryPoint) -> JointTrajectory {
+    /// The trajectory as a stock joint_trajectory_controller takes it: stamped with its first
+    /// knot's time, every point with positions, velocities and accelerations, the last at rest.
+    fn arm_command(&self, traj: &ArmTrajectory) -> JointTrajectory {
+        let origin = self.origin_ns.unwrap_or(0);
         JointTrajectory {
-            header,
+            header: Header::new(origin + (traj.start_s * 1e9).round() as i64, ""),
             joint_names: self.core.joint_names().to_vec(),
-            points: vec![JointTrajectoryPoint {
-                positions: tp.positions.to_vec(),
-                velocities: tp.velocities.to_vec(),
-                time_from_start: Duration::from_secs_f64(tp.time_from_start_s),
-                ..Default::default()
-            }],
+            points: traj
+                .points
+                .iter()
+                .map(|p| JointTrajectoryPoint {
+                    positions: p.positions.to_vec(),
+                    velocities: p.velocities.to_vec(),
+                    accelerations: p.accelerations.to_vec(),
+                    time_from_start: Duration::from_secs_f64(p.time_from_start_s),
+                    ..Default::default()
+                })
+                .collect(),
         }
     }
 
@@ -425,6 +444,8 @@ impl ControllerNode {
         out: &mut Vec<ControllerOut>,
     ) -> usize {
         let mut missing = 0;
+        // A replay starts where the live controller's time began.
+        self.origin_ns.get_or_insert(rec.time_origin.as_nanos());
         for js in &rec.joint_states {
             self.on(ControllerIn::JointState(JointState {
                 header: Header {
@@ -585,7 +606,10 @@ mod tests {
         let mut targets = std::collections::HashMap::new();
         for k in 0..60i64 {
             let t = 1_000_000_000 + k * 10_000_000;
-            live.on(ControllerIn::JointState(joint_state(t - 2_000_000, 0.001 * k as f64)));
+            live.on(ControllerIn::JointState(joint_state(
+                t - 2_000_000,
+                0.001 * k as f64,
+            )));
             if k % 10 == 3 {
                 let p = target(t - 5_000_000);
                 targets.insert(p.header.stamp.as_nanos(), p.clone());
@@ -613,7 +637,11 @@ mod tests {
             let mut out = vec![];
             let missing = again.replay_tick(r, |s| targets.get(&s).cloned(), &mut out);
             assert_eq!(missing, 0);
-            assert_eq!(&record(&out), r, "the replayed tick consumed what the live one did");
+            assert_eq!(
+                &record(&out),
+                r,
+                "the replayed tick consumed what the live one did"
+            );
             replayed.extend(arm(&out));
         }
         assert_eq!(replayed, commands);

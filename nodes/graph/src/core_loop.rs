@@ -3,7 +3,9 @@
 //! the controller node) -> World, the policy at its control rate and the controller at 100 Hz.
 //! What the expert's tests and `expert_eval` run, and what `twinloop collect` builds on.
 
+use crate::twin::drive::{arm_trajectory, ArmDrive};
 use nalgebra::{Point3, Unit, Vector3};
+use twinloop_common::kind_of;
 use twinloop_policy::{
     ExpertTask, JointObs, Observation, PartBox, PartJoint, PartObservation, PolicyRunner,
 };
@@ -83,26 +85,17 @@ pub struct TraceOpts {
 }
 
 fn phase_name(p: Option<twinloop_policy::Phase>) -> String {
-    let s = format!("{p:?}");
-    let s = s.strip_prefix("Some(").unwrap_or(&s);
-    s.split([' ', ')', '{']).next().unwrap_or("").to_string()
+    p.as_ref().map_or_else(|| "None".into(), kind_of)
 }
 
 fn hold_reason(r: &twinloop_robot::controller::Reason) -> String {
     use twinloop_robot::controller::Reason as R;
     match r {
-        R::Ik(e) => format!(
-            "ik:{}",
-            format!("{e:?}").split([' ', '{', '(']).next().unwrap_or("")
-        ),
+        R::Ik(e) => format!("ik:{}", kind_of(e)),
         R::Safety(_) => "safety".into(),
         R::TrackingError { .. } => "tracking".into(),
         R::TargetTimeout { .. } | R::AlreadyHeld => "stale".into(),
-        other => format!("{other:?}")
-            .split([' ', '{', '('])
-            .next()
-            .unwrap_or("")
-            .to_string(),
+        other => kind_of(other),
     }
 }
 
@@ -132,6 +125,7 @@ pub fn run_episode_with(
     };
     runner.reset();
     let mut ctl = ControllerCore::new(controller_config()).map_err(|e| e.to_string())?;
+    let mut arm = ArmDrive::new(ctl.joint_names(), world);
     let dt = 0.01;
     let policy_every = (runner.period_s() / dt).round().max(1.0) as usize;
     let steps = (duration_s / dt).round() as usize;
@@ -187,7 +181,7 @@ pub fn run_episode_with(
                 phases.push((t, name.clone()));
             }
             last_target = Some((a.tcp_target, part));
-            if trace.every > 0 && policy_steps % trace.every == 0 {
+            if trace.every > 0 && policy_steps.is_multiple_of(trace.every) {
                 print_trace(
                     world,
                     t,
@@ -206,28 +200,30 @@ pub fn run_episode_with(
             policy_steps += 1;
         }
         let tick = ctl.tick(t);
-        match tick.arm {
-            ArmTick::Command(p) => {
-                last_hold.clear();
-                last_cmd = p.positions;
-                world
-                    .set_arm_command(&p.positions, &p.velocities)
-                    .map_err(|e| e.to_string())?
-            }
-            ArmTick::Hold(p, reason) => {
-                let r = hold_reason(&reason);
-                *holds.entry(r.clone()).or_default() += 1;
-                last_hold = r;
-                world
-                    .set_arm_command(&p.positions, &p.velocities)
-                    .map_err(|e| e.to_string())?
+        let now_ns = (t * 1e9).round() as i64;
+        match &tick.arm {
+            ArmTick::Command(p) | ArmTick::Hold(p, _) => {
+                match &tick.arm {
+                    ArmTick::Hold(_, reason) => {
+                        let r = hold_reason(reason);
+                        *holds.entry(r.clone()).or_default() += 1;
+                        last_hold = r;
+                    }
+                    _ => last_hold.clear(),
+                }
+                if let Some(k) = p.reference_at(t + dt) {
+                    last_cmd = k.positions;
+                }
+                let names = ctl.joint_names().to_vec();
+                arm.command(&arm_trajectory(&names, p), now_ns)
+                    .map_err(|e| format!("the arm's controller rejected a command: {e}"))?;
             }
             ArmTick::Nothing(_) => {}
         }
         if let Some(g) = tick.gripper {
             world.set_gripper(g.width_m).map_err(|e| e.to_string())?;
         }
-        let rep = world.step(dt);
+        let rep = arm.step(world, now_ns, dt);
         if let Some(b) = rep.blow_up {
             return Err(format!("blow-up: {b}"));
         }

@@ -24,6 +24,7 @@
 //! `--stats` instead compares fused-cloud statistics at `--width x --height` against 640x480.
 
 use twinloop_graph::core_loop as common;
+use twinloop_graph::twin::drive::{arm_trajectory, ArmDrive};
 
 use nalgebra::{Isometry3, UnitQuaternion};
 use std::io::Write;
@@ -226,11 +227,9 @@ impl Eyes {
                 data,
                 frame_id,
             };
-            let k = &c.intrinsics;
-            let kk = [k.fx_px, 0.0, k.cx_px, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 1.0];
             let depth = validate_depth(&raw("16UC1", 2, d)).map_err(|e| e.to_string())?;
             let color = validate_color(&raw("rgb8", 3, &f.rgb)).map_err(|e| e.to_string())?;
-            let info = validate_camera_info(f.width, f.height, &kk, frame_id)
+            let info = validate_camera_info(f.width, f.height, &c.intrinsics.k(), frame_id)
                 .map_err(|e| e.to_string())?;
             cams.push(
                 CameraFrame::new(depth, color, info, c.pose(), stamp_ns)
@@ -287,6 +286,7 @@ fn run_episode(
     student.reset();
     let mut eyes = Eyes::new(info.point_indicator_m, a.width, a.height, a.render_threads)?;
     let mut ctl = ControllerCore::new(ControllerConfig::default()).map_err(|e| e.to_string())?;
+    let mut arm = ArmDrive::new(ctl.joint_names(), world);
     let scale = student.manifest().observation.position_scale;
     let dt = 0.01;
     let period = match a.acting {
@@ -450,16 +450,15 @@ fn run_episode(
                 }
             }
         }
-        match tick.arm {
-            ArmTick::Command(p) | ArmTick::Hold(p, _) => world
-                .set_arm_command(&p.positions, &p.velocities)
-                .map_err(|e| e.to_string())?,
-            ArmTick::Nothing(_) => {}
+        let now_ns = (t * 1e9).round() as i64;
+        if let ArmTick::Command(p) | ArmTick::Hold(p, _) = &tick.arm {
+            arm.command(&arm_trajectory(ctl.joint_names(), p), now_ns)
+                .map_err(|e| format!("the arm's controller rejected a command: {e}"))?;
         }
         if let Some(g) = tick.gripper {
             world.set_gripper(g.width_m).map_err(|e| e.to_string())?;
         }
-        let rep = world.step(dt);
+        let rep = arm.step(world, now_ns, dt);
         if let Some(b) = rep.blow_up {
             // The twin resets the episode after a blow-up: it ends here, as a failure.
             blow_up = Some(b.to_string());
@@ -504,6 +503,7 @@ fn cloud_stats(a: &Args, world: &mut World, expert: &mut PolicyRunner) -> Result
         // Let the expert move the arm towards the handle so the arm is in view.
         let mut ctl =
             ControllerCore::new(ControllerConfig::default()).map_err(|e| e.to_string())?;
+        let mut arm = ArmDrive::new(ctl.joint_names(), world);
         for k in 0..150 {
             let t = k as f64 * 0.01;
             let js = world.robot_joint_state();
@@ -528,12 +528,12 @@ fn cloud_stats(a: &Args, world: &mut World, expert: &mut PolicyRunner) -> Result
                 ctl.on_target(t, "panda_link0", [p.x, p.y, p.z], [r.x, r.y, r.z, r.w])
                     .map_err(|e| e.to_string())?;
             }
-            if let ArmTick::Command(p) | ArmTick::Hold(p, _) = ctl.tick(t).arm {
-                world
-                    .set_arm_command(&p.positions, &p.velocities)
-                    .map_err(|e| e.to_string())?;
+            let now_ns = (t * 1e9).round() as i64;
+            if let ArmTick::Command(p) | ArmTick::Hold(p, _) = &ctl.tick(t).arm {
+                arm.command(&arm_trajectory(ctl.joint_names(), p), now_ns)
+                    .map_err(|e| format!("the arm's controller rejected a command: {e}"))?;
             }
-            world.step(0.01);
+            arm.step(world, now_ns, 0.01);
         }
         let mut full = Eyes::new(info.point_indicator_m, 640, 480, a.render_threads)?;
         let mut low = Eyes::new(info.point_indicator_m, a.width, a.height, a.render_threads)?;

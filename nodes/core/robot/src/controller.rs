@@ -1,8 +1,16 @@
 //! The position controller's core, without DDS: joint states, target poses (already in the base
-//! frame) and gripper targets go in with their stamps; `tick(now)` returns the next arm
-//! trajectory point, a hold, or nothing, each with a typed reason; `tick_on_target(now)` steps
-//! toward a target that arrived between ticks at once. The node adapter subscribes, converts,
-//! calls these, and publishes `trajectory_msgs/JointTrajectory`.
+//! frame) and gripper targets go in with their stamps; `tick(now)` returns the arm's trajectory,
+//! a hold, or nothing, each with a typed reason; `tick_on_target(now)` plans toward a target
+//! that arrived between ticks at once. The node adapter subscribes, converts, calls these, and
+//! publishes `trajectory_msgs/JointTrajectory` that a stock joint_trajectory_controller accepts.
+//!
+//! The plan is a chain of knots every period (see [`crate::safety`]): each command carries the
+//! knots from the one the robot is executing, through those it may already be executing when
+//! the command arrives (`commit_s`, unchanged from the previous command), the one newly
+//! planned toward the target, and the stop from it to rest, so the last point has zero velocity
+//! and the robot stops within its limits by itself if commands cease. Its header stamp is the
+//! first knot's time: the robot's controller plays the same motion whenever within `commit_s`
+//! the command arrives, so replacing one command by the next is seamless.
 
 use crate::collision::{CollisionConfig, CollisionModel};
 use crate::divergence::{nearest_command, DivergenceConfig, DivergenceMonitor, Halt};
@@ -17,8 +25,7 @@ use std::path::PathBuf;
 use thiserror::Error;
 
 /// An early tick ([`ControllerCore::tick_on_target`]) comes at least this fraction of a period
-/// after the last command: a shorter step could hardly move, and its finite differences would
-/// amplify the rounding of the positions.
+/// after the last command, so a burst of targets does not become a burst of commands.
 pub const MIN_EARLY_TICK: f64 = 0.1;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -44,8 +51,13 @@ pub struct ControllerConfig {
     pub command_timeout_s: f64,
     /// Joint states older than this: command nothing.
     pub joint_state_timeout_s: f64,
-    /// `time_from_start` of each published point.
-    pub time_from_start_s: f64,
+    /// How far ahead a command keeps the previous command's plan: what the robot may already be
+    /// executing when a command arrives (its latency plus the clock offset between the robot PC
+    /// and this node). A command later than this makes the robot's motion jump between plans.
+    pub commit_s: f64,
+    /// Every trajectory ends at least this long after it is sent (its last point held at
+    /// rest), so a stock joint_trajectory_controller never finds it ending in the past.
+    pub end_margin_s: f64,
     pub position_margin_rad: f64,
     pub max_step_rad: f64,
     pub ik_mode: IkMode,
@@ -76,7 +88,8 @@ impl Default for ControllerConfig {
             rate_hz: 100.0,
             command_timeout_s: 0.2,
             joint_state_timeout_s: 0.25,
-            time_from_start_s: 0.02,
+            commit_s: 0.01,
+            end_margin_s: 0.5,
             position_margin_rad: 0.02,
             max_step_rad: 0.05,
             ik_mode: IkMode::Full,
@@ -146,13 +159,38 @@ pub enum Reason {
 pub struct TrajectoryPoint {
     pub positions: [f64; DOF],
     pub velocities: [f64; DOF],
+    pub accelerations: [f64; DOF],
     pub time_from_start_s: f64,
+}
+
+/// An arm command: knots from `start_s` (the controller's clock; the message's header stamp),
+/// the first at the start, the last at rest.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmTrajectory {
+    pub start_s: f64,
+    pub points: Vec<TrajectoryPoint>,
+}
+
+impl ArmTrajectory {
+    /// The point whose knot starts the segment the robot plays at `t_s` (the last one at or
+    /// before it): what the arm should be near.
+    pub fn reference_at(&self, t_s: f64) -> Option<&TrajectoryPoint> {
+        self.points
+            .iter()
+            .rev()
+            .find(|p| self.start_s + p.time_from_start_s <= t_s)
+            .or(self.points.first())
+    }
+
+    pub fn last(&self) -> Option<&TrajectoryPoint> {
+        self.points.last()
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum ArmTick {
-    Command(TrajectoryPoint),
-    Hold(TrajectoryPoint, Reason),
+    Command(ArmTrajectory),
+    Hold(ArmTrajectory, Reason),
     Nothing(Reason),
 }
 
@@ -190,10 +228,10 @@ pub struct ControllerCore {
     have_joints: bool,
     target: Option<Target>,
     held_stale: bool,
-    /// The last command that passed the safety filter (the filter's state).
-    last: Option<SafetyState>,
-    /// When `last` was emitted: an early tick's interval is measured from it.
-    last_at_s: Option<f64>,
+    /// The plan the robot plays: the last command's knots (time, state), oldest first.
+    plan: Vec<(f64, SafetyState)>,
+    /// When the last command was sent.
+    last_sent_s: Option<f64>,
     /// The target (`seq`) the last tick saw: a newer one may take an early tick.
     ticked_seq: u64,
     /// Commands of the last `joint_state_timeout_s`, for the tracking check.
@@ -224,7 +262,13 @@ impl ControllerCore {
         pos(cfg.rate_hz, "rate_hz")?;
         pos(cfg.command_timeout_s, "command_timeout_s")?;
         pos(cfg.joint_state_timeout_s, "joint_state_timeout_s")?;
-        pos(cfg.time_from_start_s, "time_from_start_s")?;
+        pos(cfg.end_margin_s, "end_margin_s")?;
+        if !(cfg.commit_s.is_finite() && cfg.commit_s >= 0.0) {
+            return Err(cfg_err(format!(
+                "commit_s must be finite and >= 0, got {}",
+                cfg.commit_s
+            )));
+        }
         pos(cfg.max_gripper_width_m, "max_gripper_width_m")?;
         pos(cfg.max_tracking_error_rad, "max_tracking_error_rad")?;
         cfg.divergence.validate().map_err(cfg_err)?;
@@ -283,8 +327,8 @@ impl ControllerCore {
             have_joints: false,
             target: None,
             held_stale: false,
-            last: None,
-            last_at_s: None,
+            plan: vec![],
+            last_sent_s: None,
             ticked_seq: 0,
             recent: VecDeque::new(),
             gripper_pending: None,
@@ -452,49 +496,128 @@ impl ControllerCore {
         Ok(())
     }
 
-    fn point(&self, positions: [f64; DOF], velocities: [f64; DOF]) -> TrajectoryPoint {
-        TrajectoryPoint {
-            positions,
-            velocities,
-            time_from_start_s: self.cfg.time_from_start_s,
-        }
-    }
-
-    /// Keeps the last safe command: while it still moves, the next step of a stop as fast as the
-    /// limits allow (a hold at its position would be an instant stop, far past the acceleration
-    /// limit), then its position at rest.
-    ///
-    /// An early tick (`early`: its interval) holds only when the filter allows that step, and
-    /// otherwise gives `None` (the regular tick comes).
-    fn keep_last(&mut self, reason: Reason, early: Option<f64>) -> Option<ArmTick> {
-        let Some(s) = self.last.clone() else {
-            return early.is_none().then_some(ArmTick::Nothing(reason));
-        };
-        match self
-            .safety
-            .filter_step(&s, &s.q, early.unwrap_or(self.dt), self.dt)
-        {
-            Ok(cmd) => {
-                let point = self.point(
-                    std::array::from_fn(|i| cmd.q[i]),
-                    std::array::from_fn(|i| cmd.qd[i]),
-                );
-                self.last = Some(cmd.state());
-                Some(ArmTick::Hold(point, reason))
-            }
-            Err(_) if early.is_some() => None,
-            Err(_) => Some(ArmTick::Hold(
-                self.point(std::array::from_fn(|i| s.q[i]), [0.0; DOF]),
-                reason,
-            )),
-        }
-    }
-
-    /// Forget the command history: the next command starts from the measured position.
+    /// Forget the plan: the next command starts from the measured position.
     fn restart(&mut self) {
-        self.last = None;
-        self.last_at_s = None;
+        self.plan.clear();
         self.recent.clear();
+    }
+
+    /// The plan's knots the robot may already be playing when a command sent at `now_s`
+    /// arrives: from the one at or before `now_s` through the end of the segment it plays at
+    /// `now_s + commit_s` (the first knot at or after it). Empty without a plan.
+    fn committed(&self, now_s: f64) -> Vec<(f64, SafetyState)> {
+        let first = self
+            .plan
+            .iter()
+            .rposition(|(t, _)| *t <= now_s)
+            .unwrap_or(0);
+        let rest = &self.plan[first.min(self.plan.len())..];
+        let horizon = now_s + self.cfg.commit_s - 1e-9;
+        // At rest from here on (the plan only holds): a new chain starts now, where it holds,
+        // and holds through the commit horizon (a command arriving then finds it still there).
+        if let Some((_, s)) = rest.first().filter(|(_, s)| s.is_at_rest()) {
+            if rest.iter().all(|(_, r)| r == s) {
+                return self.rest_chain(now_s, s);
+            }
+        }
+        let end = rest
+            .iter()
+            .position(|(t, _)| *t >= horizon)
+            .map_or(rest.len(), |k| k + 1);
+        rest[..end].to_vec()
+    }
+
+    /// Knots at rest at `s` from `now_s` through the commit horizon: a command arriving within
+    /// it finds the robot still holding there, so the motion it starts is played whole.
+    fn rest_chain(&self, now_s: f64, s: &SafetyState) -> Vec<(f64, SafetyState)> {
+        let horizon = now_s + self.cfg.commit_s - 1e-9;
+        let mut chain = vec![(now_s, s.clone())];
+        while chain.last().is_some_and(|(t, _)| *t < horizon) {
+            let t = chain.last().map_or(now_s, |(t, _)| *t) + self.dt;
+            chain.push((t, s.clone()));
+        }
+        chain
+    }
+
+    /// The command for `knots` (committed, then new, then the stop to rest), extended at rest
+    /// to end `end_margin_s` after `now_s`; it becomes the plan.
+    fn trajectory(&mut self, now_s: f64, mut knots: Vec<(f64, SafetyState)>) -> ArmTrajectory {
+        if let Some((t_end, last)) = knots.last().cloned() {
+            let end = now_s + self.cfg.end_margin_s;
+            if t_end < end {
+                let steps = ((end - t_end) / self.dt).ceil().max(1.0);
+                knots.push((t_end + steps * self.dt, SafetyState::at_rest(&last.q)));
+            }
+        }
+        let start_s = knots.first().map_or(now_s, |(t, _)| *t);
+        let arr = |v: &[f64]| std::array::from_fn(|i| v[i]);
+        let points = knots
+            .iter()
+            .map(|(t, s)| TrajectoryPoint {
+                positions: arr(&s.q),
+                velocities: arr(&s.qd),
+                accelerations: arr(&s.qdd),
+                time_from_start_s: t - start_s,
+            })
+            .collect();
+        self.plan = knots;
+        ArmTrajectory { start_s, points }
+    }
+
+    /// The committed knots (or the measured position at rest, without a plan) and, after
+    /// them, `next` (the new knot from the last committed state) and the stop from it.
+    fn planned(
+        &mut self,
+        now_s: f64,
+        measured: &[f64; DOF],
+        next: impl FnOnce(&Self, &SafetyState) -> Result<SafetyState, SafetyError>,
+    ) -> Result<ArmTrajectory, SafetyError> {
+        let mut knots = self.committed(now_s);
+        if knots.is_empty() {
+            let mut q = *measured;
+            self.safety.clamp_position(&mut q);
+            knots = self.rest_chain(now_s, &SafetyState::at_rest(&q));
+        }
+        let (t_last, last) = knots.last().cloned().expect("a knot");
+        let n = next(self, &last)?;
+        let stop = self.safety.stop(&n, self.dt)?;
+        knots.push((t_last + self.dt, n));
+        let t_next = t_last + self.dt;
+        knots.extend(
+            stop.into_iter()
+                .enumerate()
+                .map(|(k, s)| (t_next + (k + 1) as f64 * self.dt, s)),
+        );
+        Ok(self.trajectory(now_s, knots))
+    }
+
+    /// The plan from here on is the stop (the committed knots, then braking to rest).
+    fn stop_plan(&mut self, now_s: f64, measured: &[f64; DOF]) -> Option<ArmTrajectory> {
+        let dt = self.dt;
+        self.planned(now_s, measured, |me, last| {
+            Ok(match me.safety.stop(last, dt)?.into_iter().next() {
+                Some(s) => s,
+                None => last.clone(),
+            })
+        })
+        .ok()
+    }
+
+    /// A hold: the stop from the committed knots, for `reason`; nothing before the first
+    /// command (there is nothing to stop).
+    fn hold(&mut self, now_s: f64, measured: &[f64; DOF], reason: Reason) -> Option<ArmTick> {
+        if self.plan.is_empty() {
+            return Some(ArmTick::Nothing(reason));
+        }
+        self.hold_at(now_s, measured, reason)
+    }
+
+    /// A hold from the committed knots, or at rest where the arm is without a plan.
+    fn hold_at(&mut self, now_s: f64, measured: &[f64; DOF], reason: Reason) -> Option<ArmTick> {
+        match self.stop_plan(now_s, measured) {
+            Some(t) => Some(ArmTick::Hold(t, reason)),
+            None => Some(ArmTick::Nothing(reason)),
+        }
     }
 
     /// The joint and its error when `measured` is farther than `max_tracking_error_rad` from
@@ -511,22 +634,26 @@ impl ControllerCore {
         let nearest = if recent.peek().is_some() {
             nearest_command(measured, recent)
         } else {
-            nearest_command(measured, self.last.iter().map(|s| s.q.as_slice()))
+            nearest_command(
+                measured,
+                self.recent.back().iter().map(|(_, q)| q.as_slice()),
+            )
         };
         nearest.filter(|(_, e)| *e > self.cfg.max_tracking_error_rad)
     }
 
-    fn moving(&self) -> bool {
-        self.last
-            .as_ref()
-            .is_some_and(|s| s.qd.iter().chain(&s.qdd).any(|v| *v != 0.0))
+    /// The plan still moves after `now_s` (not yet at rest where it ends).
+    fn moving(&self, now_s: f64) -> bool {
+        self.plan
+            .iter()
+            .any(|(t, s)| *t >= now_s - self.dt && !s.is_at_rest())
     }
 
     /// One control period at time `now_s` (same clock as the stamps).
     pub fn tick(&mut self, now_s: f64) -> Tick {
         // A regular tick always decides (`arm_tick` gives `None` only to early ticks).
         let arm = self
-            .arm_tick(now_s, None)
+            .arm_tick(now_s, false)
             .unwrap_or(ArmTick::Nothing(Reason::NoTarget));
         self.commanded(now_s, &arm);
         let gripper = if self.enabled {
@@ -537,27 +664,23 @@ impl ControllerCore {
         Tick { arm, gripper }
     }
 
-    /// A tick taken early, at `now_s`, because a target arrived after the last tick: it steps
-    /// toward it at once instead of at the next period (the adapter then restarts its period
-    /// from here). The step covers the time since the last command (at most a period, at least
-    /// [`MIN_EARLY_TICK`] of one) and keeps a safe stop at the period
-    /// ([`SafetyLimits::filter_step`]). `None` when there is no new target, it is too soon,
-    /// or the tick would not command it (holding or idle for any reason, or the filter finds
-    /// no such step): the regular tick then runs as it would have, and decides.
+    /// A tick taken early, at `now_s`, because a target arrived after the last tick: it plans
+    /// toward it at once instead of at the next period (the knots the robot may already play
+    /// stay as they were). `None` when there is no new target, it is too soon after the last
+    /// command, or the tick would not command it (holding or idle for any reason): the regular
+    /// tick then runs as it would have, and decides.
     pub fn tick_on_target(&mut self, now_s: f64) -> Option<Tick> {
         let seq = self.target.as_ref()?.seq;
         if seq == self.ticked_seq {
             return None;
         }
-        let step = match (&self.last, self.last_at_s) {
-            (Some(_), Some(t)) => (now_s - t).min(self.dt),
-            // From rest at the measured position: any interval is a whole period.
-            _ => self.dt,
-        };
-        if step.is_nan() || step < MIN_EARLY_TICK * self.dt {
-            return None;
+        if let Some(t) = self.last_sent_s {
+            let since = now_s - t;
+            if since.is_nan() || since < MIN_EARLY_TICK * self.dt {
+                return None;
+            }
         }
-        let arm = self.arm_tick(now_s, Some(step))?;
+        let arm = self.arm_tick(now_s, true)?;
         self.commanded(now_s, &arm);
         Some(Tick { arm, gripper: None })
     }
@@ -567,23 +690,26 @@ impl ControllerCore {
         if let Some(t) = &self.target {
             self.ticked_seq = t.seq;
         }
-        if let ArmTick::Command(p) | ArmTick::Hold(p, _) = arm {
-            self.last_at_s = Some(now_s);
-            self.monitor.on_command(now_s, &p.positions);
-            let keep_after = now_s - self.cfg.joint_state_timeout_s;
-            while self.recent.front().is_some_and(|(t, _)| *t < keep_after) {
-                self.recent.pop_front();
+        if let ArmTick::Command(traj) | ArmTick::Hold(traj, _) = arm {
+            self.last_sent_s = Some(now_s);
+            if let Some(p) = traj.reference_at(now_s) {
+                self.monitor.on_command(now_s, &p.positions);
+                let keep_after = now_s - self.cfg.joint_state_timeout_s;
+                while self.recent.front().is_some_and(|(t, _)| *t < keep_after) {
+                    self.recent.pop_front();
+                }
+                self.recent.push_back((now_s, p.positions));
             }
-            self.recent.push_back((now_s, p.positions));
         }
     }
 
-    /// The arm's part of a tick. `early`: an early tick's step (see [`Self::tick_on_target`]),
-    /// which gives `None` instead of anything but a command or a hold toward the new target,
-    /// before changing any state the regular tick would (it changes only what that tick's
-    /// checks at `now_s` would: a divergence halt, the IK memo).
-    fn arm_tick(&mut self, now_s: f64, early: Option<f64>) -> Option<ArmTick> {
-        let idle = |reason: Reason| early.is_none().then_some(ArmTick::Nothing(reason));
+    /// The arm's part of a tick. `early`: an early tick, which gives `None` instead of anything
+    /// but a command toward the new target or a hold because IK cannot reach it, before
+    /// changing any state the regular tick would
+    /// (it changes only what that tick's checks at `now_s` would: a divergence halt, the IK
+    /// memo).
+    fn arm_tick(&mut self, now_s: f64, early: bool) -> Option<ArmTick> {
+        let idle = |reason: Reason| (!early).then_some(ArmTick::Nothing(reason));
         if !self.enabled {
             return idle(Reason::Disabled);
         }
@@ -599,11 +725,12 @@ impl ControllerCore {
             return idle(Reason::Halted(h.clone()));
         }
         let age_s = now_s - stamp;
-        if early.is_some() && (age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s) {
-            return None;
-        }
         if age_s.is_nan() || age_s > self.cfg.joint_state_timeout_s {
-            // Commanding from an old state could jump; the filter restarts from a fresh one.
+            if early {
+                return None;
+            }
+            // Commanding from an old state could jump; the plan restarts from a fresh one. The
+            // robot's controller plays the last command's stop meanwhile.
             self.restart();
             self.monitor.forget_commands();
             return Some(ArmTick::Nothing(Reason::StaleJointState { age_s }));
@@ -618,60 +745,44 @@ impl ControllerCore {
             return idle(Reason::NoTarget);
         };
         let t_age = now_s - target.stamp_s;
-        if early.is_some() && (t_age.is_nan() || t_age > self.cfg.command_timeout_s) {
-            return None;
-        }
         if t_age.is_nan() || t_age > self.cfg.command_timeout_s {
+            if early {
+                return None;
+            }
             if self.held_stale {
                 return Some(ArmTick::Nothing(Reason::AlreadyHeld));
             }
             let reason = Reason::TargetTimeout { age_s: t_age };
-            if self.moving() {
-                return self.keep_last(reason, None); // stop first, within the limits
+            if !self.moving(now_s) {
+                self.held_stale = true; // at rest: hold once
             }
-            self.held_stale = true;
-            // At rest: hold the last command (where the arm is, within tracking error), or
-            // where the arm is when there is none.
-            let q = match &self.last {
-                Some(s) => std::array::from_fn(|i| s.q[i]),
-                None => {
-                    let mut q = measured;
-                    self.safety.clamp_position(&mut q);
-                    q
-                }
-            };
-            self.last = Some(SafetyState::at_rest(&q));
-            return Some(ArmTick::Hold(self.point(q, [0.0; DOF]), reason));
+            return self.hold(now_s, &measured, reason);
         }
         // With the divergence monitor on, it judges following (and halts) instead.
         let far = (!self.cfg.divergence.enabled)
             .then(|| self.tracking_error(now_s, &measured))
             .flatten();
         if let Some((joint, error_rad)) = far {
-            if early.is_some() {
+            if early {
                 return None;
             }
             let reason = Reason::TrackingError { joint, error_rad };
-            if self.moving() {
+            if self.moving(now_s) {
                 // Stop first: a jump to the measured position would break the limits, and it
                 // could be a late sample of an arm that does follow.
-                return self.keep_last(reason, None);
+                return self.hold(now_s, &measured, reason);
             }
-            let mut q = measured;
-            self.safety.clamp_position(&mut q);
             self.restart();
-            self.last = Some(SafetyState::at_rest(&q));
-            return Some(ArmTick::Hold(self.point(q, [0.0; DOF]), reason));
+            return self.hold_at(now_s, &measured, reason);
         }
-        let state = match &self.last {
-            Some(s) => s.clone(),
+        let from: [f64; DOF] = match self.committed(now_s).last() {
+            Some((_, s)) => std::array::from_fn(|i| s.q[i]),
             None => {
                 let mut q = measured;
                 self.safety.clamp_position(&mut q);
-                SafetyState::at_rest(&q)
+                q
             }
         };
-        let from: [f64; DOF] = std::array::from_fn(|i| state.q[i]);
         let goal = match self.cfg.ik_mode {
             IkMode::Full => match &self.ik_failed {
                 Some((seq, e)) if *seq == target.seq => Err(e.clone()),
@@ -699,45 +810,18 @@ impl ControllerCore {
         };
         let goal = match goal {
             Ok(q) => q,
-            Err(e) => return self.keep_last(Reason::Ik(e), early),
+            // An early tick holds too: the new target cannot be reached, and stopping is the
+            // command for it.
+            Err(e) => return self.hold(now_s, &measured, Reason::Ik(e)),
         };
-        let step = early.unwrap_or(self.dt);
-        match self.safety.filter_step(&state, &goal, step, self.dt) {
-            Ok(cmd) => {
-                let q = std::array::from_fn(|i| cmd.q[i]);
-                let v = std::array::from_fn(|i| cmd.qd[i]);
-                self.last = Some(cmd.state());
-                Some(ArmTick::Command(self.point(q, v)))
-            }
-            Err(_) if early.is_some() => None,
-            Err(e) => self.keep_last(Reason::Safety(e), None),
-        }
-    }
-}
-
-/// Rate limiter for repeated log lines: at most one per `interval_s` per key.
-#[derive(Debug, Clone, Default)]
-pub struct LogLimiter {
-    interval_s: f64,
-    last: std::collections::HashMap<String, f64>,
-}
-
-impl LogLimiter {
-    pub fn new(interval_s: f64) -> Self {
-        Self {
-            interval_s,
-            last: Default::default(),
-        }
-    }
-
-    /// True when a line with `key` may be logged at `now_s`.
-    pub fn allow(&mut self, key: &str, now_s: f64) -> bool {
-        match self.last.get(key) {
-            Some(t) if now_s - t < self.interval_s => false,
-            _ => {
-                self.last.insert(key.to_string(), now_s);
-                true
-            }
+        let dt = self.dt;
+        let planned = self.planned(now_s, &measured, |me, last| {
+            me.safety.filter(last, &goal, dt).map(|c| c.state())
+        });
+        match planned {
+            Ok(t) => Some(ArmTick::Command(t)),
+            Err(_) if early => None,
+            Err(e) => self.hold(now_s, &measured, Reason::Safety(e)),
         }
     }
 }

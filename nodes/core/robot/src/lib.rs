@@ -9,16 +9,20 @@ pub mod collision;
 pub mod controller;
 pub mod divergence;
 pub mod ik;
+pub mod jtc;
 pub mod model;
 pub mod panda;
 pub mod safety;
 
 pub use collision::{CollisionConfig, CollisionError, CollisionModel, Contact, EnvBox};
 pub use controller::{
-    ArmTick, ControllerConfig, ControllerCore, ControllerError, GripperTarget, IkMode, InputError,
-    LogLimiter, Reason, Tick, TrajectoryPoint, MIN_EARLY_TICK,
+    ArmTick, ArmTrajectory, ControllerConfig, ControllerCore, ControllerError, GripperTarget,
+    IkMode, InputError, Reason, Tick, TrajectoryPoint, MIN_EARLY_TICK,
 };
 pub use divergence::{DivergenceConfig, DivergenceMonitor, Halt};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
-pub use model::{Arm, Chain, ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel};
+pub use model::{
+    fixed_or_upper_prismatic, Arm, AttachedLink, Chain, ChainJoint, ChainLink, JointKind,
+    JointLimits, ModelError, UrdfModel,
+};
 pub use safety::{Command, SafetyConfig, SafetyError, SafetyLimits, SafetyState};

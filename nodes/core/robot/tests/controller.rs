@@ -1,8 +1,22 @@
 //! The controller core's user-facing behaviour: tracking, watchdogs, bad input, enable/disable.
+mod common;
+
+use common::target_of;
 use twinloop_robot::panda::{self, DOF, READY};
 use twinloop_robot::{
-    ArmTick, ControllerConfig, ControllerCore, IkError, IkMode, InputError, Reason,
+    ArmTick, ArmTrajectory, ControllerConfig, ControllerCore, IkError, IkMode, InputError, Reason,
+    TrajectoryPoint,
 };
+
+/// The knot a command has the robot reach `dt` (0.01 s) after `now`: where a perfect follower
+/// is at the next tick.
+fn next_knot(t: &ArmTrajectory, now: f64) -> TrajectoryPoint {
+    t.points
+        .iter()
+        .find(|p| (t.start_s + p.time_from_start_s - (now + 0.01)).abs() < 1e-9)
+        .cloned()
+        .unwrap_or_else(|| panic!("no knot at {} in {t:?}", now + 0.01))
+}
 
 fn names(prefix: &str) -> Vec<String> {
     let mut v: Vec<String> = (1..=7).map(|i| format!("{prefix}joint{i}")).collect();
@@ -14,16 +28,6 @@ fn js(c: &mut ControllerCore, t: f64, q: &[f64; DOF]) {
     let mut p = q.to_vec();
     p.push(0.02);
     c.on_joint_state(t, &names("panda_"), &p).unwrap();
-}
-
-fn target_of(q: &[f64; DOF]) -> ([f64; 3], [f64; 4]) {
-    let s = panda::default_solver().unwrap();
-    let t = s.arm().fk(q);
-    let r = t.rotation.coords;
-    (
-        [t.translation.x, t.translation.y, t.translation.z],
-        [r.x, r.y, r.z, r.w],
-    )
 }
 
 fn core() -> ControllerCore {
@@ -48,7 +52,8 @@ fn tracks_a_target_within_limits() {
             js(&mut c, now, &q);
             c.on_target(now, "panda_link0", p, r).unwrap();
             match c.tick(now).arm {
-                ArmTick::Command(pt) => {
+                ArmTick::Command(traj) => {
+                    let pt = next_knot(&traj, now);
                     for i in 0..DOF {
                         let v = (pt.positions[i] - last[i]) / 0.01;
                         assert!(
@@ -81,7 +86,8 @@ fn stale_target_holds_once_then_resumes() {
     assert!(matches!(c.tick(0.0).arm, ArmTick::Command(_)));
     js(&mut c, 0.3, &READY);
     match c.tick(0.3).arm {
-        ArmTick::Hold(pt, Reason::TargetTimeout { age_s }) => {
+        ArmTick::Hold(traj, Reason::TargetTimeout { age_s }) => {
+            let pt = next_knot(&traj, 0.3);
             assert!((age_s - 0.3).abs() < 1e-12);
             assert_eq!(pt.positions, READY);
             assert_eq!(pt.velocities, [0.0; DOF]);
@@ -142,8 +148,11 @@ fn ik_failure_keeps_the_last_safe_command() {
         .unwrap();
     js(&mut c, 0.01, &READY);
     match c.tick(0.01).arm {
-        ArmTick::Hold(pt, Reason::Ik(IkError::Unreachable { .. })) => {
-            assert_eq!(pt.positions, first.positions)
+        ArmTick::Hold(traj, Reason::Ik(IkError::Unreachable { .. })) => {
+            assert_eq!(
+                next_knot(&traj, 0.01).positions,
+                next_knot(&first, 0.0).positions
+            )
         }
         other => panic!("{other:?}"),
     }
@@ -289,15 +298,6 @@ fn config_is_validated() {
 }
 
 #[test]
-fn log_limiter_rate_limits() {
-    let mut l = twinloop_robot::LogLimiter::new(1.0);
-    assert!(l.allow("ik", 0.0));
-    assert!(!l.allow("ik", 0.5));
-    assert!(l.allow("stale", 0.5));
-    assert!(l.allow("ik", 1.0));
-}
-
-#[test]
 fn arm_not_following_stops_then_holds_where_it_is() {
     let mut c = core();
     let goal = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5];
@@ -308,9 +308,10 @@ fn arm_not_following_stops_then_holds_where_it_is() {
         let now = k as f64 * 0.01;
         js(&mut c, now, &prev);
         c.on_target(now, "panda_link0", p, r).unwrap();
-        let ArmTick::Command(pt) = c.tick(now).arm else {
+        let ArmTick::Command(traj) = c.tick(now).arm else {
             panic!()
         };
+        let pt = next_knot(&traj, now);
         vel = std::array::from_fn(|i| (pt.positions[i] - prev[i]) / 0.01);
         prev = pt.positions;
     }
@@ -318,7 +319,7 @@ fn arm_not_following_stops_then_holds_where_it_is() {
     // The arm is pushed 0.5 rad away on joint 1 (or a controller switch left it there).
     let mut pushed = prev;
     pushed[0] += 0.5;
-    let acc = panda::JointDynLimits::from_file(&panda::limits_path())
+    let acc = panda::JointDynLimits::from_file(panda::limits_path())
         .unwrap()
         .max_acc_rad_s2;
     let mut stopping = 0;
@@ -329,7 +330,10 @@ fn arm_not_following_stops_then_holds_where_it_is() {
         c.on_target(now, "panda_link0", p, r).unwrap();
         match c.tick(now).arm {
             // First a stop within the limits: no jump in velocity.
-            ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) if pt.positions != pushed => {
+            ArmTick::Hold(traj, Reason::TrackingError { joint: 0, .. })
+                if next_knot(&traj, now).positions != pushed =>
+            {
+                let pt = next_knot(&traj, now);
                 let v: [f64; DOF] = std::array::from_fn(|i| (pt.positions[i] - prev[i]) / 0.01);
                 for i in 0..DOF {
                     let dv = (v[i] - vel[i]).abs();
@@ -341,7 +345,9 @@ fn arm_not_following_stops_then_holds_where_it_is() {
                 (prev, vel) = (pt.positions, v);
                 stopping += 1;
             }
-            ArmTick::Hold(pt, Reason::TrackingError { joint: 0, .. }) => break pt,
+            ArmTick::Hold(traj, Reason::TrackingError { joint: 0, .. }) => {
+                break next_knot(&traj, now)
+            }
             other => panic!("tick {k}: {other:?}"),
         }
         k += 1;
@@ -353,10 +359,10 @@ fn arm_not_following_stops_then_holds_where_it_is() {
     let now = k as f64 * 0.01 + 0.01;
     js(&mut c, now, &pushed);
     c.on_target(now, "panda_link0", p, r).unwrap();
-    let ArmTick::Command(pt) = c.tick(now).arm else {
+    let ArmTick::Command(traj) = c.tick(now).arm else {
         panic!()
     };
-    assert!((pt.positions[0] - pushed[0]).abs() < 0.05);
+    assert!((next_knot(&traj, now).positions[0] - pushed[0]).abs() < 0.05);
 }
 
 #[test]
@@ -377,7 +383,7 @@ fn a_late_joint_state_is_not_a_tracking_error() {
         js(&mut c, now, &measured);
         c.on_target(now, "panda_link0", p, r).unwrap();
         match c.tick(now).arm {
-            ArmTick::Command(pt) => sent.push(pt.positions),
+            ArmTick::Command(traj) => sent.push(next_knot(&traj, now).positions),
             other => panic!("tick {k}: {other:?}"),
         }
     }
@@ -406,8 +412,8 @@ fn same_inputs_same_outputs() {
             js(&mut c, now, &q);
             c.on_target(now, "panda_link0", p, r).unwrap();
             let t = c.tick(now);
-            if let ArmTick::Command(pt) = &t.arm {
-                q = pt.positions;
+            if let ArmTick::Command(traj) = &t.arm {
+                q = next_knot(traj, now).positions;
             }
             out.push(t);
         }
@@ -416,30 +422,80 @@ fn same_inputs_same_outputs() {
     assert_eq!(run(), run());
 }
 
-/// Finite-difference velocity, acceleration and jerk of consecutive commands (dt 0.01 s) as a
-/// fraction of the Panda's limits; starts from rest at `q0`.
-fn worst_limit_ratio(q0: &[f64; DOF], cmds: &[[f64; DOF]]) -> f64 {
-    let (v, a, j) = (
-        [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61],
-        [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0],
-        [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0],
-    );
-    let mut h = vec![*q0; 3];
-    h.extend_from_slice(cmds);
-    let dt = 0.01;
-    let mut worst: f64 = 0.0;
-    for w in h.windows(4) {
-        for i in 0..DOF {
-            let d1 = (w[3][i] - w[2][i]) / dt;
-            let d2 = (w[3][i] - 2.0 * w[2][i] + w[1][i]) / dt.powi(2);
-            let d3 = (w[3][i] - 3.0 * w[2][i] + 3.0 * w[1][i] - w[0][i]) / dt.powi(3);
-            worst = worst
-                .max((d1 / v[i]).abs())
-                .max((d2 / a[i]).abs())
-                .max((d3 / j[i]).abs());
+/// The Panda's velocity, acceleration and jerk limits.
+const VEL: [f64; DOF] = [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61];
+const ACC: [f64; DOF] = [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0];
+const JERK: [f64; DOF] = [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0];
+
+/// Plays `commands` (each with the time it reaches the robot) through a stock
+/// joint_trajectory_controller at 1 kHz, from rest at `q0`, the arm tracking perfectly, and
+/// returns the motion's worst velocity, acceleration and jerk (the last from the 1 kHz
+/// differences of the played accelerations) as a fraction of the Panda's limits, and whether
+/// every command was accepted.
+fn played(q0: &[f64; DOF], commands: &[(f64, ArmTrajectory)]) -> (f64, bool) {
+    use twinloop_robot::jtc::{JointPoint, Jtc, JtcConfig, TrajPoint, Trajectory};
+    let names: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+    let mut at = JointPoint {
+        positions: q0.to_vec(),
+        velocities: vec![0.0; DOF],
+        accelerations: vec![0.0; DOF],
+    };
+    let mut jtc = Jtc::new(JtcConfig::stock(&names), &at);
+    // The controller's clock starts a second in: a zero stamp would mean "start now".
+    let ns = |s: f64| ((s + 1.0) * 1e9).round() as i64;
+    let end = commands.last().map_or(0.0, |(t, c)| {
+        t.max(c.start_s + c.last().map_or(0.0, |p| p.time_from_start_s))
+    });
+    let (mut worst, mut accepted) = (0.0f64, true);
+    let mut next = commands.iter().peekable();
+    let mut prev_acc: Option<Vec<f64>> = None;
+    let mut k = ns(commands.first().map_or(0.0, |c| c.0));
+    while k <= ns(end) + 1_000_000 {
+        let before = jtc.sample(k, &at);
+        let mut switched = false;
+        while let Some((_, c)) = next.next_if(|(t, _)| ns(*t) <= k) {
+            switched = true;
+            let traj = Trajectory {
+                stamp_ns: ns(c.start_s),
+                joint_names: names.clone(),
+                points: c
+                    .points
+                    .iter()
+                    .map(|p| TrajPoint {
+                        positions: p.positions.to_vec(),
+                        velocities: p.velocities.to_vec(),
+                        accelerations: p.accelerations.to_vec(),
+                        effort: vec![],
+                        time_from_start_ns: (p.time_from_start_s * 1e9).round() as i64,
+                    })
+                    .collect(),
+            };
+            accepted &= jtc.command(&traj, k).is_ok();
         }
+        let s = jtc.sample(k, &at);
+        if switched && prev_acc.is_some() {
+            // Replacing the trajectory is seamless: the new one plays what the old one did.
+            for i in 0..DOF {
+                let gap = (s.positions[i] - before.positions[i]).abs()
+                    + (s.velocities[i] - before.velocities[i]).abs() * 1e-2
+                    + (s.accelerations[i] - before.accelerations[i]).abs() * 1e-4;
+                assert!(gap < 1e-9, "joint {i} jumps at {k} ns: {before:?} -> {s:?}");
+            }
+        }
+        for i in 0..DOF {
+            worst = worst
+                .max((s.velocities[i] / VEL[i]).abs())
+                .max((s.accelerations[i] / ACC[i]).abs());
+            if let Some(a) = &prev_acc {
+                worst =
+                    worst.max(((s.accelerations[i] - a[i]) / 1e-3 / JERK[i]).abs() / (1.0 + 1e-4));
+            }
+        }
+        prev_acc = Some(s.accelerations.clone());
+        at = s;
+        k += 1_000_000;
     }
-    worst
+    (worst, accepted)
 }
 
 #[test]
@@ -449,6 +505,7 @@ fn stops_within_limits_when_the_target_fails_while_moving() {
     for stale in [false, true] {
         let mut c = core();
         let mut cmds = Vec::new();
+        let mut sent = Vec::new();
         let mut held = 0;
         // Both take effect 0.25 s in, at speed (a stale target after command_timeout_s 0.2 s).
         let last_good = if stale { 5 } else { 25 };
@@ -461,20 +518,29 @@ fn stops_within_limits_when_the_target_fails_while_moving() {
                 c.on_target(now, "panda_link0", [3.0, 0.0, 0.5], r).unwrap();
             }
             match c.tick(now).arm {
-                ArmTick::Command(pt) => cmds.push(pt.positions),
-                ArmTick::Hold(pt, reason) => {
+                ArmTick::Command(traj) => {
+                    cmds.push(next_knot(&traj, now).positions);
+                    sent.push((now, traj));
+                }
+                ArmTick::Hold(traj, reason) => {
                     assert!(matches!(
                         (stale, &reason),
                         (true, Reason::TargetTimeout { .. }) | (false, Reason::Ik(_))
                     ));
-                    cmds.push(pt.positions);
+                    cmds.push(next_knot(&traj, now).positions);
+                    sent.push((now, traj));
                     held += 1;
                 }
                 ArmTick::Nothing(Reason::AlreadyHeld) if stale => {}
                 other => panic!("stale={stale} tick {k}: {other:?}"),
             }
         }
-        let ratio = worst_limit_ratio(&READY, &cmds);
+        // The stock controller accepts every command and plays them within the limits, the
+        // commands arriving 3 ms after they were sent.
+        let late: Vec<(f64, ArmTrajectory)> =
+            sent.iter().map(|(t, c)| (t + 0.003, c.clone())).collect();
+        let (ratio, accepted) = played(&READY, &late);
+        assert!(accepted, "stale={stale}: a command was rejected");
         assert!(ratio <= 1.0 + 1e-6, "stale={stale}: {ratio} of a limit");
         let n = cmds.len();
         assert_eq!(cmds[n - 1], cmds[n - 2], "stale={stale}: not at rest");
@@ -502,39 +568,11 @@ fn an_arm_moved_during_a_long_hold_is_held_where_it_is() {
     js(&mut c, 1.0, &moved);
     c.on_target(1.0, "panda_link0", p, r).unwrap();
     match c.tick(1.0).arm {
-        ArmTick::Hold(pt, Reason::TrackingError { joint: 2, .. }) => {
-            assert_eq!(pt.positions, moved)
+        ArmTick::Hold(traj, Reason::TrackingError { joint: 2, .. }) => {
+            assert_eq!(next_knot(&traj, 1.0).positions, moved)
         }
         other => panic!("{other:?}"),
     }
-}
-
-/// Finite-difference velocity, acceleration and jerk of commands at their own times (each
-/// difference over its own interval) as a fraction of the Panda's limits; from rest at `q0`.
-fn worst_ratio_at_times(q0: &[f64; DOF], cmds: &[(f64, [f64; DOF])]) -> f64 {
-    let (vl, al, jl) = (
-        [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61],
-        [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0],
-        [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0],
-    );
-    let (mut q, mut v, mut a) = (*q0, [0.0; DOF], [0.0; DOF]);
-    let mut t = cmds[0].0 - 0.01;
-    let mut worst: f64 = 0.0;
-    for (tk, qk) in cmds {
-        let h = tk - t;
-        for i in 0..DOF {
-            let vk = (qk[i] - q[i]) / h;
-            let ak = (vk - v[i]) / h;
-            let jk = (ak - a[i]) / h;
-            worst = worst
-                .max((vk / vl[i]).abs())
-                .max((ak / al[i]).abs())
-                .max((jk / jl[i]).abs() / (1.0 + 1e-5));
-            (v[i], a[i]) = (vk, ak);
-        }
-        (q, t) = (*qk, *tk);
-    }
-    worst
 }
 
 /// The adapter's loop, simulated: a 100 Hz grid, targets arriving between its ticks (some
@@ -542,7 +580,7 @@ fn worst_ratio_at_times(q0: &[f64; DOF], cmds: &[(f64, [f64; DOF])]) -> f64 {
 fn run_with_early_ticks(
     targets: &[(f64, [f64; DOF])],
     unreachable_every: usize,
-) -> (Vec<(f64, [f64; DOF])>, Vec<f64>) {
+) -> (Vec<(f64, ArmTrajectory)>, Vec<f64>) {
     let mut c = core();
     let (mut cmds, mut first_command_after) = (Vec::new(), Vec::new());
     let mut q = READY;
@@ -550,9 +588,11 @@ fn run_with_early_ticks(
     let mut pending = targets.iter().enumerate().peekable();
     // A perfect follower: the arm is where it was last commanded.
     let mut handle = |arm: &ArmTick, now: f64, q: &mut [f64; DOF]| {
-        if let ArmTick::Command(pt) | ArmTick::Hold(pt, _) = arm {
-            cmds.push((now, pt.positions));
-            *q = pt.positions;
+        if let ArmTick::Command(traj) | ArmTick::Hold(traj, _) = arm {
+            cmds.push((now, traj.clone()));
+            if let Some(p) = traj.reference_at(now) {
+                *q = p.positions;
+            }
         }
     };
     while next < 4.0 {
@@ -599,7 +639,14 @@ fn early_ticks_on_target_arrival_stay_within_limits() {
         .collect();
     for unreachable_every in [0, 4] {
         let (cmds, waits) = run_with_early_ticks(&targets, unreachable_every);
-        let ratio = worst_ratio_at_times(&READY, &cmds);
+        // Each command reaches the robot 2 ms after it was sent.
+        let late: Vec<(f64, ArmTrajectory)> =
+            cmds.iter().map(|(t, c)| (t + 0.002, c.clone())).collect();
+        let (ratio, accepted) = played(&READY, &late);
+        assert!(
+            accepted,
+            "unreachable_every {unreachable_every}: a command was rejected"
+        );
         assert!(
             ratio <= 1.0 + 1e-6,
             "unreachable_every {unreachable_every}: {ratio} of a limit"

@@ -1,24 +1,17 @@
 //! The divergence monitor inside the controller core: a lagging but following arm never trips
 //! it; an arm that stops following, a stale or frozen joint state halt commanding (latched,
 //! with the reason) until re-enabled.
+mod common;
+
+use common::target_of;
 use std::collections::VecDeque;
-use twinloop_robot::panda::{self, DOF, READY};
+use twinloop_robot::panda::{DOF, READY};
 use twinloop_robot::{
     ArmTick, ControllerConfig, ControllerCore, DivergenceConfig, DivergenceMonitor, Halt, Reason,
 };
 
 fn names() -> Vec<String> {
     (1..=7).map(|i| format!("panda_joint{i}")).collect()
-}
-
-fn target_of(q: &[f64; DOF]) -> ([f64; 3], [f64; 4]) {
-    let s = panda::default_solver().unwrap();
-    let t = s.arm().fk(q);
-    let r = t.rotation.coords;
-    (
-        [t.translation.x, t.translation.y, t.translation.z],
-        [r.x, r.y, r.z, r.w],
-    )
 }
 
 fn monitored() -> ControllerCore {
@@ -130,12 +123,21 @@ fn run(
         let (p, r) = target_of(&goal);
         core.on_target(now, "panda_link0", p, r).unwrap();
         let tick = core.tick(now);
-        if let ArmTick::Command(pt) | ArmTick::Hold(pt, _) = &tick.arm {
-            arm.command(now, pt.positions);
+        if let ArmTick::Command(traj) | ArmTick::Hold(traj, _) = &tick.arm {
+            arm.command(now, next_knot(traj, now));
         }
         out.push((now, tick.arm));
     }
     out
+}
+
+/// Where a command has the arm one period after `now`.
+fn next_knot(t: &twinloop_robot::ArmTrajectory, now: f64) -> [f64; DOF] {
+    t.points
+        .iter()
+        .find(|p| (t.start_s + p.time_from_start_s - (now + 0.01)).abs() < 1e-9)
+        .map(|p| p.positions)
+        .unwrap_or_else(|| panic!("no knot at {}", now + 0.01))
 }
 
 fn commands(ticks: &[(f64, ArmTick)]) -> usize {
@@ -161,11 +163,12 @@ fn a_lagging_arm_that_follows_is_never_halted() {
     assert_eq!(first_halt(&ticks), None);
     assert!(commands(&ticks) > 590, "{} commands", commands(&ticks));
     // It did lag: the arm is well behind the newest command while it moves.
-    let ArmTick::Command(last) = &ticks.last().unwrap().1 else {
+    let (now, ArmTick::Command(last)) = &ticks.last().unwrap() else {
         panic!()
     };
+    let last = next_knot(last, *now);
     let lag = (0..DOF)
-        .map(|i| (last.positions[i] - arm.q[i]).abs())
+        .map(|i| (last[i] - arm.q[i]).abs())
         .fold(0.0, f64::max);
     assert!(lag > 0.02, "lag {lag}");
 }
@@ -213,14 +216,13 @@ fn an_arm_that_stops_following_halts_commanding_until_re_enabled() {
     assert_eq!(first_halt(&ticks), None);
     assert!(commands(&ticks) > 190);
     // The first command after resuming starts from where the arm is.
-    let ArmTick::Command(p) = &ticks[0].1 else {
+    let (now, ArmTick::Command(p)) = &ticks[0] else {
         panic!("{:?}", ticks[0].1)
     };
+    let p = next_knot(p, *now);
     assert!(
-        (0..DOF).all(|i| (p.positions[i] - q_resume[i]).abs() < 0.06),
-        "{:?} vs {:?}",
-        p.positions,
-        q_resume
+        (0..DOF).all(|i| (p[i] - q_resume[i]).abs() < 0.06),
+        "{p:?} vs {q_resume:?}"
     );
 }
 

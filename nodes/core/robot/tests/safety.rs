@@ -19,41 +19,91 @@ fn panda_config(margin: f64, step: f64) -> SafetyConfig {
     }
 }
 
-/// Checks one emitted position against the configured limits, from the finite differences a
-/// receiver would compute (previous two states known).
-fn assert_within(cfg: &SafetyConfig, prev: &SafetyState, q: &[f64], dt: f64) {
-    let tol = 1e-9;
-    for i in 0..q.len() {
+/// A joint_trajectory_controller's quintic spline between two points with positions,
+/// velocities and accelerations (ros2_controllers' `interpolate_between_points`), written here
+/// independently of the filter: its position, velocity, acceleration and jerk at `t`.
+fn quintic(a: (f64, f64, f64), b: (f64, f64, f64), h: f64, t: f64) -> [f64; 4] {
+    let (p0, v0, a0) = a;
+    let (p1, v1, a1) = b;
+    let c = [
+        p0,
+        v0,
+        0.5 * a0,
+        (-20.0 * p0 + 20.0 * p1 - 3.0 * a0 * h * h + a1 * h * h - 12.0 * v0 * h - 8.0 * v1 * h)
+            / (2.0 * h.powi(3)),
+        (30.0 * p0 - 30.0 * p1 + 3.0 * a0 * h * h - 2.0 * a1 * h * h
+            + 16.0 * v0 * h
+            + 14.0 * v1 * h)
+            / (2.0 * h.powi(4)),
+        (-12.0 * p0 + 12.0 * p1 - a0 * h * h + a1 * h * h - 6.0 * v0 * h - 6.0 * v1 * h)
+            / (2.0 * h.powi(5)),
+    ];
+    [
+        c[0] + c[1] * t + c[2] * t * t + c[3] * t.powi(3) + c[4] * t.powi(4) + c[5] * t.powi(5),
+        c[1] + 2.0 * c[2] * t
+            + 3.0 * c[3] * t * t
+            + 4.0 * c[4] * t.powi(3)
+            + 5.0 * c[5] * t.powi(4),
+        2.0 * c[2] + 6.0 * c[3] * t + 12.0 * c[4] * t * t + 20.0 * c[5] * t.powi(3),
+        6.0 * c[3] + 24.0 * c[4] * t + 60.0 * c[5] * t * t,
+    ]
+}
+
+/// Checks the motion a joint_trajectory_controller plays from knot `prev` to knot `next`
+/// (`dt` apart) against the configured limits, sampled finer than its 1 kHz loop.
+fn assert_within(cfg: &SafetyConfig, prev: &SafetyState, next: &SafetyState, dt: f64) {
+    let n = 40;
+    for i in 0..prev.q.len() {
         let lo = cfg.lower_rad[i] + cfg.position_margin_rad;
         let hi = cfg.upper_rad[i] - cfg.position_margin_rad;
+        let dq = next.q[i] - prev.q[i];
         assert!(
-            q[i] >= lo - tol && q[i] <= hi + tol,
-            "joint {i} position {} outside [{lo}, {hi}]",
-            q[i]
-        );
-        let dq = q[i] - prev.q[i];
-        assert!(
-            dq.abs() <= cfg.max_step_rad * (1.0 + tol),
+            dq.abs() <= cfg.max_step_rad * (1.0 + 1e-9),
             "joint {i} step {dq}"
         );
-        let v = dq / dt;
-        let a = (v - prev.qd[i]) / dt;
-        let j = (a - prev.qdd[i]) / dt;
-        assert!(
-            v.abs() <= cfg.max_vel_rad_s[i] * (1.0 + 1e-6),
-            "joint {i} velocity {v}"
-        );
-        assert!(
-            a.abs() <= cfg.max_acc_rad_s2[i] * (1.0 + 1e-6),
-            "joint {i} acceleration {a}"
-        );
-        // Jerk from three differences amplifies rounding by 1/dt^3: allow that, not more.
-        let jtol = 1e-6 * cfg.max_jerk_rad_s3[i] + 8.0 * f64::EPSILON * 4.0 / (dt * dt * dt);
-        assert!(
-            j.abs() <= cfg.max_jerk_rad_s3[i] + jtol,
-            "joint {i} jerk {j}"
-        );
+        for k in 0..=n {
+            let t = dt * k as f64 / n as f64;
+            let [q, v, a, j] = quintic(
+                (prev.q[i], prev.qd[i], prev.qdd[i]),
+                (next.q[i], next.qd[i], next.qdd[i]),
+                dt,
+                t,
+            );
+            let tol = 1e-6;
+            assert!(
+                q >= lo - 1e-9 && q <= hi + 1e-9,
+                "joint {i} position {q} outside [{lo}, {hi}] at {t}"
+            );
+            assert!(
+                v.abs() <= cfg.max_vel_rad_s[i] * (1.0 + tol),
+                "joint {i} velocity {v} at {t}"
+            );
+            assert!(
+                a.abs() <= cfg.max_acc_rad_s2[i] * (1.0 + tol),
+                "joint {i} acceleration {a} at {t}"
+            );
+            // The quintic's jerk from rounded knot values: allow the rounding it amplifies.
+            let jtol =
+                1e-6 * cfg.max_jerk_rad_s3[i] + 1e3 * f64::EPSILON * (1.0 + q.abs()) / dt.powi(3);
+            assert!(
+                j.abs() <= cfg.max_jerk_rad_s3[i] + jtol,
+                "joint {i} jerk {j} at {t}"
+            );
+        }
     }
+}
+
+/// The stop from `state`: every segment within the limits, the last knot exactly at rest.
+fn assert_stops(cfg: &SafetyConfig, lim: &SafetyLimits, state: &SafetyState, dt: f64) {
+    let stop = lim
+        .stop(state, dt)
+        .expect("a stop from every emitted state");
+    let mut prev = state.clone();
+    for s in &stop {
+        assert_within(cfg, &prev, s, dt);
+        prev = s.clone();
+    }
+    assert!(prev.is_at_rest(), "the stop ends at rest: {prev:?}");
 }
 
 #[derive(Debug, Clone)]
@@ -117,12 +167,18 @@ proptest! {
         reqs in prop::collection::vec(req(), 1..300),
     ) {
         let (cfg, lim, mut state) = start_at(margin, step, &start);
+        let mut commands = 0usize;
         for r in reqs {
             let requested = r.from(&state);
             match lim.filter(&state, &requested, dt) {
                 Ok(cmd) => {
-                    assert_within(&cfg, &state, &cmd.q, dt);
+                    assert_within(&cfg, &state, &cmd.state(), dt);
                     state = cmd.state();
+                    // Every command carries the stop from its knot: check it now and then.
+                    if commands.is_multiple_of(25) {
+                        assert_stops(&cfg, &lim, &state, dt);
+                    }
+                    commands += 1;
                 }
                 Err(e) => {
                     // Only bad input is refused; a valid request always gets a safe command.
@@ -133,37 +189,6 @@ proptest! {
                         Req::WrongLen(_) => prop_assert!(matches!(e, SafetyError::WrongLength { .. }), "{}", e),
                         _ => prop_assert!(matches!(e, SafetyError::NonFinite { .. }), "{}", e),
                     }
-                }
-            }
-        }
-    }
-
-    /// Early steps (a tick on a target's arrival, `h` < `dt` after the last command) mixed in:
-    /// each emitted command is within the limits over its own interval, an early step may be
-    /// refused only as `Infeasible` (the caller then waits for its tick), and a period-`dt` call
-    /// after any of them still always has a safe command.
-    #[test]
-    fn early_steps_keep_every_period_safe(
-        dt in prop::sample::select(vec![0.004, 0.01, 1.0 / 30.0]),
-        margin in 0.0f64..0.1,
-        step in 0.005f64..0.5,
-        start in prop::collection::vec(0.0f64..1.0, 7),
-        reqs in prop::collection::vec((req(), prop::option::weighted(0.3, 0.1f64..1.0)), 1..300),
-    ) {
-        let (cfg, lim, mut state) = start_at(margin, step, &start);
-        for (r, early) in reqs {
-            let requested = r.from(&state);
-            let h = early.map_or(dt, |f| f * dt);
-            match lim.filter_step(&state, &requested, h, dt) {
-                Ok(cmd) => {
-                    assert_within(&cfg, &state, &cmd.q, h);
-                    state = cmd.state();
-                }
-                Err(SafetyError::Infeasible { .. }) if early.is_some() => {}
-                Err(e) => {
-                    let bad_input = matches!(r, Req::WrongLen(_))
-                        || matches!(r, Req::Special(_, k) if k < 3);
-                    prop_assert!(bad_input, "refused valid input {:?} (early {:?}): {}", r, early, e);
                 }
             }
         }
@@ -187,7 +212,7 @@ proptest! {
         // Worst case ~6.7 rad at >= 2.175 rad/s plus ramps: 6 s is plenty.
         for _ in 0..(6.0 / dt) as usize {
             let cmd = lim.filter(&state, &goal, dt).unwrap();
-            assert_within(&cfg, &state, &cmd.q, dt);
+            assert_within(&cfg, &state, &cmd.state(), dt);
             state = cmd.state();
         }
         for i in 0..7 {

@@ -7,6 +7,7 @@
 //! Modes: `sim` (the JointTrajectory commands drive the arm and fingers through physics) and
 //! `twin` (the arm mirrors the real robot's joint states; commands only feed the tracking error).
 
+pub mod drive;
 pub mod msgs;
 
 use crate::interfaces;
@@ -358,6 +359,8 @@ struct Schedule {
 pub struct TwinNode {
     cfg: TwinNodeConfig,
     world: World,
+    /// The arm's joint_trajectory_controller.
+    drive: drive::ArmDrive,
     arm_names: Vec<String>,
     finger_names: [String; 2],
     every: Schedule,
@@ -386,6 +389,7 @@ impl TwinNode {
             .map_err(|e| format!("first episode: {e}"))?;
         world.set_mode(cfg.mode);
         let prefix = &cfg.world.joint_prefix;
+        let arm_names: Vec<String> = (1..=ARM_DOF).map(|i| format!("{prefix}joint{i}")).collect();
         let hello = format!(
             "twin ({:?} mode) episode {} {} #{} seed {} {:?}: target {}; physics {} Hz x{}, cameras {} Hz {}x{}{}",
             cfg.mode,
@@ -403,7 +407,8 @@ impl TwinNode {
             if cfg.publish_clock { ", publishing /clock" } else { "" },
         ) + if cfg.autostart { "" } else { "; waiting for ~/reset to start" };
         let node = TwinNode {
-            arm_names: (1..=ARM_DOF).map(|i| format!("{prefix}joint{i}")).collect(),
+            drive: drive::ArmDrive::new(&arm_names, &world),
+            arm_names,
             finger_names: [
                 format!("{prefix}finger_joint1"),
                 format!("{prefix}finger_joint2"),
@@ -465,7 +470,9 @@ impl TwinNode {
         }
         let target = self.world.point_indicator().unwrap_or([0.6, 0.0, 0.3]);
         self.rig = camera::default_rig(target, cfg.intrinsics());
-        out.push(TwinOut::TfStatic(msgs::camera_tf_static(&self.rig, stamp_ns)));
+        out.push(TwinOut::TfStatic(msgs::camera_tf_static(
+            &self.rig, stamp_ns,
+        )));
         out.push(TwinOut::PointIndicator(PointStamped {
             header: Header::new(stamp_ns, BASE_FRAME),
             point: Point {
@@ -482,14 +489,14 @@ impl TwinNode {
             out.push(TwinOut::Log(Log::warn(key, text)));
         };
         match input {
-            TwinIn::ArmCommand(m) => match msgs::arm_command(&m, &self.arm_names) {
-                Ok((q, qd)) => {
-                    if let Err(e) = self.world.set_arm_command(&q, &qd) {
-                        warn(out, "arm", format!("arm command rejected: {e}"));
-                    }
+            TwinIn::ArmCommand(m) => {
+                let now = self.stamp(ros_ns);
+                if let Err(e) = self.drive.command(&drive::trajectory(&m), now) {
+                    // As the joint_trajectory_controller: an error, and the command dropped.
+                    let text = format!("Rejected the trajectory on the arm's controller: {e}");
+                    out.push(TwinOut::Log(Log::error("arm", text)));
                 }
-                Err(e) => warn(out, "arm", format!("arm command rejected: {e}")),
-            },
+            }
             TwinIn::GripperCommand(m) => match msgs::gripper_width(&m, &self.finger_names) {
                 Ok(w) => {
                     let _ = self.world.set_gripper(w);
@@ -511,6 +518,7 @@ impl TwinNode {
                 let reply = match self.world.reset(cfg.episode()) {
                     Ok(info) => {
                         self.world.set_mode(cfg.mode);
+                        self.drive.reset(&self.world);
                         self.last_real_ns = None;
                         if !self.running {
                             // The first episode starts now: pace from here.
@@ -561,7 +569,8 @@ impl TwinNode {
             self.wall0_ns = wall_ns - ((self.paced_s + dt) / rate * 1e9) as i64;
         }
         if dt > 0.0 {
-            let report = self.world.step(dt);
+            let t0 = self.stamp(ros_ns) - (dt * 1e9) as i64;
+            let report = self.drive.step(&mut self.world, t0, dt);
             self.paced_s += dt;
             self.sim_s += report.physics_steps as f64 / self.cfg.physics_hz;
             if let Some(why) = report.blow_up {

@@ -51,14 +51,14 @@ pub fn camera_tf_static(rig: &[CameraConfig], stamp_ns: i64) -> TFMessage {
 
 /// Pinhole CameraInfo (no distortion: the renderer is an ideal pinhole).
 pub fn camera_info(header: Header, k: &Intrinsics) -> CameraInfo {
-    let (fx, fy, cx, cy) = (k.fx_px, k.fy_px, k.cx_px, k.cy_px);
+    let (fx, fy, cx, cy) = (k.fx, k.fy, k.cx, k.cy);
     CameraInfo {
         header,
-        height: k.height_px,
-        width: k.width_px,
+        height: k.height,
+        width: k.width,
         distortion_model: "plumb_bob".into(),
         d: vec![0.0; 5],
-        k: [fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0],
+        k: k.k(),
         r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
         p: [fx, 0.0, cx, 0.0, 0.0, fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0],
         ..Default::default()

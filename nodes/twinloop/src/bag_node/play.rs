@@ -12,6 +12,7 @@ use twinloop_bag::{
     BagMessage, BagReader, ClockTicker, Durability, PlaybackSettings, QosProfile, ReadFilter,
     Reliability, Scheduler, Step,
 };
+use twinloop_common::stats::percentile_sorted;
 use twinloop_msgs::{Clock, Time, Trigger, TriggerResponse};
 use twinloop_runtime::raw::RawPublisher;
 use twinloop_runtime::{qos, RosArgs, RosNode};
@@ -49,6 +50,61 @@ pub struct PlayArgs {
     /// Start paused (resume with space, `~/resume` or `~/toggle_paused`).
     #[arg(long = "start-paused")]
     start_paused: bool,
+    /// Shift every std_msgs/Header stamp by the time between recording and playing, so a
+    /// replayed trajectory starts now rather than in the past, where a stock
+    /// joint_trajectory_controller rejects it (a twinloop extension; zero stamps stay zero).
+    #[arg(long)]
+    restamp: bool,
+}
+
+/// Whether a message definition begins with a std_msgs/Header (its stamp then sits at CDR
+/// bytes 4..12, right after the encapsulation header).
+fn starts_with_header(schema_text: &str) -> bool {
+    schema_text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+        .and_then(|l| l.split_whitespace().next())
+        .is_some_and(|t| t == "std_msgs/Header" || t == "Header")
+}
+
+/// Adds `shift_ns` to the Header stamp of a CDR payload; a zero stamp ("now") is kept.
+/// False when the payload is too short or its stamp would leave the representable range.
+fn restamp(data: &mut [u8], shift_ns: i64) -> bool {
+    if data.len() < 12 {
+        return false;
+    }
+    let le = data[1] & 1 == 1;
+    let (sec, nsec) = if le {
+        (
+            i32::from_le_bytes(data[4..8].try_into().unwrap()),
+            u32::from_le_bytes(data[8..12].try_into().unwrap()),
+        )
+    } else {
+        (
+            i32::from_be_bytes(data[4..8].try_into().unwrap()),
+            u32::from_be_bytes(data[8..12].try_into().unwrap()),
+        )
+    };
+    if sec == 0 && nsec == 0 {
+        return true;
+    }
+    let t = sec as i64 * 1_000_000_000 + nsec as i64 + shift_ns;
+    let (s, n) = (
+        t.div_euclid(1_000_000_000),
+        t.rem_euclid(1_000_000_000) as u32,
+    );
+    let Ok(s) = i32::try_from(s) else {
+        return false;
+    };
+    let (sb, nb) = if le {
+        (s.to_le_bytes(), n.to_le_bytes())
+    } else {
+        (s.to_be_bytes(), n.to_be_bytes())
+    };
+    data[4..8].copy_from_slice(&sb);
+    data[8..12].copy_from_slice(&nb);
+    true
 }
 
 /// The DDS QoS to replay a channel with: what all its recorded publishers agreed on.
@@ -123,14 +179,6 @@ fn spawn_key_reader() -> mpsc::Receiver<u8> {
     rx
 }
 
-fn percentile(sorted: &[u64], q: f64) -> f64 {
-    if sorted.is_empty() {
-        return 0.0;
-    }
-    let i = ((sorted.len() - 1) as f64 * q).round() as usize;
-    sorted.get(i).copied().unwrap_or(0) as f64 / 1e6
-}
-
 pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     if !(args.start_offset_s.is_finite() && args.start_offset_s >= 0.0) {
         bail!("--start-offset must be a non-negative number of seconds");
@@ -149,6 +197,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     let ctx = twinloop_runtime::shared_context()?;
 
     let mut publishers: HashMap<u16, (RawPublisher, String)> = HashMap::new();
+    let mut stamped: std::collections::HashSet<u16> = std::collections::HashSet::new();
     for t in bag.topics() {
         if !args.topics.is_empty() && !args.topics.contains(&t.topic) {
             continue;
@@ -178,6 +227,9 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
                     t.type_name, t.message_count
                 );
                 publishers.insert(t.channel_id, (p, out));
+                if args.restamp && starts_with_header(&t.schema_text) {
+                    stamped.insert(t.channel_id);
+                }
             }
             Err(e) => eprintln!("skipping {}: {e}", t.topic),
         }
@@ -346,8 +398,18 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
                         found
                     }
                 };
-                if let Some(m) = msg {
+                if let Some(mut m) = msg {
                     if let Some((p, name)) = publishers.get(&m.channel_id) {
+                        if stamped.contains(&m.channel_id) {
+                            let now_ns = std::time::SystemTime::now()
+                                .duration_since(std::time::UNIX_EPOCH)
+                                .map_or(0, |d| d.as_nanos() as i64);
+                            let shift = now_ns - m.log_time_ns as i64;
+                            if !restamp(&mut m.data, shift) {
+                                *errors.entry(name.clone()).or_insert(0) += 1;
+                                continue;
+                            }
+                        }
                         let started = Instant::now();
                         let result = p.publish(&m.data);
                         slowest_publish = slowest_publish.max(started.elapsed());
@@ -402,11 +464,13 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         p.wait_for_acknowledgments(Duration::from_secs(2));
     }
     lateness.sort_unstable();
+    // Nearest-rank, in ms (0 when nothing was published).
+    let ms = |q| percentile_sorted(&lateness, q).map_or(0.0, |ns| ns as f64 / 1e6);
     println!(
         "Played {published} of {total} messages (lateness p50 {:.3} ms, p99 {:.3} ms, max {:.3} ms; slowest publish call {:.3} ms)",
-        percentile(&lateness, 0.5),
-        percentile(&lateness, 0.99),
-        percentile(&lateness, 1.0),
+        ms(50.0),
+        ms(99.0),
+        ms(100.0),
         slowest_publish.as_secs_f64() * 1e3
     );
     for (topic, n) in &errors {
@@ -433,5 +497,31 @@ mod tests {
         let m = parse_remaps(&["/a:=/b".into()]).unwrap();
         assert_eq!(m.get("/a").map(String::as_str), Some("/b"));
         assert!(parse_remaps(&["/a".into()]).is_err());
+    }
+
+    #[test]
+    fn restamp_shifts_nonzero_stamps_only() {
+        let mut le = vec![0u8, 1, 0, 0];
+        le.extend(5i32.to_le_bytes());
+        le.extend(900_000_000u32.to_le_bytes());
+        assert!(restamp(&mut le, 200_000_000));
+        assert_eq!(i32::from_le_bytes(le[4..8].try_into().unwrap()), 6);
+        assert_eq!(
+            u32::from_le_bytes(le[8..12].try_into().unwrap()),
+            100_000_000
+        );
+        let mut zero = vec![0u8, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0];
+        assert!(restamp(&mut zero, 7));
+        assert_eq!(zero, vec![0u8, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
+        let mut be = vec![0u8, 0, 0, 0];
+        be.extend(5i32.to_be_bytes());
+        be.extend(0u32.to_be_bytes());
+        assert!(restamp(&mut be, -1));
+        assert_eq!(i32::from_be_bytes(be[4..8].try_into().unwrap()), 4);
+        assert!(!restamp(&mut [0u8; 8], 1));
+        assert!(starts_with_header(
+            "# c\n\nstd_msgs/Header header\nstring[] joint_names"
+        ));
+        assert!(!starts_with_header("float64 x"));
     }
 }

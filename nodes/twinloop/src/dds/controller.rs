@@ -14,7 +14,11 @@ use twinloop_runtime::{RosArgs, RosNode, Wake};
 
 /// Sleeps until `deadline`; true when a target arrived first (`wake` watches the target
 /// subscription, when early ticks are on), false at the deadline or on shutdown.
-fn wait_for_target(node: &RosNode<ControllerNodeConfig>, wake: &mut Wake, deadline: Instant) -> bool {
+fn wait_for_target(
+    node: &RosNode<ControllerNodeConfig>,
+    wake: &mut Wake,
+    deadline: Instant,
+) -> bool {
     while node.ok() {
         let left = deadline.saturating_duration_since(Instant::now());
         if left < Duration::from_millis(1) {
@@ -31,10 +35,15 @@ fn wait_for_target(node: &RosNode<ControllerNodeConfig>, wake: &mut Wake, deadli
 }
 
 pub fn run(ros_args: RosArgs) -> Result<()> {
-    let mut node: RosNode<ControllerNodeConfig> =
-        RosNode::new(io::nodes::CONTROLLER, ros_args, ControllerNodeConfig::default())?;
+    let mut node: RosNode<ControllerNodeConfig> = RosNode::new(
+        io::nodes::CONTROLLER,
+        ros_args,
+        ControllerNodeConfig::default(),
+    )?;
     let cfg = node.params.get();
-    let mut ctl = ControllerNode::new(&cfg).map_err(anyhow::Error::msg).context("controller config")?;
+    let mut ctl = ControllerNode::new(&cfg)
+        .map_err(anyhow::Error::msg)
+        .context("controller config")?;
     let t = &cfg.topics;
     let joint_states = subscribe(&mut node, &io::JOINT_STATES, &t.joint_states)?;
     let mut targets = subscribe(&mut node, &io::TARGET_POSE, &t.target_pose)?;
@@ -49,9 +58,21 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let arm_pub = advertise(&mut node, &io::ARM_COMMAND, &t.arm_command)?;
     let grip_pub = advertise(&mut node, &io::GRIPPER_COMMAND, &t.gripper_command)?;
     let enable = node.server::<SetBool>(io::CONTROLLER_ENABLE.name)?;
-    let status_pub = advertise(&mut node, &io::CONTROLLER_STATUS, io::CONTROLLER_STATUS.name)?;
-    let inputs_pub = advertise(&mut node, &io::CONTROLLER_INPUTS, io::CONTROLLER_INPUTS.name)?;
-    let timing_pub = advertise(&mut node, &io::CONTROLLER_TIMING, io::CONTROLLER_TIMING.name)?;
+    let status_pub = advertise(
+        &mut node,
+        &io::CONTROLLER_STATUS,
+        io::CONTROLLER_STATUS.name,
+    )?;
+    let inputs_pub = advertise(
+        &mut node,
+        &io::CONTROLLER_INPUTS,
+        io::CONTROLLER_INPUTS.name,
+    )?;
+    let timing_pub = advertise(
+        &mut node,
+        &io::CONTROLLER_TIMING,
+        io::CONTROLLER_TIMING.name,
+    )?;
     node.log.info(&format!(
         "controller at {} Hz{}: {} -> {} (joints {}joint1..7)",
         cfg.core.rate_hz,
@@ -98,7 +119,7 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         }
         while let Ok(Some((pose, info))) = targets.take() {
             // RustDDS's receive stamp (system clock), for `~/timing`.
-            let received_ns = info.received_timestamp().map_or(0, |r| r.to_nanos() as i64);
+            let received_ns = info.received_timestamp().map_or(0, |r| r.to_nanos());
             ctl.on(ControllerIn::Target { pose, received_ns });
         }
         for m in drain(&gripper) {

@@ -6,6 +6,17 @@ pub fn workspace() -> PathBuf {
     twinloop_common::repo_root()
 }
 
+/// The TCP pose of the arm at `q` as a target: position, quaternion x, y, z, w.
+pub fn target_of(q: &[f64; twinloop_robot::panda::DOF]) -> ([f64; 3], [f64; 4]) {
+    let s = twinloop_robot::panda::default_solver().unwrap();
+    let t = s.arm().fk(q);
+    let r = t.rotation.coords;
+    (
+        [t.translation.x, t.translation.y, t.translation.z],
+        [r.x, r.y, r.z, r.w],
+    )
+}
+
 pub fn panda_urdf() -> PathBuf {
     workspace().join("assets/panda/panda.urdf")
 }
