@@ -50,17 +50,18 @@ class Config:
     seed: int = 0
     max_rows: int = 60000
     # State fields the network must not read (their first-layer weights are held at zero, so the
-    # exported graph ignores them). Joint velocities let behavior cloning copy the expert's
-    # momentum ("copycat"): at rest the student predicted a near-zero step and never started.
+    # exported graph ignores them). Joint velocities would let behavior cloning copy the expert's
+    # momentum ("copycat"): a student that reads them predicts a near-zero step at rest and never
+    # starts.
     ignore_state: str = "joint_vel"
     # Output: "absolute" target in the indicator frame, or "delta" from the TCP (see student.Arch).
     pose: str = "absolute"
     # Labels: "goal" = the end pose of the expert's current phase (stand-off, grasp, end of the
     # pull), a waypoint that does not move with the TCP; "carrot" = the expert's moving target
     # one student period ahead. Carrot labels sit within millimetres of the TCP, so a network
-    # that reads the TCP learns to copy it ("copycat"; 1/30 after BC), and as deltas they
-    # integrate every bias into drift (5/30). Acting on the clipped goal itself ("goal" demos)
-    # solved 12/12 train, 20/20 heldout_intra at 20 s.
+    # that reads the TCP learns to copy it ("copycat"), and as deltas they integrate every bias
+    # into drift. The goal is a target a student can act on directly: acting on the clipped goal
+    # itself ("goal" demos) opens the drawers.
     label: str = "goal"
     # Round 0's actor: "goal" (the expert's goal, clipped as the student's output is: the
     # demonstrations visit the states a good student will) or "expert" (its own carrot at 30 Hz).
@@ -68,23 +69,23 @@ class Config:
     # The expert's finger direction preference (ExpertConfig::prefer_fingers_along, base frame),
     # "" for its default (less joint travel). The hand is symmetric, so either direction grasps,
     # but labels that pick one by the arm's history are a two-mode target that regression
-    # averages into a rotation 180 degrees off half the time. Goal-acting with "fingers down"
-    # solved 20/20 on each split at 20 s (with "up": 15/20, 14/20, 14/20).
+    # averages into a rotation 180 degrees off half the time. "Fingers down" (the default here)
+    # grasps best of the fixed directions.
     expert_fingers: str = "0,-0.3,-1"
     # Handle-shape augmentation: in this share of training samples every point within a radius
     # (uniform in [aug_handle_r_min, aug_handle_r_max] m) of the indicator is replaced by other
     # points of the same cloud. The grasp for open_drawer does not depend on the handle's shape
     # (the indicator gives its place; fingers close vertically on bars, knobs and plates alike),
-    # but a network that keys on it extrapolates on unseen handles: on heldout_inter's thin
-    # "line" handles the BC+DAgger student aimed 4 cm into the drawer front and stuck (3/15).
+    # but a network that keys on it extrapolates on unseen handles (heldout_inter's thin "line"
+    # handles). Off by default: it shows no gain in a reduced run (docs/policies.md).
     aug_handle_p: float = 0.0
     aug_handle_r_min: float = 0.02
     aug_handle_r_max: float = 0.06
     # The network sees only the points within this radius (m) of the indicator (the manifest's
-    # crop_radius_m; 0: the whole cloud). Of 4096 points spread over the scene, every 16th left
-    # 1-3 on a handle, and the rest described the cabinet around it: a door above the target
-    # drawer (heldout_inter's door_over_drawer) is a scene the train split never shows. With
-    # 0.25 (and the DAgger latency below) heldout_inter in the twin core went from 16/30 to 25/30.
+    # crop_radius_m; 0: the whole cloud). Of 4096 points spread over the scene, every 16th leaves
+    # 1-3 on a handle, and the rest describe the cabinet around it: a door above the target
+    # drawer (heldout_inter's door_over_drawer) is a scene the train split never shows. Within
+    # 0.25 m of the indicator are the handle, the drawer front around it and the hand.
     crop_radius_m: float = 0.25
     # Sense-to-act latency (ms) of the DAgger rounds' student (`collect --latency-ms`): through the
     # nodes the loop acts 50-90 ms after its cameras, and a student trained on fresh observations
@@ -93,8 +94,8 @@ class Config:
     # Training episodes (demonstrations, DAgger rounds, selection) lift the cabinet on a plinth
     # by up to this much (the twin's height_jitter_m; evaluation keeps it on the floor). The
     # cropped student sees its handle's surroundings but not the floor, so the handle's height
-    # reaches it only through the arm's state: two heldout_intra cabinets whose handles sit
-    # 3 cm above every train drawer failed every episode (0/17) with a 0-jitter student.
+    # reaches it only through the arm's state, where it extrapolates: two heldout_intra cabinets
+    # have their handles 3 cm above every train drawer's.
     height_jitter_m: float = 0.06
 
     @staticmethod
@@ -112,8 +113,10 @@ def target_dir() -> str:
 
 
 def binaries(work: str, do_build: bool, cfg: "Config | None" = None) -> dict:
-    """The collector and dump binaries, built now, and a snapshot of the expert package taken at
-    the same moment (the expert's code and manifest change together while it is improved)."""
+    """The collector and dump commands (`twinloop collect`, `twinloop dump-observation`), built
+    now, and a snapshot of the expert package taken at the same moment, so the labels come from
+    the manifest that matches the built expert code; `cfg.expert_fingers` is written into the
+    snapshot's manifest."""
     if do_build:
         build()
     twinloop = os.path.join(target_dir(), "release", "twinloop")
@@ -259,8 +262,8 @@ def clip_labels(y: np.ndarray, lim: np.ndarray) -> np.ndarray:
 
     On states the student drifted into, the expert's target can be 10 cm away (the manifest's
     step clip): a valid correction, but squared errors that large outweigh every demonstration
-    row (the loss went 0.16 -> 3.5 after one unclipped round). Clipping keeps the direction and
-    bounds each row's weight; the gripper width is left as it is."""
+    row. Clipping keeps the direction and bounds each row's weight; the gripper width is left as
+    it is."""
     out = y.copy()
     out[:, :6] = np.clip(out[:, :6], -lim[:6], lim[:6])
     return out
@@ -421,7 +424,7 @@ def object_family(split: str, object_id: str) -> str:
 
 
 def check_runtimes(bins, package: str, p, arch, norm, data) -> dict:
-    """onnxruntime vs numpy on recorded tensors; tract (dump_observation) vs onnxruntime."""
+    """onnxruntime vs numpy on recorded tensors; tract (`twinloop dump-observation`) vs onnxruntime."""
     import onnxruntime as ort
 
     opts = ort.SessionOptions()
@@ -516,7 +519,7 @@ def model_card(cfg: Config, info: dict) -> str:
     a = info["arch"]
     return f"""# Model card: `student` (point-cloud policy for {cfg.task})
 
-Made by `{info['command']}` ({info['date']}; {info['machine']}).
+Made by `{info['command']}` ({info['machine']}).
 
 ## What it is
 
@@ -556,19 +559,19 @@ whole pipeline {info['total_s'] / 60:.1f} min wall. Final BC loss (normalised MS
 {rows}
 
 Evaluation command: `{info.get('eval_command', info['command'])}` (`collect --act student` episodes of the pipeline (twin core -> render -> fusion ->
-runner (tract) -> controller core)), the same loop as `nodes/core/policy/tests/common`; object index
+runner (tract) -> controller core)), the episode loop of `twinloop_graph::core_loop`; object index
 cycles through the split's objects with the task's part, placement seed = episode number
 (training used seeds >= 100000). Targets: >= 85 % train, >= 80 % heldout_intra, >= 60 % heldout_inter.
 
 ## Checks
 
 - onnxruntime vs the numpy network on recorded tensors: max abs diff {info['checks'].get('numpy_vs_onnxruntime_max_abs', float('nan')):.2e}
-- tract (the runner, `dump_observation`) vs onnxruntime on the same tensors: max abs diff {info['checks']['tract_vs_onnxruntime_max_abs']:.2e}
+- tract (the runner, `twinloop dump-observation`) vs onnxruntime on the same tensors: max abs diff {info['checks']['tract_vs_onnxruntime_max_abs']:.2e}
 
 ## Limits
 
 The expert it imitates is itself imperfect (demonstrations keep only its successful episodes);
-the student never sees the privileged part state. Machine: 2 shared cores, other builds running.
+the student never sees the privileged part state.
 """
 
 
@@ -590,7 +593,8 @@ def evaluate(bins, cfg: Config, out: str) -> dict:
 
 
 def trained_config(info: dict) -> Config:
-    """The config a package was trained with; fields added since default to what they did then."""
+    """The config a package was trained with; a field its training.json lacks takes the value
+    that turns its option off (what a package trained without the option did)."""
     before = {"crop_radius_m": 0.0, "dagger_latency_ms": 0.0, "height_jitter_m": 0.0}
     return Config(**{k: tuple(v) if isinstance(v, list) else v for k, v in {**before, **info["config"]}.items()})
 
@@ -682,7 +686,7 @@ def main():
         # Fixed output scales: the targets' spread over a whole approach (~15 cm) would make a
         # 1 cm miss at the handle nearly free in the loss.
         # The width gets the same weight as 1 cm: closing at the handle is a handful of rows per
-        # demonstration, and the first BC student (data scale) never closed (8/30).
+        # demonstration, too few for a student to learn to close at the data's own scale.
         norm.y_sd[:3], norm.y_sd[3:9], norm.y_sd[9] = 0.01, 0.05, 0.01
     limits = label_limits(data[2]) if len(data[0]) else np.full(arch.out, 0.1, np.float32)
     if args.bc_checkpoint:
