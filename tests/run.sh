@@ -8,6 +8,7 @@ export TWINLOOP_PYTHON="$PWD/.venv/bin/python"
 export PYTHONPATH="$(cat .venv/typesupport/pythonpath)${PYTHONPATH:+:$PYTHONPATH}"
 export LD_LIBRARY_PATH="$(cat .venv/typesupport/ldpath)${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 cargo build --release --workspace --bins
+cargo clippy --release --workspace --all-targets -- -D warnings
 cargo test --release --workspace
 export TWINLOOP_BIN="$PWD/target/release/twinloop"
 .venv/bin/python -m pytest -q tests/ "$@"

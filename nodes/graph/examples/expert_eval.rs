@@ -14,24 +14,12 @@ use twinloop_graph::core_loop as common;
 
 use common::EpisodeResult;
 use std::collections::BTreeMap;
+use twinloop_common::stats::wilson;
 use twinloop_policy::PolicyRunner;
 use twinloop_twin::objects::{load_object, OBJECTS_PER_SPLIT};
 use twinloop_twin::{EpisodeSpec, Split, Task};
 
 const DURATION_S: f64 = 14.0;
-
-/// 95 % Wilson score interval of `k` successes in `n`.
-fn wilson(k: usize, n: usize) -> (f64, f64) {
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let (k, n, z) = (k as f64, n as f64, 1.96);
-    let p = k / n;
-    let d = 1.0 + z * z / n;
-    let c = (p + z * z / (2.0 * n)) / d;
-    let h = z * ((p * (1.0 - p) + z * z / (4.0 * n)) / n).sqrt() / d;
-    ((c - h).max(0.0), (c + h).min(1.0))
-}
 
 fn parse_list<T>(
     arg: Option<&String>,
@@ -195,7 +183,7 @@ fn main() -> Result<(), String> {
     }
     println!("split          task          success          95 % interval");
     for ((split, task), (ok, n)) in &cell {
-        let (lo, hi) = wilson(*ok, *n);
+        let (lo, hi) = wilson(*ok, *n, 1.96);
         println!(
             "{split:<14} {task:<13} {ok:>4}/{n:<4} {:5.1} %  [{:5.1}, {:5.1}]",
             100.0 * *ok as f64 / (*n).max(1) as f64,

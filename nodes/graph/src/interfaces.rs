@@ -68,7 +68,12 @@ impl<T: RosMessage> Topic<T> {
         }
     }
 
-    const fn private(node: &'static str, name: &'static str, role: Role, doc: &'static str) -> Self {
+    const fn private(
+        node: &'static str,
+        name: &'static str,
+        role: Role,
+        doc: &'static str,
+    ) -> Self {
         Topic {
             name,
             node: Some(node),
@@ -80,10 +85,7 @@ impl<T: RosMessage> Topic<T> {
 
     /// The name with `~/` resolved against the node's default name.
     pub fn absolute(&self) -> String {
-        match (self.node, self.name.strip_prefix("~/")) {
-            (Some(node), Some(rest)) => format!("/{node}/{rest}"),
-            _ => self.name.to_string(),
-        }
+        absolute(self.node, self.name)
     }
 
     pub fn type_name(&self) -> &'static str {
@@ -135,10 +137,15 @@ impl<S: RosService> Service<S> {
     }
 
     pub fn absolute(&self) -> String {
-        match (self.node, self.name.strip_prefix("~/")) {
-            (Some(node), Some(rest)) => format!("/{node}/{rest}"),
-            _ => self.name.to_string(),
-        }
+        absolute(self.node, self.name)
+    }
+}
+
+/// `name` with `~/` resolved against `node` (a default node name), as rcl does.
+fn absolute(node: Option<&str>, name: &str) -> String {
+    match (node, name.strip_prefix("~/")) {
+        (Some(node), Some(rest)) => format!("/{node}/{rest}"),
+        _ => name.to_string(),
     }
 }
 
@@ -160,8 +167,11 @@ pub const JOINT_STATES: Topic<JointState> = Topic::public(
     "the arm's and fingers' joint states (joint_state_broadcaster; the twin's in sim mode)",
 );
 pub const TF: Topic<TFMessage> = Topic::public("/tf", Role::Tf, "link poses");
-pub const TF_STATIC: Topic<TFMessage> =
-    Topic::public("/tf_static", Role::TfStatic, "fixed frames: the cameras' optical frames");
+pub const TF_STATIC: Topic<TFMessage> = Topic::public(
+    "/tf_static",
+    Role::TfStatic,
+    "fixed frames: the cameras' optical frames",
+);
 pub const ROBOT_DESCRIPTION: Topic<StringMsg> = Topic::public(
     "/robot_description",
     Role::Latched,
@@ -239,8 +249,12 @@ pub const CLOUD: Topic<PointCloud2> = Topic::public(
     Role::Sensor,
     "the fused cloud: 4096 points in panda_link0, stamped with its camera set's stamp",
 );
-pub const FUSION_TIMING: Topic<FusionTiming> =
-    Topic::private(FUSION, "~/timing", Role::Report, "per set: stage timings (publish_timing)");
+pub const FUSION_TIMING: Topic<FusionTiming> = Topic::private(
+    FUSION,
+    "~/timing",
+    Role::Report,
+    "per set: stage timings (publish_timing)",
+);
 
 // ------------------------------------------------------------------ policy
 pub const TARGET_POSE: Topic<PoseStamped> = Topic::public(
@@ -270,8 +284,12 @@ pub const POLICY_INFO: Topic<PolicyInfo> = Topic::private(
     Role::Latched,
     "which policy package runs, with its digest",
 );
-pub const POLICY_LATENCY: Topic<PolicyStepTiming> =
-    Topic::private(POLICY, "~/latency", Role::Report, "per step: inference time");
+pub const POLICY_LATENCY: Topic<PolicyStepTiming> = Topic::private(
+    POLICY,
+    "~/latency",
+    Role::Report,
+    "per step: inference time",
+);
 
 // ------------------------------------------------------------------ controller
 pub const CONTROLLER_INPUTS: Topic<ControllerTickInputs> = Topic::private(
@@ -314,8 +332,11 @@ pub const OBJECT_JOINT_STATES: Topic<JointState> = Topic::public(
     Role::Snapshot,
     "the object's joint positions (one with every GAPart snapshot's stamp)",
 );
-pub const TASK_SUCCESS: Topic<Bool> =
-    Topic::public("/twin/task_success", Role::State, "the episode's task is done");
+pub const TASK_SUCCESS: Topic<Bool> = Topic::public(
+    "/twin/task_success",
+    Role::State,
+    "the episode's task is done",
+);
 pub const TASK_PROGRESS: Topic<Float64> = Topic::public(
     "/twin/task_progress",
     Role::State,
@@ -439,10 +460,15 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), n, "a topic name appears twice");
         assert_eq!(CONTROLLER_INPUTS.absolute(), "/controller/inputs");
-        assert_eq!(CONTROLLER_INPUTS.type_name(), "twinloop_msgs/msg/ControllerTickInputs");
+        assert_eq!(
+            CONTROLLER_INPUTS.type_name(),
+            "twinloop_msgs/msg/ControllerTickInputs"
+        );
         assert_eq!(TWIN_RESET.absolute(), "/twin/reset");
         assert_eq!(CLOUD.absolute(), "/fusion/points");
-        assert!(loop_recording().iter().all(|t| all().iter().any(|a| &a.name == t)));
+        assert!(loop_recording()
+            .iter()
+            .all(|t| all().iter().any(|a| &a.name == t)));
     }
 
     #[test]

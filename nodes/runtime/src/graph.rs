@@ -238,7 +238,10 @@ pub fn nodes(
             .unwrap_or_default()
     };
     let topic_of = |guid: rustdds::GUID, endpoints: &[(rustdds::GUID, String)]| {
-        endpoints.iter().find(|(g, _)| *g == guid).map(|(_, t)| t.clone())
+        endpoints
+            .iter()
+            .find(|(g, _)| *g == guid)
+            .map(|(_, t)| t.clone())
     };
     let readers: Vec<(rustdds::GUID, String)> = dp
         .discovered_readers()

@@ -160,7 +160,10 @@ impl Logger {
             .allow_every(key, now_ns, period.as_nanos() as i64);
         match held {
             Some(0) => self.log(level, msg),
-            Some(n) => self.log(level, &format!("{msg} ({n} more like it since the last report)")),
+            Some(n) => self.log(
+                level,
+                &format!("{msg} ({n} more like it since the last report)"),
+            ),
             None => {}
         }
     }

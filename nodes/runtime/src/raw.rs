@@ -98,23 +98,28 @@ pub fn ros_topic_name(dds_topic: &str) -> Option<&str> {
     dds_topic.strip_prefix("rt").filter(|t| t.starts_with('/'))
 }
 
-fn dds_qos(q: &QosProfile) -> QosPolicies {
-    q.into()
+/// A DDS call's error, as the runtime reports it.
+fn dds_error(e: impl std::fmt::Debug) -> RuntimeError {
+    RuntimeError::Dds(format!("{e:?}"))
 }
 
+/// The DDS QoS and topic of an absolute ROS topic name and type.
 fn topic(
     ctx: &ros2_client::Context,
     ros_topic: &str,
     ros_type: &str,
-    qos: &QosPolicies,
-) -> Result<rustdds::Topic, RuntimeError> {
+    qos: &QosProfile,
+) -> Result<(QosPolicies, rustdds::Topic), RuntimeError> {
+    let q: QosPolicies = qos.into();
     let ty = dds_type_name(ros_type).ok_or_else(|| RuntimeError::Name {
         name: ros_type.into(),
         reason: "not a pkg/msg/Type name".into(),
     })?;
-    ctx.domain_participant()
-        .create_topic(dds_topic_name(ros_topic), ty, qos, TopicKind::NoKey)
-        .map_err(|e| RuntimeError::Dds(format!("{e:?}")))
+    let t = ctx
+        .domain_participant()
+        .create_topic(dds_topic_name(ros_topic), ty, &q, TopicKind::NoKey)
+        .map_err(dds_error)?;
+    Ok((q, t))
 }
 
 pub struct RawSubscription {
@@ -130,16 +135,14 @@ impl RawSubscription {
         ros_type: &str,
         qos: &QosProfile,
     ) -> Result<Self, RuntimeError> {
-        let q = dds_qos(qos);
-        let t = topic(ctx, ros_topic, ros_type, &q)?;
-        let dds = |e: rustdds::dds::CreateError| RuntimeError::Dds(format!("{e:?}"));
+        let (q, t) = topic(ctx, ros_topic, ros_type, qos)?;
         let subscriber = ctx
             .domain_participant()
             .create_subscriber(&q)
-            .map_err(dds)?;
+            .map_err(dds_error)?;
         let reader = subscriber
             .create_simple_datareader_no_key::<Vec<u8>, RawAdapter>(&t, Some(q))
-            .map_err(dds)?;
+            .map_err(dds_error)?;
         Ok(RawSubscription {
             reader,
             _subscriber: subscriber,
@@ -154,7 +157,7 @@ impl RawSubscription {
                 payload: change.sample,
             })),
             Ok(None) => Ok(None),
-            Err(e) => Err(RuntimeError::Dds(format!("{e:?}"))),
+            Err(e) => Err(dds_error(e)),
         }
     }
 }
@@ -177,13 +180,14 @@ impl RawPublisher {
         ros_type: &str,
         qos: &QosProfile,
     ) -> Result<Self, RuntimeError> {
-        let q = dds_qos(qos);
-        let t = topic(ctx, ros_topic, ros_type, &q)?;
-        let dds = |e: rustdds::dds::CreateError| RuntimeError::Dds(format!("{e:?}"));
-        let publisher = ctx.domain_participant().create_publisher(&q).map_err(dds)?;
+        let (q, t) = topic(ctx, ros_topic, ros_type, qos)?;
+        let publisher = ctx
+            .domain_participant()
+            .create_publisher(&q)
+            .map_err(dds_error)?;
         let writer = publisher
             .create_datawriter_no_key::<Vec<u8>, RawAdapter>(&t, Some(q))
-            .map_err(dds)?;
+            .map_err(dds_error)?;
         Ok(RawPublisher {
             writer,
             _publisher: publisher,
@@ -200,7 +204,7 @@ impl RawPublisher {
         }
         self.writer
             .write(payload[4..].to_vec(), None)
-            .map_err(|e| RuntimeError::Dds(format!("{e:?}")))
+            .map_err(dds_error)
     }
 
     /// How many subscriptions this writer has matched (so a player can wait for its readers),

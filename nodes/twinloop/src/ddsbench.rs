@@ -9,7 +9,8 @@
 use anyhow::{bail, Context as _, Result};
 use clap::{Args, ValueEnum};
 use std::time::{Duration, Instant};
-use twinloop_msgs::{Header, Image, PointCloud2, PointField, RosMessage, Time};
+use twinloop_common::stats::percentile;
+use twinloop_msgs::{Header, Image, PointCloud2, RosMessage, Time};
 use twinloop_runtime::{qos, RosArgs, RosNode};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -169,31 +170,11 @@ fn image(seq: u32, encoding: &str, bytes_per_px: u32) -> Image {
 fn cloud(seq: u32) -> PointCloud2 {
     let points = 4096u32;
     let data = fill(seq, (points * 16) as usize);
-    let field = |name: &str, offset| PointField {
-        name: name.into(),
-        offset,
-        datatype: PointField::FLOAT32,
-        count: 1,
+    let header = Header {
+        stamp: stamp_now(),
+        frame_id: tag(seq, &data),
     };
-    PointCloud2 {
-        header: Header {
-            stamp: stamp_now(),
-            frame_id: tag(seq, &data),
-        },
-        height: 1,
-        width: points,
-        fields: vec![
-            field("x", 0),
-            field("y", 4),
-            field("z", 8),
-            field("rgb", 12),
-        ],
-        is_bigendian: false,
-        point_step: 16,
-        row_step: points * 16,
-        data,
-        is_dense: true,
-    }
+    PointCloud2::from_packed_xyzrgb(header, data)
 }
 
 /// What a bench message exposes to the receiver.
@@ -270,18 +251,6 @@ impl Tally {
         }
     }
 
-    /// Nearest-rank percentile of the latencies, `q` in [0, 1].
-    pub fn percentile_ms(&self, q: f64) -> Option<f64> {
-        let mut v = self.latencies_ms.clone();
-        v.sort_by(f64::total_cmp);
-        let n = v.len();
-        if n == 0 {
-            return None;
-        }
-        let rank = ((q * n as f64).ceil() as usize).clamp(1, n);
-        v.get(rank - 1).copied()
-    }
-
     /// The `RESULT` line: a JSON object the driver scripts parse.
     pub fn report(&self, expected: u32) -> String {
         let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| format!("{x:.3}"));
@@ -294,8 +263,8 @@ impl Tally {
             self.duplicates,
             opt_u(self.first_seq),
             opt_u(self.last_seq),
-            opt(self.percentile_ms(0.5)),
-            opt(self.percentile_ms(0.99)),
+            opt(percentile(&self.latencies_ms, 50.0)),
+            opt(percentile(&self.latencies_ms, 99.0)),
         )
     }
 }
@@ -469,8 +438,8 @@ mod tests {
         t.record(None, 0.0);
         assert_eq!((t.received, t.duplicates, t.corrupt), (3, 1, 2));
         assert_eq!((t.first_seq, t.last_seq), (Some(0), Some(3)));
-        assert_eq!(t.percentile_ms(0.5), Some(1.0));
-        assert_eq!(t.percentile_ms(0.99), Some(3.0));
+        assert_eq!(percentile(&t.latencies_ms, 50.0), Some(1.0));
+        assert_eq!(percentile(&t.latencies_ms, 99.0), Some(3.0));
         assert!(t.report(4).contains("\"received\": 3"));
     }
 

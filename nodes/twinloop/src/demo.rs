@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use twinloop_runtime::RosArgs;
+use twinloop_twin::{Split, Task};
 
 use self::core::{EpisodeResult, Event, LoopOptions, Outcome};
 
@@ -88,6 +89,30 @@ impl PolicyNeeds {
         }
         out
     }
+}
+
+/// The launch arguments that start the cell on the `first` episode (the loop sets the later
+/// ones itself) with the policy at `policy_dir`, the cameras at `camera_hz` and what the
+/// policy needs.
+pub fn episode_overrides(
+    policy_dir: &Path,
+    first: &core::EpisodePlan,
+    camera_hz: f64,
+    needs: &PolicyNeeds,
+) -> BTreeMap<String, String> {
+    let mut overrides: BTreeMap<String, String> = [
+        ("policy", policy_dir.display().to_string()),
+        ("split", first.split.clone()),
+        ("object_index", first.object_index.to_string()),
+        ("seed", first.seed.to_string()),
+        ("task", first.task.clone()),
+        ("camera_hz", format!("{camera_hz}")),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    overrides.extend(needs.launch_overrides());
+    overrides
 }
 
 pub fn policy_needs(dir: &Path) -> Result<PolicyNeeds> {
@@ -195,12 +220,19 @@ fn wait_for_recorder(
     timeout_s: f64,
 ) -> Result<(), String> {
     use self::core::Cell as _;
-    eprintln!("waiting for the recorder to subscribe to {} topics ...", topics.len());
+    eprintln!(
+        "waiting for the recorder to subscribe to {} topics ...",
+        topics.len()
+    );
     let until = std::time::Instant::now() + std::time::Duration::from_secs_f64(timeout_s);
     loop {
         let missing: Vec<String> = {
             let have = session.recorded.lock().unwrap_or_else(|e| e.into_inner());
-            topics.iter().filter(|t| !have.contains(*t)).cloned().collect()
+            topics
+                .iter()
+                .filter(|t| !have.contains(*t))
+                .cloned()
+                .collect()
         };
         if missing.is_empty() {
             return Ok(());
@@ -212,7 +244,9 @@ fn wait_for_recorder(
             ));
         }
         if !dds.wait(0.05) {
-            return Err(dds.failure().unwrap_or_else(|| "stopped while starting".into()));
+            return Err(dds
+                .failure()
+                .unwrap_or_else(|| "stopped while starting".into()));
         }
     }
 }
@@ -259,8 +293,13 @@ pub fn run_session(cfg: &RunConfig, report: &mut dyn FnMut(Event)) -> Result<Run
         true => Ok(()),
         // The twin waits for its first reset: it comes once the recorder has subscribed to
         // every stream, so the bag holds every message the nodes read.
-        false => wait_for_recorder(&session, &mut dds, &cfg.recorded_topics, cfg.startup_timeout_s)
-            .and_then(|()| dds.start_twin()),
+        false => wait_for_recorder(
+            &session,
+            &mut dds,
+            &cfg.recorded_topics,
+            cfg.startup_timeout_s,
+        )
+        .and_then(|()| dds.start_twin()),
     };
     eprintln!("waiting for the loop to run (policy targets and controller commands) ...");
     let startup = startup.and_then(|()| dds.wait_until_running(cfg.startup_timeout_s));
@@ -366,24 +405,24 @@ pub fn latency_line(samples: &[f64]) -> String {
 #[derive(Args)]
 pub struct DemoArgs {
     /// Episodes to run.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = plan::parse_episodes)]
     episodes: usize,
     /// `expert`, `student` or a policy package directory [default: the shipped student when
     /// policies/student/policy.toml exists, else the expert].
     #[arg(long)]
     policy: Option<String>,
-    #[arg(long, default_value = "heldout_intra")]
-    split: String,
-    #[arg(long, default_value = "open_drawer")]
-    task: String,
+    #[arg(long, default_value = "heldout_intra", value_parser = plan::parse_split)]
+    split: Split,
+    #[arg(long, default_value = "open_drawer", value_parser = plan::parse_task)]
+    task: Task,
     /// Picks the objects and their placements (episode i gets placement seed SEED + i).
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    #[arg(long = "episode-timeout-s", default_value_t = 40.0)]
+    #[arg(long = "episode-timeout-s", default_value_t = 40.0, value_parser = plan::parse_timeout_s)]
     episode_timeout_s: f64,
     /// Camera rate of the twin (3 x 640x480 RGB-D) [default: the policy's control rate when it
     /// reads the fused cloud (it steps on each cloud), else 15 Hz for the bag].
-    #[arg(long = "camera-hz")]
+    #[arg(long = "camera-hz", value_parser = plan::parse_camera_hz)]
     camera_hz: Option<f64>,
     /// Directory for the MCAP bag and the node log.
     #[arg(long = "bag-dir", default_value = "bags")]
@@ -399,52 +438,37 @@ pub struct DemoArgs {
 }
 
 pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
-    if args.episodes == 0 {
-        bail!("--episodes must be at least 1");
-    }
-    if !(args.episode_timeout_s.is_finite() && args.episode_timeout_s > 0.0) {
-        bail!("--episode-timeout-s must be > 0");
-    }
-    let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
     let (policy_dir, notice) = resolve_policy(args.policy.as_deref())?;
     if let Some(n) = notice {
         println!("note: {n}");
     }
     let needs = policy_needs(&policy_dir)?;
     let camera_hz = match args.camera_hz {
-        Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
-        Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
+        Some(hz) => hz,
         None if needs.reads_points => needs.control_hz.clamp(1.0, 120.0),
         None => 15.0,
     };
     let assets = twinloop_twin::objects::default_assets_dir();
+    let (split, task) = (args.split, args.task);
     let plans = plan::plan_episodes(&assets, split, task, args.episodes, args.seed)
         .map_err(|e| anyhow::anyhow!(e))?;
     let stamp = utc_stamp();
     let bag = args.bag_dir.join(format!("demo_{stamp}.mcap"));
     let log_file = args.bag_dir.join(format!("demo_{stamp}.log"));
     let first = plans.first().context("no episode planned")?;
-    let mut overrides: BTreeMap<String, String> = [
-        ("policy", policy_dir.display().to_string()),
-        ("split", first.split.clone()),
-        ("object_index", first.object_index.to_string()),
-        ("seed", first.seed.to_string()),
-        ("task", first.task.clone()),
-        ("camera_hz", format!("{camera_hz}")),
-        ("record", (!args.no_bag).to_string()),
-        ("bag", bag.display().to_string()),
-    ]
-    .into_iter()
-    .map(|(k, v)| (k.to_string(), v))
-    .collect();
-    overrides.extend(needs.launch_overrides());
+    let mut overrides = episode_overrides(&policy_dir, first, camera_hz, &needs);
+    overrides.insert("record".into(), (!args.no_bag).to_string());
+    overrides.insert("bag".into(), bag.display().to_string());
     let mut recorded_topics = if args.no_bag {
         vec![]
     } else {
         overrides.insert("twin_autostart".into(), "false".into());
         let mut t = twinloop_graph::interfaces::loop_recording();
-        t.extend(twinloop_graph::interfaces::camera_topics().into_iter().map(|c| c.name));
+        t.extend(
+            twinloop_graph::interfaces::camera_topics()
+                .into_iter()
+                .map(|c| c.name),
+        );
         t
     };
     let launch_file = find(&args.launch);
@@ -454,16 +478,12 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
     if !overrides.contains_key("twin_autostart") {
         recorded_topics.clear(); // a launch file without the switch: its twin starts by itself
     }
-    let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
-        "rad"
-    } else {
-        "m"
-    };
+    let unit = plan::progress_unit(task);
     println!(
         "twinloop demo: {} x {} on {} with policy {}",
         plans.len(),
-        args.task,
-        args.split,
+        plan::task_name(task),
+        split.name(),
         policy_dir.display()
     );
     println!(

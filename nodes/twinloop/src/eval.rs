@@ -6,32 +6,32 @@ use crate::demo::core::{self, EpisodeResult, LoopOptions, Outcome, Tally};
 use crate::demo::{self, plan, RunConfig};
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use twinloop_runtime::RosArgs;
+use twinloop_twin::{Split, Task};
 
 #[derive(Args)]
 pub struct EvalArgs {
     /// `expert`, `student` or a policy package directory.
     #[arg(long)]
     policy: String,
-    #[arg(long, default_value = "open_drawer")]
-    task: String,
-    #[arg(long, default_value = "heldout_inter")]
-    split: String,
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value = "open_drawer", value_parser = plan::parse_task)]
+    task: Task,
+    #[arg(long, default_value = "heldout_inter", value_parser = plan::parse_split)]
+    split: Split,
+    #[arg(long, default_value_t = 20, value_parser = plan::parse_episodes)]
     episodes: usize,
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Write the summary here (JSON).
     #[arg(long)]
     json: Option<PathBuf>,
-    #[arg(long = "episode-timeout-s", default_value_t = 40.0)]
+    #[arg(long = "episode-timeout-s", default_value_t = 40.0, value_parser = plan::parse_timeout_s)]
     episode_timeout_s: f64,
     /// Camera rate [default: the policy's control rate when it reads the fused cloud, else 0:
     /// cameras off, since the expert reads only the part state].
-    #[arg(long = "camera-hz")]
+    #[arg(long = "camera-hz", value_parser = plan::parse_camera_hz)]
     camera_hz: Option<f64>,
     /// Camera resolution, WIDTHxHEIGHT [default: the policy manifest's `camera_px`, the one
     /// its training clouds were rendered at, else the launch file's].
@@ -173,55 +173,32 @@ fn pct(x: f64) -> String {
 }
 
 pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
-    if args.episodes == 0 {
-        bail!("--episodes must be at least 1");
-    }
-    if !(args.episode_timeout_s.is_finite() && args.episode_timeout_s > 0.0) {
-        bail!("--episode-timeout-s must be > 0");
-    }
-    let split = twinloop_twin::Split::parse(&args.split).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let task = plan::parse_task(&args.task).map_err(|e| anyhow::anyhow!(e))?;
     let (policy_dir, _) = demo::resolve_policy(Some(&args.policy))?;
     let mut needs = demo::policy_needs(&policy_dir)?;
     if args.camera_px.is_some() {
         needs.camera_px = args.camera_px;
     }
     let camera_hz = match args.camera_hz {
-        Some(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => hz,
-        Some(hz) => bail!("--camera-hz must be in [0, 120], got {hz}"),
+        Some(hz) => hz,
         None if needs.reads_points => needs.control_hz.min(120.0),
         None => 0.0,
     };
     let assets = twinloop_twin::objects::default_assets_dir();
+    let (split, task) = (args.split, args.task);
     let plans = plan::plan_episodes(&assets, split, task, args.episodes, args.seed)
         .map_err(|e| anyhow::anyhow!(e))?;
     let first = plans.first().context("no episode planned")?;
     let launch_file = demo::find(&args.launch);
-    let mut overrides: BTreeMap<String, String> = [
-        ("policy", policy_dir.display().to_string()),
-        ("split", first.split.clone()),
-        ("object_index", first.object_index.to_string()),
-        ("seed", first.seed.to_string()),
-        ("task", first.task.clone()),
-        ("camera_hz", format!("{camera_hz}")),
-        ("record", "false".to_string()),
-    ]
-    .into_iter()
-    .map(|(k, v)| (k.to_string(), v))
-    .collect();
-    overrides.extend(needs.launch_overrides());
+    let mut overrides = demo::episode_overrides(&policy_dir, first, camera_hz, &needs);
+    overrides.insert("record".into(), "false".into());
     let declared = crate::launch::spec::declared_args(&launch_file)?;
     overrides.retain(|k, _| declared.contains(k));
-    let unit = if task.part_kind() == twinloop_twin::PartKind::Door {
-        "rad"
-    } else {
-        "m"
-    };
+    let unit = plan::progress_unit(task);
     println!(
         "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}{}{}",
         plans.len(),
-        args.task,
-        args.split,
+        plan::task_name(task),
+        split.name(),
         policy_dir.display(),
         args.seed,
         if camera_hz > 0.0 {
@@ -267,8 +244,8 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         pct(overall.rate()),
         pct(lo),
         pct(hi),
-        args.split,
-        args.task,
+        split.name(),
+        plan::task_name(task),
         policy_dir.display()
     );
     for (family, t) in core::by_family(&out.results) {
@@ -288,8 +265,8 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     );
     let json = summary_json(&SummaryInput {
         policy: &policy_dir.display().to_string(),
-        task: &args.task,
-        split: &args.split,
+        task: plan::task_name(task),
+        split: split.name(),
         seed: args.seed,
         camera_hz,
         camera_px: needs.camera_px,

@@ -113,18 +113,11 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             discovery,
         } => {
             let topic = node.resolve(&topic);
-            let info = wait_for_publisher(&node, &topic, discovery)?;
-            let ty = info.types.first().cloned().context("topic has no type")?;
+            let (ty, sub) = subscribe(&node, &topic, discovery)?;
             let defs = Definitions::builtin();
             if !defs.contains(&ty) {
                 bail!("topic {topic} has type {ty}, which twinloop has no definition for; cannot echo it");
             }
-            let sub = RawSubscription::new(
-                &twinloop_runtime::shared_context()?,
-                &topic,
-                &ty,
-                &info.compatible_qos(),
-            )?;
             let limit = if once { Some(1) } else { count };
             let truncate = (!full_length).then_some(truncate_length);
             let mut printed = 0;
@@ -154,14 +147,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             discovery,
         } => {
             let topic = node.resolve(&topic);
-            let info = wait_for_publisher(&node, &topic, discovery)?;
-            let ty = info.types.first().cloned().context("topic has no type")?;
-            let sub = RawSubscription::new(
-                &twinloop_runtime::shared_context()?,
-                &topic,
-                &ty,
-                &info.compatible_qos(),
-            )?;
+            let (_, sub) = subscribe(&node, &topic, discovery)?;
             let start = Instant::now();
             let mut stamps: std::collections::VecDeque<Instant> = Default::default();
             let mut last_print = Instant::now();
@@ -203,6 +189,20 @@ fn print_rate(stamps: &std::collections::VecDeque<Instant>) {
         1.0 / mean,
         gaps.len() + 1
     );
+}
+
+/// Waits for a publisher of `topic`, then subscribes to it raw with a QoS its publishers are
+/// compatible with: the topic's type and the subscription.
+fn subscribe(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<(String, RawSubscription)> {
+    let info = wait_for_publisher(node, topic, d)?;
+    let ty = info.types.first().cloned().context("topic has no type")?;
+    let sub = RawSubscription::new(
+        &twinloop_runtime::shared_context()?,
+        topic,
+        &ty,
+        &info.compatible_qos(),
+    )?;
+    Ok((ty, sub))
 }
 
 fn wait_for_publisher(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<TopicInfo> {

@@ -45,6 +45,22 @@ pub const TOPICS: [(&str, &str); 7] = [
     ("/joint_states", "sensor_msgs/msg/JointState"),
 ];
 
+/// One payload per topic of [`TOPICS`], of its size.
+pub fn payloads() -> Vec<Vec<u8>> {
+    (0..TOPICS.len()).map(|t| base(size_of(t))).collect()
+}
+
+/// A compression named on the command line: `none`, `zstd` or `lz4`.
+pub fn compression(name: &str) -> Result<twinloop_bag::Compression, String> {
+    use twinloop_bag::Compression;
+    match name {
+        "none" => Ok(Compression::None),
+        "zstd" => Ok(Compression::Zstd),
+        "lz4" => Ok(Compression::Lz4),
+        other => Err(format!("unknown compression {other}")),
+    }
+}
+
 pub fn size_of(topic: usize) -> usize {
     match topic {
         6 => JOINT_BYTES,

@@ -7,9 +7,7 @@ use twinloop_bag::{BagWriter, Compression, QosProfile, WriterOptions};
 
 fn write_one_second(c: &mut Criterion) {
     let schedule = workload::schedule(1);
-    let payloads: Vec<Vec<u8>> = (0..7)
-        .map(|t| workload::base(workload::size_of(t)))
-        .collect();
+    let payloads = workload::payloads();
     let bytes: u64 = schedule
         .iter()
         .map(|&(t, _)| workload::size_of(t) as u64)

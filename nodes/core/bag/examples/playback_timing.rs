@@ -6,6 +6,7 @@ mod workload;
 
 use std::time::{Duration, Instant};
 use twinloop_bag::{PlaybackSettings, Scheduler, Step};
+use twinloop_common::stats::percentile_sorted;
 
 /// Sleeps until `wait_ns` from now; `spin_ns` > 0 sleeps short and spins the rest.
 fn wait(clock: &Instant, wait_ns: u64, spin_ns: u64) {
@@ -35,11 +36,6 @@ fn set_timer_slack_ns(ns: u64) -> bool {
         let _ = ns;
         false
     }
-}
-
-fn percentile(sorted: &[u64], p: f64) -> f64 {
-    let i = ((sorted.len() as f64 - 1.0) * p).round() as usize;
-    sorted.get(i).copied().unwrap_or(0) as f64 / 1000.0
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -74,12 +70,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         late_ns.sort_unstable();
+        // Nearest-rank, in us (0 when nothing was published).
+        let us = |q| percentile_sorted(&late_ns, q).map_or(0.0, |ns| ns as f64 / 1000.0);
         println!(
             "{{\"strategy\": \"{name}\", \"rate\": {rate}, \"messages\": {}, \"p50_us\": {:.1}, \"p99_us\": {:.1}, \"max_us\": {:.1}}}",
             late_ns.len(),
-            percentile(&late_ns, 0.5),
-            percentile(&late_ns, 0.99),
-            percentile(&late_ns, 1.0)
+            us(50.0),
+            us(99.0),
+            us(100.0)
         );
     }
     Ok(())

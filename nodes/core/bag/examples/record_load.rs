@@ -7,8 +7,8 @@ mod workload;
 
 use std::time::{Duration, Instant};
 use twinloop_bag::{
-    BagReader, BagWriter, Compression, PlaybackSettings, QosProfile, QueuedWriter, ReadFilter,
-    Scheduler, Step, WriterOptions,
+    BagReader, BagWriter, PlaybackSettings, QosProfile, QueuedWriter, ReadFilter, Scheduler, Step,
+    WriterOptions,
 };
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -16,16 +16,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let [_, out, seconds, compression, queue_mb] = args.as_slice() else {
         return Err("usage: record_load OUT.mcap SECONDS none|zstd|lz4 QUEUE_MB".into());
     };
-    let compression = match compression.as_str() {
-        "none" => Compression::None,
-        "zstd" => Compression::Zstd,
-        "lz4" => Compression::Lz4,
-        other => return Err(format!("unknown compression {other}").into()),
-    };
+    let compression = workload::compression(compression)?;
     let schedule = workload::schedule(seconds.parse()?);
-    let payloads: Vec<Vec<u8>> = (0..7)
-        .map(|t| workload::base(workload::size_of(t)))
-        .collect();
+    let payloads = workload::payloads();
     let q = QueuedWriter::spawn(
         BagWriter::create(
             out,

@@ -4,23 +4,16 @@
 mod workload;
 
 use std::time::Instant;
-use twinloop_bag::{BagWriter, Compression, QosProfile, WriterOptions};
+use twinloop_bag::{BagWriter, QosProfile, WriterOptions};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let [_, out, seconds, compression] = args.as_slice() else {
         return Err("usage: write_throughput OUT.mcap SECONDS none|zstd|lz4".into());
     };
-    let compression = match compression.as_str() {
-        "none" => Compression::None,
-        "zstd" => Compression::Zstd,
-        "lz4" => Compression::Lz4,
-        other => return Err(format!("unknown compression {other}").into()),
-    };
+    let compression = workload::compression(compression)?;
     let schedule = workload::schedule(seconds.parse()?);
-    let payloads: Vec<Vec<u8>> = (0..7)
-        .map(|t| workload::base(workload::size_of(t)))
-        .collect();
+    let payloads = workload::payloads();
     let start = Instant::now();
     let mut w = BagWriter::create(
         out,

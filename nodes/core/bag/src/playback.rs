@@ -256,6 +256,10 @@ mod tests {
 
     const MS: u64 = 1_000_000;
 
+    fn publish(index: usize, due_wall_ns: u64) -> Step {
+        Step::Publish { index, due_wall_ns }
+    }
+
     fn run_all(s: &mut Scheduler, mut now: u64, limit: usize) -> Vec<(usize, u64)> {
         let mut out = Vec::new();
         while out.len() < limit {
@@ -276,28 +280,10 @@ mod tests {
             ..Default::default()
         };
         let mut s = Scheduler::new(times, &settings, 5_000 * MS).unwrap();
-        assert_eq!(
-            s.next(5_000 * MS),
-            Step::Publish {
-                index: 0,
-                due_wall_ns: 5_000 * MS
-            }
-        );
+        assert_eq!(s.next(5_000 * MS), publish(0, 5_000 * MS));
         assert_eq!(s.next(5_000 * MS), Step::Wait { ns: 5 * MS });
-        assert_eq!(
-            s.next(5_005 * MS),
-            Step::Publish {
-                index: 1,
-                due_wall_ns: 5_005 * MS
-            }
-        );
-        assert_eq!(
-            s.next(5_020 * MS),
-            Step::Publish {
-                index: 2,
-                due_wall_ns: 5_015 * MS
-            }
-        );
+        assert_eq!(s.next(5_005 * MS), publish(1, 5_005 * MS));
+        assert_eq!(s.next(5_020 * MS), publish(2, 5_015 * MS));
         assert_eq!(s.next(5_020 * MS), Step::Finished);
     }
 
@@ -322,13 +308,7 @@ mod tests {
         assert_eq!(s.clock().bag_time_ns(900 * MS), 40 * MS);
         s.clock_mut().resume(1_000 * MS);
         assert_eq!(s.next(1_000 * MS), Step::Wait { ns: 60 * MS });
-        assert_eq!(
-            s.next(1_060 * MS),
-            Step::Publish {
-                index: 1,
-                due_wall_ns: 1_060 * MS
-            }
-        );
+        assert_eq!(s.next(1_060 * MS), publish(1, 1_060 * MS));
     }
 
     #[test]

@@ -29,6 +29,14 @@ fn write_rclpy_bag(path: &std::path::Path, compression: Compression) -> Value {
         },
     )
     .unwrap();
+    write_peer_messages(&mut w, &p, QosProfile::sensor_data(5));
+    w.finish().unwrap();
+    p
+}
+
+/// Writes the peer's messages (`p["messages"]`), one topic each as they first appear:
+/// `/chatter` latched, the others offered with `qos`.
+fn write_peer_messages(w: &mut BagWriter, p: &Value, qos: QosProfile) {
     let mut handles = std::collections::HashMap::new();
     for m in p["messages"].as_array().unwrap() {
         let topic = m["topic"].as_str().unwrap();
@@ -37,7 +45,7 @@ fn write_rclpy_bag(path: &std::path::Path, compression: Compression) -> Value {
             let qos = if topic == "/chatter" {
                 QosProfile::latched()
             } else {
-                QosProfile::sensor_data(5)
+                qos
             };
             w.add_topic(topic, ty, p["schemas"][ty].as_str().unwrap(), &[qos])
                 .unwrap()
@@ -50,8 +58,6 @@ fn write_rclpy_bag(path: &std::path::Path, compression: Compression) -> Value {
         )
         .unwrap();
     }
-    w.finish().unwrap();
-    p
 }
 
 #[test]
@@ -264,27 +270,7 @@ fn serialized_metadata_is_complete_for_rosbag2_and_read_by_rosbags() {
         },
     )
     .unwrap();
-    let mut handles = std::collections::HashMap::new();
-    for m in p["messages"].as_array().unwrap() {
-        let topic = m["topic"].as_str().unwrap();
-        let ty = m["type"].as_str().unwrap();
-        let h = *handles.entry(topic.to_string()).or_insert_with(|| {
-            let qos = if topic == "/chatter" {
-                QosProfile::latched()
-            } else {
-                QosProfile::default()
-            };
-            w.add_topic(topic, ty, p["schemas"][ty].as_str().unwrap(), &[qos])
-                .unwrap()
-        });
-        w.write(
-            h,
-            m["log_time"].as_u64().unwrap(),
-            m["publish_time"].as_u64().unwrap(),
-            &hex(m["cdr"].as_str().unwrap()),
-        )
-        .unwrap();
-    }
+    write_peer_messages(&mut w, &p, QosProfile::default());
     // A topic without messages is listed too, with count 0.
     w.add_topic(
         "/unused",

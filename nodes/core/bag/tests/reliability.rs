@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use common::{payload, peer, scratch, write_synthetic, Lcg, JOINT_STATE_SCHEMA, T0};
+use common::{joint_state_topic, payload, peer, scratch, write_synthetic, Lcg, T0};
 use twinloop_bag::{
     recover, BagError, BagReader, BagWriter, Compression, QosProfile, ReadFilter, WriterOptions,
 };
@@ -131,14 +131,7 @@ fn child_writer() {
         return;
     };
     let mut w = BagWriter::create(&path, small_chunks(Compression::Zstd)).unwrap();
-    let ch = w
-        .add_topic(
-            "/joint_states",
-            "sensor_msgs/msg/JointState",
-            JOINT_STATE_SCHEMA,
-            &[QosProfile::default()],
-        )
-        .unwrap();
+    let ch = joint_state_topic(&mut w, "/joint_states", &[QosProfile::default()]);
     for i in 0.. {
         if let Err(e) = w.write(ch, T0 + i * 1_000_000, T0 + i * 1_000_000, &payload(i, 100)) {
             println!("WRITE-ERROR {e}");
@@ -193,9 +186,7 @@ fn sigkilled_writer_leaves_a_readable_recoverable_file() {
 fn full_disk_is_a_clear_error_and_keeps_what_was_written() {
     // A real ENOSPC device.
     let mut w = BagWriter::create("/dev/full", WriterOptions::default()).unwrap();
-    let ch = w
-        .add_topic("/a", "sensor_msgs/msg/JointState", JOINT_STATE_SCHEMA, &[])
-        .unwrap();
+    let ch = joint_state_topic(&mut w, "/a", &[]);
     let err = (0..10_000)
         .find_map(|i| w.write(ch, i, i, &payload(i, 1000)).err())
         .expect("writing to /dev/full must fail");
@@ -247,17 +238,8 @@ fn splits_by_size_and_duration_with_all_topics_in_each_file() {
         ..Default::default()
     };
     let mut w = BagWriter::create(dir.join("size.mcap"), by_size).unwrap();
-    let a = w
-        .add_topic("/a", "sensor_msgs/msg/JointState", JOINT_STATE_SCHEMA, &[])
-        .unwrap();
-    let b = w
-        .add_topic(
-            "/b",
-            "sensor_msgs/msg/JointState",
-            JOINT_STATE_SCHEMA,
-            &[QosProfile::latched()],
-        )
-        .unwrap();
+    let a = joint_state_topic(&mut w, "/a", &[]);
+    let b = joint_state_topic(&mut w, "/b", &[QosProfile::latched()]);
     for i in 0..100u64 {
         w.write(
             if i == 0 { b } else { a },
@@ -314,9 +296,7 @@ fn splits_by_size_and_duration_with_all_topics_in_each_file() {
         ..Default::default()
     };
     let mut w = BagWriter::create(dir.join("time.mcap"), by_time).unwrap();
-    let a = w
-        .add_topic("/a", "sensor_msgs/msg/JointState", JOINT_STATE_SCHEMA, &[])
-        .unwrap();
+    let a = joint_state_topic(&mut w, "/a", &[]);
     for i in 0..35u64 {
         w.write(a, T0 + i * 100_000_000, T0, &payload(i, 10))
             .unwrap();

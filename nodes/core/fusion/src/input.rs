@@ -5,6 +5,7 @@
 //! message. Views borrow the message bytes, so validated frames cost no copy.
 
 use nalgebra::Isometry3;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// Why a camera message was rejected.
@@ -112,57 +113,67 @@ impl ColorEncoding {
     }
 }
 
-/// A validated depth image (fields private: the pipeline relies on their consistency).
+/// A validated image with its encoding `E` (fields private: the pipeline relies on their
+/// consistency).
 #[derive(Debug, Clone, Copy)]
-pub struct DepthImage<'a> {
+pub struct ValidImage<'a, E> {
     width: u32,
     height: u32,
     step: u32,
-    encoding: DepthEncoding,
+    encoding: E,
     data: &'a [u8],
     frame_id: &'a str,
 }
 
+/// A validated depth image.
+pub type DepthImage<'a> = ValidImage<'a, DepthEncoding>;
 /// A validated color image.
-#[derive(Debug, Clone, Copy)]
-pub struct ColorImage<'a> {
-    width: u32,
-    height: u32,
-    step: u32,
-    encoding: ColorEncoding,
-    data: &'a [u8],
-    frame_id: &'a str,
-}
+pub type ColorImage<'a> = ValidImage<'a, ColorEncoding>;
 
-macro_rules! image_getters {
-    ($t:ident, $enc:ty) => {
-        impl<'a> $t<'a> {
-            pub fn width(&self) -> u32 {
-                self.width
-            }
-            pub fn height(&self) -> u32 {
-                self.height
-            }
-            pub fn step(&self) -> u32 {
-                self.step
-            }
-            pub fn encoding(&self) -> $enc {
-                self.encoding
-            }
-            pub fn data(&self) -> &'a [u8] {
-                self.data
-            }
-            pub fn frame_id(&self) -> &'a str {
-                self.frame_id
-            }
-        }
-    };
+impl<'a, E: Copy> ValidImage<'a, E> {
+    /// `img` once its layout checks out for `bytes_per_pixel` (see [`check_layout`]).
+    fn checked(
+        what: &'static str,
+        img: &RawImage<'a>,
+        encoding: E,
+        bytes_per_pixel: u32,
+    ) -> Result<Self, InputError> {
+        check_layout(what, img, bytes_per_pixel)?;
+        Ok(ValidImage {
+            width: img.width,
+            height: img.height,
+            step: img.step,
+            encoding,
+            data: img.data,
+            frame_id: img.frame_id,
+        })
+    }
+
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    pub fn step(&self) -> u32 {
+        self.step
+    }
+    pub fn encoding(&self) -> E {
+        self.encoding
+    }
+    pub fn data(&self) -> &'a [u8] {
+        self.data
+    }
+    pub fn frame_id(&self) -> &'a str {
+        self.frame_id
+    }
 }
-image_getters!(DepthImage, DepthEncoding);
-image_getters!(ColorImage, ColorEncoding);
 
 /// Pinhole intrinsics from a CameraInfo (no distortion: aligned RealSense depth is rectified).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// CameraInfo's convention: pixel (u, v) is the ray through ((u - cx) / fx, (v - cy) / fy, 1),
+/// integer coordinates at pixel centres (a centred principal point is at w/2 - 0.5, h/2 - 0.5).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Intrinsics {
     pub fx: f64,
     pub fy: f64,
@@ -173,6 +184,20 @@ pub struct Intrinsics {
 }
 
 impl Intrinsics {
+    /// RealSense D435-like colour intrinsics scaled to `width x height` (69 deg horizontal FOV,
+    /// 615 px focal length at 640 px wide), principal point at the image centre.
+    pub fn realsense(width: u32, height: u32) -> Intrinsics {
+        let f = width as f64 * 615.0 / 640.0;
+        Intrinsics {
+            fx: f,
+            fy: f,
+            cx: width as f64 / 2.0 - 0.5,
+            cy: height as f64 / 2.0 - 0.5,
+            width,
+            height,
+        }
+    }
+
     /// A 3x3 row-major K as CameraInfo carries it.
     pub fn k(&self) -> [f64; 9] {
         [self.fx, 0.0, self.cx, 0.0, self.fy, self.cy, 0.0, 0.0, 1.0]
@@ -233,15 +258,7 @@ pub fn validate_depth<'a>(img: &RawImage<'a>) -> Result<DepthImage<'a>, InputErr
             })
         }
     };
-    check_layout(what, img, bpp)?;
-    Ok(DepthImage {
-        width: img.width,
-        height: img.height,
-        step: img.step,
-        encoding,
-        data: img.data,
-        frame_id: img.frame_id,
-    })
+    ValidImage::checked(what, img, encoding, bpp)
 }
 
 /// Validates a color image (`rgb8`, `bgr8`, `rgba8`, `bgra8`).
@@ -260,15 +277,7 @@ pub fn validate_color<'a>(img: &RawImage<'a>) -> Result<ColorImage<'a>, InputErr
             })
         }
     };
-    check_layout(what, img, encoding.bytes_per_pixel() as u32)?;
-    Ok(ColorImage {
-        width: img.width,
-        height: img.height,
-        step: img.step,
-        encoding,
-        data: img.data,
-        frame_id: img.frame_id,
-    })
+    ValidImage::checked(what, img, encoding, encoding.bytes_per_pixel() as u32)
 }
 
 /// Validates CameraInfo fields: a finite, non-singular, unskewed pinhole K.

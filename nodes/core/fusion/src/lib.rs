@@ -38,7 +38,6 @@ pub mod config;
 pub mod fps;
 pub mod input;
 pub mod pipeline;
-pub mod ratelimit;
 pub mod shapes;
 pub mod sync;
 pub mod synthetic;
@@ -49,10 +48,9 @@ pub use config::{ConfigError, FusionConfig};
 pub use fps::{coverage_radius, fps_exact, FpsSampler};
 pub use input::{
     validate_camera_info, validate_color, validate_depth, CameraFrame, ColorEncoding, ColorImage,
-    DepthEncoding, DepthImage, InputError, Intrinsics, RawImage,
+    DepthEncoding, DepthImage, InputError, Intrinsics, RawImage, ValidImage,
 };
 pub use pipeline::{FusionError, FusionPipeline, StageTimings};
-pub use ratelimit::LogLimiter;
 pub use shapes::{shape_contains, RobotShape, ShapeError, ShapeKind, MAX_SHAPES};
 pub use sync::{ApproxSync, SyncConfig, SyncConfigError, SyncError, SyncEvent, SyncedSet};
 

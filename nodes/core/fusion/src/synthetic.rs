@@ -225,14 +225,7 @@ pub fn look_at(eye: Point3<f64>, target: Point3<f64>, up: Vector3<f64>) -> Isome
 
 /// RealSense-D435-like 640x480 color intrinsics.
 pub fn d435_640x480() -> Intrinsics {
-    Intrinsics {
-        fx: 615.0,
-        fy: 615.0,
-        cx: 319.5,
-        cy: 239.5,
-        width: 640,
-        height: 480,
-    }
+    Intrinsics::realsense(640, 480)
 }
 
 /// The PartManip-style camera rig around an object at `center`: one above looking down, two on

@@ -23,7 +23,7 @@ pub use action::Action;
 pub use expert::{ExpertConfig, ExpertTask, PartBox, PartJoint, PartObservation, Phase};
 pub use manifest::Manifest;
 pub use obs::{CloudRef, Input, JointObs, Observation};
-pub use runner::{Latency, PolicyRunner};
+pub use runner::{InputTensor, Latency, PolicyRunner};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PolicyError {

@@ -210,6 +210,9 @@ pub enum StateField {
 }
 
 impl StateField {
+    /// How many values it takes in the vector.
+    // A fixed value count, never zero: an `is_empty` would always be false.
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(self) -> usize {
         match self {
             StateField::JointPosNorm | StateField::JointVel => 7,
@@ -292,6 +295,9 @@ pub enum RotationRepr {
 }
 
 impl RotationRepr {
+    /// How many values it takes in the vector.
+    // A fixed value count, never zero: an `is_empty` would always be false.
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(self) -> usize {
         match self {
             RotationRepr::AxisAngle => 3,
@@ -311,6 +317,9 @@ pub enum GripperRepr {
 }
 
 impl GripperRepr {
+    /// How many values it takes in the vector.
+    // A fixed value count, never zero: an `is_empty` would always be false.
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(self) -> usize {
         match self {
             GripperRepr::Width => 1,

@@ -244,9 +244,9 @@ fn state_field(
     let r = robot.tcp.rotation.to_rotation_matrix();
     match f {
         StateField::JointPosNorm => {
-            for i in 0..ARM_DOF {
+            for (i, vi) in v.iter_mut().enumerate().take(ARM_DOF) {
                 let (lo, hi) = (arm.lower[i], arm.upper[i]);
-                v[i] = if hi > lo {
+                *vi = if hi > lo {
                     2.0 * (j.q[i] - lo) / (hi - lo) - 1.0
                 } else {
                     0.0
@@ -254,8 +254,8 @@ fn state_field(
             }
         }
         StateField::JointVel => {
-            for i in 0..ARM_DOF {
-                v[i] = j.qd[i] * joint_vel_scale;
+            for (vi, qd) in v.iter_mut().zip(&j.qd) {
+                *vi = qd * joint_vel_scale;
             }
         }
         StateField::TcpPos => {

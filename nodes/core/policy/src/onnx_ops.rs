@@ -167,9 +167,7 @@ mod tests {
             ),
         ];
         for (file, shapes) in cases {
-            let mut m = tract_onnx::onnx()
-                .model_for_path(root.join(file))
-                .unwrap();
+            let mut m = tract_onnx::onnx().model_for_path(root.join(file)).unwrap();
             for (i, s) in shapes.iter().enumerate() {
                 m.set_input_fact(i, f32::fact(*s).into()).unwrap();
             }

@@ -13,8 +13,11 @@ use twinloop_robot::Arm;
 
 enum Engine {
     Onnx(Box<OnnxModel>),
-    Expert(Expert),
+    Expert(Box<Expert>),
 }
+
+/// One model input: name, shape and values.
+pub type InputTensor = (String, Vec<usize>, Vec<f32>);
 
 /// Compute time of the last steps (a measurement only: no output depends on it).
 #[derive(Debug, Clone, Default)]
@@ -43,12 +46,9 @@ impl Latency {
     /// Nearest-rank percentile (0..=100) over the window, as the workspace's other reports
     /// compute it; zero before the first step.
     pub fn percentile(&self, p: f64) -> Duration {
-        if self.samples.is_empty() {
-            return Duration::ZERO;
-        }
         let mut s = self.samples.clone();
         s.sort_unstable();
-        percentile_sorted(&s, p)
+        percentile_sorted(&s, p).unwrap_or(Duration::ZERO)
     }
 }
 
@@ -93,7 +93,7 @@ impl PolicyRunner {
                 inputs,
                 output,
             } => Engine::Onnx(Box::new(OnnxModel::load(&dir.join(model), inputs, output)?)),
-            PolicyKind::Expert(cfg) => Engine::Expert(Expert::new(cfg.clone())),
+            PolicyKind::Expert(cfg) => Engine::Expert(Box::new(Expert::new(cfg.clone()))),
         };
         Ok(PolicyRunner {
             builder: ObservationBuilder::new(&manifest, arm),
@@ -150,7 +150,7 @@ impl PolicyRunner {
         &self,
         obs: &Observation,
         now_s: f64,
-    ) -> Result<Vec<(String, Vec<usize>, Vec<f32>)>, PolicyError> {
+    ) -> Result<Vec<InputTensor>, PolicyError> {
         let Engine::Onnx(model) = &self.engine else {
             return Ok(vec![]);
         };

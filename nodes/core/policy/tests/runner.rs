@@ -364,8 +364,8 @@ fn observation_tensors_follow_the_manifest() {
         assert!((points[k * 6 + 3 + c] - s.rgb[src][c] as f32 / 255.0).abs() < 1e-6);
     }
     // Joint positions normalised to [-1, 1] by the limits.
-    for i in 0..6 {
-        assert!((state[i] + 1.0).abs() < 1e-6, "joint {i}: {}", state[i]);
+    for (i, x) in state.iter().enumerate().take(6) {
+        assert!((x + 1.0).abs() < 1e-6, "joint {i}: {x}");
     }
     assert!((state[6] - 1.0).abs() < 1e-6);
     for i in 0..7 {

@@ -157,78 +157,47 @@ impl CollisionModel {
                 "padding_m must be finite and >= 0".into(),
             ));
         }
-        let on_chain: HashMap<&str, usize> = chain
-            .links
-            .iter()
-            .enumerate()
-            .map(|(i, l)| (l.name.as_str(), i))
-            .collect();
+        // Off-chain joints (the fingers) at their configured value, else their lower limit (or
+        // 0 when inside the limits).
+        let off_chain = |j: &urdf_rs::Joint| -> Result<Option<Isometry3<f64>>, CollisionError> {
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Fixed => return Ok(Some(Isometry3::identity())),
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    JointKind::Revolute
+                }
+                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+                _ => return Ok(None),
+            };
+            let v = cfg.off_chain_joint_values.get(&j.name).copied().unwrap_or(
+                if j.limit.lower > 0.0 {
+                    j.limit.lower
+                } else {
+                    0.0_f64.min(j.limit.upper)
+                },
+            );
+            let axis = Vector3::from(j.axis.xyz.0);
+            let n = axis.norm();
+            if !(v.is_finite() && n > 1e-12) {
+                return Err(CollisionError::Config(format!(
+                    "joint {}: bad value or axis",
+                    j.name
+                )));
+            }
+            Ok(Some(match kind {
+                JointKind::Prismatic => Isometry3::from_parts(
+                    Translation3::from(axis / n * v),
+                    UnitQuaternion::identity(),
+                ),
+                JointKind::Revolute => Isometry3::rotation(axis / n * v),
+            }))
+        };
         let mut bodies = Vec::new();
         let mut skipped = 0;
-        // Parent link of each body in the URDF tree (for adjacency).
-        let mut parent_of: HashMap<String, String> = HashMap::new();
-        for link in &model.robot.links {
-            // Attach: walk up to a chain link, composing joint transforms on the way.
-            let mut offset = Isometry3::identity();
-            let mut cur = link.name.as_str();
-            let mut steps = 0;
-            let attach = loop {
-                if let Some(&i) = on_chain.get(cur) {
-                    break Some(i);
-                }
-                let Some(j) = model.parent_joint(cur) else {
-                    break None;
-                };
-                steps += 1;
-                if steps > model.robot.joints.len() {
-                    break None;
-                }
-                let motion = match j.joint_type {
-                    urdf_rs::JointType::Fixed => Isometry3::identity(),
-                    urdf_rs::JointType::Revolute
-                    | urdf_rs::JointType::Continuous
-                    | urdf_rs::JointType::Prismatic => {
-                        let v = cfg.off_chain_joint_values.get(&j.name).copied().unwrap_or(
-                            if j.limit.lower > 0.0 {
-                                j.limit.lower
-                            } else {
-                                0.0_f64.min(j.limit.upper)
-                            },
-                        );
-                        let axis = Vector3::from(j.axis.xyz.0);
-                        let n = axis.norm();
-                        if !(v.is_finite() && n > 1e-12) {
-                            return Err(CollisionError::Config(format!(
-                                "joint {}: bad value or axis",
-                                j.name
-                            )));
-                        }
-                        let kind = if j.joint_type == urdf_rs::JointType::Prismatic {
-                            JointKind::Prismatic
-                        } else {
-                            JointKind::Revolute
-                        };
-                        match kind {
-                            JointKind::Prismatic => Isometry3::from_parts(
-                                Translation3::from(axis / n * v),
-                                UnitQuaternion::identity(),
-                            ),
-                            JointKind::Revolute => Isometry3::rotation(axis / n * v),
-                        }
-                    }
-                    _ => break None,
-                };
-                offset = pose_to_isometry(&j.origin) * motion * offset;
-                cur = j.parent.link.as_str();
-            };
-            if let Some(j) = model.parent_joint(&link.name) {
-                parent_of.insert(link.name.clone(), j.parent.link.clone());
-            }
-            let Some(chain_link) = attach else { continue };
+        for a in model.attach_to_chain(chain, off_chain)? {
             let mut pieces = Vec::new();
-            for c in &link.collision {
+            for c in &a.link.collision {
                 match piece(pose_to_isometry(&c.origin), &c.geometry)
-                    .map_err(|e| CollisionError::Config(format!("link {}: {e}", link.name)))?
+                    .map_err(|e| CollisionError::Config(format!("link {}: {e}", a.link.name)))?
                 {
                     Some(p) => pieces.push(p),
                     None => skipped += 1,
@@ -236,13 +205,25 @@ impl CollisionModel {
             }
             if !pieces.is_empty() {
                 bodies.push(Body {
-                    name: link.name.clone(),
-                    chain_link,
-                    offset,
+                    name: a.link.name.clone(),
+                    chain_link: a.chain_link,
+                    offset: a.offset,
                     pieces,
                 });
             }
         }
+        // Parent link of each link in the URDF tree (for adjacency).
+        let parent_of: HashMap<String, String> = model
+            .robot
+            .links
+            .iter()
+            .filter_map(|l| {
+                Some((
+                    l.name.clone(),
+                    model.parent_joint(&l.name)?.parent.link.clone(),
+                ))
+            })
+            .collect();
         // Nearest ancestor that has collision geometry: links without shapes (flange, TCP) are
         // see-through for adjacency.
         let with_geom: BTreeSet<&str> = bodies.iter().map(|b| b.name.as_str()).collect();

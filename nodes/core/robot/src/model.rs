@@ -78,6 +78,42 @@ pub struct Chain {
     pub links: Vec<ChainLink>,
 }
 
+/// A URDF link that moves rigidly with a link of a chain: on the chain, or hanging off it (the
+/// fingers) through joints held at fixed values; see [`UrdfModel::attach_to_chain`].
+#[derive(Debug, Clone, Copy)]
+pub struct AttachedLink<'a> {
+    pub link: &'a urdf_rs::Link,
+    /// Index into [`Chain::links`] of the chain link it moves with.
+    pub chain_link: usize,
+    /// Pose of `link` in that chain link's frame.
+    pub offset: Isometry3<f64>,
+}
+
+impl<'a> AttachedLink<'a> {
+    /// The link's collision elements: pose in the chain link's frame, and geometry.
+    pub fn collisions(&self) -> impl Iterator<Item = (Isometry3<f64>, &'a urdf_rs::Geometry)> + '_ {
+        self.link
+            .collision
+            .iter()
+            .map(|c| (self.offset * pose_to_isometry(&c.origin), &c.geometry))
+    }
+}
+
+/// Off-chain joint poses for [`UrdfModel::attach_to_chain`]: fixed joints, and prismatic joints
+/// at their upper limit (fingers open: the larger volume); any other joint leaves the links
+/// below it out.
+pub fn fixed_or_upper_prismatic(j: &urdf_rs::Joint) -> Option<Isometry3<f64>> {
+    let axis = Vector3::from(j.axis.xyz.0);
+    let v = j.limit.upper;
+    match j.joint_type {
+        urdf_rs::JointType::Fixed => Some(Isometry3::identity()),
+        urdf_rs::JointType::Prismatic if v.is_finite() && axis.norm() > 1e-12 => Some(
+            Isometry3::from_parts((axis.normalize() * v).into(), Default::default()),
+        ),
+        _ => None,
+    }
+}
+
 /// A parsed URDF with the directories used to resolve its mesh paths.
 #[derive(Debug, Clone)]
 pub struct UrdfModel {
@@ -173,6 +209,51 @@ impl UrdfModel {
     /// The joint whose child is `link`.
     pub fn parent_joint(&self, link: &str) -> Option<&urdf_rs::Joint> {
         self.robot.joints.iter().find(|j| j.child.link == link)
+    }
+
+    /// Every link that is on `chain` or hangs off it, in URDF order, with the chain link it moves
+    /// with: walking up from each link to the chain, `motion` poses each joint on the way
+    /// (`Ok(Some(joint motion))`; `Ok(None)` leaves the link out, `Err` stops the walk). Links
+    /// that do not reach the chain are left out.
+    pub fn attach_to_chain<E>(
+        &self,
+        chain: &Chain,
+        mut motion: impl FnMut(&urdf_rs::Joint) -> Result<Option<Isometry3<f64>>, E>,
+    ) -> Result<Vec<AttachedLink<'_>>, E> {
+        let on_chain: HashMap<&str, usize> = chain
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.name.as_str(), i))
+            .collect();
+        let mut attached = Vec::new();
+        for link in &self.robot.links {
+            let mut offset = Isometry3::identity();
+            let mut cur = link.name.as_str();
+            for steps in 0.. {
+                if let Some(&chain_link) = on_chain.get(cur) {
+                    attached.push(AttachedLink {
+                        link,
+                        chain_link,
+                        offset,
+                    });
+                    break;
+                }
+                // A tree has no longer path up (a loop in the joints would).
+                if steps == self.robot.joints.len() {
+                    break;
+                }
+                let Some(j) = self.parent_joint(cur) else {
+                    break;
+                };
+                let Some(m) = motion(j)? else {
+                    break;
+                };
+                offset = pose_to_isometry(&j.origin) * m * offset;
+                cur = j.parent.link.as_str();
+            }
+        }
+        Ok(attached)
     }
 
     /// The serial chain from `base` down to `tip`.

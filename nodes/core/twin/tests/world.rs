@@ -163,8 +163,9 @@ fn cameras_see_the_scene_where_it_is() {
         );
         // The point indicator is in view and not hidden behind anything far away.
         let c = pose.inverse() * nalgebra::Point3::from(info.point_indicator_m);
-        let u = (cam.intrinsics.fx_px * c.x / c.z + cam.intrinsics.cx_px) as u32;
-        let v = (cam.intrinsics.fy_px * c.y / c.z + cam.intrinsics.cy_px) as u32;
+        let k = &cam.intrinsics;
+        let u = (k.fx * c.x / c.z + k.cx).round() as u32;
+        let v = (k.fy * c.y / c.z + k.cy).round() as u32;
         assert!(
             u < f.width && v < f.height,
             "{} frames the target",

@@ -1,8 +1,8 @@
 //! Where each camera's optical frame is in `panda_link0`: TF first, then the configured fallback
 //! pose for that camera's frame, else the message is dropped (unknown frame).
 
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use crate::tf::TfBuffer;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
 /// `base_T_frame` from `[x, y, z, qx, qy, qz, qw]`, or why not.
 pub fn pose_from_xyz_quat(v: &[f64]) -> Result<Isometry3<f64>, String> {

@@ -157,6 +157,9 @@ impl NodeConfig for FusionNodeConfig {
 }
 
 /// What arrives for fusion: a camera's stream (by index in `camera_names`), TF, joint states.
+// Built and handed to `on` at once, never stored in bulk: boxing the CameraInfo would only add
+// an allocation per message.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum FusionIn {
     Color(usize, Image),
@@ -461,8 +464,7 @@ impl FusionNode {
         };
         let frame_id = color.header.frame_id.trim_start_matches('/').to_string();
         let fallback = self.fallbacks.get(ci).and_then(|f| f.as_ref());
-        let base_t_optical = match extrinsics::resolve(&self.tfs, BASE_FRAME, &frame_id, fallback)
-        {
+        let base_t_optical = match extrinsics::resolve(&self.tfs, BASE_FRAME, &frame_id, fallback) {
             Ok((iso, src)) => {
                 if cam.source != Some(src) {
                     cam.source = Some(src);

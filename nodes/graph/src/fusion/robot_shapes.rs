@@ -1,11 +1,10 @@
 //! The self-filter's robot: every URDF collision primitive attached to the arm chain, posed by
 //! forward kinematics from `/joint_states`.
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::Isometry3;
 use std::collections::{HashMap, VecDeque};
 use twinloop_fusion::{RobotShape, ShapeKind};
-use twinloop_robot::model::pose_to_isometry;
-use twinloop_robot::{Chain, UrdfModel};
+use twinloop_robot::{fixed_or_upper_prismatic, Chain, UrdfModel};
 
 pub struct RobotShapes {
     chain: Chain,
@@ -15,28 +14,19 @@ pub struct RobotShapes {
     q: Vec<f64>,
 }
 
-fn kind(geom: &urdf_rs::Geometry) -> Option<(ShapeKind, Isometry3<f64>)> {
+fn kind(geom: &urdf_rs::Geometry) -> Option<ShapeKind> {
     use urdf_rs::Geometry as G;
     Some(match geom {
-        G::Sphere { radius } => (
-            ShapeKind::Sphere { radius_m: *radius },
-            Isometry3::identity(),
-        ),
+        G::Sphere { radius } => ShapeKind::Sphere { radius_m: *radius },
         // A capsule covers its cylinder (and overhangs the flat ends by the radius, which only
         // makes the filter a little more conservative there).
-        G::Cylinder { radius, length } | G::Capsule { radius, length } => (
-            ShapeKind::Capsule {
-                half_length_m: length / 2.0,
-                radius_m: *radius,
-            },
-            Isometry3::identity(),
-        ),
-        G::Box { size } => (
-            ShapeKind::Box {
-                half_extents_m: size.0.map(|s| s / 2.0),
-            },
-            Isometry3::identity(),
-        ),
+        G::Cylinder { radius, length } | G::Capsule { radius, length } => ShapeKind::Capsule {
+            half_length_m: length / 2.0,
+            radius_m: *radius,
+        },
+        G::Box { size } => ShapeKind::Box {
+            half_extents_m: size.0.map(|s| s / 2.0),
+        },
         G::Mesh { .. } => return None,
     })
 }
@@ -48,44 +38,14 @@ impl RobotShapes {
         let chain = model
             .chain(base, tip)
             .map_err(|e| format!("self-filter chain: {e}"))?;
-        let on_chain: HashMap<&str, usize> = chain
-            .links
+        let parts: Vec<_> = model
+            .attach_to_chain(&chain, |j| Ok::<_, String>(fixed_or_upper_prismatic(j)))?
             .iter()
-            .enumerate()
-            .map(|(i, l)| (l.name.as_str(), i))
+            .flat_map(|a| {
+                a.collisions()
+                    .filter_map(move |(pose, g)| Some((a.chain_link, pose, kind(g)?)))
+            })
             .collect();
-        let mut parts = Vec::new();
-        for link in &model.robot.links {
-            let mut offset = Isometry3::identity();
-            let mut cur = link.name.as_str();
-            let mut attach = None;
-            for _ in 0..=model.robot.joints.len() {
-                if let Some(&i) = on_chain.get(cur) {
-                    attach = Some(i);
-                    break;
-                }
-                let Some(j) = model.parent_joint(cur) else {
-                    break;
-                };
-                let axis = Vector3::from(j.axis.xyz.0);
-                let v = j.limit.upper;
-                let motion = match j.joint_type {
-                    urdf_rs::JointType::Fixed => Isometry3::identity(),
-                    urdf_rs::JointType::Prismatic if v.is_finite() && axis.norm() > 1e-12 => {
-                        Isometry3::from_parts((axis.normalize() * v).into(), Default::default())
-                    }
-                    _ => break, // a moving off-chain joint we cannot pose: leave its links out
-                };
-                offset = pose_to_isometry(&j.origin) * motion * offset;
-                cur = j.parent.link.as_str();
-            }
-            let Some(chain_link) = attach else { continue };
-            for c in &link.collision {
-                if let Some((k, local)) = kind(&c.geometry) {
-                    parts.push((chain_link, offset * pose_to_isometry(&c.origin) * local, k));
-                }
-            }
-        }
         if parts.len() > twinloop_fusion::MAX_SHAPES {
             return Err(format!(
                 "{} collision primitives, the self-filter takes at most {}",

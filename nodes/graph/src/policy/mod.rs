@@ -26,7 +26,9 @@ use twinloop_common::{Fnv, NodeConfig};
 use twinloop_msgs::twinloop::{optional_stamp, stamp_of};
 use twinloop_msgs::*;
 use twinloop_policy::manifest::{InputSource, Manifest, PolicyKind};
-use twinloop_policy::{CloudRef, JointObs, Observation, PartObservation, PolicyError, PolicyRunner};
+use twinloop_policy::{
+    CloudRef, JointObs, Observation, PartObservation, PolicyError, PolicyRunner,
+};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -333,7 +335,11 @@ impl PolicyNode {
             }
             PolicyIn::ObjectJoints(m) if self.expert => {
                 if let Err(e) = self.parts.on_object_joints(&m) {
-                    warn(out, "object_joints", format!("object joint state rejected: {e}"));
+                    warn(
+                        out,
+                        "object_joints",
+                        format!("object joint state rejected: {e}"),
+                    );
                 }
             }
             PolicyIn::Task(_) | PolicyIn::GaParts(_) | PolicyIn::ObjectJoints(_) => {}
@@ -369,7 +375,9 @@ impl PolicyNode {
             }
             PolicyIn::Reset => {
                 self.reset("episode reset (~/reset)".into(), out);
-                out.push(PolicyOut::ResetReply("policy episode memory cleared".into()));
+                out.push(PolicyOut::ResetReply(
+                    "policy episode memory cleared".into(),
+                ));
             }
         }
     }
@@ -400,12 +408,20 @@ impl PolicyNode {
         }
         let since = self.last_driver_ns.unwrap_or(self.started_ns);
         let quiet_s = (now_ns - since) as f64 * 1e-9;
-        if quiet_s > self.manifest.max_input_age_s.max(2.0 * self.runner.period_s()) {
+        if quiet_s
+            > self
+                .manifest
+                .max_input_age_s
+                .max(2.0 * self.runner.period_s())
+        {
             let why = match self.last_driver_ns {
                 Some(_) => format!("no new {} for {quiet_s:.1} s", self.driver_name()),
                 None => format!("no {} received yet", self.driver_name()),
             };
-            out.push(PolicyOut::Log(Log::warn("quiet", format!("not publishing: {why}"))));
+            out.push(PolicyOut::Log(Log::warn(
+                "quiet",
+                format!("not publishing: {why}"),
+            )));
             if self.on_cloud {
                 self.clouds.clear();
             } else {

@@ -209,7 +209,9 @@ impl PartTracker {
 
     /// Where the current episode starts: older messages belong to another one.
     fn episode_start_ns(&self) -> i64 {
-        self.task.as_ref().map_or(i64::MIN, |t| t.info.stamp.as_nanos())
+        self.task
+            .as_ref()
+            .map_or(i64::MIN, |t| t.info.stamp.as_nanos())
     }
 
     pub fn on_gaparts(&mut self, ma: &MarkerArray) -> Vec<String> {
@@ -296,7 +298,7 @@ impl PartTracker {
             .rev()
             .filter(usable)
             .find(|s| s.stamp_ns <= now_ns)
-            .or_else(|| self.snapshots.iter().filter(usable).next_back())
+            .or_else(|| self.snapshots.iter().rfind(usable))
             .ok_or("no GAPart markers of this episode matching an object joint state yet")?;
         Ok(PartInputs {
             joint_ns,
@@ -483,36 +485,7 @@ mod tests {
     fn observation_from_named_inputs() {
         let mut tr = PartTracker::keeping(2, 8);
         tr.on_task(&task_info("prismatic", "open_drawer")).unwrap();
-        let drawer = |stamp| {
-            let mut ma = gapart_markers(
-                stamp,
-                &[
-                    twin_box(
-                        "door_0",
-                        PartKind::Door,
-                        Isometry3::identity(),
-                        Vector3::repeat(0.1),
-                    ),
-                    twin_box(
-                        "handle_0",
-                        PartKind::Handle,
-                        Isometry3::identity(),
-                        Vector3::repeat(0.02),
-                    ),
-                ],
-            );
-            ma.markers.extend(joint_markers(
-                stamp,
-                &[JointAxis {
-                    name: "j0".into(),
-                    revolute: false,
-                    origin_m: [0.0; 3],
-                    axis: [1.0, 0.0, 0.0],
-                }],
-            ));
-            ma
-        };
-        tr.on_gaparts(&drawer(1_000));
+        tr.on_gaparts(&drawer_markers(1_000));
         tr.on_object_joints(&joints(1_000, 0.0)).unwrap();
         tr.on_object_joints(&joints(2_000, 0.1)).unwrap();
         let took = tr.inputs_at(2_500).unwrap();
@@ -524,7 +497,7 @@ mod tests {
             }
         );
         let before = tr.observation_from(&took).unwrap();
-        tr.on_gaparts(&drawer(3_000));
+        tr.on_gaparts(&drawer_markers(3_000));
         tr.on_object_joints(&joints(3_000, 0.2)).unwrap();
         assert_ne!(tr.inputs_at(3_000).unwrap(), took);
         let again = tr.observation_from(&took).unwrap();
@@ -547,7 +520,7 @@ mod tests {
             .unwrap_err()
             .contains("no object joint state stamped"));
         // Kept: the newest 2 snapshots.
-        tr.on_gaparts(&drawer(4_000));
+        tr.on_gaparts(&drawer_markers(4_000));
         tr.on_object_joints(&joints(4_000, 0.3)).unwrap();
         assert!(tr.observation_from(&took).is_err());
     }
@@ -556,8 +529,18 @@ mod tests {
         let mut ma = gapart_markers(
             stamp,
             &[
-                twin_box("door_0", PartKind::Door, Isometry3::identity(), Vector3::repeat(0.1)),
-                twin_box("handle_0", PartKind::Handle, Isometry3::identity(), Vector3::repeat(0.02)),
+                twin_box(
+                    "door_0",
+                    PartKind::Door,
+                    Isometry3::identity(),
+                    Vector3::repeat(0.1),
+                ),
+                twin_box(
+                    "handle_0",
+                    PartKind::Handle,
+                    Isometry3::identity(),
+                    Vector3::repeat(0.02),
+                ),
             ],
         );
         ma.markers.extend(joint_markers(

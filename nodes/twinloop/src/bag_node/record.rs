@@ -8,10 +8,11 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use twinloop_bag::{
-    BagWriter, ChannelHandle, Durability, QosProfile, QueuedWriter, Reliability, WriterOptions,
+    BagWriter, ChannelHandle, Durability, QosProfile, QueueError, QueuedWriter, Reliability,
+    WriterOptions,
 };
 use twinloop_runtime::graph::{self, OfferedQos, TopicInfo};
-use twinloop_runtime::raw::RawSubscription;
+use twinloop_runtime::raw::{RawMessage, RawSubscription};
 use twinloop_runtime::{RosArgs, RosNode};
 
 #[derive(Args)]
@@ -157,6 +158,21 @@ struct Recorded {
     count: u64,
 }
 
+impl Recorded {
+    /// Queues a received message: log time now, publish time the sender's source timestamp
+    /// (else the log time).
+    fn write(&mut self, queue: &QueuedWriter, msg: RawMessage) -> Result<(), QueueError> {
+        let log_ns = wall_ns();
+        let pub_ns = msg
+            .source_time_ns
+            .and_then(|t| u64::try_from(t).ok())
+            .unwrap_or(log_ns);
+        queue.write(self.handle, log_ns, pub_ns, msg.payload)?;
+        self.count += 1;
+        Ok(())
+    }
+}
+
 pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
     if args.topics.is_empty() && !args.all && args.regex.is_none() {
         bail!("say what to record: topic names, --all or --regex RE");
@@ -282,16 +298,10 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 }
                 let Some(msg) = r.sub.take()? else { break };
                 bytes += msg.payload.len();
-                let log_ns = wall_ns();
-                let pub_ns = msg
-                    .source_time_ns
-                    .and_then(|t| u64::try_from(t).ok())
-                    .unwrap_or(log_ns);
-                if let Err(e) = queue.write(r.handle, log_ns, pub_ns, msg.payload) {
+                if let Err(e) = r.write(&queue, msg) {
                     failure = Some(e);
                     break 'outer;
                 }
-                r.count += 1;
                 got += 1;
             }
         }
@@ -319,16 +329,10 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
             let mut got = 0usize;
             for r in recorded.values_mut() {
                 while let Some(msg) = r.sub.take()? {
-                    let log_ns = wall_ns();
-                    let pub_ns = msg
-                        .source_time_ns
-                        .and_then(|t| u64::try_from(t).ok())
-                        .unwrap_or(log_ns);
-                    if let Err(e) = queue.write(r.handle, log_ns, pub_ns, msg.payload) {
+                    if let Err(e) = r.write(&queue, msg) {
                         failure = Some(e);
                         break 'drain;
                     }
-                    r.count += 1;
                     got += 1;
                 }
             }

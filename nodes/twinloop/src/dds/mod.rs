@@ -7,13 +7,15 @@ pub mod fusion;
 pub mod policy;
 pub mod twin;
 
+use ros2_client::qos::{Durability, History};
+use ros2_client::QosProfile;
 use std::time::Duration;
 use twinloop_graph::interfaces::{Role, Topic};
 use twinloop_graph::{Level, Log};
 use twinloop_msgs::RosMessage;
-use twinloop_runtime::{qos, LogLevel, Logger, NodeConfig, Publisher, RosNode, RuntimeError, Subscription};
-use ros2_client::qos::{Durability, History};
-use ros2_client::QosProfile;
+use twinloop_runtime::{
+    qos, LogLevel, Logger, NodeConfig, Publisher, RosNode, RuntimeError, Subscription,
+};
 
 /// How often one kind of log line may repeat.
 pub const LOG_EVERY: Duration = Duration::from_secs(2);

@@ -75,7 +75,11 @@ pub fn run(_args: PolicyArgs, ros_args: RosArgs) -> Result<()> {
         } else {
             "joint states"
         },
-        if node.clock.is_sim() { " (sim time)" } else { "" },
+        if node.clock.is_sim() {
+            " (sim time)"
+        } else {
+            ""
+        },
         t.target_pose,
         t.gripper_target
     ));

@@ -39,7 +39,9 @@ fn spawn_renderer(
                     emit(&log, l, LOG_EVERY);
                 }
                 for f in frames {
-                    let Some(p) = pubs.get(f.camera) else { continue };
+                    let Some(p) = pubs.get(f.camera) else {
+                        continue;
+                    };
                     let _ = p.color_info.publish(f.info.clone());
                     let _ = p.color.publish(f.color);
                     let _ = p.depth_info.publish(f.info);
@@ -60,11 +62,19 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
         .context("twin world")?;
     let arm_sub = subscribe(&mut node, &io::ARM_COMMAND, &cfg.arm_command_topic)?;
     let grip_sub = subscribe(&mut node, &io::GRIPPER_COMMAND, &cfg.gripper_command_topic)?;
-    let real_sub = subscribe(&mut node, &io::REAL_JOINT_STATES, &cfg.real_joint_states_topic)?;
+    let real_sub = subscribe(
+        &mut node,
+        &io::REAL_JOINT_STATES,
+        &cfg.real_joint_states_topic,
+    )?;
     let js_pub = advertise(&mut node, &io::JOINT_STATES, io::JOINT_STATES.name)?;
     let tf_pub = advertise(&mut node, &io::TF, io::TF.name)?;
     let tf_static_pub = advertise(&mut node, &io::TF_STATIC, io::TF_STATIC.name)?;
-    let obj_pub = advertise(&mut node, &io::OBJECT_JOINT_STATES, io::OBJECT_JOINT_STATES.name)?;
+    let obj_pub = advertise(
+        &mut node,
+        &io::OBJECT_JOINT_STATES,
+        io::OBJECT_JOINT_STATES.name,
+    )?;
     let gaparts_pub = advertise(&mut node, &io::GAPARTS, io::GAPARTS.name)?;
     let indicator_pub = advertise(&mut node, &io::POINT_INDICATOR, io::POINT_INDICATOR.name)?;
     let task_pub = advertise(&mut node, &io::TASK, io::TASK.name)?;

@@ -100,10 +100,7 @@ impl DdsCell {
         let success = node.subscription::<Bool>(io::TASK_SUCCESS.name, qos::reliable())?;
         let progress = node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?;
         let targets = node.subscription::<PoseStamped>(io::TARGET_POSE.name, qos::reliable())?;
-        let arm = node.subscription::<JointTrajectory>(
-            io::ARM_COMMAND.name,
-            qos::reliable(),
-        )?;
+        let arm = node.subscription::<JointTrajectory>(io::ARM_COMMAND.name, qos::reliable())?;
         let urdf_path = super::find(std::path::Path::new("assets/panda/panda.urdf"));
         let robot_description = match std::fs::read_to_string(&urdf_path) {
             Ok(data) => {

@@ -5,6 +5,9 @@
 
 use std::collections::BTreeMap;
 
+pub use twinloop_common::stats::percentile;
+use twinloop_common::stats::wilson;
+
 /// One planned episode: the twin's `split`, `object_index`, `seed`, `task` parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EpisodePlan {
@@ -190,31 +193,6 @@ pub fn run_episodes(
         results.push(result);
     }
     results
-}
-
-/// Wilson score interval for `k` successes in `n` trials at z (1.96: 95 %).
-pub fn wilson(k: usize, n: usize, z: f64) -> (f64, f64) {
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let (k, n) = (k as f64, n as f64);
-    let p = k / n;
-    let z2 = z * z;
-    let denom = 1.0 + z2 / n;
-    let centre = (p + z2 / (2.0 * n)) / denom;
-    let half = z * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / denom;
-    ((centre - half).max(0.0), (centre + half).min(1.0))
-}
-
-/// Nearest-rank percentile (`q` in 0..=100) of unsorted samples.
-pub fn percentile(samples: &[f64], q: f64) -> Option<f64> {
-    let mut v: Vec<f64> = samples.iter().copied().filter(|x| x.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let rank = ((q / 100.0) * v.len() as f64).ceil() as usize;
-    v.get(rank.clamp(1, v.len()) - 1).copied()
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -417,27 +395,5 @@ mod tests {
         assert_eq!(r.len(), 1);
         assert_eq!(r[0].outcome, Outcome::Interrupted);
         assert_eq!(overall(&r).trials, 0);
-    }
-
-    #[test]
-    fn wilson_matches_known_values() {
-        // 8/10 at 95 %: (0.490, 0.943) (Wilson 1927 / standard tables).
-        let (lo, hi) = wilson(8, 10, 1.96);
-        assert!(
-            (lo - 0.4902).abs() < 1e-3 && (hi - 0.9433).abs() < 1e-3,
-            "{lo} {hi}"
-        );
-        let (lo, hi) = wilson(0, 5, 1.96);
-        assert_eq!(lo, 0.0);
-        assert!((hi - 0.4345).abs() < 1e-3, "{hi}");
-        assert_eq!(wilson(0, 0, 1.96), (0.0, 1.0));
-    }
-
-    #[test]
-    fn percentiles() {
-        let v: Vec<f64> = (1..=100).map(f64::from).collect();
-        assert_eq!(percentile(&v, 50.0), Some(50.0));
-        assert_eq!(percentile(&v, 99.0), Some(99.0));
-        assert_eq!(percentile(&[f64::NAN], 50.0), None);
     }
 }

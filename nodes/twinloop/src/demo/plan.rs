@@ -15,8 +15,47 @@ pub fn task_name(task: Task) -> &'static str {
     }
 }
 
+/// The unit of the task's progress: the part's joint travel.
+pub fn progress_unit(task: Task) -> &'static str {
+    if task.part_kind() == twinloop_twin::PartKind::Door {
+        "rad"
+    } else {
+        "m"
+    }
+}
+
 pub fn parse_task(s: &str) -> Result<Task, String> {
     Task::parse(s).map_err(|e| e.to_string())
+}
+
+// Parsers of the arguments `demo` and `eval` share (clap `value_parser`s).
+
+pub fn parse_split(s: &str) -> Result<Split, String> {
+    Split::parse(s).map_err(|e| e.to_string())
+}
+
+/// `--episodes`: at least 1.
+pub fn parse_episodes(s: &str) -> Result<usize, String> {
+    match s.parse() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("must be a whole number >= 1, got {s:?}")),
+    }
+}
+
+/// `--episode-timeout-s`: seconds, > 0.
+pub fn parse_timeout_s(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("must be a number of seconds > 0, got {s:?}")),
+    }
+}
+
+/// `--camera-hz`: in [0, 120].
+pub fn parse_camera_hz(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(hz) if hz.is_finite() && (0.0..=120.0).contains(&hz) => Ok(hz),
+        _ => Err(format!("must be in [0, 120] Hz, got {s:?}")),
+    }
 }
 
 /// A permutation of `0..n` from `seed` (Fisher-Yates on SplitMix64): the same seed gives the

@@ -25,7 +25,9 @@ use clap::{ArgAction, Args};
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::PathBuf;
 use twinloop_bag::{BagMessage, BagReader, BagWriter, ChannelHandle, ReadFilter, WriterOptions};
-use twinloop_graph::controller::{ControllerIn, ControllerNode, ControllerNodeConfig, ControllerOut};
+use twinloop_graph::controller::{
+    ControllerIn, ControllerNode, ControllerNodeConfig, ControllerOut,
+};
 use twinloop_graph::fusion::{FusionIn, FusionNode, FusionNodeConfig, FusionOut};
 use twinloop_graph::interfaces::{self as io, camera, camera::Stream as Cam};
 use twinloop_graph::policy::{
@@ -136,7 +138,10 @@ impl Replay {
     /// Counts the machines' warnings and errors by kind, printing the first of each kind.
     fn tally(&mut self, node: &str, log: &Log) {
         if log.level >= Level::Warn {
-            let n = self.problems.entry(format!("{node}: {}", log.key)).or_default();
+            let n = self
+                .problems
+                .entry(format!("{node}: {}", log.key))
+                .or_default();
             if *n == 0 {
                 println!("  {node}: {}", log.text);
             }
@@ -153,7 +158,8 @@ impl Replay {
             t if t == io::TF.name || t == io::TF_STATIC.name => {
                 let tf: TFMessage = from_cdr(&m.data)?;
                 self.controller.on(ControllerIn::Tf(tf.clone()));
-                self.policy.on(PolicyIn::Tf(tf.clone()), now, &mut policy_out);
+                self.policy
+                    .on(PolicyIn::Tf(tf.clone()), now, &mut policy_out);
                 self.fusion.on(FusionIn::Tf(tf), now, &mut fusion_out);
             }
             t if t == io::JOINT_STATES.name => {
@@ -161,8 +167,10 @@ impl Replay {
                 if !self.tick_records {
                     self.controller.on(ControllerIn::JointState(js.clone()));
                 }
-                self.policy.on(PolicyIn::JointState(js.clone()), now, &mut policy_out);
-                self.fusion.on(FusionIn::JointState(js), now, &mut fusion_out);
+                self.policy
+                    .on(PolicyIn::JointState(js.clone()), now, &mut policy_out);
+                self.fusion
+                    .on(FusionIn::JointState(js), now, &mut fusion_out);
             }
             t if self.step_records && t == io::POLICY_INPUTS.absolute() => {
                 self.pending_steps.push_back((now, from_cdr(&m.data)?));
@@ -171,19 +179,26 @@ impl Replay {
                 self.pending_ticks.push_back((now, from_cdr(&m.data)?));
             }
             t if t == io::POINT_INDICATOR.name || t == io::CLICKED_POINT.name => {
-                self.policy
-                    .on(PolicyIn::Indicator(from_cdr(&m.data)?), now, &mut policy_out);
+                self.policy.on(
+                    PolicyIn::Indicator(from_cdr(&m.data)?),
+                    now,
+                    &mut policy_out,
+                );
             }
             t if t == io::TASK.name => {
-                self.policy.on(PolicyIn::Task(from_cdr(&m.data)?), now, &mut policy_out);
+                self.policy
+                    .on(PolicyIn::Task(from_cdr(&m.data)?), now, &mut policy_out);
             }
             t if t == io::GAPARTS.name => {
                 self.policy
                     .on(PolicyIn::GaParts(from_cdr(&m.data)?), now, &mut policy_out);
             }
             t if t == io::OBJECT_JOINT_STATES.name => {
-                self.policy
-                    .on(PolicyIn::ObjectJoints(from_cdr(&m.data)?), now, &mut policy_out);
+                self.policy.on(
+                    PolicyIn::ObjectJoints(from_cdr(&m.data)?),
+                    now,
+                    &mut policy_out,
+                );
             }
             t => {
                 let input = match camera::parse(t, &names) {
@@ -276,9 +291,9 @@ impl Replay {
             let (_, rec) = self.pending_ticks.pop_front().expect("front");
             let mut outs = vec![];
             let targets = &self.targets;
-            let missing = self
-                .controller
-                .replay_tick(&rec, |s| targets.get(&s).cloned(), &mut outs);
+            let missing =
+                self.controller
+                    .replay_tick(&rec, |s| targets.get(&s).cloned(), &mut outs);
             if missing > 0 {
                 *self
                     .problems
@@ -304,7 +319,12 @@ impl Replay {
         Ok(())
     }
 
-    fn controller_outputs(&mut self, outs: Vec<ControllerOut>, log_ns: i64, out: &mut Out) -> Result<()> {
+    fn controller_outputs(
+        &mut self,
+        outs: Vec<ControllerOut>,
+        log_ns: i64,
+        out: &mut Out,
+    ) -> Result<()> {
         self.ticks += 1;
         for o in outs {
             match o {
@@ -375,8 +395,8 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         .or(runner.manifest().self_filter())
         .unwrap_or(true);
     let (_, reads_points) = roles(runner.manifest());
-    let step_records = !args.own_schedule
-        && has_topic::<PolicyStepInputs>(&reader, &io::POLICY_INPUTS.absolute());
+    let step_records =
+        !args.own_schedule && has_topic::<PolicyStepInputs>(&reader, &io::POLICY_INPUTS.absolute());
     let tick_records = !args.own_schedule
         && has_topic::<ControllerTickInputs>(&reader, &io::CONTROLLER_INPUTS.absolute());
     let (t0, t1) = reader.time_bounds_ns();
@@ -426,8 +446,16 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
     if let Some(p) = &args.output {
         let mut w = BagWriter::create(p, WriterOptions::default())
             .with_context(|| format!("creating {}", p.display()))?;
-        for t in reader.topics().filter(|t| !PRODUCED.contains(&t.topic.as_str())) {
-            let h = w.add_topic_with_qos_yaml(&t.topic, &t.type_name, &t.schema_text, t.qos_yaml.clone())?;
+        for t in reader
+            .topics()
+            .filter(|t| !PRODUCED.contains(&t.topic.as_str()))
+        {
+            let h = w.add_topic_with_qos_yaml(
+                &t.topic,
+                &t.type_name,
+                &t.schema_text,
+                t.qos_yaml.clone(),
+            )?;
             out.handles.insert(t.topic.clone(), h);
         }
         out.writer = Some(w);
@@ -514,7 +542,12 @@ mod tests {
         let mut w = BagWriter::create(&path, WriterOptions::default()).unwrap();
         let schema = twinloop_msgs::schema::ros2msg_schema(PolicyInfo::TYPE_NAME).unwrap();
         let h = w
-            .add_topic(&io::POLICY_INFO.absolute(), PolicyInfo::TYPE_NAME, &schema, &[])
+            .add_topic(
+                &io::POLICY_INFO.absolute(),
+                PolicyInfo::TYPE_NAME,
+                &schema,
+                &[],
+            )
             .unwrap();
         w.write(h, 1, 1, &to_cdr(&student).unwrap()).unwrap();
         w.finish().unwrap();

@@ -25,8 +25,8 @@ pub fn recorded_policy(reader: &BagReader) -> anyhow::Result<Option<PolicyInfo>>
     let Some(m) = reader.messages(&filter)?.next() else {
         return Ok(None);
     };
-    let info = from_cdr::<PolicyInfo>(&m?.data)
-        .map_err(|e| anyhow::anyhow!("decoding {topic}: {e}"))?;
+    let info =
+        from_cdr::<PolicyInfo>(&m?.data).map_err(|e| anyhow::anyhow!("decoding {topic}: {e}"))?;
     Ok(Some(info))
 }
 
@@ -98,7 +98,12 @@ pub fn nearest_command_diff(produced: &Stream, recorded: &Stream) -> Option<f64>
     let decode = |v: &Stream| -> Vec<(i64, Vec<f64>)> {
         v.iter()
             .filter_map(|(_, b)| from_cdr::<JointTrajectory>(b).ok())
-            .filter_map(|m| Some((m.header.stamp.as_nanos(), m.points.first()?.positions.clone())))
+            .filter_map(|m| {
+                Some((
+                    m.header.stamp.as_nanos(),
+                    m.points.first()?.positions.clone(),
+                ))
+            })
             .collect()
     };
     let (p, r) = (decode(produced), decode(recorded));
@@ -124,7 +129,12 @@ pub fn nearest_command_diff(produced: &Stream, recorded: &Stream) -> Option<f64>
 }
 
 /// Prints how a produced topic compares with the recorded one; `Err` describes a difference.
-pub fn compare(topic: &str, produced: &Stream, recorded: Option<&Stream>, by_stamp: bool) -> Result<(), String> {
+pub fn compare(
+    topic: &str,
+    produced: &Stream,
+    recorded: Option<&Stream>,
+    by_stamp: bool,
+) -> Result<(), String> {
     println!(
         "produced {topic}: {} messages, digest {:016x}",
         produced.len(),

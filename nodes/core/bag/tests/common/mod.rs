@@ -2,7 +2,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use twinloop_bag::{BagWriter, QosProfile, WriterOptions};
+use twinloop_bag::{BagWriter, ChannelHandle, QosProfile, WriterOptions};
 
 pub fn workspace() -> PathBuf {
     twinloop_common::repo_root()
@@ -72,25 +72,17 @@ pub fn payload(i: u64, len: usize) -> Vec<u8> {
 
 pub const T0: u64 = 1_700_000_000_000_000_000;
 
+/// Adds a `sensor_msgs/msg/JointState` topic offered with `qos`.
+pub fn joint_state_topic(w: &mut BagWriter, topic: &str, qos: &[QosProfile]) -> ChannelHandle {
+    w.add_topic(topic, "sensor_msgs/msg/JointState", JOINT_STATE_SCHEMA, qos)
+        .unwrap()
+}
+
 /// Writes `n` messages on two topics, 1 ms apart, payload `payload(i, len)`.
 pub fn write_synthetic(path: &Path, options: WriterOptions, n: u64, len: usize) {
     let mut w = BagWriter::create(path, options).unwrap();
-    let a = w
-        .add_topic(
-            "/joint_states",
-            "sensor_msgs/msg/JointState",
-            JOINT_STATE_SCHEMA,
-            &[QosProfile::default()],
-        )
-        .unwrap();
-    let b = w
-        .add_topic(
-            "/tf_static",
-            "sensor_msgs/msg/JointState",
-            JOINT_STATE_SCHEMA,
-            &[QosProfile::latched()],
-        )
-        .unwrap();
+    let a = joint_state_topic(&mut w, "/joint_states", &[QosProfile::default()]);
+    let b = joint_state_topic(&mut w, "/tf_static", &[QosProfile::latched()]);
     for i in 0..n {
         let ch = if i % 10 == 9 { b } else { a };
         w.write(

@@ -4,31 +4,9 @@ use crate::TwinError;
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Intrinsics {
-    pub width_px: u32,
-    pub height_px: u32,
-    pub fx_px: f64,
-    pub fy_px: f64,
-    pub cx_px: f64,
-    pub cy_px: f64,
-}
-
-impl Intrinsics {
-    /// RealSense D435-like colour intrinsics scaled to `width x height` (69 deg horizontal FOV).
-    pub fn realsense(width_px: u32, height_px: u32) -> Intrinsics {
-        let f = width_px as f64 * 615.0 / 640.0;
-        Intrinsics {
-            width_px,
-            height_px,
-            fx_px: f,
-            fy_px: f,
-            cx_px: width_px as f64 / 2.0,
-            cy_px: height_px as f64 / 2.0,
-        }
-    }
-}
+/// The fusion crate's pinhole intrinsics, in CameraInfo's convention: pixel (u, v) (integer
+/// coordinates at pixel centres) is the ray ((u - cx) / fx, (v - cy) / fy, 1).
+pub use twinloop_fusion::Intrinsics;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -58,15 +36,10 @@ impl CameraConfig {
     pub fn validate(&self) -> Result<(), TwinError> {
         let i = &self.intrinsics;
         let bad = |m: &str| Err(TwinError::Config(format!("camera {}: {m}", self.name)));
-        if i.width_px == 0 || i.height_px == 0 || i.width_px > 1920 || i.height_px > 1080 {
+        if i.width == 0 || i.height == 0 || i.width > 1920 || i.height > 1080 {
             return bad("resolution must be 1..1920 x 1..1080");
         }
-        if ![i.fx_px, i.fy_px, i.cx_px, i.cy_px]
-            .iter()
-            .all(|x| x.is_finite())
-            || i.fx_px <= 0.0
-            || i.fy_px <= 0.0
-        {
+        if ![i.fx, i.fy, i.cx, i.cy].iter().all(|x| x.is_finite()) || i.fx <= 0.0 || i.fy <= 0.0 {
             return bad("intrinsics must be finite with fx, fy > 0");
         }
         if !self

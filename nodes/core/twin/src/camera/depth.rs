@@ -33,8 +33,8 @@ pub fn deproject(k: &Intrinsics, u: u32, v: u32, depth_mm: u16) -> Option<Point3
     }
     let z = depth_mm as f64 / 1000.0;
     Some(Point3::new(
-        (u as f64 + 0.5 - k.cx_px) / k.fx_px * z,
-        (v as f64 + 0.5 - k.cy_px) / k.fy_px * z,
+        (u as f64 - k.cx) / k.fx * z,
+        (v as f64 - k.cy) / k.fy * z,
         z,
     ))
 }

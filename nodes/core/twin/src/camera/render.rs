@@ -76,7 +76,7 @@ pub(super) fn render_with(
 ) -> Result<RgbdFrame, TwinError> {
     cam.validate()?;
     let k = cam.intrinsics;
-    let (w, h) = (k.width_px as usize, k.height_px as usize);
+    let (w, h) = (k.width as usize, k.height as usize);
     let near = cam.min_range_m.max(1e-3);
     let tiles_x = w.div_ceil(TILE);
     let tiles_y = h.div_ceil(TILE);
@@ -101,8 +101,8 @@ pub(super) fn render_with(
         apply_noise(&mut depth, &n, noise_seed);
     }
     Ok(RgbdFrame {
-        width: k.width_px,
-        height: k.height_px,
+        width: k.width,
+        height: k.height,
         rgb,
         depth_mm: depth,
     })
@@ -126,7 +126,7 @@ impl CameraScene {
         cull_curved: bool,
     ) -> CameraScene {
         let k = cam.intrinsics;
-        let (w, h) = (k.width_px as usize, k.height_px as usize);
+        let (w, h) = (k.width as usize, k.height as usize);
         let cam_inv = cam.pose().inverse();
         let cones: Vec<TileCone> = (0..tiles_x * tiles_y)
             .map(|t| TileCone::new(&k, t % tiles_x, t / tiles_x))
@@ -157,8 +157,9 @@ impl CameraScene {
                     crosses_near = true;
                     continue;
                 }
-                let u = k.fx_px * p.x / p.z + k.cx_px;
-                let v = k.fy_px * p.y / p.z + k.cy_px;
+                // Pixel-edge coordinates (pixel u spans [u, u + 1)), as the tiles are cut.
+                let u = k.fx * p.x / p.z + (k.cx + 0.5);
+                let v = k.fy * p.y / p.z + (k.cy + 0.5);
                 u0 = u0.min(u);
                 v0 = v0.min(v);
                 u1 = u1.max(u);
@@ -246,11 +247,11 @@ struct TileCone {
 
 impl TileCone {
     fn new(k: &Intrinsics, tx: usize, ty: usize) -> TileCone {
-        // Ray (a, b, 1) through pixel-edge coordinates (the pixel centres lie inside).
-        let ray = |u: f64, v: f64| {
-            Vector3::new((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0).normalize()
-        };
-        let (u0, v0) = ((tx * TILE) as f64, (ty * TILE) as f64);
+        // Ray (a, b, 1) through pixel coordinates (centres at integers); the tile's corners are
+        // the outer edges of its corner pixels, half a pixel out.
+        let ray =
+            |u: f64, v: f64| Vector3::new((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0).normalize();
+        let (u0, v0) = ((tx * TILE) as f64 - 0.5, (ty * TILE) as f64 - 0.5);
         let t = TILE as f64;
         let axis = ray(u0 + t / 2.0, v0 + t / 2.0);
         let cos = [(0.0, 0.0), (t, 0.0), (0.0, t), (t, t)]
@@ -332,13 +333,13 @@ impl Ctx<'_> {
     /// Ray coordinate a = x / z of the centre of pixel column `u`.
     #[inline(always)]
     pub(super) fn ray_a(&self, u: usize) -> f32 {
-        (u as f32 + 0.5 - self.k.cx_px as f32) / self.k.fx_px as f32
+        (u as f32 - self.k.cx as f32) / self.k.fx as f32
     }
 
     /// Ray coordinate b = y / z of the centre of pixel row `v`.
     #[inline(always)]
     pub(super) fn ray_b(&self, v: usize) -> f32 {
-        (v as f32 + 0.5 - self.k.cy_px as f32) / self.k.fy_px as f32
+        (v as f32 - self.k.cy as f32) / self.k.fy as f32
     }
 
     /// Candidates of tile (tx, ty), its first pixel column and its width in the image.

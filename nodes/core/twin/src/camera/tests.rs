@@ -320,7 +320,7 @@ fn plane_depth_is_exact_and_projection_matches() {
     assert_eq!(f.depth_mm[24 * 64 + 31], 1000);
     // The cube top (x = 0.1) appears above the image centre: image up is base +x.
     let cube_px = 24 * 64 + 32;
-    let v_cube = (k.cy_px - k.fy_px * 0.1 / 0.8) as usize;
+    let v_cube = (k.cy - k.fy * 0.1 / 0.8).round() as usize;
     assert_eq!(f.depth_mm[v_cube * 64 + 32], 800);
     assert!(f.depth_mm[cube_px] == 1000 || f.depth_mm[cube_px] == 800);
 }
@@ -358,6 +358,6 @@ fn rejects_bad_config() {
         [1.0, 0.0, 0.0],
         [0.0, 0.0, 1.0],
     );
-    cam.intrinsics.fx_px = f64::NAN;
+    cam.intrinsics.fx = f64::NAN;
     assert!(render(&cam, &[], 1, 0).is_err());
 }
