@@ -1,10 +1,11 @@
 //! Robot self-filter: remove points inside the robot's posed collision shapes.
 
 use nalgebra::{Isometry3, Point3, Vector3};
+use std::sync::Arc;
 use thiserror::Error;
 
-/// A collision primitive in its own frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A collision shape in its own frame.
+#[derive(Debug, Clone, PartialEq)]
 pub enum ShapeKind {
     Sphere {
         radius_m: f64,
@@ -18,10 +19,18 @@ pub enum ShapeKind {
     Box {
         half_extents_m: [f64; 3],
     },
+    /// A convex polyhedron (a collision mesh's hull): the points `x` with `n . x <= d` for every
+    /// plane `[nx, ny, nz, d]` (`n` the unit outward normal), inside the origin-centred box of
+    /// half extents `bounds_m` that holds them. Padding moves every plane and the box out, as it
+    /// grows a box: the padded shape holds every point within the padding of the polyhedron.
+    Convex {
+        planes: Arc<[[f64; 4]]>,
+        bounds_m: [f64; 3],
+    },
 }
 
 /// A shape posed in the base frame (the adapter fills `base_t_shape` from forward kinematics).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RobotShape {
     pub base_t_shape: Isometry3<f64>,
     pub kind: ShapeKind,
@@ -37,7 +46,8 @@ pub enum ShapeError {
 
 pub const MAX_SHAPES: usize = 64;
 
-/// A shape prepared for point tests: `shape_t_base` as f32 plus the padded size.
+/// A shape prepared for point tests: `shape_t_base` as f32 plus the padded size (a convex
+/// shape's padded planes are in [`SelfFilter::planes`]).
 #[derive(Debug, Clone, Copy)]
 struct Prepared {
     rot: [[f32; 3]; 3],
@@ -47,14 +57,26 @@ struct Prepared {
 
 #[derive(Debug, Clone, Copy)]
 enum PreparedKind {
-    Sphere { r2: f32 },
-    Capsule { half: f32, r2: f32 },
-    Box { half: [f32; 3] },
+    Sphere {
+        r2: f32,
+    },
+    Capsule {
+        half: f32,
+        r2: f32,
+    },
+    Box {
+        half: [f32; 3],
+    },
+    Convex {
+        half: [f32; 3],
+        first: u32,
+        count: u32,
+    },
 }
 
 impl Prepared {
     #[inline]
-    fn contains(&self, p: [f32; 3]) -> bool {
+    fn contains(&self, p: [f32; 3], planes: &[[f32; 4]]) -> bool {
         let r = &self.rot;
         let l = [
             r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2] + self.trans[0],
@@ -70,6 +92,17 @@ impl Prepared {
             PreparedKind::Box { half } => {
                 l[0].abs() <= half[0] && l[1].abs() <= half[1] && l[2].abs() <= half[2]
             }
+            PreparedKind::Convex { half, first, count } => {
+                l[0].abs() <= half[0]
+                    && l[1].abs() <= half[1]
+                    && l[2].abs() <= half[2]
+                    && planes
+                        .get(first as usize..(first + count) as usize)
+                        .is_some_and(|ps| {
+                            ps.iter()
+                                .all(|n| n[0] * l[0] + n[1] * l[1] + n[2] * l[2] <= n[3])
+                        })
+            }
         }
     }
 }
@@ -79,6 +112,8 @@ impl Prepared {
 #[derive(Debug, Default)]
 pub(crate) struct SelfFilter {
     shapes: Vec<Prepared>,
+    /// Padded planes of the convex shapes.
+    planes: Vec<[f32; 4]>,
     masks: Vec<u64>,
     origin: [f32; 3],
     inv_cell: f32,
@@ -104,6 +139,7 @@ impl SelfFilter {
         ws_max: [f64; 3],
     ) -> Result<(), ShapeError> {
         self.shapes.clear();
+        self.planes.clear();
         if shapes.is_empty() {
             return Ok(());
         }
@@ -131,8 +167,8 @@ impl SelfFilter {
         self.masks.clear();
         self.masks.resize(self.dims.iter().product(), 0);
         for (index, s) in shapes.iter().enumerate() {
-            let (kind, local_half) =
-                prepare_kind(&s.kind, padding_m).ok_or(ShapeError::Invalid { index })?;
+            let (kind, local_half) = prepare_kind(&s.kind, padding_m, &mut self.planes)
+                .ok_or(ShapeError::Invalid { index })?;
             let m = s.base_t_shape.to_homogeneous();
             if m.iter().any(|v| !v.is_finite()) {
                 return Err(ShapeError::Invalid { index });
@@ -230,7 +266,11 @@ impl SelfFilter {
         while mask != 0 {
             let i = mask.trailing_zeros() as usize;
             mask &= mask - 1;
-            if self.shapes.get(i).is_some_and(|s| s.contains(p)) {
+            if self
+                .shapes
+                .get(i)
+                .is_some_and(|s| s.contains(p, &self.planes))
+            {
                 return true;
             }
         }
@@ -238,8 +278,13 @@ impl SelfFilter {
     }
 }
 
-/// The padded prepared kind and the local half extents of its bounds; None if invalid.
-fn prepare_kind(kind: &ShapeKind, pad: f64) -> Option<(PreparedKind, [f64; 3])> {
+/// The padded prepared kind and the local half extents of its bounds (a convex shape's padded
+/// planes appended to `planes`); None if invalid.
+fn prepare_kind(
+    kind: &ShapeKind,
+    pad: f64,
+    planes: &mut Vec<[f32; 4]>,
+) -> Option<(PreparedKind, [f64; 3])> {
     let ok = |v: f64| v.is_finite() && v >= 0.0;
     match *kind {
         ShapeKind::Sphere { radius_m } if ok(radius_m) => {
@@ -268,6 +313,32 @@ fn prepare_kind(kind: &ShapeKind, pad: f64) -> Option<(PreparedKind, [f64; 3])> 
                 h,
             ))
         }
+        ShapeKind::Convex {
+            planes: ref ps,
+            bounds_m,
+        } if !ps.is_empty()
+            && bounds_m.iter().all(|&v| ok(v))
+            && ps.iter().all(|p| {
+                p.iter().all(|v| v.is_finite())
+                    && (Vector3::new(p[0], p[1], p[2]).norm() - 1.0).abs() < 1e-3
+            }) =>
+        {
+            let first = u32::try_from(planes.len()).ok()?;
+            let count = u32::try_from(ps.len()).ok()?;
+            planes.extend(
+                ps.iter()
+                    .map(|p| [p[0], p[1], p[2], p[3] + pad].map(|v| v as f32)),
+            );
+            let h = bounds_m.map(|v| v + pad);
+            Some((
+                PreparedKind::Convex {
+                    half: h.map(|v| v as f32),
+                    first,
+                    count,
+                },
+                h,
+            ))
+        }
         _ => None,
     }
 }
@@ -286,6 +357,15 @@ pub fn shape_contains(shape: &RobotShape, padding_m: f64, p: Point3<f64>) -> boo
         }
         ShapeKind::Box { half_extents_m } => {
             (0..3).all(|a| l[a].abs() <= half_extents_m[a] + padding_m)
+        }
+        ShapeKind::Convex {
+            ref planes,
+            bounds_m,
+        } => {
+            (0..3).all(|a| l[a].abs() <= bounds_m[a] + padding_m)
+                && planes
+                    .iter()
+                    .all(|n| n[0] * l.x + n[1] * l.y + n[2] * l.z <= n[3] + padding_m)
         }
     }
 }

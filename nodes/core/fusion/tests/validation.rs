@@ -324,9 +324,9 @@ fn self_filter_removes_points_inside_robot_shapes() {
         base_t_shape: Isometry3::identity(),
         kind: ShapeKind::Sphere { radius_m: f64::NAN },
     };
-    let err = pipe.run(&frames, &[shapes[0], bad]).unwrap_err();
+    let err = pipe.run(&frames, &[shapes[0].clone(), bad]).unwrap_err();
     assert_eq!(err, FusionError::Shape(ShapeError::Invalid { index: 1 }));
-    let many = vec![shapes[0]; 65];
+    let many = vec![shapes[0].clone(); 65];
     assert!(matches!(
         pipe.run(&frames, &many).unwrap_err(),
         FusionError::Shape(ShapeError::TooMany { .. })
@@ -377,20 +377,33 @@ proptest! {
         px in 0.0f64..1.0, py in -0.5f64..0.5, pz in 0.0f64..1.0,
         cx in 0.2f64..0.8, cy in -0.3f64..0.3, cz in 0.2f64..0.8,
         ax in -1.0f64..1.0, ay in -1.0f64..1.0, az in -1.0f64..1.0,
-        a in 0.01f64..0.2, b in 0.01f64..0.2, c in 0.01f64..0.2, kind in 0usize..3,
+        a in 0.01f64..0.2, b in 0.01f64..0.2, c in 0.01f64..0.2, kind in 0usize..4,
     ) {
         let pose = Isometry3::from_parts(Translation3::new(cx, cy, cz), UnitQuaternion::from_scaled_axis(Vector3::new(ax, ay, az)));
         let kind = match kind {
             0 => ShapeKind::Sphere { radius_m: a },
             1 => ShapeKind::Capsule { half_length_m: a, radius_m: b },
-            _ => ShapeKind::Box { half_extents_m: [a, b, c] },
+            2 => ShapeKind::Box { half_extents_m: [a, b, c] },
+            // The octahedron |x|/a + |y|/b + |z|/c <= 1: sharp corners, where padded planes
+            // reach past the padded bounds.
+            _ => {
+                let n = Vector3::new(1.0 / a, 1.0 / b, 1.0 / c);
+                let planes: Vec<[f64; 4]> = (0..8)
+                    .map(|k| {
+                        let s = [1, 2, 4].map(|bit| if k & bit == 0 { 1.0 } else { -1.0 });
+                        let m = Vector3::new(s[0] * n.x, s[1] * n.y, s[2] * n.z) / n.norm();
+                        [m.x, m.y, m.z, 1.0 / n.norm()]
+                    })
+                    .collect();
+                ShapeKind::Convex { planes: planes.into(), bounds_m: [a, b, c] }
+            }
         };
         let shape = RobotShape { base_t_shape: pose, kind };
         let p = Point3::new(px, py, pz);
         let inside = shape_contains(&shape, 0.01, p);
         // Skip points within 0.1 mm of the boundary, where f32 rounding may decide either way.
         prop_assume!(shape_contains(&shape, 0.0101, p) == shape_contains(&shape, 0.0099, p));
-        let got = twinloop_fusion::shapes::filter_contains_for_test(&[shape], 0.01, [px as f32, py as f32, pz as f32]);
+        let got = twinloop_fusion::shapes::filter_contains_for_test(std::slice::from_ref(&shape), 0.01, [px as f32, py as f32, pz as f32]);
         prop_assert_eq!(got, inside);
     }
 }

@@ -1,8 +1,10 @@
-//! Self- and environment-collision checks with parry3d on the URDF's primitive collision shapes.
-//! Pairs that are adjacent in the kinematic tree, siblings (the fingers) or already touching in a
-//! reference pose (the ready pose) are allowed; the environment is a list of boxes from config.
+//! Self- and environment-collision checks with parry3d on the URDF's collision elements:
+//! primitives as given, meshes as their convex hulls ([`crate::geometry`]). Pairs that are
+//! adjacent in the kinematic tree, siblings (the fingers) or already touching in a reference pose
+//! (the ready pose) are allowed; the environment is a list of boxes from config.
 
-use crate::model::{pose_to_isometry, Chain, JointKind, ModelError, UrdfModel};
+use crate::geometry::{bounding_sphere, CollisionShape, GeometryError, MeshError};
+use crate::model::{Chain, JointKind, ModelError, UrdfModel};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use parry3d::math::{Pose, Rot3, Vector};
 use parry3d::shape::SharedShape;
@@ -36,6 +38,10 @@ pub struct CollisionConfig {
     /// Joint values for movable joints off the chain (the fingers), by joint name; others sit
     /// at their lower limit (or 0 when inside the limits).
     pub off_chain_joint_values: HashMap<String, f64>,
+    /// Leave out collision meshes that cannot be loaded (listed in
+    /// [`CollisionModel::skipped_meshes`]) instead of refusing the URDF. Those links are then
+    /// not checked, or checked only by their other elements.
+    pub allow_missing_meshes: bool,
 }
 
 impl Default for CollisionConfig {
@@ -46,6 +52,7 @@ impl Default for CollisionConfig {
             env_exempt_links: vec!["panda_link0".into()],
             allowed_pairs: Vec::new(),
             off_chain_joint_values: HashMap::new(),
+            allow_missing_meshes: false,
         }
     }
 }
@@ -56,6 +63,8 @@ pub enum CollisionError {
     Model(#[from] ModelError),
     #[error("collision config: {0}")]
     Config(String),
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
 }
 
 /// The first colliding pair found.
@@ -90,8 +99,8 @@ pub struct CollisionModel {
     env: Vec<(String, Pose, SharedShape, Vector3<f64>, f64)>,
     env_checked: Vec<bool>,
     padding: f64,
-    /// Mesh collision elements that were left out (primitives only).
-    pub skipped_meshes: usize,
+    /// Mesh collision elements left out under `allow_missing_meshes`, with why.
+    pub skipped_meshes: Vec<MeshError>,
 }
 
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
@@ -103,44 +112,31 @@ fn to_pose(iso: &Isometry3<f64>) -> Pose {
     )
 }
 
-fn piece(origin: Isometry3<f64>, geom: &urdf_rs::Geometry) -> Result<Option<Piece>, String> {
-    use urdf_rs::Geometry as G;
-    let pos = |v: f64| v.is_finite() && v > 0.0;
-    let (shape, local, radius) = match geom {
-        G::Box { size } => {
-            let [x, y, z] = size.0;
-            if !(pos(x) && pos(y) && pos(z)) {
-                return Err(format!("box size {:?}", size.0));
-            }
-            let s = SharedShape::cuboid(x as f32 / 2.0, y as f32 / 2.0, z as f32 / 2.0);
-            (s, origin, 0.5 * (x * x + y * y + z * z).sqrt())
-        }
-        G::Sphere { radius } if pos(*radius) => {
-            (SharedShape::ball(*radius as f32), origin, *radius)
-        }
-        G::Cylinder { radius, length } if pos(*radius) && pos(*length) => {
+fn piece(origin: Isometry3<f64>, shape: &CollisionShape) -> Piece {
+    let (center, radius) = bounding_sphere(shape);
+    let (s, local) = match shape {
+        CollisionShape::Box {
+            half_extents: [x, y, z],
+        } => (SharedShape::cuboid(*x as f32, *y as f32, *z as f32), origin),
+        CollisionShape::Sphere { radius } => (SharedShape::ball(*radius as f32), origin),
+        CollisionShape::Cylinder { radius, length } => {
             // parry's cylinder runs along y, URDF's along z.
             let to_z = Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2);
             let s = SharedShape::cylinder(*length as f32 / 2.0, *radius as f32);
-            (
-                s,
-                origin * to_z,
-                (radius * radius + length * length / 4.0).sqrt(),
-            )
+            (s, origin * to_z)
         }
-        G::Capsule { radius, length } if pos(*radius) && pos(*length) => {
-            let s = SharedShape::capsule_z(*length as f32 / 2.0, *radius as f32);
-            (s, origin, radius + length / 2.0)
-        }
-        G::Mesh { .. } => return Ok(None),
-        other => return Err(format!("invalid geometry {other:?}")),
+        CollisionShape::Capsule { radius, length } => (
+            SharedShape::capsule_z(*length as f32 / 2.0, *radius as f32),
+            origin,
+        ),
+        CollisionShape::Hull(h) => (SharedShape::new(h.poly.clone()), origin),
     };
-    Ok(Some(Piece {
+    Piece {
         local: to_pose(&local),
-        shape,
-        center: origin.translation.vector,
+        shape: s,
+        center: (origin * nalgebra::Point3::from(center)).coords,
         radius,
-    }))
+    }
 }
 
 impl CollisionModel {
@@ -192,23 +188,16 @@ impl CollisionModel {
             }))
         };
         let mut bodies = Vec::new();
-        let mut skipped = 0;
+        let mut skipped = Vec::new();
         for a in model.attach_to_chain(chain, off_chain)? {
-            let mut pieces = Vec::new();
-            for c in &a.link.collision {
-                match piece(pose_to_isometry(&c.origin), &c.geometry)
-                    .map_err(|e| CollisionError::Config(format!("link {}: {e}", a.link.name)))?
-                {
-                    Some(p) => pieces.push(p),
-                    None => skipped += 1,
-                }
-            }
-            if !pieces.is_empty() {
+            let (shapes, missing) = model.collision_shapes(a.link, cfg.allow_missing_meshes)?;
+            skipped.extend(missing);
+            if !shapes.is_empty() {
                 bodies.push(Body {
                     name: a.link.name.clone(),
                     chain_link: a.chain_link,
                     offset: a.offset,
-                    pieces,
+                    pieces: shapes.iter().map(|(o, s)| piece(*o, s)).collect(),
                 });
             }
         }

@@ -8,8 +8,10 @@
 pub mod collision;
 pub mod controller;
 pub mod divergence;
+pub mod geometry;
 pub mod ik;
 pub mod jtc;
+pub mod mesh;
 pub mod model;
 pub mod panda;
 pub mod safety;
@@ -20,9 +22,10 @@ pub use controller::{
     IkMode, InputError, Reason, Tick, TrajectoryPoint, MIN_EARLY_TICK,
 };
 pub use divergence::{DivergenceConfig, DivergenceMonitor, Halt};
+pub use geometry::{CollisionShape, ConvexHull, ElementShapes, GeometryError, MeshError};
 pub use ik::{pose_error, IkConfig, IkError, IkSolution, IkSolver};
 pub use model::{
-    fixed_or_upper_prismatic, Arm, AttachedLink, Chain, ChainJoint, ChainLink, JointKind,
-    JointLimits, ModelError, UrdfModel,
+    env_search_path, fixed_or_upper_prismatic, search_path_from, Arm, AttachedLink, Chain,
+    ChainJoint, ChainLink, JointKind, JointLimits, ModelError, UrdfModel,
 };
 pub use safety::{Command, SafetyConfig, SafetyError, SafetyLimits, SafetyState};

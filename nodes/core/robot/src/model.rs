@@ -135,6 +135,31 @@ pub fn pose_to_isometry(p: &urdf_rs::Pose) -> Isometry3<f64> {
     )
 }
 
+/// Package search directories from the environment: `ROS_PACKAGE_PATH` entries, then
+/// `share/` of each `AMENT_PREFIX_PATH` prefix.
+pub fn env_search_path() -> Vec<PathBuf> {
+    search_path_from(
+        std::env::var_os("ROS_PACKAGE_PATH").as_deref(),
+        std::env::var_os("AMENT_PREFIX_PATH").as_deref(),
+    )
+}
+
+/// [`env_search_path`] for given variable values.
+pub fn search_path_from(
+    ros_package_path: Option<&std::ffi::OsStr>,
+    ament_prefix_path: Option<&std::ffi::OsStr>,
+) -> Vec<PathBuf> {
+    let split = |v: Option<&std::ffi::OsStr>| {
+        v.map(|v| std::env::split_paths(v).collect::<Vec<_>>())
+            .unwrap_or_default()
+            .into_iter()
+            .filter(|p| !p.as_os_str().is_empty())
+    };
+    split(ros_package_path)
+        .chain(split(ament_prefix_path).map(|p| p.join("share")))
+        .collect()
+}
+
 fn finite_pose(p: &urdf_rs::Pose) -> bool {
     p.xyz.0.iter().chain(p.rpy.0.iter()).all(|v| v.is_finite())
 }
@@ -164,24 +189,61 @@ impl UrdfModel {
     /// Resolves a mesh `filename` (`package://`, `file://`, absolute or relative to the URDF) to
     /// an existing file, or `None`.
     pub fn resolve_mesh(&self, filename: &str) -> Option<PathBuf> {
+        self.locate_mesh(filename).ok()
+    }
+
+    /// [`UrdfModel::resolve_mesh`], or why the file is not there. `package://NAME/...` is
+    /// looked up in `search_path`, then in `ROS_PACKAGE_PATH` (the same way) and in
+    /// `AMENT_PREFIX_PATH` (`PREFIX/share/NAME/...`), as ROS 1 and ROS 2 find packages.
+    pub fn locate_mesh(&self, filename: &str) -> Result<PathBuf, String> {
         if let Some(rest) = filename.strip_prefix("package://") {
-            let (pkg, sub) = rest.split_once('/')?;
-            return self.search_path.iter().find_map(|dir| {
-                let inside = dir.join(pkg).join(sub);
-                if inside.is_file() {
+            let (pkg, sub) = rest
+                .split_once('/')
+                .filter(|(p, s)| !p.is_empty() && !s.is_empty())
+                .ok_or_else(|| format!("`{filename}` is not package://NAME/PATH"))?;
+            let dirs: Vec<PathBuf> = self
+                .search_path
+                .iter()
+                .cloned()
+                .chain(env_search_path())
+                .collect();
+            let mut package_dirs = dirs.iter().filter_map(|dir| {
+                let inside = dir.join(pkg);
+                if inside.is_dir() {
                     return Some(inside);
                 }
                 let named = dir.file_name().is_some_and(|n| n == pkg);
-                let here = dir.join(sub);
-                (named && here.is_file()).then_some(here)
+                (named && dir.is_dir()).then(|| dir.clone())
             });
+            let Some(first) = package_dirs.next() else {
+                return Err(format!(
+                    "package `{pkg}` not found in the search path {:?}, ROS_PACKAGE_PATH or \
+                     AMENT_PREFIX_PATH",
+                    self.search_path
+                ));
+            };
+            let tried = first.join(sub);
+            return std::iter::once(first)
+                .chain(package_dirs)
+                .map(|d| d.join(sub))
+                .find(|p| p.is_file())
+                .ok_or_else(|| format!("no file {} in package `{pkg}`", tried.display()));
+        }
+        if let Some((scheme, _)) = filename.split_once("://") {
+            if scheme != "file" {
+                return Err(format!("unsupported URI scheme `{scheme}://`"));
+            }
         }
         let p = Path::new(filename.strip_prefix("file://").unwrap_or(filename));
         let full = match (&self.dir, p.is_absolute()) {
             (Some(dir), false) => dir.join(p),
             _ => p.to_path_buf(),
         };
-        full.is_file().then_some(full)
+        if full.is_file() {
+            Ok(full)
+        } else {
+            Err(format!("no file {}", full.display()))
+        }
     }
 
     /// Every mesh filename the URDF names (visual and collision), with its resolution.

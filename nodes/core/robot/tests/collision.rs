@@ -27,7 +27,7 @@ fn model(boxes: Vec<EnvBox>) -> CollisionModel {
 #[test]
 fn ready_pose_is_free_and_adjacent_pairs_are_allowed() {
     let m = model(vec![table()]);
-    assert_eq!(m.skipped_meshes, 0);
+    assert!(m.skipped_meshes.is_empty());
     let names = m.body_names();
     for l in [
         "panda_link0",

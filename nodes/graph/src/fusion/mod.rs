@@ -56,6 +56,9 @@ pub struct FusionNodeConfig {
     pub joint_states_topic: String,
     /// URDF for the self-filter; empty: the repository's Panda.
     pub urdf_path: String,
+    /// Leave out collision meshes of the self-filter's URDF that cannot be loaded (a warning
+    /// names each) instead of refusing to start; those parts of the arm stay in the cloud.
+    pub self_filter_allow_missing_meshes: bool,
     /// Color and depth of one camera pair when their stamps differ by at most this.
     pub pair_tolerance_s: f64,
     /// At most one log line per kind of problem per camera in this interval.
@@ -79,6 +82,7 @@ impl Default for FusionNodeConfig {
             self_filter: false,
             joint_states_topic: crate::interfaces::JOINT_STATES.name.into(),
             urdf_path: String::new(),
+            self_filter_allow_missing_meshes: false,
             pair_tolerance_s: 0.001,
             log_interval_s: 2.0,
             sync: SyncConfig::default(),
@@ -271,6 +275,8 @@ pub struct FusionNode {
     sets: u64,
     published: u64,
     skipped: u64,
+    /// Said at the first poll: what construction left out.
+    startup_logs: Vec<Log>,
 }
 
 impl FusionNode {
@@ -288,10 +294,22 @@ impl FusionNode {
                 &model,
                 BASE_FRAME,
                 twinloop_robot::panda::TCP_LINK,
+                cfg.self_filter_allow_missing_meshes,
             )?)
         } else {
             None
         };
+        let startup_logs = robot
+            .iter()
+            .flat_map(|r| &r.skipped_meshes)
+            .map(|e| Log {
+                always: true,
+                ..Log::warn(
+                    "self_filter_mesh",
+                    format!("self-filter: left out {e} (self_filter_allow_missing_meshes)"),
+                )
+            })
+            .collect();
         let cams = cfg
             .camera_names
             .iter()
@@ -322,6 +340,7 @@ impl FusionNode {
             sets: 0,
             published: 0,
             skipped: 0,
+            startup_logs,
             cfg,
         })
     }
@@ -547,6 +566,7 @@ impl FusionNode {
     /// Fuses the newest set completed since the last poll (skipping older ones) and reports
     /// cameras that went silent or came back; checks the synchronizer's timeouts every 20 ms.
     pub fn poll(&mut self, now_ns: i64, out: &mut Vec<FusionOut>) {
+        out.extend(self.startup_logs.drain(..).map(FusionOut::Log));
         if now_ns - self.last_sync_poll_ns >= SYNC_POLL_NS {
             self.last_sync_poll_ns = now_ns;
             let ev = self.sync.poll(now_ns);

@@ -61,3 +61,33 @@ pub fn run_peer(script: &str, args: &[&str], stdin: &str) -> String {
     );
     String::from_utf8(out.stdout).expect("utf8")
 }
+
+/// example-robot-data's Panda (`panda.urdf`, STL collision meshes) and the directory its
+/// `package://example-robot-data/...` names resolve in: the pip package installs it under the
+/// venv's `site-packages/cmeel.prefix/share` (tests/requirements/robot.txt). Panics with
+/// instructions when it is missing (these tests never skip).
+pub fn example_robot_data_panda() -> (PathBuf, PathBuf) {
+    let py = python();
+    let out = Command::new(&py)
+        .args([
+            "-c",
+            "import sysconfig; print(sysconfig.get_paths()['purelib'])",
+        ])
+        .output()
+        .unwrap_or_else(|e| {
+            panic!(
+                "Python {} not runnable ({e}); run tests/setup.sh or set TWINLOOP_PYTHON",
+                py.display()
+            )
+        });
+    let share =
+        PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()).join("cmeel.prefix/share");
+    let urdf = share.join("example-robot-data/robots/panda_description/urdf/panda.urdf");
+    assert!(
+        urdf.is_file(),
+        "{} missing: example-robot-data is not installed for {} (tests/requirements/robot.txt; run tests/setup.sh)",
+        urdf.display(),
+        py.display()
+    );
+    (urdf, share)
+}
