@@ -6,6 +6,7 @@
 //! types.
 
 pub mod cdr;
+pub mod cell;
 pub mod convert;
 pub mod dynamic;
 pub mod schema;
@@ -14,9 +15,10 @@ mod types;
 pub mod yaml;
 
 pub use cdr::{from_cdr, to_cdr, CdrError};
+pub use cell::*;
 pub use twinloop::{
-    ControllerStatus, ControllerTickInputs, ControllerTiming, FusionTiming, JointSample,
-    PolicyInfo, PolicyStepInputs, PolicyStepTiming, TaskInfo,
+    ControllerStatus, ControllerTickInputs, ControllerTiming, FusionTiming, GripperGoal,
+    JointSample, PolicyInfo, PolicyStepInputs, PolicyStepTiming, TaskInfo,
 };
 pub use types::*;
 
@@ -91,6 +93,9 @@ messages! {
     JointState => "sensor_msgs/msg/JointState",
     JointTrajectoryPoint => "trajectory_msgs/msg/JointTrajectoryPoint",
     JointTrajectory => "trajectory_msgs/msg/JointTrajectory",
+    Twist => "geometry_msgs/msg/Twist",
+    MultiDOFJointTrajectoryPoint => "trajectory_msgs/msg/MultiDOFJointTrajectoryPoint",
+    MultiDOFJointTrajectory => "trajectory_msgs/msg/MultiDOFJointTrajectory",
     TFMessage => "tf2_msgs/msg/TFMessage",
     Clock => "rosgraph_msgs/msg/Clock",
     UVCoordinate => "visualization_msgs/msg/UVCoordinate",
@@ -108,6 +113,7 @@ messages! {
     PolicyStepTiming => "twinloop_msgs/msg/PolicyStepTiming",
     TaskInfo => "twinloop_msgs/msg/TaskInfo",
     ControllerStatus => "twinloop_msgs/msg/ControllerStatus",
+    GripperGoal => "twinloop_msgs/msg/GripperGoal",
     ControllerTiming => "twinloop_msgs/msg/ControllerTiming",
     FusionTiming => "twinloop_msgs/msg/FusionTiming",
 }
@@ -117,7 +123,7 @@ messages! {
 #[macro_export]
 macro_rules! with_message_types {
     ($mac:ident!($($args:tt)*)) => {
-        $mac!($($args)* $crate::Time, $crate::Duration, $crate::Header, $crate::StringMsg, $crate::Float64, $crate::Bool, $crate::ColorRGBA, $crate::Point, $crate::Vector3, $crate::Quaternion, $crate::Pose, $crate::PointStamped, $crate::PoseStamped, $crate::Transform, $crate::TransformStamped, $crate::Image, $crate::CompressedImage, $crate::RegionOfInterest, $crate::CameraInfo, $crate::PointField, $crate::PointCloud2, $crate::JointState, $crate::JointTrajectoryPoint, $crate::JointTrajectory, $crate::TFMessage, $crate::Clock, $crate::UVCoordinate, $crate::MeshFile, $crate::Marker, $crate::MarkerArray, $crate::JointSample, $crate::ControllerTickInputs, $crate::PolicyStepInputs, $crate::PolicyInfo, $crate::PolicyStepTiming, $crate::TaskInfo, $crate::ControllerStatus, $crate::ControllerTiming, $crate::FusionTiming)
+        $mac!($($args)* $crate::Time, $crate::Duration, $crate::Header, $crate::StringMsg, $crate::Float64, $crate::Bool, $crate::ColorRGBA, $crate::Point, $crate::Vector3, $crate::Quaternion, $crate::Pose, $crate::PointStamped, $crate::PoseStamped, $crate::Transform, $crate::TransformStamped, $crate::Image, $crate::CompressedImage, $crate::RegionOfInterest, $crate::CameraInfo, $crate::PointField, $crate::PointCloud2, $crate::JointState, $crate::JointTrajectoryPoint, $crate::JointTrajectory, $crate::Twist, $crate::MultiDOFJointTrajectoryPoint, $crate::MultiDOFJointTrajectory, $crate::TFMessage, $crate::Clock, $crate::UVCoordinate, $crate::MeshFile, $crate::Marker, $crate::MarkerArray, $crate::JointSample, $crate::ControllerTickInputs, $crate::PolicyStepInputs, $crate::PolicyInfo, $crate::PolicyStepTiming, $crate::TaskInfo, $crate::ControllerStatus, $crate::GripperGoal, $crate::ControllerTiming, $crate::FusionTiming, $crate::GripperCommand, $crate::JointTolerance, $crate::JointComponentTolerance, $crate::JointTrajectoryControllerState, $crate::FollowJointTrajectoryGoal, $crate::FollowJointTrajectoryResult, $crate::FollowJointTrajectoryFeedback, $crate::GripperCommandGoal, $crate::GripperCommandResult, $crate::GripperCommandFeedback, $crate::GraspEpsilon, $crate::GraspGoal, $crate::GraspResult, $crate::GraspFeedback, $crate::MoveGoal, $crate::MoveResult, $crate::MoveFeedback, $crate::HomingGoal, $crate::HomingResult, $crate::HomingFeedback)
     };
 }
 
@@ -163,7 +169,7 @@ mod tests {
 
     #[test]
     fn every_type_has_a_definition() {
-        for t in MESSAGE_TYPES {
+        for t in MESSAGE_TYPES.iter().chain(CELL_TYPES) {
             assert!(schema::definition(t).is_some(), "no definition for {t}");
             assert!(schema::ros2msg_schema(t).is_ok(), "no schema for {t}");
         }

@@ -66,6 +66,15 @@ const DEFINITIONS: &[(&str, &str)] = &[
         "trajectory_msgs/msg/JointTrajectory",
         "std_msgs/Header header\nstring[] joint_names\nJointTrajectoryPoint[] points\n",
     ),
+    ("geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n"),
+    (
+        "trajectory_msgs/msg/MultiDOFJointTrajectoryPoint",
+        "geometry_msgs/Transform[] transforms\ngeometry_msgs/Twist[] velocities\ngeometry_msgs/Twist[] accelerations\nbuiltin_interfaces/Duration time_from_start\n",
+    ),
+    (
+        "trajectory_msgs/msg/MultiDOFJointTrajectory",
+        "std_msgs/Header header\nstring[] joint_names\nMultiDOFJointTrajectoryPoint[] points\n",
+    ),
     ("tf2_msgs/msg/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"),
     ("rosgraph_msgs/msg/Clock", "builtin_interfaces/Time clock\n"),
     ("visualization_msgs/msg/UVCoordinate", "float32 u\nfloat32 v\n"),
@@ -90,7 +99,9 @@ const PRIMITIVES: &[&str] = &[
 /// Normalizes `pkg/Name` or `pkg/msg/Name` to `pkg/msg/Name`.
 pub fn normalize_type_name(name: &str) -> String {
     match crate::split_type_name(name) {
-        Some((pkg, n)) if !name.contains("/srv/") => format!("{pkg}/msg/{n}"),
+        Some((pkg, n)) if !name.contains("/srv/") && !name.contains("/action/") => {
+            format!("{pkg}/msg/{n}")
+        }
         _ => name.to_string(),
     }
 }
@@ -107,7 +118,10 @@ pub fn known_types() -> impl Iterator<Item = &'static str> {
 }
 
 fn all_definitions() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
-    DEFINITIONS.iter().chain(crate::twinloop::DEFINITIONS)
+    DEFINITIONS
+        .iter()
+        .chain(crate::twinloop::DEFINITIONS)
+        .chain(crate::cell::DEFINITIONS)
 }
 
 /// A parsed field (constants are skipped).

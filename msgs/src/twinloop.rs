@@ -21,6 +21,7 @@ pub struct ControllerTickInputs {
     pub targets: Vec<Time>,
     pub gripper_widths: Vec<f64>,
     pub enable: Vec<bool>,
+    pub cell_faults: Vec<String>,
 }
 
 /// Bounded sequences of at most one element (`Time[<=1]`) stand for optional stamps.
@@ -71,6 +72,9 @@ pub struct TaskInfo {
     pub lower: f64,
     pub upper: f64,
     pub target_motion: f64,
+    pub object_urdf: String,
+    pub object_pose: crate::Pose,
+    pub start_position: f64,
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -78,6 +82,20 @@ pub struct ControllerStatus {
     pub stamp: Time,
     pub state: String,
     pub reason: String,
+    pub gripper: String,
+    pub gripper_width: f64,
+    pub gripper_reason: String,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct GripperGoal {
+    pub stamp: Time,
+    pub action: String,
+    pub width: f64,
+    pub speed: f64,
+    pub force: f64,
+    pub epsilon_inner: f64,
+    pub epsilon_outer: f64,
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -147,6 +165,10 @@ pub(crate) const DEFINITIONS: &[(&str, &str)] = &[
     (
         "twinloop_msgs/msg/ControllerStatus",
         include_str!("../twinloop_msgs/msg/ControllerStatus.msg"),
+    ),
+    (
+        "twinloop_msgs/msg/GripperGoal",
+        include_str!("../twinloop_msgs/msg/GripperGoal.msg"),
     ),
     (
         "twinloop_msgs/msg/ControllerTiming",

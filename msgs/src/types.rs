@@ -215,6 +215,27 @@ pub struct JointTrajectoryPoint {
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Twist {
+    pub linear: Vector3,
+    pub angular: Vector3,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MultiDOFJointTrajectoryPoint {
+    pub transforms: Vec<Transform>,
+    pub velocities: Vec<Twist>,
+    pub accelerations: Vec<Twist>,
+    pub time_from_start: Duration,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MultiDOFJointTrajectory {
+    pub header: Header,
+    pub joint_names: Vec<String>,
+    pub points: Vec<MultiDOFJointTrajectoryPoint>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct JointTrajectory {
     pub header: Header,
     pub joint_names: Vec<String>,

@@ -15,3 +15,6 @@ builtin_interfaces/Time[] targets
 float64[] gripper_widths
 # ~/enable calls.
 bool[] enable
+# Faults the robot's side reported (a trajectory goal rejected or aborted): each halts
+# commanding, as the divergence monitor does.
+string[] cell_faults

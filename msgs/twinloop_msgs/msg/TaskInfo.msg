@@ -22,3 +22,10 @@ float64 lower
 float64 upper
 # Motion in the task's direction that counts as success, m or rad.
 float64 target_motion
+# The object as the episode placed it, for a world beside the twin: its URDF
+# (repository-relative, assets/objects/<split>/<file>), the pose of its base link in
+# panda_link0, and the target joint's start position (its other joints start at 0). When the
+# base is lifted (z > 0) it stands on a plinth of its footprint.
+string object_urdf
+geometry_msgs/Pose object_pose
+float64 start_position
