@@ -33,11 +33,13 @@ def _kill_leftovers(bin_path):
     return pids
 
 
-def run_scenario(script, *args, timeout=120, env=None):
-    """Runs tests/interop/<script> in a fresh netns; fails the test with its output on error."""
+def run_scenario(script, *args, timeout=120, env=None, binary=True):
+    """Runs tests/interop/<script> in a fresh netns; fails the test with its output on error.
+    binary=False: a scenario of Python peers only, which needs no twinloop binary."""
     e = dict(os.environ)
+    if binary:
+        e["TWINLOOP_BIN"] = twinloop_bin()
     e.update({
-        "TWINLOOP_BIN": twinloop_bin(),
         "ROS_DOMAIN_ID": str(next(_domain) % 200),
         "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT / "tests" / "interop"), str(ROOT / "tests"),
                                                     os.environ.get("PYTHONPATH")])),
@@ -49,10 +51,10 @@ def run_scenario(script, *args, timeout=120, env=None):
         r = subprocess.run(cmd, env=e, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired as t:
         out = (t.stdout or b"").decode(errors="replace") if isinstance(t.stdout, bytes) else (t.stdout or "")
-        left = _kill_leftovers(e["TWINLOOP_BIN"])
+        left = _kill_leftovers(e["TWINLOOP_BIN"]) if binary else []
         pytest.fail(f"{script} timed out after {timeout}s (killed leftover processes {left})\n{out[-4000:]}")
     if r.returncode != 0:
-        left = _kill_leftovers(e["TWINLOOP_BIN"])
+        left = _kill_leftovers(e["TWINLOOP_BIN"]) if binary else []
         pytest.fail(f"{script} failed ({r.returncode}; killed leftover processes {left}):\n{r.stdout[-6000:]}\n{r.stderr[-6000:]}")
     return r.stdout
 

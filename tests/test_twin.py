@@ -2,7 +2,7 @@
 (tests/interop/scenario_twin.py says what each checks)."""
 import pytest
 
-CASES = ["streams", "reset", "clock", "twin", "drawer", "door", "twin_push"]
+CASES = ["streams", "reset", "clock", "twin", "drawer", "door", "twin_push", "cell"]
 
 
 @pytest.mark.parametrize("case", CASES)

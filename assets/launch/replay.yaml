@@ -60,6 +60,6 @@ nodes:
       topics:
         target_pose: /replay/policy/target_pose
         gripper_target: /replay/policy/gripper_target
-        arm_command: /replay/panda_arm_controller/joint_trajectory
-        gripper_command: /replay/panda_gripper/joint_trajectory
+      # The replayed commands go where no robot listens.
+      cell: {arm_controller: /replay/panda_arm_controller, gripper: /replay/panda_gripper}
     restart: on-failure

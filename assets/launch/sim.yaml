@@ -88,7 +88,8 @@ nodes:
       - /policy/target_pose
       - /policy/gripper_target
       - /panda_arm_controller/joint_trajectory
-      - /panda_gripper/joint_trajectory
+      - /panda_gripper/joint_states
+      - /controller/gripper_goal
       - /controller/inputs
       - /policy/inputs
       - /policy/info

@@ -23,9 +23,10 @@
 #   twinloop launch assets/launch/twin.yaml robot_host:=false
 # (DDS discovery by multicast; cameras and clouds cross the link).
 #
-# The gripper command goes out as trajectory_msgs/JointTrajectory on /panda_gripper/joint_trajectory
-# (finger joints); franka_gripper takes actions (~/move, ~/grasp), so a real cell needs a
-# bridge from that topic to them.
+# The gripper is franka_gripper's: Grasp and Move goals to /panda_gripper/{grasp,move}, its
+# width read from /panda_gripper/joint_states. franka_bringup's own arm controller is named
+# joint_trajectory_controller: set the controller's `cell.arm_controller` to
+# /joint_trajectory_controller there (docs/deployment.md lists the cell.* parameters).
 description: "twin deployment: twin (mirroring the real robot) + fusion + policy + controller -> real arm"
 args:
   policy: policies/expert

@@ -5,13 +5,15 @@ It is a separate rclpy process, a peer like a user's robot PC:
 
 - takes trajectory_msgs/JointTrajectory on /panda_arm_controller/joint_trajectory through a
   stock joint_trajectory_controller (tests/cell/jtc.py: its checks with default parameters, a
-  rejected command logged and dropped; its replacement and spline), and the finger
-  JointTrajectory the twinloop controller publishes on /panda_gripper/joint_trajectory;
+  rejected command logged and dropped; its replacement and spline), and franka_gripper's
+  actions and `~/stop` on /panda_gripper (tests/cell/gripper_node.py: libfranka's grasp, move
+  and homing rules) with `~/joint_states`;
 - has its own dynamics, unlike the twin's: every command acts after --latency-ms; each arm joint
   follows its reference as a second-order system (--bandwidth-hz, --damping, no velocity
   feed-forward, so it lags), limited to the Panda's joint and velocity limits; the measurement
   carries a per-joint bias (--bias-rad, alternating sign) and Gaussian noise (--noise-rad);
-  fingers move at 0.05 m/s each and stop at --grasp-width-m when closing (an object there);
+  the fingers move at the commanded speed and stop at --grasp-width-m when closing (an object
+  there; 0: nothing, a grasp then fails as on the real hand);
 - publishes /joint_states (franka_ros2 names, header stamped) at --rate-hz (30 Hz as the
   Panda's bringup);
 - injects faults, from the command line (--fault KIND --fault-after S) or at run time on
@@ -30,10 +32,13 @@ import os
 import random
 import signal
 import sys
+import threading
 import time
 from collections import deque
 
 import rclpy
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -41,6 +46,8 @@ from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # tests/
+from cell import franka_gripper as fg  # noqa: E402
+from cell.gripper_node import GripperActions  # noqa: E402
 from cell.jtc import Jtc, Rejected  # noqa: E402
 
 READY = [0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4]
@@ -56,7 +63,7 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--prefix", default="panda_", help="joint name prefix (panda_ or fr3_)")
     p.add_argument("--command-topic", default="/panda_arm_controller/joint_trajectory")
-    p.add_argument("--gripper-topic", default="/panda_gripper/joint_trajectory")
+    p.add_argument("--gripper", default="panda_gripper", help="franka_gripper's node name")
     p.add_argument("--joint-states-topic", default="/joint_states")
     p.add_argument("--rate-hz", type=float, default=30.0, help="/joint_states rate")
     p.add_argument("--latency-ms", type=float, default=20.0, help="command latency")
@@ -84,8 +91,9 @@ class StandinRobot(Node):
         self.arm = [f"{a.prefix}joint{i}" for i in range(1, 8)]
         self.fingers = [f"{a.prefix}finger_joint1", f"{a.prefix}finger_joint2"]
         self.q, self.qd = list(a.initial), [0.0] * 7
-        self.finger = [a.initial_width_m / 2] * 2
-        self.finger_goal = list(self.finger)
+        self.lock = threading.RLock()
+        self.hand = fg.FrankaHand(width=a.initial_width_m)
+        self.width = a.initial_width_m
         self.jtc = Jtc(self.arm, self.q)
         self.pending = deque()  # (apply time, kind, payload)
         # The controller's clock is the system clock (command stamps); the dynamics run on the
@@ -95,17 +103,20 @@ class StandinRobot(Node):
         self.t_start = self.t_sim
         self.fault = "none"
         self.frozen = None  # the last message, republished while frozen
-        self.n_cmds = self.n_grip = self.n_rejected = 0
+        self.n_cmds = self.n_rejected = 0
         self.last_cmd_t = None
         self.bias = [a.bias_rad * (1 if i % 2 == 0 else -1) for i in range(7)]
         deep = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.js_pub = self.create_publisher(JointState, a.joint_states_topic, 10)
         self.status_pub = self.create_publisher(String, "/standin/status", 10)
         self.create_subscription(JointTrajectory, a.command_topic, lambda m: self.on_traj(m, "arm"), deep)
-        self.create_subscription(JointTrajectory, a.gripper_topic, lambda m: self.on_traj(m, "gripper"), deep)
         self.create_subscription(String, "/standin/fault", lambda m: self.set_fault(m.data.strip()), 10)
         self.create_timer(0.005, self.advance)
         self.create_timer(1.0 / a.rate_hz, self.publish_state)
+        self.grip_node = Node(a.gripper)
+        self.gripper = GripperActions(self.grip_node, self.hand, self.lock, lambda: self.t_sim, self.fingers,
+                                      ReentrantCallbackGroup())
+        self.grip_node.create_timer(0.02, self.publish_gripper)
         self.create_timer(0.2, self.publish_status)
         if a.fault != "none":
             self.create_timer(max(a.fault_after, 1e-3), self.scheduled_fault)
@@ -132,33 +143,12 @@ class StandinRobot(Node):
 
     def on_traj(self, m, kind):
         now = time.monotonic()
-        if kind == "arm":
-            self.n_cmds += 1
-            self.last_cmd_t = now
-            self.pending.append((now + self.a.latency_ms * 1e-3, kind, m))
-            return
-        idx = []
-        for n in m.joint_names:
-            if n not in self.fingers:
-                self.n_rejected += 1
-                self.get_logger().warning(f"gripper trajectory names unknown joint `{n}`: rejected")
-                return
-            idx.append(self.fingers.index(n))
-        p = m.points[-1] if m.points else None
-        if p is None or len(p.positions) != len(idx) or not all(math.isfinite(x) for x in p.positions):
-            self.n_rejected += 1
-            self.get_logger().warning("gripper trajectory without a valid last point: rejected")
-            return
-        self.n_grip += 1
-        self.pending.append((now + self.a.latency_ms * 1e-3, kind, (idx, list(p.positions))))
+        self.n_cmds += 1
+        self.last_cmd_t = now
+        self.pending.append((now + self.a.latency_ms * 1e-3, kind, m))
 
     def apply(self, t, kind, payload):
         if self.fault in ("stop_following", "freeze"):
-            return
-        if kind == "gripper":
-            idx, q = payload
-            for i, x in zip(idx, q):
-                self.finger_goal[i] = min(0.04, max(0.0, x))
             return
         try:
             self.jtc.command(payload, self.wall_ns(t))
@@ -168,6 +158,10 @@ class StandinRobot(Node):
 
     def advance(self):
         """Integrates the arm and fingers up to now, applying commands as their latency expires."""
+        with self.lock:
+            self.advance_locked()
+
+    def advance_locked(self):
         now = time.monotonic()
         if self.fault == "freeze":
             self.t_sim = now
@@ -189,13 +183,14 @@ class StandinRobot(Node):
                 if not Q_MIN[i] <= self.q[i] <= Q_MAX[i]:
                     self.q[i] = min(Q_MAX[i], max(Q_MIN[i], self.q[i]))
                     self.qd[i] = 0.0
-            floor = self.a.grasp_width_m / 2
-            for i in range(2):
-                step = max(-0.05 * DT, min(0.05 * DT, self.finger_goal[i] - self.finger[i]))
-                nxt = self.finger[i] + step
-                if step < 0 and nxt < floor <= self.finger[i]:
-                    nxt = floor  # stopped by the object
-                self.finger[i] = nxt
+            goal, speed, _ = self.hand.drive()
+            step = max(-speed * DT, min(speed * DT, goal - self.width))
+            nxt = self.width + step
+            if step < 0 and nxt < self.a.grasp_width_m <= self.width:
+                nxt = self.a.grasp_width_m  # stopped by the object
+            self.width = nxt
+            self.hand.update(self.t_sim, self.width)
+        self.gripper.release_finished()
         if steps >= 1000:
             self.t_sim = now  # the process stalled for over a second: do not replay it
 
@@ -211,21 +206,27 @@ class StandinRobot(Node):
         m.header.stamp = self.get_clock().now().to_msg()
         m.name = self.arm + self.fingers
         noise = self.a.noise_rad
-        m.position = [q + b + (self.rng.gauss(0.0, noise) if noise > 0 else 0.0) for q, b in zip(self.q, self.bias)] + list(self.finger)
+        m.position = [q + b + (self.rng.gauss(0.0, noise) if noise > 0 else 0.0) for q, b in zip(self.q, self.bias)] + [self.width / 2] * 2
         m.velocity = list(self.qd) + [0.0, 0.0]
         m.effort = [0.0] * 9
         self.frozen = m
         self.js_pub.publish(m)
 
+    def publish_gripper(self):
+        if self.fault in ("stop_publishing", "freeze"):
+            return
+        self.advance()
+        with self.lock:
+            self.gripper.publish_joint_states(self.get_clock().now().to_msg())
+
     def status(self):
         return {
             "commands": self.n_cmds,
-            "gripper_commands": self.n_grip,
             "rejected": self.n_rejected,
             "fault": self.fault,
             "last_command_age_s": None if self.last_cmd_t is None else time.monotonic() - self.last_cmd_t,
             "q": self.q,
-            "fingers": self.finger,
+            "width": self.width,
         }
 
     def publish_status(self):
@@ -241,11 +242,21 @@ def main(argv=None):
     signal.signal(signal.SIGINT, lambda *_: stop.append(1))
     print(f"READY standin robot: {a.command_topic} -> {a.joint_states_topic} at {a.rate_hz} Hz, "
           f"latency {a.latency_ms} ms, bandwidth {a.bandwidth_hz} Hz", flush=True)
+    # The gripper's goals wait for the hand in their callbacks: they get their own executor and
+    # threads, so the arm's timers keep their pace.
+    grip_ex = MultiThreadedExecutor(num_threads=4)
+    grip_ex.add_node(node.grip_node)
+    spinner = threading.Thread(target=grip_ex.spin, daemon=True)
+    spinner.start()
     try:
         while not stop and rclpy.ok():
             rclpy.spin_once(node, timeout_sec=0.05)
     finally:
         print("FINAL " + json.dumps(node.status()), flush=True)
+        node.gripper.close()
+        grip_ex.shutdown(timeout_sec=2.0)
+        spinner.join(2.0)
+        node.grip_node.destroy_node()
         node.destroy_node()
         rclpy.try_shutdown()
 

@@ -22,7 +22,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool
 from trajectory_msgs.msg import JointTrajectory
-from twinloop_msgs.msg import ControllerTickInputs
+from twinloop_msgs.msg import ControllerTickInputs, GripperGoal
 
 from cell.jtc import Jtc, Rejected, played_limits
 from peer import Proc, check, fail, spin_until
@@ -80,7 +80,8 @@ class Robot(Node):
         self.target_pub = self.create_publisher(PoseStamped, "/policy/target_pose", 10)
         self.grip_pub = self.create_publisher(Float64, "/policy/gripper_target", 10)
         self.create_subscription(JointTrajectory, "/panda_arm_controller/joint_trajectory", self.on_cmd, deep)
-        self.create_subscription(JointTrajectory, "/panda_gripper/joint_trajectory", lambda m: self.grip.append(m), deep)
+        # What the controller sent to franka_gripper's actions (action goals are not topics).
+        self.create_subscription(GripperGoal, "/controller/gripper_goal", lambda m: self.grip.append(m), deep)
         # The controller's journal says which ticks came early, on a target's arrival.
         self.early = set()  # header stamps (ns) of early ticks
         self.create_subscription(ControllerTickInputs, "/controller/inputs", self.on_inputs, deep)
@@ -274,10 +275,11 @@ if CASE in ("reach", "prefix"):
     if CASE == "reach":
         errs.append(robot.go(random_configs(1, seed=9)[0], frame="table", frame_t=TABLE))
         robot.grip_pub.publish(Float64(data=0.06))
-        spin_until(robot, lambda: robot.grip, timeout=5, what="a gripper command")
+        spin_until(robot, lambda: robot.grip, timeout=5, what="a gripper goal")
         g = robot.grip[-1]
-        check(list(g.joint_names) == ["panda_finger_joint1", "panda_finger_joint2"] and list(g.points[0].positions) == [0.03, 0.03],
-              f"gripper command {g}")
+        # From open, 0.06 m is closing: a grasp at that width (libfranka's epsilon rule).
+        check(g.action == "grasp" and g.width == 0.06 and g.force > 0 and g.epsilon_inner == 0.005,
+              f"gripper goal {g}")
     # Whether a target lands far enough from a tick to get an early one depends on scheduling (a
     # starved host got 7 in 246 commands): reach more targets until the limit checks below have
     # covered enough early ticks, rather than hoping two or five targets did.

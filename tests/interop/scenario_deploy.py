@@ -467,7 +467,7 @@ def case_halt(peer):
         check("/enable" in text, f"the halt does not say how to resume: `{text}`")
         spin_until(peer, lambda: ctl.count("[ERROR]") > n_err, 5, f"an ERROR log line after {fault}")
         line = [l for l in ctl.lines() if "[ERROR]" in l][-1]
-        check("divergence monitor" in line and any(w in line for w in words), f"{fault}: ERROR line `{line}`")
+        check(line.startswith("[ERROR]") and "halted: " in line and any(w in line for w in words), f"{fault}: ERROR line `{line}`")
         # Nothing is commanded after the halt, also once the robot is fine again.
         peer.spin_for(1.0)
         peer.fault_pub.publish(String(data="none"))
@@ -566,7 +566,7 @@ def case_drawer(peer):
     check(not procs["controller"].count("halted"), "the divergence monitor halted:\n" + procs["controller"].tail())
     print(f"drawer: {'the expert policy' if use_policy else 'handle-box targets'} opened the twin's drawer {progress:.3f} m "
           f"in {time.monotonic() - t0:.1f} s through the stand-in ({st.get('commands')} commands, fingers stopped at "
-          f"{sum(st.get('fingers', [0, 0])):.4f} m on a {width:.4f} m handle)", flush=True)
+          f"{st.get('width', 0.0):.4f} m on a {width:.4f} m handle)", flush=True)
 
 
 def bag_messages(path, topic):
@@ -585,8 +585,8 @@ def case_replay(peer):
     twin.wait_for("twin (", timeout=60)
     ctl = start("controller", [BIN, "controller"])
     rec = start("recorder", [BIN, "bag", "record", "-o", str(bag), "/panda_arm_controller/joint_trajectory",
-                             "/panda_gripper/joint_trajectory", "/joint_states"])
-    for t in ("/panda_arm_controller/joint_trajectory", "/panda_gripper/joint_trajectory", "/joint_states"):
+                             "/controller/gripper_goal", "/joint_states"])
+    for t in ("/panda_arm_controller/joint_trajectory", "/controller/gripper_goal", "/joint_states"):
         rec.wait_for(f"Subscribed to topic '{t}'", timeout=30)
     peer.wait("/joint_states", count=5)
     progress = drawer_episode(peer, "sim")
@@ -596,7 +596,7 @@ def case_replay(peer):
         c.stop()
     CHILDREN.clear()
     arm_cmds = bag_messages(bag, "/panda_arm_controller/joint_trajectory")
-    grips = bag_messages(bag, "/panda_gripper/joint_trajectory")
+    grips = bag_messages(bag, "/controller/gripper_goal")  # franka_gripper goals, as sent
     states = bag_messages(bag, "/joint_states")
     check(len(arm_cmds) > 500 and grips and len(states) > 100,
           f"bag holds {len(arm_cmds)} arm commands, {len(grips)} gripper commands, {len(states)} joint states")
@@ -608,8 +608,9 @@ def case_replay(peer):
     # Execute on the "real" robot: the stand-in starts where the sim episode started.
     robot = standin("--initial", *map(str, q0), "--initial-width-m", str(width0), "--bias-rad", "0.001")
     peer.fresh("/joint_states", 5)
+    # Arm commands only: gripper goals are actions, which a bag holds as the record of what was sent.
     play = start("player", [BIN, "bag", "play", str(bag), "--topics", "/panda_arm_controller/joint_trajectory",
-                            "/panda_gripper/joint_trajectory", "--wait-for-subscribers", "--read-ahead", "--restamp"])
+                            "--wait-for-subscribers", "--read-ahead", "--restamp"])
     play.wait_for("Played ", timeout=(arm_cmds[-1][0] - arm_cmds[0][0]) * 2 + 30)
     peer.spin_for(1.5)
     q_real = peer.arm()
@@ -629,7 +630,7 @@ def case_replay(peer):
 CAMERA_TOPICS = [f"/camera_{c}/{t}" for c in ("top", "left", "right")
                  for t in ("color/image_raw", "color/camera_info", "aligned_depth_to_color/image_raw")]
 REPLAY_PRODUCED = ["/fusion/points", "/policy/target_pose", "/policy/gripper_target",
-                   "/panda_arm_controller/joint_trajectory", "/panda_gripper/joint_trajectory"]
+                   "/panda_arm_controller/joint_trajectory", "/controller/gripper_goal"]
 
 
 def replay(bag, out, *extra):

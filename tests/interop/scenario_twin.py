@@ -17,6 +17,10 @@ door:    the same for a revolute door (heldout_intra #6, open_door): the hinge c
          `joint` ARROW marker on /twin/gaparts named by /twin/task; after the grasp the TCP
          follows the arc about the hinge (the hand turning by half the door angle, as the handle
          pivots between the fingers) until /twin/task_success.
+cell:    the twin serves the real cell's interfaces to rclpy clients: FollowJointTrajectory
+         (a stock JTC's rejection, a goal played to its end, a preempted goal canceled),
+         ~/controller_state, franka_gripper's move / grasp / homing / gripper_action and
+         ~/joint_states (a grasp on nothing fails, libfranka's rules).
 twin_push: mode twin on close_drawer (the drawer starts open): an rclpy stand-in robot follows
          the controller's JointTrajectory (rate-limited) and publishes /robot/joint_states; the
          twin mirrors it, so TCP targets sent to the controller push the open drawer closed
@@ -39,6 +43,12 @@ from twinloop_msgs.msg import TaskInfo
 from trajectory_msgs.msg import JointTrajectory
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
+from builtin_interfaces.msg import Duration
+from control_msgs.action import FollowJointTrajectory, GripperCommand
+from control_msgs.msg import JointTrajectoryControllerState
+from franka_msgs.action import Grasp, Homing, Move
+from rclpy.action import ActionClient
+from trajectory_msgs.msg import JointTrajectoryPoint
 
 import yaml
 from peer import Proc, check, fail, fields, run_cli, spin_until
@@ -525,6 +535,96 @@ def case_twin_push(peer, twin):
     ctl.stop()
 
 
+def run_goal(peer, client, goal, timeout=20.0):
+    """Sends `goal`; (accepted, status, result) once it ends (result None when rejected)."""
+    check(client.wait_for_server(timeout_sec=20), f"no action server {client._action_name}")
+    fut = client.send_goal_async(goal)
+    spin_until(peer, fut.done, timeout, "the goal response")
+    handle = fut.result()
+    if not handle.accepted:
+        return False, None, None
+    res = handle.get_result_async()
+    spin_until(peer, res.done, timeout, "the goal result")
+    r = res.result()
+    return True, r.status, r.result
+
+
+def case_cell(peer, twin):
+    from action_msgs.msg import GoalStatus
+    states = []
+    peer.create_subscription(JointTrajectoryControllerState, "/panda_arm_controller/controller_state",
+                             lambda m: states.append(m), 10)
+    fingers = []
+    peer.create_subscription(JointState, "/panda_gripper/joint_states", lambda m: fingers.append(m), SENSOR)
+    follow = ActionClient(peer, FollowJointTrajectory, "/panda_arm_controller/follow_joint_trajectory")
+    js = peer.wait("/joint_states", count=5)
+    q0 = list(js.position[:7])
+    names = FRANKA[:7]
+
+    def traj(q1, end_v=0.0, secs=1.0):
+        t = JointTrajectory(joint_names=names)
+        t.points = [JointTrajectoryPoint(positions=q0, velocities=[0.0] * 7, time_from_start=Duration(sec=0)),
+                    JointTrajectoryPoint(positions=q1, velocities=[end_v] * 7,
+                                         time_from_start=Duration(sec=int(secs), nanosec=int(secs % 1 * 1e9)))]
+        return t
+    q1 = list(q0)
+    q1[0] += 0.2
+    # A stock JTC rejects a trajectory that does not end at rest.
+    acc, _, _ = run_goal(peer, follow, FollowJointTrajectory.Goal(trajectory=traj(q1, end_v=0.1)))
+    check(not acc, "a goal ending with non-zero velocity was accepted")
+    check(twin.wait_for("Velocity of last trajectory point", timeout=5, stream="err"), "no JTC rejection logged")
+    acc, status, result = run_goal(peer, follow, FollowJointTrajectory.Goal(trajectory=traj(q1, secs=1.0)))
+    check(acc and status == GoalStatus.STATUS_SUCCEEDED and result.error_code == 0, f"goal: {status} {result}")
+    peer.spin_for(0.5)
+    q = np.array(peer.last("/joint_states").position[:7])
+    check(abs(q[0] - q1[0]) < 0.02, f"joint 1 at {q[0]:.3f} after the goal, wanted {q1[0]:.3f}")
+    check(states and list(states[-1].joint_names) == names and len(states[-1].feedback.positions) == 7,
+          f"~/controller_state: {states[-1] if states else None}")
+    # A second goal preempts a running one: the first ends canceled.
+    q0 = list(q)
+    q2 = list(q0)
+    q2[0] -= 0.3
+    check(follow.wait_for_server(timeout_sec=5), "no follow server")
+    f1 = follow.send_goal_async(FollowJointTrajectory.Goal(trajectory=traj(q2, secs=3.0)))
+    spin_until(peer, f1.done, 10, "first goal response")
+    first = f1.result().get_result_async()
+    peer.spin_for(0.3)
+    acc, status, _ = run_goal(peer, follow, FollowJointTrajectory.Goal(trajectory=traj(q1, secs=1.0)))
+    spin_until(peer, first.done, 10, "the preempted goal's result")
+    check(first.result().status == GoalStatus.STATUS_CANCELED, f"preempted goal ended {first.result().status}")
+    check(acc and status == GoalStatus.STATUS_SUCCEEDED, f"second goal {status}")
+
+    # franka_gripper: homing, a move, a grasp on nothing (fails), GripperCommand per finger.
+    grip = {n: ActionClient(peer, t, f"/panda_gripper/{n}") for n, t in
+            (("homing", Homing), ("move", Move), ("grasp", Grasp), ("gripper_action", GripperCommand))}
+    acc, status, r = run_goal(peer, grip["homing"], Homing.Goal())
+    check(acc and status == GoalStatus.STATUS_SUCCEEDED and r.success, f"homing {status} {r}")
+    acc, status, r = run_goal(peer, grip["move"], Move.Goal(width=0.05, speed=0.1))
+    check(acc and status == GoalStatus.STATUS_SUCCEEDED and r.success, f"move {status} {r}")
+    peer.spin_for(0.2)
+    w = sum(fingers[-1].position)
+    check(abs(w - 0.05) < 0.002, f"/panda_gripper/joint_states width {w:.4f} after a move to 0.05")
+    g = Grasp.Goal(width=0.03, speed=0.1, force=20.0)
+    g.epsilon.inner, g.epsilon.outer = 0.005, 0.005
+    acc, status, r = run_goal(peer, grip["grasp"], g)
+    w = sum(fingers[-1].position)
+    check(acc and status == GoalStatus.STATUS_ABORTED and not r.success and w < 0.01,
+          f"a grasp on nothing: {status} {r}, width {w:.4f}")
+    acc, status, r = run_goal(peer, grip["move"], Move.Goal(width=0.5, speed=0.1))
+    check(acc and status == GoalStatus.STATUS_ABORTED and r.error == "libfranka gripper: Command failed!",
+          f"an impossible move: {status} {r}")
+    acc, status, r = run_goal(peer, grip["gripper_action"], GripperCommand.Goal(command=dict_to_cmd(0.02, 10.0)))
+    check(acc and status == GoalStatus.STATUS_SUCCEEDED and r.reached_goal and abs(r.position - 0.04) < 0.002,
+          f"GripperCommand to 0.02 per finger: {status} {r}")
+    print(f"cell interfaces: FollowJointTrajectory rejected/succeeded/preempted as a stock JTC; {len(states)} "
+          f"controller_state messages; gripper homing, move, failed grasp, refused move, GripperCommand", flush=True)
+
+
+def dict_to_cmd(position, max_effort):
+    from control_msgs.msg import GripperCommand as Cmd
+    return Cmd(position=position, max_effort=max_effort)
+
+
 def main():
     rclpy.init()
     args = ["twin", "--ros-args", "-p", "camera_hz:=10.0"]
@@ -532,6 +632,8 @@ def main():
         args += ["-p", "mode:=twin", "-p", "camera_hz:=0.0"]
     if CASE == "clock":
         args += ["-p", "publish_clock:=true", "-p", "camera_hz:=0.0"]
+    if CASE == "cell":
+        args += ["-p", "camera_hz:=0.0"]
     if CASE == "drawer":
         args += ["-p", "camera_hz:=0.0", "-p", "object_index:=1", "-p", "seed:=0"]
     if CASE == "door":
@@ -545,7 +647,7 @@ def main():
     try:
         twin.wait_for("twin (", timeout=60, stream="err")
         cases = {"streams": case_streams, "reset": case_reset, "clock": case_clock, "twin": case_twin,
-                 "drawer": case_drawer, "door": case_door, "twin_push": case_twin_push}
+                 "drawer": case_drawer, "door": case_door, "twin_push": case_twin_push, "cell": case_cell}
         cases[CASE](peer, twin)
     except SystemExit:
         print("twin log:\n" + "\n".join(twin.err[-20:]), flush=True)

@@ -13,6 +13,9 @@
 //! cannot make fresh data look old; a joint state's header stamp only tells the divergence
 //! monitor whether a sample is new (a frozen driver repeats it).
 
+use crate::cell_client::{
+    ArmGoalClient, ArmReply, CellConfig, GripperClient, GripperOut, GripperReply, GripperRequest,
+};
 use crate::interfaces;
 use crate::log::Log;
 use crate::tf::{TfBuffer, TfError};
@@ -30,6 +33,8 @@ pub struct ControllerNodeConfig {
     #[serde(flatten)]
     pub core: ControllerConfig,
     pub topics: Topics,
+    /// The robot's controllers: the arm's joint_trajectory_controller and franka_gripper.
+    pub cell: CellConfig,
     /// SCHED_FIFO priority of the control loop, 1-99 (ros2_control's controller_manager asks
     /// for 50 too); 0 keeps normal scheduling. Refused (no rtprio): a warning, normal scheduling.
     pub thread_priority: i64,
@@ -45,6 +50,7 @@ impl Default for ControllerNodeConfig {
         ControllerNodeConfig {
             core: ControllerConfig::default(),
             topics: Topics::default(),
+            cell: CellConfig::default(),
             thread_priority: 50,
             publish_timing: false,
             tick_on_target: true,
@@ -60,9 +66,6 @@ pub struct Topics {
     pub target_pose: String,
     /// std_msgs/Float64: gripper opening, both fingers together, metres.
     pub gripper_target: String,
-    pub arm_command: String,
-    /// trajectory_msgs/JointTrajectory for the finger joints.
-    pub gripper_command: String,
 }
 
 impl Default for Topics {
@@ -71,8 +74,6 @@ impl Default for Topics {
             joint_states: interfaces::JOINT_STATES.name.into(),
             target_pose: interfaces::TARGET_POSE.name.into(),
             gripper_target: interfaces::GRIPPER_TARGET.name.into(),
-            arm_command: interfaces::ARM_COMMAND.name.into(),
-            gripper_command: interfaces::GRIPPER_COMMAND.name.into(),
         }
     }
 }
@@ -85,6 +86,7 @@ impl NodeConfig for ControllerNodeConfig {
                 self.thread_priority
             ));
         }
+        self.cell.validate()?;
         // The core checks its own numbers; building one is the validation.
         ControllerCore::new(self.core.clone())
             .map(|_| ())
@@ -106,13 +108,38 @@ pub enum ControllerIn {
     Tf(TFMessage),
     /// `~/enable` with its value; the tick answers with [`ControllerOut::EnableReply`].
     Enable(bool),
+    /// The gripper's opening as it reports it (`<gripper>/joint_states`), m.
+    GripperWidth(f64),
+    /// The gripper's answer to goal `seq`.
+    GripperReply {
+        seq: u64,
+        reply: GripperReply,
+    },
+    /// The arm's controller's answer to trajectory goal `seq`.
+    ArmReply {
+        seq: u64,
+        reply: ArmReply,
+    },
 }
 
 /// What the controller sends.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ControllerOut {
+    /// An arm command for the `~/joint_trajectory` topic.
     Arm(JointTrajectory),
-    Gripper(JointTrajectory),
+    /// The same as a FollowJointTrajectory goal, numbered `seq` (`cell.arm_interface: action`).
+    ArmGoal {
+        seq: u64,
+        trajectory: JointTrajectory,
+    },
+    /// A goal for the gripper's actions (cancel goal `cancel` first), and its record for
+    /// `~/gripper_goal`.
+    Gripper {
+        seq: u64,
+        request: GripperRequest,
+        cancel: Option<u64>,
+        record: twinloop_msgs::GripperGoal,
+    },
     Status(ControllerStatus),
     /// What the tick consumed (`~/inputs`).
     Inputs(ControllerTickInputs),
@@ -169,8 +196,8 @@ pub fn target_in_base(
         .map_err(|e| ("target_frame", e.to_string()))
 }
 
-/// `~/status` for a tick: the state and why.
-fn status_of(arm: &ArmTick, stamp: Time) -> ControllerStatus {
+/// `~/status` for a tick: the state and why, and the gripper's.
+fn status_of(arm: &ArmTick, stamp: Time, gripper: &GripperStatus) -> ControllerStatus {
     let (state, reason) = match arm {
         ArmTick::Command(_) => ("commanding", String::new()),
         ArmTick::Hold(_, reason) => ("holding", reason.to_string()),
@@ -184,7 +211,18 @@ fn status_of(arm: &ArmTick, stamp: Time) -> ControllerStatus {
         stamp,
         state: state.into(),
         reason,
+        gripper: gripper.state.into(),
+        gripper_width: gripper.width.unwrap_or(f64::NAN),
+        gripper_reason: gripper.reason.clone(),
     }
+}
+
+/// What `~/status` says about the gripper.
+#[derive(Clone, Debug, PartialEq)]
+struct GripperStatus {
+    state: &'static str,
+    width: Option<f64>,
+    reason: String,
 }
 
 /// The status is sent on a change of state and at least this often.
@@ -200,8 +238,18 @@ pub struct ControllerNode {
     targets: Vec<(PoseStamped, i64)>,
     gripper: Vec<f64>,
     enable: Vec<bool>,
-    /// The last status sent: its state and when.
-    status: Option<(String, i64)>,
+    /// Answers from the cell's actions since the last tick.
+    gripper_replies: Vec<(u64, GripperReply)>,
+    arm_replies: Vec<(u64, ArmReply)>,
+    gripper_client: GripperClient,
+    /// Some when arm commands go as FollowJointTrajectory goals.
+    arm_goals: Option<ArmGoalClient>,
+    gripper_status: GripperStatus,
+    started: bool,
+    /// Fed from a recording: the cell's faults come from the record, not from answers.
+    replaying: bool,
+    /// The last status sent: its states and when.
+    status: Option<((String, &'static str), i64)>,
     was_halted: bool,
     /// The newest target taken and not yet carried by a command: (stamp, arrival), for
     /// `~/timing`.
@@ -209,6 +257,8 @@ pub struct ControllerNode {
     /// The core's seconds count from here (the first tick's whole second): seconds since the
     /// Unix epoch in f64 resolve only 0.24 us, which would shift plan knots between commands.
     origin_ns: Option<i64>,
+    /// The first tick warns about collision meshes the core left out.
+    mesh_warnings_due: bool,
 }
 
 impl ControllerNode {
@@ -221,10 +271,25 @@ impl ControllerNode {
             targets: vec![],
             gripper: vec![],
             enable: vec![],
+            gripper_replies: vec![],
+            arm_replies: vec![],
+            gripper_client: GripperClient::new(cfg.cell.clone()),
+            arm_goals: cfg
+                .cell
+                .arm_by_action()
+                .then(|| ArmGoalClient::new(cfg.cell.response_timeout_s)),
+            gripper_status: GripperStatus {
+                state: "idle",
+                width: None,
+                reason: String::new(),
+            },
+            started: false,
+            replaying: false,
             status: None,
             was_halted: false,
             newest: None,
             origin_ns: None,
+            mesh_warnings_due: true,
         })
     }
 
@@ -242,6 +307,47 @@ impl ControllerNode {
                 self.tfs.insert(&tf);
             }
             ControllerIn::Enable(on) => self.enable.push(on),
+            ControllerIn::GripperWidth(w) => {
+                self.gripper_client.measured(w);
+                self.gripper_status.width = self.gripper_client.measured_width();
+            }
+            ControllerIn::GripperReply { seq, reply } => self.gripper_replies.push((seq, reply)),
+            ControllerIn::ArmReply { seq, reply } => self.arm_replies.push((seq, reply)),
+        }
+    }
+
+    /// The gripper client's outputs as the node's.
+    fn gripper_outputs(&mut self, now_ns: i64, g: Vec<GripperOut>, out: &mut Vec<ControllerOut>) {
+        for o in g {
+            match o {
+                GripperOut::Send {
+                    seq,
+                    request,
+                    cancel,
+                } => {
+                    let record = request.record(now_ns);
+                    out.push(ControllerOut::Gripper {
+                        seq,
+                        request,
+                        cancel,
+                        record,
+                    });
+                }
+                GripperOut::State {
+                    state,
+                    reason,
+                    warn,
+                } => {
+                    if warn {
+                        out.push(ControllerOut::Log(Log::warn(
+                            "gripper",
+                            format!("gripper: {reason}"),
+                        )));
+                    }
+                    self.gripper_status.state = state;
+                    self.gripper_status.reason = reason;
+                }
+            }
         }
     }
 
@@ -250,6 +356,17 @@ impl ControllerNode {
     /// the tick ran (an early tick declines when it would not command the new target: the
     /// regular tick then decides) and, if so, whether it sent an arm command.
     pub fn tick(&mut self, now_ns: i64, early: bool, out: &mut Vec<ControllerOut>) -> Tick {
+        if std::mem::take(&mut self.mesh_warnings_due) {
+            out.extend(self.core.skipped_meshes().iter().map(|e| {
+                ControllerOut::Log(Log {
+                    always: true,
+                    ..Log::warn(
+                        "collision_mesh",
+                        format!("collision checks leave out {e} (collision.allow_missing_meshes)"),
+                    )
+                })
+            }));
+        }
         let origin = *self
             .origin_ns
             .get_or_insert(now_ns - now_ns.rem_euclid(1_000_000_000));
@@ -329,6 +446,31 @@ impl ControllerNode {
             out.push(ControllerOut::Log(Log::info(msg)));
             out.push(ControllerOut::EnableReply(msg.into()));
         }
+        // The cell's answers: a refused or aborted trajectory goal halts (recorded, so a
+        // replay halts at the same tick); the gripper's only change what `~/status` says.
+        let mut faults = vec![];
+        if let Some(goals) = self.arm_goals.as_mut().filter(|_| !self.replaying) {
+            for (seq, reply) in std::mem::take(&mut self.arm_replies) {
+                faults.extend(goals.reply(seq, reply));
+            }
+            faults.extend(goals.tick(now));
+        }
+        for reason in faults {
+            self.core.cell_fault(reason.clone());
+            consumed.cell_faults.push(reason);
+        }
+        let mut g = vec![];
+        if !self.started {
+            self.started = true;
+            self.gripper_client.start(now, &mut g);
+        }
+        for (seq, reply) in std::mem::take(&mut self.gripper_replies) {
+            self.gripper_client.reply(seq, reply, &mut g);
+        }
+        if !self.replaying {
+            self.gripper_client.tick(now, &mut g);
+        }
+        self.gripper_outputs(now_ns, g, out);
         out.push(ControllerOut::Inputs(consumed));
 
         let tick = if early {
@@ -355,23 +497,23 @@ impl ControllerNode {
             out.push(ControllerOut::Log(Log::error("halt", reason.to_string())));
         }
         self.was_halted = self.core.halted().is_some();
-        let status = status_of(&tick.arm, Time::from_nanos(now_ns));
+        let status = status_of(&tick.arm, Time::from_nanos(now_ns), &self.gripper_status);
+        let states = (status.state.clone(), self.gripper_status.state);
         let due = match &self.status {
-            Some((state, at)) => *state != status.state || now_ns - at >= STATUS_EVERY_NS,
+            Some((s, at)) => *s != states || now_ns - at >= STATUS_EVERY_NS,
             None => true,
         };
         if due {
-            self.status = Some((status.state.clone(), now_ns));
+            self.status = Some((states, now_ns));
             out.push(ControllerOut::Status(status));
         }
-        let header = Header::new(now_ns, "");
         let sent = match &tick.arm {
             ArmTick::Command(traj) => {
-                out.push(ControllerOut::Arm(self.arm_command(traj)));
+                self.send_arm(traj, now_ns, out);
                 true
             }
             ArmTick::Hold(traj, reason) => {
-                out.push(ControllerOut::Arm(self.arm_command(traj)));
+                self.send_arm(traj, now_ns, out);
                 out.push(ControllerOut::Log(Log::warn(
                     kind_of(reason),
                     format!("holding: {reason}"),
@@ -400,17 +542,25 @@ impl ControllerNode {
             }));
         }
         if let Some(g) = tick.gripper {
-            out.push(ControllerOut::Gripper(JointTrajectory {
-                header,
-                joint_names: self.core.finger_joint_names().to_vec(),
-                points: vec![JointTrajectoryPoint {
-                    positions: vec![g.finger_m, g.finger_m],
-                    time_from_start: Duration::from_secs_f64(0.1),
-                    ..Default::default()
-                }],
-            }));
+            let mut o = vec![];
+            let now_s = (now_ns - self.origin_ns.unwrap_or(0)) as f64 * 1e-9;
+            self.gripper_client.target(g.width_m, now_s, &mut o);
+            self.gripper_outputs(now_ns, o, out);
         }
         Tick::Ran { sent }
+    }
+
+    /// An arm trajectory on the topic, or as a goal.
+    fn send_arm(&mut self, traj: &ArmTrajectory, now_ns: i64, out: &mut Vec<ControllerOut>) {
+        let trajectory = self.arm_command(traj);
+        let now_s = (now_ns - self.origin_ns.unwrap_or(0)) as f64 * 1e-9;
+        match self.arm_goals.as_mut() {
+            Some(goals) => out.push(ControllerOut::ArmGoal {
+                seq: goals.sent(now_s),
+                trajectory,
+            }),
+            None => out.push(ControllerOut::Arm(trajectory)),
+        }
     }
 
     /// The trajectory as a stock joint_trajectory_controller takes it: stamped with its first
@@ -471,6 +621,11 @@ impl ControllerNode {
         }
         for on in &rec.enable {
             self.on(ControllerIn::Enable(*on));
+        }
+        self.replaying = true;
+        // The recorded faults stand in for the cell's answers, which a replay has not got.
+        for reason in &rec.cell_faults {
+            self.core.cell_fault(reason.clone());
         }
         self.tick(rec.stamp.as_nanos(), rec.early, out);
         missing

@@ -141,6 +141,34 @@ impl<S: RosService> Service<S> {
     }
 }
 
+/// An action of type `A` (absolute names: the cell's actions).
+pub struct Action<A> {
+    pub name: &'static str,
+    pub doc: &'static str,
+    ty: PhantomData<fn() -> A>,
+}
+
+impl<A> Clone for Action<A> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<A> Copy for Action<A> {}
+
+impl<A: RosAction> Action<A> {
+    const fn public(name: &'static str, doc: &'static str) -> Self {
+        Action {
+            name,
+            doc,
+            ty: PhantomData,
+        }
+    }
+
+    pub fn type_name(&self) -> &'static str {
+        A::TYPE_NAME
+    }
+}
+
 /// `name` with `~/` resolved against `node` (a default node name), as rcl does.
 fn absolute(node: Option<&str>, name: &str) -> String {
     match (node, name.strip_prefix("~/")) {
@@ -178,16 +206,73 @@ pub const ROBOT_DESCRIPTION: Topic<StringMsg> = Topic::public(
     "the robot's URDF (as robot_state_publisher)",
 );
 pub const CLOCK: Topic<Clock> = Topic::public("/clock", Role::Clock, "sim time (use_sim_time)");
+/// The arm's joint_trajectory_controller: MoveIt's franka config names it
+/// `panda_arm_controller` (franka_bringup's `joint_trajectory_controller`; the controller's
+/// `cell.arm_controller` parameter picks).
+pub const ARM_CONTROLLER: &str = "/panda_arm_controller";
+/// franka_gripper's node (`<arm_id>_gripper`).
+pub const GRIPPER: &str = "/panda_gripper";
+
 pub const ARM_COMMAND: Topic<JointTrajectory> = Topic::public(
     "/panda_arm_controller/joint_trajectory",
     Role::Command,
     "arm commands to the robot's joint_trajectory_controller",
 );
-pub const GRIPPER_COMMAND: Topic<JointTrajectory> = Topic::public(
-    "/panda_gripper/joint_trajectory",
-    Role::Command,
-    "finger commands (both finger joints at width / 2)",
+pub const ARM_FOLLOW: Action<FollowJointTrajectory> = Action::public(
+    "/panda_arm_controller/follow_joint_trajectory",
+    "the joint_trajectory_controller's action (the controller's cell.arm_interface: action)",
 );
+pub const ARM_CONTROLLER_STATE: Topic<JointTrajectoryControllerState> = Topic::public(
+    "/panda_arm_controller/controller_state",
+    Role::State,
+    "the joint_trajectory_controller's reference, feedback and error",
+);
+pub const GRIPPER_JOINT_STATES: Topic<JointState> = Topic::public(
+    "/panda_gripper/joint_states",
+    Role::State,
+    "the two finger joints, each at half the opening",
+);
+pub const GRIPPER_MOVE: Action<Move> =
+    Action::public("/panda_gripper/move", "open or close to a width at a speed");
+pub const GRIPPER_GRASP: Action<Grasp> = Action::public(
+    "/panda_gripper/grasp",
+    "close on an object: width, epsilon, speed, force",
+);
+pub const GRIPPER_HOMING: Action<Homing> =
+    Action::public("/panda_gripper/homing", "calibrate the fingers (ends open)");
+pub const GRIPPER_COMMAND: Action<GripperCommandAction> = Action::public(
+    "/panda_gripper/gripper_action",
+    "control_msgs/GripperCommand: position and max effort",
+);
+
+/// The topics and actions of a joint_trajectory_controller named `controller` (`/name`).
+pub mod arm {
+    pub fn joint_trajectory(controller: &str) -> String {
+        format!("{controller}/joint_trajectory")
+    }
+    pub fn follow_joint_trajectory(controller: &str) -> String {
+        format!("{controller}/follow_joint_trajectory")
+    }
+    pub fn controller_state(controller: &str) -> String {
+        format!("{controller}/controller_state")
+    }
+}
+
+/// franka_gripper's interfaces under its node name `gripper` (`/panda_gripper`).
+pub mod gripper {
+    pub fn joint_states(gripper: &str) -> String {
+        format!("{gripper}/joint_states")
+    }
+    pub fn action(gripper: &str, name: &str) -> String {
+        format!("{gripper}/{name}")
+    }
+    pub const MOVE: &str = "move";
+    pub const GRASP: &str = "grasp";
+    pub const HOMING: &str = "homing";
+    pub const COMMAND: &str = "gripper_action";
+    pub const STOP: &str = "stop";
+}
+
 pub const REAL_JOINT_STATES: Topic<JointState> = Topic::public(
     "/robot/joint_states",
     Role::State,
@@ -304,6 +389,12 @@ pub const CONTROLLER_STATUS: Topic<ControllerStatus> = Topic::private(
     Role::Latched,
     "commanding, holding, idle, disabled or halted, and why",
 );
+pub const CONTROLLER_GRIPPER_GOAL: Topic<twinloop_msgs::GripperGoal> = Topic::private(
+    CONTROLLER,
+    "~/gripper_goal",
+    Role::Report,
+    "each goal sent to the gripper's actions (bags and replay see what actions carry)",
+);
 pub const CONTROLLER_TIMING: Topic<ControllerTiming> = Topic::private(
     CONTROLLER,
     "~/timing",
@@ -373,7 +464,8 @@ pub fn all() -> Vec<TopicInfo> {
         ROBOT_DESCRIPTION.info(),
         CLOCK.info(),
         ARM_COMMAND.info(),
-        GRIPPER_COMMAND.info(),
+        ARM_CONTROLLER_STATE.info(),
+        GRIPPER_JOINT_STATES.info(),
         REAL_JOINT_STATES.info(),
         CLOUD.info(),
         FUSION_TIMING.info(),
@@ -385,6 +477,7 @@ pub fn all() -> Vec<TopicInfo> {
         POLICY_LATENCY.info(),
         CONTROLLER_INPUTS.info(),
         CONTROLLER_STATUS.info(),
+        CONTROLLER_GRIPPER_GOAL.info(),
         CONTROLLER_TIMING.info(),
         POINT_INDICATOR.info(),
         TASK.info(),
@@ -437,7 +530,8 @@ pub fn loop_recording() -> Vec<String> {
         TARGET_POSE.info(),
         GRIPPER_TARGET.info(),
         ARM_COMMAND.info(),
-        GRIPPER_COMMAND.info(),
+        GRIPPER_JOINT_STATES.info(),
+        CONTROLLER_GRIPPER_GOAL.info(),
         CONTROLLER_INPUTS.info(),
         POLICY_INPUTS.info(),
         POLICY_INFO.info(),

@@ -8,6 +8,8 @@
 //! - [`tf`]: the TF buffer the nodes share; [`log`]: the log lines they emit.
 //! - [`core_loop`]: the cores' closed loop in one thread (the expert's episodes in the twin).
 
+pub mod action;
+pub mod cell_client;
 pub mod controller;
 pub mod core_loop;
 pub mod fusion;

@@ -2,6 +2,16 @@
 //! parameters, QoS presets by role, sim time, logging and clean shutdown, on ros2-client.
 //! Node logic lives in the cores; this crate is only the adapter side.
 
+// One ROS 2 distro per build (Cargo.toml's features): ros2-client's distro features are cumulative,
+// so two of them would silently build the newer one.
+#[cfg(any(
+    all(feature = "humble", any(feature = "jazzy", feature = "kilted")),
+    all(feature = "jazzy", feature = "kilted")
+))]
+compile_error!(
+    "choose one ROS 2 distro feature: build with --no-default-features --features jazzy (or humble)"
+);
+
 pub mod args;
 pub mod graph;
 pub mod liblog;

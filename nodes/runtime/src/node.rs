@@ -5,15 +5,18 @@
 use crate::args::{ArgsError, LogLevel, RosArgs};
 use crate::names;
 use crate::params::{params_file_overrides, NodeConfig, ParamBinding, ParamError, ParamValue};
+use ros2_client::action::{
+    ActionClient, ActionClientQosPolicies, ActionServer, ActionServerQosPolicies,
+};
 use ros2_client::{
-    Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher, QosProfile,
-    RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
+    ActionTypeName, Client, Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher,
+    QosProfile, RosoutRaw, Server, ServiceMapping, ServiceTypeName, Subscription,
 };
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 use thiserror::Error;
-use twinloop_msgs::{Clock, RosMessage, RosService};
+use twinloop_msgs::{Clock, RosAction, RosMessage, RosService};
 
 #[derive(Debug, Error)]
 pub enum RuntimeError {
@@ -187,6 +190,13 @@ pub struct RosClock {
     sim: Option<Subscription<Clock>>,
     last_sim_ns: Mutex<i64>,
 }
+
+/// The ros2-client action client of a [`RosAction`].
+pub type RosActionClient<A> =
+    ActionClient<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
+/// The ros2-client action server of a [`RosAction`].
+pub type RosActionServer<A> =
+    ActionServer<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
 
 impl RosClock {
     /// Nanoseconds since the epoch (wall) or since the sim's start (sim time; 0 until the
@@ -452,6 +462,57 @@ impl<C: NodeConfig> RosNode<C> {
         let q = crate::qos::services();
         self.node
             .create_client(ServiceMapping::Enhanced, &n, &t, q.clone(), q)
+            .map_err(dds)
+    }
+
+    fn action_name<A: RosAction>(
+        &self,
+        name: &str,
+    ) -> Result<(Name, ActionTypeName), RuntimeError> {
+        let full = self.resolve(name);
+        let n = Name::parse(&full).map_err(|e| RuntimeError::Name {
+            name: full.clone(),
+            reason: format!("{e:?}"),
+        })?;
+        let (pkg, ty) = twinloop_msgs::split_type_name(A::TYPE_NAME).unwrap_or(("", A::TYPE_NAME));
+        Ok((n, ActionTypeName::new(pkg, ty)))
+    }
+
+    /// An action client with rcl's default QoS (services reliable, status latched).
+    pub fn action_client<A: RosAction>(
+        &mut self,
+        name: &str,
+    ) -> Result<RosActionClient<A>, RuntimeError> {
+        let (n, t) = self.action_name::<A>(name)?;
+        let q = crate::qos::services();
+        let policies = ActionClientQosPolicies {
+            goal_service: q.clone(),
+            result_service: q.clone(),
+            cancel_service: q.clone(),
+            feedback_subscription: crate::qos::reliable(),
+            status_subscription: crate::qos::action_status(),
+        };
+        self.node
+            .create_action_client(ServiceMapping::Enhanced, &n, &t, policies)
+            .map_err(dds)
+    }
+
+    /// An action server with rcl's default QoS.
+    pub fn action_server<A: RosAction>(
+        &mut self,
+        name: &str,
+    ) -> Result<RosActionServer<A>, RuntimeError> {
+        let (n, t) = self.action_name::<A>(name)?;
+        let q = crate::qos::services();
+        let policies = ActionServerQosPolicies {
+            goal_service: q.clone(),
+            result_service: q.clone(),
+            cancel_service: q.clone(),
+            feedback_publisher: crate::qos::reliable(),
+            status_publisher: crate::qos::action_status(),
+        };
+        self.node
+            .create_action_server(ServiceMapping::Enhanced, &n, &t, policies)
             .map_err(dds)
     }
 

@@ -52,3 +52,8 @@ pub fn services() -> QosProfile {
 pub fn state_subscription() -> QosProfile {
     sensor().history(History::KeepLast { depth: 10 })
 }
+
+/// An action's status topic: rcl_action's default (reliable, transient local, keep last 1).
+pub fn action_status() -> QosProfile {
+    latched()
+}

@@ -14,6 +14,7 @@
 
 use crate::collision::{CollisionConfig, CollisionModel};
 use crate::divergence::{nearest_command, DivergenceConfig, DivergenceMonitor, Halt};
+use crate::geometry::MeshError;
 use crate::ik::{IkConfig, IkError, IkSolver};
 use crate::model::UrdfModel;
 use crate::panda::{JointDynLimits, BASE_LINK, DOF, TCP_LINK};
@@ -150,7 +151,7 @@ pub enum Reason {
     Ik(IkError),
     #[error("safety filter refused, keeping the last safe command: {0}")]
     Safety(SafetyError),
-    #[error("halted by the divergence monitor: {0}; re-enable (~/enable true) to resume")]
+    #[error("halted: {0}; re-enable (~/enable true) to resume")]
     Halted(Halt),
 }
 
@@ -355,6 +356,14 @@ impl ControllerCore {
         &self.cfg
     }
 
+    /// Collision meshes left out under `collision.allow_missing_meshes`, for the node to warn
+    /// about.
+    pub fn skipped_meshes(&self) -> &[MeshError] {
+        self.collision
+            .as_ref()
+            .map_or(&[], |c| c.skipped_meshes.as_slice())
+    }
+
     pub fn enabled(&self) -> bool {
         self.enabled
     }
@@ -367,6 +376,12 @@ impl ControllerCore {
     /// The divergence monitor's halt, while it holds (until `set_enabled(true)`).
     pub fn halted(&self) -> Option<&Halt> {
         self.monitor.halted()
+    }
+
+    /// The robot's side refused or aborted a command: halt as the divergence monitor does,
+    /// until re-enabled.
+    pub fn cell_fault(&mut self, reason: String) {
+        self.monitor.fault(reason);
     }
 
     /// The enable/disable service. Re-enabling (also after a divergence halt) starts again from

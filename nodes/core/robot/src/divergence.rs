@@ -94,6 +94,9 @@ pub enum Halt {
         lag_s: f64,
         limit_rad: f64,
     },
+    /// The robot's side refused or aborted a command (a trajectory goal rejected, aborted).
+    #[error("{reason}")]
+    Cell { reason: String },
 }
 
 /// The monitor's state. The controller core feeds it samples and commands and asks it once per
@@ -155,6 +158,13 @@ impl DivergenceMonitor {
     /// A command (or hold) went to the arm at `now_s`.
     pub fn on_command(&mut self, now_s: f64, q: &[f64; DOF]) {
         self.sent.push_back((now_s, *q));
+    }
+
+    /// The robot's side reported a fault: halt (whether or not the checks are enabled).
+    pub fn fault(&mut self, reason: String) {
+        if self.halt.is_none() {
+            self.halt = Some(Halt::Cell { reason });
+        }
     }
 
     /// Forget the commands (the controller restarts from the measured position).

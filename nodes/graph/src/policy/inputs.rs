@@ -27,9 +27,33 @@ impl JointNames {
     }
 }
 
+fn fingers_width(f: &[f64]) -> Option<f64> {
+    match f {
+        [a, b] => Some(a + b),
+        [a] => Some(2.0 * a),
+        _ => None,
+    }
+}
+
+/// The opening from a gripper's `~/joint_states` (its finger joints).
+pub fn gripper_width(js: &JointState, names: &JointNames) -> Option<f64> {
+    let f: Vec<f64> = names
+        .fingers
+        .iter()
+        .filter_map(|n| js.name.iter().position(|h| h == n))
+        .filter_map(|k| js.position.get(k).copied())
+        .collect();
+    fingers_width(&f).filter(|w| w.is_finite())
+}
+
 /// `/joint_states` -> arm positions/velocities (velocities zero when absent) and the gripper
-/// opening (both fingers, or twice the one given).
-pub fn joint_obs(js: &JointState, names: &JointNames) -> Result<JointObs, String> {
+/// opening (both fingers, or twice the one given; `gripper_m`, the gripper's own
+/// `~/joint_states`, when the message has no finger joints).
+pub fn joint_obs(
+    js: &JointState,
+    names: &JointNames,
+    gripper_m: Option<f64>,
+) -> Result<JointObs, String> {
     if js.position.len() != js.name.len() {
         return Err(format!(
             "{} names but {} positions",
@@ -54,10 +78,14 @@ pub fn joint_obs(js: &JointState, names: &JointNames) -> Result<JointObs, String
         .filter_map(|n| index(n))
         .map(|k| js.position[k])
         .collect();
-    let gripper_width_m = match fingers.as_slice() {
-        [a, b] => a + b,
-        [a] => 2.0 * a,
-        _ => return Err(format!("no finger joint {:?}", names.fingers)),
+    let gripper_width_m = match (fingers_width(&fingers), gripper_m) {
+        (Some(w), _) | (None, Some(w)) => w,
+        (None, None) => {
+            return Err(format!(
+                "no finger joint {:?} (and nothing yet on the gripper's joint_states)",
+                names.fingers
+            ))
+        }
     };
     let obs = JointObs {
         stamp_s: js.header.stamp.as_secs_f64(),
@@ -224,7 +252,7 @@ mod tests {
         let mut n: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
         n.push("panda_finger_joint1".into());
         let refs: Vec<&str> = n.iter().map(|s| s.as_str()).collect();
-        let j = joint_obs(&js(&refs, &[0.0; 8]), &names).unwrap();
+        let j = joint_obs(&js(&refs, &[0.0; 8]), &names, None).unwrap();
         let mut h = JointHistory::keeping(3);
         for s in [10, 20, 30, 40] {
             h.push(s, j);
@@ -243,18 +271,20 @@ mod tests {
         n.push("panda_finger_joint2".into());
         let refs: Vec<&str> = n.iter().map(|s| s.as_str()).collect();
         let pos = [7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 0.01, 0.02];
-        let j = joint_obs(&js(&refs, &pos), &names).unwrap();
+        let j = joint_obs(&js(&refs, &pos), &names, None).unwrap();
         assert_eq!(j.q, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
         assert_eq!(j.qd, [0.0; 7]);
         assert!((j.gripper_width_m - 0.03).abs() < 1e-12);
         assert!((j.stamp_s - 1.5).abs() < 1e-12);
-        assert!(joint_obs(&js(&refs[..8], &pos[..8]), &names).is_ok()); // one finger
-        assert!(joint_obs(&js(&refs[..7], &pos[..7]), &names).is_err()); // none
-        assert!(joint_obs(&js(&refs, &pos[..4]), &names).is_err());
+        assert!(joint_obs(&js(&refs[..8], &pos[..8]), &names, None).is_ok()); // one finger
+        assert!(joint_obs(&js(&refs[..7], &pos[..7]), &names, None).is_err()); // none
+        let from_gripper = joint_obs(&js(&refs[..7], &pos[..7]), &names, Some(0.03)).unwrap();
+        assert_eq!(from_gripper.gripper_width_m, 0.03);
+        assert!(joint_obs(&js(&refs, &pos[..4]), &names, None).is_err());
         let mut nan = pos;
         nan[2] = f64::NAN;
-        assert!(joint_obs(&js(&refs, &nan), &names).is_err());
-        assert!(joint_obs(&js(&refs[1..], &pos[1..]), &names).is_err());
+        assert!(joint_obs(&js(&refs, &nan), &names, None).is_err());
+        assert!(joint_obs(&js(&refs[1..], &pos[1..]), &names, None).is_err());
     }
 
     #[test]

@@ -59,6 +59,9 @@ pub struct Topics {
     /// sensor_msgs/PointCloud2 in `panda_link0` (x, y, z float32 + PCL rgb).
     pub cloud: String,
     pub joint_states: String,
+    /// The gripper's own joint states (franka_gripper's `~/joint_states`): the opening when
+    /// `/joint_states` carries no finger joints.
+    pub gripper_joint_states: String,
     /// geometry_msgs/PointStamped, latched (the twin's); the newest of it and `clicked_point`
     /// is the indicator.
     pub indicator: String,
@@ -77,6 +80,7 @@ impl Default for Topics {
         Topics {
             cloud: interfaces::CLOUD.name.into(),
             joint_states: interfaces::JOINT_STATES.name.into(),
+            gripper_joint_states: interfaces::GRIPPER_JOINT_STATES.name.into(),
             indicator: interfaces::POINT_INDICATOR.name.into(),
             clicked_point: interfaces::CLICKED_POINT.name.into(),
             task: interfaces::TASK.name.into(),
@@ -162,6 +166,8 @@ pub fn policy_info(package: &str, dir: &Path, manifest: &Manifest) -> Result<Pol
 pub enum PolicyIn {
     Cloud(PointCloud2),
     JointState(JointState),
+    /// The gripper's `~/joint_states` (the opening when `/joint_states` lacks the fingers).
+    GripperState(JointState),
     /// The twin's indicator (latched) or a clicked point: the newest is the indicator.
     Indicator(PointStamped),
     Task(TaskInfo),
@@ -207,6 +213,8 @@ pub struct PolicyNode {
     on_cloud: bool,
     stepping: Stepping,
     names: JointNames,
+    /// The newest opening the gripper's own joint states gave.
+    gripper_width: Option<f64>,
     clock: StepClock,
     joints: JointHistory,
     clouds: VecDeque<CloudBuf>,
@@ -253,6 +261,7 @@ impl PolicyNode {
             on_cloud,
             stepping,
             names: JointNames::new(&cfg.joint_prefix),
+            gripper_width: None,
             joints: JointHistory::keeping(joints),
             clouds: VecDeque::new(),
             keep_clouds: clouds,
@@ -343,7 +352,12 @@ impl PolicyNode {
                 }
             }
             PolicyIn::Task(_) | PolicyIn::GaParts(_) | PolicyIn::ObjectJoints(_) => {}
-            PolicyIn::JointState(m) => match joint_obs(&m, &self.names) {
+            PolicyIn::GripperState(m) => {
+                if let Some(w) = inputs::gripper_width(&m, &self.names) {
+                    self.gripper_width = Some(w);
+                }
+            }
+            PolicyIn::JointState(m) => match joint_obs(&m, &self.names, self.gripper_width) {
                 Ok(j) => {
                     let stamp = m.header.stamp.as_nanos();
                     self.joints.push(stamp, j);

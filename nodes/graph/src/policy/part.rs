@@ -415,6 +415,7 @@ mod tests {
             lower: 0.0,
             upper: 1.5,
             target_motion: 0.53,
+            ..Default::default()
         }
     }
 

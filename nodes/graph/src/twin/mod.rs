@@ -8,11 +8,14 @@
 //! `twin` (the arm mirrors the real robot's joint states; commands only feed the tracking error).
 
 pub mod drive;
+pub mod gripper;
 pub mod msgs;
 
+use crate::action::{GoalId, GoalStatus};
 use crate::interfaces;
 use crate::log::Log;
 use crate::BASE_FRAME;
+use gripper::{GripperGoal, GripperLimits, GripperOut, GripperResult, GripperServer};
 use serde::{Deserialize, Serialize};
 use twinloop_common::NodeConfig;
 use twinloop_msgs::*;
@@ -47,8 +50,15 @@ pub struct TwinNodeConfig {
     pub camera_width_px: i64,
     pub camera_height_px: i64,
     pub render_threads: i64,
-    pub arm_command_topic: String,
-    pub gripper_command_topic: String,
+    /// The joint_trajectory_controller the twin serves in sim mode (`/name`: its
+    /// `~/joint_trajectory` topic, `~/follow_joint_trajectory` action, `~/controller_state`);
+    /// in twin mode it only reads the commands on the topic (its tracking error).
+    pub arm_controller: String,
+    /// The franka_gripper node the twin serves in sim mode (`~/move`, `~/grasp`, `~/homing`,
+    /// `~/gripper_action`, `~/stop`, `~/joint_states`); in twin mode it mirrors the real
+    /// gripper's `~/joint_states`.
+    pub gripper: String,
+    pub controller_state_hz: f64,
     /// Twin mode: the real robot's sensor_msgs/JointState.
     pub real_joint_states_topic: String,
     /// Twin mode: the real state is flagged stale after this long without a sample.
@@ -80,8 +90,9 @@ impl Default for TwinNodeConfig {
             camera_width_px: 640,
             camera_height_px: 480,
             render_threads: 2,
-            arm_command_topic: interfaces::ARM_COMMAND.name.into(),
-            gripper_command_topic: interfaces::GRIPPER_COMMAND.name.into(),
+            arm_controller: interfaces::ARM_CONTROLLER.into(),
+            gripper: interfaces::GRIPPER.into(),
+            controller_state_hz: 50.0,
             real_joint_states_topic: interfaces::REAL_JOINT_STATES.name.into(),
             stale_after_s: 0.2,
             autostart: true,
@@ -249,9 +260,24 @@ impl Renderer {
 #[derive(Clone, Debug)]
 pub enum TwinIn {
     ArmCommand(JointTrajectory),
-    GripperCommand(JointTrajectory),
-    /// Twin mode: the real robot's joint state.
+    /// A FollowJointTrajectory goal; answered with [`TwinOut::ArmGoalAccepted`].
+    ArmGoal {
+        id: GoalId,
+        goal: Box<FollowJointTrajectoryGoal>,
+    },
+    ArmCancel(GoalId),
+    /// A goal of one of the gripper's actions (ended with [`TwinOut::GripperGoalDone`]).
+    GripperGoal {
+        id: GoalId,
+        goal: GripperGoal,
+    },
+    GripperCancel(GoalId),
+    /// `~/stop`.
+    GripperStop,
+    /// Twin mode: the real robot's joint state (arm, and fingers if it has them).
     RealJointState(JointState),
+    /// Twin mode: the real gripper's `~/joint_states`.
+    RealGripperState(JointState),
     /// `~/reset`: start the episode `cfg` names (the node's current parameters) in its mode.
     Reset(Box<TwinNodeConfig>),
 }
@@ -268,6 +294,24 @@ pub enum TwinOut {
     Task(TaskInfo),
     TaskSuccess(Bool),
     TaskProgress(Float64),
+    /// The arm's controller's answer to a goal.
+    ArmGoalAccepted {
+        id: GoalId,
+        accepted: bool,
+    },
+    ArmGoalDone {
+        id: GoalId,
+        status: GoalStatus,
+        result: FollowJointTrajectoryResult,
+    },
+    GripperGoalDone {
+        id: GoalId,
+        status: GoalStatus,
+        result: GripperResult,
+    },
+    GripperStopReply(String),
+    ControllerState(Box<JointTrajectoryControllerState>),
+    GripperJointStates(JointState),
     TrackingError(JointState),
     RealStateStale(Bool),
     /// The cameras' next frame, for the [`Renderer`].
@@ -338,6 +382,9 @@ fn task_info(world: &World, cfg: &TwinNodeConfig, episode: u64, stamp_ns: i64) -
         lower: joint.lower,
         upper: joint.upper,
         target_motion: status.target,
+        object_urdf: format!("assets/objects/{}/{}", ann.split.name(), ann.urdf),
+        object_pose: Pose::from_isometry(&world.object_pose()?),
+        start_position: world.start_position()?,
     })
 }
 
@@ -348,6 +395,7 @@ const MAX_STEP_S: f64 = 0.05;
 /// Rates of the periodic outputs, on the sim clock.
 struct Schedule {
     joint_states: Every,
+    controller_state: Every,
     tf: Every,
     object: Every,
     gaparts: Every,
@@ -377,6 +425,50 @@ pub struct TwinNode {
     joints: Vec<msgs::JointAxis>,
     /// Simulating and streaming (from the start, or since the first reset without autostart).
     running: bool,
+    gripper: GripperServer,
+    arm_goal: Option<ArmGoal>,
+}
+
+/// The FollowJointTrajectory goal the arm's controller executes.
+struct ArmGoal {
+    id: GoalId,
+    /// When its trajectory ends, on the robot's clock.
+    end_ns: i64,
+    /// Per-joint limits (index, position tolerance); 0 or absent: unchecked, as in the JTC.
+    path: Vec<(usize, f64)>,
+    goal: Vec<(usize, f64)>,
+    /// How long after the end the goal tolerance may take (0: no limit).
+    goal_time_ns: i64,
+}
+
+impl ArmGoal {
+    fn new(id: GoalId, g: &FollowJointTrajectoryGoal, names: &[String], now_ns: i64) -> ArmGoal {
+        let t = &g.trajectory;
+        let start = if t.header.stamp.as_nanos() == 0 {
+            now_ns
+        } else {
+            t.header.stamp.as_nanos()
+        };
+        let end_ns = start + t.points.last().map_or(0, |p| p.time_from_start.as_nanos());
+        let tol = |list: &[JointTolerance]| -> Vec<(usize, f64)> {
+            list.iter()
+                .filter(|j| j.position > 0.0)
+                .filter_map(|j| {
+                    names
+                        .iter()
+                        .position(|n| *n == j.name)
+                        .map(|i| (i, j.position))
+                })
+                .collect()
+        };
+        ArmGoal {
+            id,
+            end_ns,
+            path: tol(&g.path_tolerance),
+            goal: tol(&g.goal_tolerance),
+            goal_time_ns: g.goal_time_tolerance.as_nanos().max(0),
+        }
+    }
 }
 
 impl TwinNode {
@@ -415,6 +507,7 @@ impl TwinNode {
             ],
             every: Schedule {
                 joint_states: Every::new(cfg.joint_state_hz),
+                controller_state: Every::new(cfg.controller_state_hz),
                 tf: Every::new(cfg.tf_hz),
                 object: Every::new(cfg.object_state_hz),
                 gaparts: Every::new(cfg.gaparts_hz),
@@ -431,6 +524,8 @@ impl TwinNode {
             episode: 0,
             joints: vec![],
             running: cfg.autostart,
+            gripper: GripperServer::new(GripperLimits::default()),
+            arm_goal: None,
             cfg,
         };
         Ok((node, hello))
@@ -491,18 +586,85 @@ impl TwinNode {
         match input {
             TwinIn::ArmCommand(m) => {
                 let now = self.stamp(ros_ns);
-                if let Err(e) = self.drive.command(&drive::trajectory(&m), now) {
-                    // As the joint_trajectory_controller: an error, and the command dropped.
-                    let text = format!("Rejected the trajectory on the arm's controller: {e}");
-                    out.push(TwinOut::Log(Log::error("arm", text)));
+                match self.drive.command(&drive::trajectory(&m), now) {
+                    // A new trajectory on the topic replaces an executing goal's.
+                    Ok(()) => self.preempt_arm_goal(out),
+                    Err(e) => {
+                        // As the joint_trajectory_controller: an error, and the command dropped.
+                        let text = format!("Rejected the trajectory on the arm's controller: {e}");
+                        out.push(TwinOut::Log(Log::error("arm", text)));
+                    }
                 }
             }
-            TwinIn::GripperCommand(m) => match msgs::gripper_width(&m, &self.finger_names) {
-                Ok(w) => {
-                    let _ = self.world.set_gripper(w);
+            TwinIn::ArmGoal { id, goal } => {
+                let now = self.stamp(ros_ns);
+                match self
+                    .drive
+                    .command(&drive::trajectory(&goal.trajectory), now)
+                {
+                    Ok(()) => {
+                        self.preempt_arm_goal(out);
+                        self.arm_goal = Some(ArmGoal::new(id, &goal, &self.arm_names, now));
+                        out.push(TwinOut::ArmGoalAccepted { id, accepted: true });
+                    }
+                    Err(e) => {
+                        let text =
+                            format!("Rejected the trajectory goal on the arm's controller: {e}");
+                        out.push(TwinOut::Log(Log::error("arm", text)));
+                        out.push(TwinOut::ArmGoalAccepted {
+                            id,
+                            accepted: false,
+                        });
+                    }
                 }
-                Err(e) => warn(out, "gripper", format!("gripper command rejected: {e}")),
-            },
+            }
+            TwinIn::ArmCancel(id) => {
+                if self.arm_goal.as_ref().is_some_and(|g| g.id == id) {
+                    self.arm_goal = None;
+                    // Canceled: the controller holds where the arm is.
+                    self.drive.reset(&self.world);
+                    out.push(arm_done(id, GoalStatus::Canceled, 0, "Goal canceled"));
+                }
+            }
+            TwinIn::GripperGoal { id, goal } => {
+                let mut g = vec![];
+                let width = self.world.gripper_width();
+                self.gripper.goal(id, goal, self.sim_s, width, &mut g);
+                self.gripper_outputs(g, out);
+            }
+            TwinIn::GripperCancel(id) => {
+                if self.gripper.active_id() == Some(id) {
+                    let mut g = vec![];
+                    self.gripper
+                        .stop(self.world.gripper_width(), GoalStatus::Canceled, &mut g);
+                    self.gripper_outputs(g, out);
+                }
+            }
+            TwinIn::GripperStop => {
+                let mut g = vec![];
+                self.gripper
+                    .stop(self.world.gripper_width(), GoalStatus::Aborted, &mut g);
+                self.gripper_outputs(g, out);
+                out.push(TwinOut::GripperStopReply("gripper stopped".into()));
+            }
+            TwinIn::RealGripperState(m) => {
+                if self.world.mode() != Mode::Twin {
+                    return;
+                }
+                match msgs::pick(
+                    &self.finger_names,
+                    &m.name,
+                    &m.position,
+                    "gripper joint_states",
+                ) {
+                    Ok(f) => {
+                        if let Err(e) = self.world.mirror_fingers([f[0], f[1]]) {
+                            warn(out, "real", format!("real gripper state rejected: {e}"));
+                        }
+                    }
+                    Err(e) => warn(out, "real", format!("real gripper state rejected: {e}")),
+                }
+            }
             TwinIn::RealJointState(m) => {
                 if self.world.mode() != Mode::Twin {
                     return;
@@ -519,6 +681,18 @@ impl TwinNode {
                     Ok(info) => {
                         self.world.set_mode(cfg.mode);
                         self.drive.reset(&self.world);
+                        // The new episode moved the arm and opened the hand under any goal.
+                        if let Some(g) = self.arm_goal.take() {
+                            out.push(arm_done(
+                                g.id,
+                                GoalStatus::Aborted,
+                                INVALID_GOAL,
+                                "episode reset",
+                            ));
+                        }
+                        let mut g = vec![];
+                        self.gripper.reset(self.world.gripper_width(), &mut g);
+                        self.gripper_outputs(g, out);
                         self.last_real_ns = None;
                         if !self.running {
                             // The first episode starts now: pace from here.
@@ -544,6 +718,97 @@ impl TwinNode {
                 };
                 out.push(TwinOut::ResetReply(reply));
             }
+        }
+    }
+
+    /// A new command replaced the executing goal's trajectory: the goal ends canceled, as the
+    /// joint_trajectory_controller ends a preempted goal.
+    fn preempt_arm_goal(&mut self, out: &mut Vec<TwinOut>) {
+        if let Some(g) = self.arm_goal.take() {
+            out.push(arm_done(
+                g.id,
+                GoalStatus::Canceled,
+                0,
+                "Current goal cancelled due to new incoming action.",
+            ));
+        }
+    }
+
+    fn gripper_outputs(&mut self, g: Vec<GripperOut>, out: &mut Vec<TwinOut>) {
+        for o in g {
+            match o {
+                GripperOut::Width(w) => {
+                    let _ = self.world.set_gripper(w);
+                }
+                GripperOut::Done { id, status, result } => {
+                    out.push(TwinOut::GripperGoalDone { id, status, result })
+                }
+                GripperOut::Refused(why) => out.push(TwinOut::Log(Log::error("gripper", why))),
+            }
+        }
+    }
+
+    /// The executing goal after a step at `now_ns`: a path tolerance broken aborts it; at its
+    /// end it succeeds once within its goal tolerance (aborted if that takes longer than its
+    /// goal time tolerance).
+    fn check_arm_goal(&mut self, now_ns: i64, out: &mut Vec<TwinOut>) {
+        let Some(g) = &self.arm_goal else {
+            return;
+        };
+        let desired = self.drive.desired(&self.world, now_ns).positions;
+        let measured = self.world.arm_q();
+        let off = |list: &[(usize, f64)]| {
+            list.iter()
+                .find(|(i, tol)| {
+                    desired
+                        .get(*i)
+                        .is_some_and(|d| (d - measured[*i]).abs() > *tol)
+                })
+                .map(|(i, _)| *i)
+        };
+        let (id, done) = (g.id, now_ns >= g.end_ns);
+        if let Some(j) = off(&g.path).filter(|_| !done) {
+            let text = format!(
+                "Aborted due to path tolerance violation on {}",
+                self.arm_names[j]
+            );
+            self.arm_goal = None;
+            self.drive.reset(&self.world);
+            out.push(arm_done(
+                id,
+                GoalStatus::Aborted,
+                PATH_TOLERANCE_VIOLATED,
+                &text,
+            ));
+            return;
+        }
+        if !done {
+            return;
+        }
+        match off(&g.goal) {
+            None => {
+                self.arm_goal = None;
+                out.push(arm_done(
+                    id,
+                    GoalStatus::Succeeded,
+                    0,
+                    "Goal successfully reached!",
+                ));
+            }
+            Some(j) if g.goal_time_ns > 0 && now_ns > g.end_ns + g.goal_time_ns => {
+                let text = format!(
+                    "Aborted due to goal tolerance violation on {}",
+                    self.arm_names[j]
+                );
+                self.arm_goal = None;
+                out.push(arm_done(
+                    id,
+                    GoalStatus::Aborted,
+                    GOAL_TOLERANCE_VIOLATED,
+                    &text,
+                ));
+            }
+            Some(_) => {}
         }
     }
 
@@ -581,10 +846,26 @@ impl TwinNode {
                 out.push(TwinOut::Log(Log::error("blow_up", text)));
             }
         }
+        if self.world.mode() == Mode::Sim {
+            let mut g = vec![];
+            let width = self.world.gripper_width();
+            self.gripper.step(self.sim_s, width, &mut g);
+            self.gripper_outputs(g, out);
+            self.check_arm_goal(self.stamp(ros_ns), out);
+        }
         self.publish_due(wall_ns, self.stamp(ros_ns), out);
     }
 
     fn publish_due(&mut self, wall_ns: i64, now_ns: i64, out: &mut Vec<TwinOut>) {
+        if self.world.mode() == Mode::Sim && self.every.controller_state.due(self.sim_s) {
+            let desired = self.drive.desired(&self.world, now_ns);
+            out.push(TwinOut::ControllerState(Box::new(msgs::controller_state(
+                now_ns,
+                &self.arm_names,
+                &desired,
+                &self.world.robot_joint_state(),
+            ))));
+        }
         let (sim_s, world) = (self.sim_s, &self.world);
         if self.cfg.publish_clock && self.every.clock.due(sim_s) {
             out.push(TwinOut::Clock(Clock {
@@ -596,6 +877,13 @@ impl TwinNode {
                 now_ns,
                 &world.robot_joint_state(),
             )));
+            if world.mode() == Mode::Sim {
+                out.push(TwinOut::GripperJointStates(msgs::gripper_joint_state(
+                    now_ns,
+                    &self.finger_names,
+                    world.gripper_width(),
+                )));
+            }
         }
         if self.every.tf.due(sim_s) {
             out.push(TwinOut::Tf(msgs::link_tf(now_ns, &world.link_poses())));
@@ -642,3 +930,16 @@ impl TwinNode {
         }
     }
 }
+
+fn arm_done(id: GoalId, status: GoalStatus, error_code: i32, text: &str) -> TwinOut {
+    TwinOut::ArmGoalDone {
+        id,
+        status,
+        result: FollowJointTrajectoryResult {
+            error_code,
+            error_string: text.into(),
+        },
+    }
+}
+
+use twinloop_msgs::follow_error::{GOAL_TOLERANCE_VIOLATED, INVALID_GOAL, PATH_TOLERANCE_VIOLATED};

@@ -28,6 +28,55 @@ fn transform(stamp_ns: i64, parent: &str, child: &str, iso: &Isometry3<f64>) -> 
     }
 }
 
+/// `<gripper>/joint_states`: both finger joints at half the opening.
+pub fn gripper_joint_state(stamp_ns: i64, fingers: &[String; 2], width_m: f64) -> JointState {
+    JointState {
+        header: Header::new(stamp_ns, ""),
+        name: fingers.to_vec(),
+        position: vec![width_m / 2.0; 2],
+        velocity: vec![],
+        effort: vec![],
+    }
+}
+
+/// `~/controller_state` as a position-interface joint_trajectory_controller fills it: the
+/// reference it plays, the measured state, their difference, and the reference as output.
+pub fn controller_state(
+    stamp_ns: i64,
+    names: &[String],
+    desired: &twinloop_robot::jtc::JointPoint,
+    measured: &TwinJointState,
+) -> JointTrajectoryControllerState {
+    let n = names.len();
+    let take = |v: &[f64]| v.iter().take(n).copied().collect::<Vec<f64>>();
+    let reference = JointTrajectoryPoint {
+        positions: take(&desired.positions),
+        velocities: take(&desired.velocities),
+        ..Default::default()
+    };
+    let feedback = JointTrajectoryPoint {
+        positions: take(&measured.position),
+        velocities: take(&measured.velocity),
+        ..Default::default()
+    };
+    let diff = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x - y).collect::<Vec<f64>>();
+    let error = JointTrajectoryPoint {
+        positions: diff(&reference.positions, &feedback.positions),
+        velocities: diff(&reference.velocities, &feedback.velocities),
+        ..Default::default()
+    };
+    JointTrajectoryControllerState {
+        header: Header::new(stamp_ns, ""),
+        joint_names: names.to_vec(),
+        output: reference.clone(),
+        reference,
+        feedback,
+        error,
+        speed_scaling_factor: 1.0,
+        ..Default::default()
+    }
+}
+
 /// Every link in `panda_link0` (the base itself left out: a frame cannot be its own child).
 pub fn link_tf(stamp_ns: i64, links: &[(String, Isometry3<f64>)]) -> TFMessage {
     TFMessage {
@@ -206,7 +255,12 @@ pub fn joint_markers(stamp_ns: i64, joints: &[JointAxis]) -> Vec<Marker> {
 }
 
 /// Positions of `names` in a message's name/value lists.
-fn pick(names: &[String], have: &[String], values: &[f64], what: &str) -> Result<Vec<f64>, String> {
+pub fn pick(
+    names: &[String],
+    have: &[String],
+    values: &[f64],
+    what: &str,
+) -> Result<Vec<f64>, String> {
     if have.len() != values.len() {
         return Err(format!(
             "{what}: {} names but {} values",

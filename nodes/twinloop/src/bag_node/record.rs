@@ -205,7 +205,11 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 }
             })
             .transpose()?,
-        ros_distro: Some("kilted".into()),
+        ros_distro: Some(
+            ros2_client::distributions::COMPILED_ROS_DISTRO
+                .as_str()
+                .into(),
+        ),
     };
     let writer = BagWriter::create(&args.output, options)?;
     let queue = QueuedWriter::spawn(writer, args.queue_mib.max(1) << 20)?;

@@ -2,9 +2,11 @@
 //! SCHED_FIFO priority when allowed; it sleeps until the next tick of [`TickSchedule`] or, with
 //! early ticks, until a target arrives (mio readiness of the target subscription).
 
+use super::action::{ClientEvent, GoalClient};
 use super::{advertise, drain, emit, subscribe, LOG_EVERY};
 use anyhow::{Context as _, Result};
 use std::time::{Duration, Instant};
+use twinloop_graph::cell_client::{ArmReply, GripperReply, GripperRequest};
 use twinloop_graph::controller::{
     ControllerIn, ControllerNode, ControllerNodeConfig, ControllerOut, Tick, TickSchedule,
 };
@@ -55,8 +57,27 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         wake.watch(&mut targets)
             .context("controller: watching the target subscription")?;
     }
-    let arm_pub = advertise(&mut node, &io::ARM_COMMAND, &t.arm_command)?;
-    let grip_pub = advertise(&mut node, &io::GRIPPER_COMMAND, &t.gripper_command)?;
+    let cell = &cfg.cell;
+    let arm_topic = io::arm::joint_trajectory(&cell.arm_controller);
+    let arm_pub = advertise(&mut node, &io::ARM_COMMAND, &arm_topic)?;
+    let mut arm_goals = if cell.arm_by_action() {
+        let name = io::arm::follow_joint_trajectory(&cell.arm_controller);
+        Some(GoalClient::<FollowJointTrajectory>::new(&mut node, &name)?)
+    } else {
+        None
+    };
+    let mut gripper_actions = GripperActions::new(&mut node, &cell.gripper)?;
+    let gripper_states = subscribe(
+        &mut node,
+        &io::GRIPPER_JOINT_STATES,
+        &io::gripper::joint_states(&cell.gripper),
+    )?;
+    let fingers = ctl.core().finger_joint_names();
+    let goal_pub = advertise(
+        &mut node,
+        &io::CONTROLLER_GRIPPER_GOAL,
+        io::CONTROLLER_GRIPPER_GOAL.name,
+    )?;
     let enable = node.server::<SetBool>(io::CONTROLLER_ENABLE.name)?;
     let status_pub = advertise(
         &mut node,
@@ -74,7 +95,7 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         io::CONTROLLER_TIMING.name,
     )?;
     node.log.info(&format!(
-        "controller at {} Hz{}: {} -> {} (joints {}joint1..7)",
+        "controller at {} Hz{}: {} -> {} {} (joints {}joint1..7); gripper {} ({})",
         cfg.core.rate_hz,
         if cfg.tick_on_target {
             ", and on each target's arrival"
@@ -82,8 +103,15 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             ""
         },
         t.target_pose,
-        t.arm_command,
-        cfg.core.joint_prefix
+        cell.arm_controller,
+        if cell.arm_by_action() {
+            "follow_joint_trajectory goals"
+        } else {
+            "joint_trajectory topic"
+        },
+        cfg.core.joint_prefix,
+        cell.gripper,
+        cell.gripper_interface,
     ));
     // After the DDS threads exist, so that only this loop runs at real-time priority.
     match twinloop_runtime::realtime::set_thread_fifo(cfg.thread_priority as i32) {
@@ -115,7 +143,33 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
             ctl.on(ControllerIn::Tf(m));
         }
         for m in drain(&joint_states) {
+            // franka_ros2's merged /joint_states carries the fingers too.
+            if let Some(w) = finger_width(&m, &fingers) {
+                ctl.on(ControllerIn::GripperWidth(w));
+            }
             ctl.on(ControllerIn::JointState(m));
+        }
+        for m in drain(&gripper_states) {
+            if let Some(w) = finger_width(&m, &fingers) {
+                ctl.on(ControllerIn::GripperWidth(w));
+            }
+        }
+        for (seq, reply) in gripper_actions.poll() {
+            ctl.on(ControllerIn::GripperReply { seq, reply });
+        }
+        if let Some(goals) = arm_goals.as_mut() {
+            for (seq, e) in goals.poll() {
+                let reply = match e {
+                    ClientEvent::Accepted => ArmReply::Accepted,
+                    ClientEvent::Rejected => ArmReply::Rejected,
+                    ClientEvent::Ended(status, r) => ArmReply::Ended {
+                        status,
+                        error_code: r.error_code,
+                        error_string: r.error_string,
+                    },
+                };
+                ctl.on(ControllerIn::ArmReply { seq, reply });
+            }
         }
         while let Ok(Some((pose, info))) = targets.take() {
             // RustDDS's receive stamp (system clock), for `~/timing`.
@@ -136,8 +190,28 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
                 ControllerOut::Arm(m) => {
                     let _ = arm_pub.publish(m);
                 }
-                ControllerOut::Gripper(m) => {
-                    let _ = grip_pub.publish(m);
+                ControllerOut::ArmGoal { seq, trajectory } => {
+                    if let Some(goals) = arm_goals.as_mut() {
+                        goals.send(
+                            seq,
+                            FollowJointTrajectoryGoal {
+                                trajectory,
+                                ..Default::default()
+                            },
+                        );
+                    }
+                }
+                ControllerOut::Gripper {
+                    seq,
+                    request,
+                    cancel,
+                    record,
+                } => {
+                    if let Some(c) = cancel {
+                        gripper_actions.cancel(c);
+                    }
+                    gripper_actions.send(seq, request);
+                    let _ = goal_pub.publish(record);
                 }
                 ControllerOut::Status(m) => {
                     let _ = status_pub.publish(m);
@@ -173,4 +247,136 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     }
     node.log.info("controller stopped");
     Ok(())
+}
+
+/// The opening from the finger joints of a joint state (both, or twice the one present).
+fn finger_width(m: &JointState, fingers: &[String; 2]) -> Option<f64> {
+    let found: Vec<f64> = fingers
+        .iter()
+        .filter_map(|f| m.name.iter().position(|n| n == f))
+        .filter_map(|i| m.position.get(i).copied())
+        .collect();
+    match found.as_slice() {
+        [a, b] => Some(a + b),
+        [a] => Some(2.0 * a),
+        _ => None,
+    }
+}
+
+/// franka_gripper's four actions, and which one each numbered goal went to.
+struct GripperActions {
+    moves: GoalClient<Move>,
+    grasps: GoalClient<Grasp>,
+    homing: GoalClient<Homing>,
+    command: GoalClient<GripperCommandAction>,
+    sent_to: Vec<(u64, &'static str)>,
+}
+
+impl GripperActions {
+    fn new(node: &mut RosNode<ControllerNodeConfig>, gripper: &str) -> Result<Self> {
+        use io::gripper::{action, COMMAND, GRASP, HOMING, MOVE};
+        Ok(GripperActions {
+            moves: GoalClient::new(node, &action(gripper, MOVE))?,
+            grasps: GoalClient::new(node, &action(gripper, GRASP))?,
+            homing: GoalClient::new(node, &action(gripper, HOMING))?,
+            command: GoalClient::new(node, &action(gripper, COMMAND))?,
+            sent_to: vec![],
+        })
+    }
+
+    fn send(&mut self, seq: u64, r: GripperRequest) {
+        let action = r.action();
+        match r {
+            GripperRequest::Move { width, speed } => {
+                self.moves.send(seq, MoveGoal { width, speed })
+            }
+            GripperRequest::Grasp {
+                width,
+                inner,
+                outer,
+                speed,
+                force,
+            } => self.grasps.send(
+                seq,
+                GraspGoal {
+                    width,
+                    epsilon: GraspEpsilon { inner, outer },
+                    speed,
+                    force,
+                },
+            ),
+            GripperRequest::Homing => self.homing.send(seq, HomingGoal::default()),
+            GripperRequest::Command {
+                position,
+                max_effort,
+            } => self.command.send(
+                seq,
+                GripperCommandGoal {
+                    command: GripperCommand {
+                        position,
+                        max_effort,
+                    },
+                },
+            ),
+        };
+        self.sent_to.retain(|(s, _)| *s + 64 > seq);
+        self.sent_to.push((seq, action));
+    }
+
+    fn cancel(&mut self, seq: u64) {
+        use io::gripper::{COMMAND, GRASP, HOMING, MOVE};
+        match self
+            .sent_to
+            .iter()
+            .find(|(s, _)| *s == seq)
+            .map(|(_, a)| *a)
+        {
+            Some(MOVE) => self.moves.cancel(seq),
+            Some(GRASP) => self.grasps.cancel(seq),
+            Some(HOMING) => self.homing.cancel(seq),
+            Some(COMMAND) => self.command.cancel(seq),
+            _ => {}
+        }
+    }
+
+    fn poll(&mut self) -> Vec<(u64, GripperReply)> {
+        fn franka<R>(
+            events: Vec<(u64, ClientEvent<R>)>,
+            result: impl Fn(R) -> (bool, String),
+        ) -> impl Iterator<Item = (u64, GripperReply)> {
+            events.into_iter().map(move |(seq, e)| match e {
+                ClientEvent::Accepted => (seq, GripperReply::Accepted),
+                ClientEvent::Rejected => (seq, GripperReply::Rejected),
+                ClientEvent::Ended(status, r) => {
+                    let (success, error) = result(r);
+                    let reply = GripperReply::Franka {
+                        status,
+                        success,
+                        error,
+                    };
+                    (seq, reply)
+                }
+            })
+        }
+        let mut out: Vec<(u64, GripperReply)> = vec![];
+        out.extend(franka(self.moves.poll(), |r| (r.success, r.error)));
+        out.extend(franka(self.grasps.poll(), |r| (r.success, r.error)));
+        out.extend(franka(self.homing.poll(), |r| (r.success, r.error)));
+        for (seq, e) in self.command.poll() {
+            match e {
+                ClientEvent::Accepted => out.push((seq, GripperReply::Accepted)),
+                ClientEvent::Rejected => out.push((seq, GripperReply::Rejected)),
+                ClientEvent::Ended(status, r) => out.push((
+                    seq,
+                    GripperReply::Command {
+                        status,
+                        position: r.position,
+                        stalled: r.stalled,
+                        reached_goal: r.reached_goal,
+                    },
+                )),
+            }
+        }
+        out
+    }
 }

@@ -2,6 +2,7 @@
 //! publishers and services. An adapter takes what arrived, hands it to the machine with the
 //! time, and publishes what comes out; the behaviour is all in the machine.
 
+pub mod action;
 pub mod controller;
 pub mod fusion;
 pub mod policy;

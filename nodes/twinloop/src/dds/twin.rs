@@ -2,15 +2,19 @@
 //! stream rate; rendering runs on its own thread (a busy renderer skips a frame: the camera
 //! rate drops, nothing queues up), so a slow frame never stalls the joint-state stream.
 
+use super::action::GoalServer;
 use super::{advertise, drain, emit, publisher_qos, send, subscribe, LOG_EVERY};
 use anyhow::{Context as _, Result};
 use clap::Args;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
+use twinloop_graph::action::GoalId;
 use twinloop_graph::interfaces::{self as io, camera, Role};
+use twinloop_graph::twin::gripper::{GripperGoal, GripperResult};
 use twinloop_graph::twin::{RenderJob, Renderer, TwinIn, TwinNode, TwinNodeConfig, TwinOut};
 use twinloop_msgs::*;
 use twinloop_runtime::{Logger, Publisher, RosArgs, RosNode};
+use twinloop_twin::Mode;
 
 #[derive(Args)]
 pub struct TwinArgs {}
@@ -60,13 +64,37 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
     let (mut twin, hello) = TwinNode::new((*cfg).clone(), wall_ns())
         .map_err(anyhow::Error::msg)
         .context("twin world")?;
-    let arm_sub = subscribe(&mut node, &io::ARM_COMMAND, &cfg.arm_command_topic)?;
-    let grip_sub = subscribe(&mut node, &io::GRIPPER_COMMAND, &cfg.gripper_command_topic)?;
+    let arm_sub = subscribe(
+        &mut node,
+        &io::ARM_COMMAND,
+        &io::arm::joint_trajectory(&cfg.arm_controller),
+    )?;
     let real_sub = subscribe(
         &mut node,
         &io::REAL_JOINT_STATES,
         &cfg.real_joint_states_topic,
     )?;
+    let gripper_states = io::gripper::joint_states(&cfg.gripper);
+    // Sim mode: the twin is the cell and serves its interfaces. Twin mode: the real cell
+    // serves them; the twin reads the real gripper's state.
+    let mut cell = if cfg.mode == Mode::Sim {
+        Some(CellServers::new(
+            &mut node,
+            &cfg.arm_controller,
+            &cfg.gripper,
+        )?)
+    } else {
+        None
+    };
+    let real_gripper_sub = if cfg.mode == Mode::Twin {
+        Some(subscribe(
+            &mut node,
+            &io::GRIPPER_JOINT_STATES,
+            &gripper_states,
+        )?)
+    } else {
+        None
+    };
     let js_pub = advertise(&mut node, &io::JOINT_STATES, io::JOINT_STATES.name)?;
     let tf_pub = advertise(&mut node, &io::TF, io::TF.name)?;
     let tf_static_pub = advertise(&mut node, &io::TF_STATIC, io::TF_STATIC.name)?;
@@ -120,11 +148,18 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
         for m in drain(&arm_sub) {
             twin.on(TwinIn::ArmCommand(m), wall, ros, &mut out);
         }
-        for m in drain(&grip_sub) {
-            twin.on(TwinIn::GripperCommand(m), wall, ros, &mut out);
-        }
         for m in drain(&real_sub) {
             twin.on(TwinIn::RealJointState(m), wall, ros, &mut out);
+        }
+        if let Some(sub) = &real_gripper_sub {
+            for m in drain(sub) {
+                twin.on(TwinIn::RealGripperState(m), wall, ros, &mut out);
+            }
+        }
+        if let Some(c) = cell.as_mut() {
+            for input in c.inputs(node.now_ns()) {
+                twin.on(input, wall, ros, &mut out);
+            }
         }
         while let Ok(Some((id, _))) = reset_srv.receive_request() {
             resets.push_back(id);
@@ -164,6 +199,11 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
                     }
                 }
                 TwinOut::Log(l) => emit(&node.log, &l, LOG_EVERY),
+                other => {
+                    if let Some(c) = cell.as_mut() {
+                        c.output(other, node.now_ns());
+                    }
+                }
             }
         }
         next += loop_period;
@@ -180,4 +220,203 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
     }
     node.log.info("twin stopped");
     Ok(())
+}
+
+/// The cell's interfaces the twin serves in sim mode: the arm's joint_trajectory_controller
+/// (FollowJointTrajectory, `~/controller_state`) and franka_gripper (its four actions,
+/// `~/stop`, `~/joint_states`).
+struct CellServers {
+    follow: GoalServer<FollowJointTrajectory>,
+    moves: GoalServer<Move>,
+    grasps: GoalServer<Grasp>,
+    homing: GoalServer<Homing>,
+    command: GoalServer<GripperCommandAction>,
+    stop: ros2_client::Server<TriggerRequest, TriggerResponse>,
+    /// `~/stop` calls to answer, oldest first.
+    pending_stop: std::collections::VecDeque<ros2_client::RmwRequestId>,
+    state_pub: Publisher<JointTrajectoryControllerState>,
+    gripper_pub: Publisher<JointState>,
+    /// Which gripper action each goal came through.
+    gripper_goals: Vec<(GoalId, &'static str)>,
+}
+
+impl CellServers {
+    fn new(node: &mut RosNode<TwinNodeConfig>, arm: &str, gripper: &str) -> Result<CellServers> {
+        use io::gripper::{action, COMMAND, GRASP, HOMING, MOVE, STOP};
+        Ok(CellServers {
+            follow: GoalServer::new(node, &io::arm::follow_joint_trajectory(arm))?,
+            moves: GoalServer::new(node, &action(gripper, MOVE))?,
+            grasps: GoalServer::new(node, &action(gripper, GRASP))?,
+            homing: GoalServer::new(node, &action(gripper, HOMING))?,
+            command: GoalServer::new(node, &action(gripper, COMMAND))?,
+            stop: node.server::<Trigger>(&action(gripper, STOP))?,
+            pending_stop: Default::default(),
+            state_pub: advertise(
+                node,
+                &io::ARM_CONTROLLER_STATE,
+                &io::arm::controller_state(arm),
+            )?,
+            gripper_pub: advertise(
+                node,
+                &io::GRIPPER_JOINT_STATES,
+                &io::gripper::joint_states(gripper),
+            )?,
+            gripper_goals: vec![],
+        })
+    }
+
+    /// What arrived on the servers, as the twin's inputs.
+    fn inputs(&mut self, now_ns: i64) -> Vec<TwinIn> {
+        use io::gripper::{COMMAND, GRASP, HOMING, MOVE};
+        let mut ins = vec![];
+        for (id, goal) in self.follow.goals() {
+            ins.push(TwinIn::ArmGoal {
+                id,
+                goal: Box::new(goal),
+            });
+        }
+        ins.extend(self.follow.cancels().into_iter().map(TwinIn::ArmCancel));
+        let mut gripper: Vec<(GoalId, &'static str, GripperGoal)> = vec![];
+        gripper.extend(self.moves.goals().into_iter().map(|(id, g)| {
+            (
+                id,
+                MOVE,
+                GripperGoal::Move {
+                    width: g.width,
+                    speed: g.speed,
+                },
+            )
+        }));
+        gripper.extend(self.grasps.goals().into_iter().map(|(id, g)| {
+            let goal = GripperGoal::Grasp {
+                width: g.width,
+                inner: g.epsilon.inner,
+                outer: g.epsilon.outer,
+                speed: g.speed,
+                force: g.force,
+            };
+            (id, GRASP, goal)
+        }));
+        gripper.extend(
+            self.homing
+                .goals()
+                .into_iter()
+                .map(|(id, _)| (id, HOMING, GripperGoal::Homing)),
+        );
+        gripper.extend(self.command.goals().into_iter().map(|(id, g)| {
+            let goal = GripperGoal::Command {
+                position: g.command.position,
+                max_effort: g.command.max_effort,
+            };
+            (id, COMMAND, goal)
+        }));
+        for (id, action, goal) in gripper {
+            // franka_gripper accepts every goal; one it cannot carry out is aborted.
+            self.accept_gripper_goal(action, &id, now_ns);
+            self.gripper_goals.retain(|(g, _)| *g != id);
+            self.gripper_goals.push((id, action));
+            if self.gripper_goals.len() > 64 {
+                self.gripper_goals.remove(0);
+            }
+            ins.push(TwinIn::GripperGoal { id, goal });
+        }
+        for id in self
+            .moves
+            .cancels()
+            .into_iter()
+            .chain(self.grasps.cancels())
+            .chain(self.homing.cancels())
+            .chain(self.command.cancels())
+        {
+            ins.push(TwinIn::GripperCancel(id));
+        }
+        while let Ok(Some((req, _))) = self.stop.receive_request() {
+            self.pending_stop.push_back(req);
+            ins.push(TwinIn::GripperStop);
+        }
+        self.follow.serve_results();
+        self.moves.serve_results();
+        self.grasps.serve_results();
+        self.homing.serve_results();
+        self.command.serve_results();
+        ins
+    }
+
+    fn accept_gripper_goal(&mut self, action: &str, id: &GoalId, now: i64) {
+        use io::gripper::{COMMAND, GRASP, HOMING, MOVE};
+        match action {
+            MOVE => self.moves.respond(id, true, now),
+            GRASP => self.grasps.respond(id, true, now),
+            HOMING => self.homing.respond(id, true, now),
+            COMMAND => self.command.respond(id, true, now),
+            _ => {}
+        }
+    }
+
+    /// A twin output for the cell's interfaces.
+    fn output(&mut self, o: TwinOut, now_ns: i64) {
+        use io::gripper::{COMMAND, GRASP, HOMING, MOVE};
+        match o {
+            TwinOut::ArmGoalAccepted { id, accepted } => self.follow.respond(&id, accepted, now_ns),
+            TwinOut::ArmGoalDone { id, status, result } => self.follow.finish(&id, status, result),
+            TwinOut::GripperGoalDone { id, status, result } => {
+                let action = self
+                    .gripper_goals
+                    .iter()
+                    .find(|(g, _)| *g == id)
+                    .map(|(_, a)| *a);
+                let (success, error) = match &result {
+                    GripperResult::Franka { success, error } => (*success, error.clone()),
+                    GripperResult::Command { .. } => (false, String::new()),
+                };
+                match (action, result) {
+                    (Some(MOVE), _) => {
+                        self.moves
+                            .finish(&id, status, MoveResult { success, error })
+                    }
+                    (Some(GRASP), _) => {
+                        self.grasps
+                            .finish(&id, status, GraspResult { success, error })
+                    }
+                    (Some(HOMING), _) => {
+                        self.homing
+                            .finish(&id, status, HomingResult { success, error })
+                    }
+                    (
+                        Some(COMMAND),
+                        GripperResult::Command {
+                            position,
+                            effort,
+                            stalled,
+                            reached_goal,
+                        },
+                    ) => self.command.finish(
+                        &id,
+                        status,
+                        GripperCommandResult {
+                            position,
+                            effort,
+                            stalled,
+                            reached_goal,
+                        },
+                    ),
+                    _ => {}
+                }
+            }
+            TwinOut::GripperStopReply(message) => {
+                if let Some(req) = self.pending_stop.pop_front() {
+                    let _ = self.stop.send_response(
+                        req,
+                        TriggerResponse {
+                            success: true,
+                            message,
+                        },
+                    );
+                }
+            }
+            TwinOut::ControllerState(m) => send(&self.state_pub, *m),
+            TwinOut::GripperJointStates(m) => send(&self.gripper_pub, m),
+            _ => {}
+        }
+    }
 }

@@ -14,7 +14,7 @@
 //! camera set's stamp, live and here, so live clouds are reproduced byte for byte.
 //!
 //! Produced, under the live topic names: the cloud, the policy's target and gripper target,
-//! the arm and gripper commands. The bag's own messages on those topics are not inputs; they
+//! the arm commands and the gripper goals (`/controller/gripper_goal`). The bag's own messages on those topics are not inputs; they
 //! are what the produced ones are compared with. With `-o` the output bag holds every other
 //! input message unchanged (same log times) plus the produced ones.
 
@@ -110,7 +110,8 @@ const CLOUD: &str = io::CLOUD.name;
 const TARGET: &str = io::TARGET_POSE.name;
 const GRIP_TARGET: &str = io::GRIPPER_TARGET.name;
 const ARM_CMD: &str = io::ARM_COMMAND.name;
-const GRIP_CMD: &str = io::GRIPPER_COMMAND.name;
+/// `io::CONTROLLER_GRIPPER_GOAL` resolved for the node's default name (checked by a test).
+const GRIP_CMD: &str = "/controller/gripper_goal";
 const PRODUCED: [&str; 5] = [CLOUD, TARGET, GRIP_TARGET, ARM_CMD, GRIP_CMD];
 
 /// The three machines and what the schedule holds for them.
@@ -328,8 +329,10 @@ impl Replay {
         self.ticks += 1;
         for o in outs {
             match o {
-                ControllerOut::Arm(m) => out.emit(ARM_CMD, log_ns, &m)?,
-                ControllerOut::Gripper(m) => out.emit(GRIP_CMD, log_ns, &m)?,
+                ControllerOut::Arm(m) | ControllerOut::ArmGoal { trajectory: m, .. } => {
+                    out.emit(ARM_CMD, log_ns, &m)?
+                }
+                ControllerOut::Gripper { record, .. } => out.emit(GRIP_CMD, log_ns, &record)?,
                 ControllerOut::Log(l) => self.tally("controller", &l),
                 _ => {}
             }
@@ -530,6 +533,12 @@ mod tests {
         let dir = package_dir(package);
         let m = PolicyRunner::load(&dir).unwrap().manifest().clone();
         policy_info(package, &dir, &m).unwrap()
+    }
+
+    #[test]
+    fn produced_topics_are_the_live_names() {
+        assert_eq!(GRIP_CMD, io::CONTROLLER_GRIPPER_GOAL.absolute());
+        assert!(PRODUCED.iter().all(|t| t.starts_with('/')));
     }
 
     #[test]

@@ -154,6 +154,19 @@ impl World {
         Ok(())
     }
 
+    /// Twin mode: the fingers follow these positions (a real gripper's own joint states);
+    /// before the first arm state there is nothing to mirror yet.
+    pub fn mirror_fingers(&mut self, f: [f64; 2]) -> Result<(), TwinError> {
+        if !f.iter().all(|x| x.is_finite()) {
+            return Err(TwinError::Command("non-finite finger position".into()));
+        }
+        if let Some(m) = self.mirror_q.as_mut() {
+            m[7] = f[0];
+            m[8] = f[1];
+        }
+        Ok(())
+    }
+
     /// Commanded minus mirrored arm joints (twin mode), rad.
     pub fn tracking_error(&self) -> Option<[f64; ARM_DOF]> {
         let m = self.mirror_q?;

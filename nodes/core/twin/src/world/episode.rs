@@ -214,6 +214,11 @@ impl World {
         self.episode.as_ref().map(|e| e.object_pose)
     }
 
+    /// Where the target part's joint started the episode (its other joints start at 0).
+    pub fn start_position(&self) -> Option<f64> {
+        self.episode.as_ref().map(|e| e.q0)
+    }
+
     pub fn task_status(&self) -> Option<TaskStatus> {
         let ep = self.episode.as_ref()?;
         let (q, _) = self.joint_coord(*ep.object.bodies.get(ep.target_body)?);

@@ -48,7 +48,8 @@ impl World {
         (q as f64, v as f64)
     }
 
-    pub(super) fn arm_q(&self) -> [f64; ARM_DOF] {
+    /// The arm's joint positions now.
+    pub fn arm_q(&self) -> [f64; ARM_DOF] {
         let Some(r) = &self.robot else {
             return READY_POSE;
         };
