@@ -22,6 +22,7 @@ pub struct ControllerTickInputs {
     pub gripper_widths: Vec<f64>,
     pub enable: Vec<bool>,
     pub cell_faults: Vec<String>,
+    pub arm_linked: Vec<bool>,
 }
 
 /// Bounded sequences of at most one element (`Time[<=1]`) stand for optional stamps.

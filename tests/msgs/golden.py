@@ -168,7 +168,7 @@ def values():
         "twinloop_msgs/msg/ControllerTickInputs": ControllerTickInputs(
             stamp=Time(sec=1_765_000_000, nanosec=123_456_789), time_origin=Time(sec=1_765_000_000), early=True, joint_states=[sample, JointSample()],
             targets=[Time(sec=7, nanosec=8)], gripper_widths=[0.3, NAN], enable=[False, True],
-            cell_faults=["trajectory goal rejected"]),
+            cell_faults=["trajectory goal rejected"], arm_linked=[False, True]),
         "twinloop_msgs/msg/PolicyStepInputs": PolicyStepInputs(stamp=Time(sec=9, nanosec=1), reset=True, indicator=[Time(sec=2)], joint_state=[Time(sec=9)],
                                                                cloud=[], object_joint_state=[Time(sec=8, nanosec=5)],
                                                                gaparts=[Time(sec=0, nanosec=3)]),

@@ -18,3 +18,7 @@ bool[] enable
 # Faults the robot's side reported (a trajectory goal rejected or aborted): each halts
 # commanding, as the divergence monitor does.
 string[] cell_faults
+# The link to the robot's trajectory controller changed: true once it can hear the commands (a
+# subscription matched the command topic, or a trajectory goal was accepted), false when it is
+# gone. The divergence monitor judges following only on a live link.
+bool[] arm_linked

@@ -26,6 +26,8 @@ pub struct CellConfig {
     /// (control_msgs/GripperCommand on `~/gripper_action`).
     pub gripper_interface: String,
     pub gripper_speed_m_s: f64,
+    /// Grasp force (N; libfranka takes up to 70). A pull on a small knob held by friction
+    /// alone slips at 20 N (the Bullet cell: 0 of 2 drawers opened) and holds at 60 N.
     pub grasp_force_n: f64,
     /// A grasp holds when the fingers stop within [width - inner, width + outer] (libfranka's
     /// rule). The default outer accepts any object wider than the target width.
@@ -40,6 +42,10 @@ pub struct CellConfig {
     pub home_gripper: bool,
     /// An action server that has not answered a goal in this long has failed it.
     pub response_timeout_s: f64,
+    /// How many subscriptions of the command topic mean the robot's controller hears the
+    /// commands (the divergence monitor judges following only then): 1, or 2 beside a twin in
+    /// twin mode, which reads the commands too. With the action, the first accepted goal.
+    pub arm_listeners: u32,
 }
 
 impl Default for CellConfig {
@@ -50,13 +56,14 @@ impl Default for CellConfig {
             gripper: crate::interfaces::GRIPPER.into(),
             gripper_interface: "franka".into(),
             gripper_speed_m_s: 0.1,
-            grasp_force_n: 20.0,
+            grasp_force_n: 60.0,
             grasp_epsilon_inner_m: 0.005,
             grasp_epsilon_outer_m: 0.08,
             gripper_min_change_m: 0.005,
             grasp_empty_width_m: 0.002,
             home_gripper: false,
             response_timeout_s: 5.0,
+            arm_listeners: 1,
         }
     }
 }

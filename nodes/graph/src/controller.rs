@@ -115,6 +115,9 @@ pub enum ControllerIn {
         seq: u64,
         reply: GripperReply,
     },
+    /// The robot's controller can hear the commands now, or no longer (the adapter counts
+    /// the command topic's subscriptions or sees a goal accepted).
+    ArmLinked(bool),
     /// The arm's controller's answer to trajectory goal `seq`.
     ArmReply {
         seq: u64,
@@ -238,6 +241,7 @@ pub struct ControllerNode {
     targets: Vec<(PoseStamped, i64)>,
     gripper: Vec<f64>,
     enable: Vec<bool>,
+    arm_linked: Vec<bool>,
     /// Answers from the cell's actions since the last tick.
     gripper_replies: Vec<(u64, GripperReply)>,
     arm_replies: Vec<(u64, ArmReply)>,
@@ -271,6 +275,7 @@ impl ControllerNode {
             targets: vec![],
             gripper: vec![],
             enable: vec![],
+            arm_linked: vec![],
             gripper_replies: vec![],
             arm_replies: vec![],
             gripper_client: GripperClient::new(cfg.cell.clone()),
@@ -307,6 +312,7 @@ impl ControllerNode {
                 self.tfs.insert(&tf);
             }
             ControllerIn::Enable(on) => self.enable.push(on),
+            ControllerIn::ArmLinked(on) => self.arm_linked.push(on),
             ControllerIn::GripperWidth(w) => {
                 self.gripper_client.measured(w);
                 self.gripper_status.width = self.gripper_client.measured_width();
@@ -445,6 +451,10 @@ impl ControllerNode {
             };
             out.push(ControllerOut::Log(Log::info(msg)));
             out.push(ControllerOut::EnableReply(msg.into()));
+        }
+        for linked in std::mem::take(&mut self.arm_linked) {
+            consumed.arm_linked.push(linked);
+            self.core.set_arm_linked(linked, now);
         }
         // The cell's answers: a refused or aborted trajectory goal halts (recorded, so a
         // replay halts at the same tick); the gripper's only change what `~/status` says.
@@ -621,6 +631,9 @@ impl ControllerNode {
         }
         for on in &rec.enable {
             self.on(ControllerIn::Enable(*on));
+        }
+        for linked in &rec.arm_linked {
+            self.on(ControllerIn::ArmLinked(*linked));
         }
         self.replaying = true;
         // The recorded faults stand in for the cell's answers, which a replay has not got.

@@ -378,6 +378,17 @@ impl ControllerCore {
         self.monitor.halted()
     }
 
+    /// The robot's controller can now hear the commands (a subscription matched the command
+    /// topic, a trajectory goal was accepted), or no longer can. On a new link the plan
+    /// restarts from the measured position (what was sent before never arrived), and the
+    /// divergence monitor judges following from then on.
+    pub fn set_arm_linked(&mut self, linked: bool, now_s: f64) {
+        if linked && !self.monitor.linked() {
+            self.restart();
+        }
+        self.monitor.set_linked(linked, now_s);
+    }
+
     /// The robot's side refused or aborted a command: halt as the divergence monitor does,
     /// until re-enabled.
     pub fn cell_fault(&mut self, reason: String) {

@@ -114,6 +114,10 @@ pub struct DivergenceMonitor {
     sent: VecDeque<(f64, [f64; DOF])>,
     /// Since when the error has been above `max_error_rad`.
     diverging_since: Option<f64>,
+    /// Since when the robot's controller can hear the commands (None: it cannot; a command
+    /// sent then never arrives, so not following it is no fault). Linked from the start
+    /// unless told otherwise.
+    linked_since: Option<f64>,
     halt: Option<Halt>,
 }
 
@@ -127,6 +131,7 @@ impl DivergenceMonitor {
             last_header_s: None,
             sent: VecDeque::new(),
             diverging_since: None,
+            linked_since: Some(f64::NEG_INFINITY),
             halt: None,
         }
     }
@@ -137,6 +142,11 @@ impl DivergenceMonitor {
 
     pub fn halted(&self) -> Option<&Halt> {
         self.halt.as_ref()
+    }
+
+    /// Whether the robot's controller can hear the commands.
+    pub fn linked(&self) -> bool {
+        self.linked_since.is_some()
     }
 
     /// A complete joint state arrived at `arrival_s`; `header_s` is its header stamp, when the
@@ -157,7 +167,19 @@ impl DivergenceMonitor {
 
     /// A command (or hold) went to the arm at `now_s`.
     pub fn on_command(&mut self, now_s: f64, q: &[f64; DOF]) {
-        self.sent.push_back((now_s, *q));
+        if self.linked_since.is_some() {
+            self.sent.push_back((now_s, *q));
+        }
+    }
+
+    /// The link to the robot's controller came up or went away at `now_s`. Following is
+    /// judged only on commands sent over a live link, and only once the first of them has had
+    /// `lag_s` to act.
+    pub fn set_linked(&mut self, linked: bool, now_s: f64) {
+        if linked != self.linked_since.is_some() {
+            self.linked_since = linked.then_some(now_s);
+            self.forget_commands();
+        }
     }
 
     /// The robot's side reported a fault: halt (whether or not the checks are enabled).
@@ -211,6 +233,14 @@ impl DivergenceMonitor {
     ) -> Option<&Halt> {
         if !self.cfg.enabled || self.halt.is_some() {
             return self.halt.as_ref();
+        }
+        // `!(a >= b)` so that a NaN time does not judge.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !self
+            .linked_since
+            .is_some_and(|t| now_s - t >= self.cfg.lag_s)
+        {
+            return None;
         }
         let keep_after = now_s - self.cfg.lag_s;
         while self.sent.len() > 1 && self.sent.front().is_some_and(|(t, _)| *t < keep_after) {

@@ -306,6 +306,41 @@ fn frozen_stamps_are_told_apart_from_silence() {
 }
 
 #[test]
+fn following_is_judged_only_over_a_live_link_and_after_the_lag() {
+    let cfg = DivergenceConfig {
+        enabled: true,
+        ..Default::default()
+    };
+    let names: [String; DOF] = std::array::from_fn(|i| format!("panda_joint{}", i + 1));
+    let mut far = READY;
+    far[5] += 0.2; // beyond max_error_rad, within the hard limit
+    let mut m = DivergenceMonitor::new(cfg.clone(), 0.3);
+    // The robot's controller has not matched the command publisher: what is sent never
+    // arrives, and an arm that stays put is no fault.
+    m.set_linked(false, 0.0);
+    let mut t = 0.0;
+    while t < 2.0 {
+        m.on_command(t, &READY);
+        assert!(m.check_following(t, &far, &names).is_none(), "{t}");
+        t += 0.01;
+    }
+    // Linked at 2 s: nothing is judged for lag_s, then an arm that does not follow halts.
+    m.set_linked(true, 2.0);
+    let mut halted = None;
+    while t < 3.5 && halted.is_none() {
+        m.on_command(t, &READY);
+        halted = m.check_following(t, &far, &names).cloned().map(|h| (t, h));
+        t += 0.01;
+    }
+    let (at, h) = halted.expect("halts once linked");
+    assert!(at >= 2.0 + cfg.lag_s + cfg.for_s - 0.02, "{at}");
+    assert!(
+        matches!(h, Halt::NotFollowing { ref joint, .. } if joint == "panda_joint6"),
+        "{h:?}"
+    );
+}
+
+#[test]
 fn the_monitor_is_off_by_default_and_validated() {
     assert!(!ControllerConfig::default().divergence.enabled);
     let cfg: ControllerConfig = serde_json::from_str(

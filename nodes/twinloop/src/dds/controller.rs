@@ -132,6 +132,9 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
     let mut callers = std::collections::VecDeque::new();
     let mut early = false;
     let mut out = Vec::new();
+    // Until the robot's controller hears the commands, not following them is no fault.
+    let mut linked = false;
+    ctl.on(ControllerIn::ArmLinked(false));
     while node.ok() {
         if early {
             let start = schedule.early_start_ns(mono_ns());
@@ -157,8 +160,19 @@ pub fn run(ros_args: RosArgs) -> Result<()> {
         for (seq, reply) in gripper_actions.poll() {
             ctl.on(ControllerIn::GripperReply { seq, reply });
         }
+        if arm_goals.is_none() {
+            let listeners = arm_pub.get_subscription_count(node.ros_node());
+            if (listeners >= cell.arm_listeners as usize) != linked {
+                linked = !linked;
+                ctl.on(ControllerIn::ArmLinked(linked));
+            }
+        }
         if let Some(goals) = arm_goals.as_mut() {
             for (seq, e) in goals.poll() {
+                if matches!(e, ClientEvent::Accepted) && !linked {
+                    linked = true;
+                    ctl.on(ControllerIn::ArmLinked(true));
+                }
                 let reply = match e {
                     ClientEvent::Accepted => ArmReply::Accepted,
                     ClientEvent::Rejected => ArmReply::Rejected,
