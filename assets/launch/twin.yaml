@@ -25,8 +25,8 @@
 #
 # The gripper is franka_gripper's: Grasp and Move goals to /panda_gripper/{grasp,move}, its
 # width read from /panda_gripper/joint_states. franka_bringup's own arm controller is named
-# joint_trajectory_controller: set the controller's `cell.arm_controller` to
-# /joint_trajectory_controller there (docs/deployment.md lists the cell.* parameters).
+# joint_trajectory_controller: run with arm_controller:=/joint_trajectory_controller there
+# (docs/deployment.md lists the controller's cell.* parameters).
 description: "twin deployment: twin (mirroring the real robot) + fusion + policy + controller -> real arm"
 args:
   policy: policies/expert
@@ -47,6 +47,13 @@ args:
   with_policy: true
   # The divergence monitor's window: the arm may trail the commands by this long (s).
   divergence_lag_s: 0.25
+  # The real cell's interfaces (docs/deployment.md): the arm's joint_trajectory_controller
+  # (franka_bringup's own is /joint_trajectory_controller), `topic` or `action`, and
+  # franka_gripper's node and grasp force (N, at most 70).
+  arm_controller: /panda_arm_controller
+  arm_interface: topic
+  gripper: /panda_gripper
+  grasp_force_n: 60
   # Which half runs here: twin + controller (robot host), fusion + policy (compute host).
   robot_host: true
   compute_host: true
@@ -64,6 +71,8 @@ nodes:
       camera_width_px: "${camera_width_px}"
       camera_height_px: "${camera_height_px}"
       real_joint_states_topic: /robot/joint_states
+      arm_controller: "${arm_controller}"
+      gripper: "${gripper}"
       # The mirrored fingers only touch the handle (the real fingers stop on it): hold the part
       # while both touch it and the command squeezes.
       world: {grasp_assist: true}
@@ -88,5 +97,7 @@ nodes:
     enabled: "${robot_host}"
     parameters:
       divergence: {enabled: true, stale_s: 0.5, max_error_rad: 0.1, for_s: 0.3, lag_s: "${divergence_lag_s}"}
+      # arm_listeners 2: the robot's controller and the twin, which reads the commands too.
+      cell: {arm_controller: "${arm_controller}", arm_interface: "${arm_interface}", gripper: "${gripper}", grasp_force_n: "${grasp_force_n}", arm_listeners: 2}
     restart: never
     required: true

@@ -394,6 +394,13 @@ class Cell:
         self.episode = None
         pos = self.world.load(ep, offset)  # raises ValueError for a cabinet that does not fit the episode
         self.episode, self.offset = ep, offset
+        self.home()
+        self.log().info(f"episode {ep.episode}: {ep.urdf.name} at {np.round(pos, 4).tolist()} (pose error "
+                        f"{np.round(self.offset, 4).tolist()} m), {ep.joint} = {ep.start_position:.4f}, task {ep.task}")
+
+    def home(self):
+        """The arm at READY (its controller restarted: an active goal ends as on
+        deactivation), the gripper open."""
         self.world.reset_arm()
         old = self.sup.goal
         self.sup = GoalSupervisor(self.sup.defaults)
@@ -403,13 +410,12 @@ class Cell:
         self.pending.clear()
         self.hand.reset()
         self.q, self.v = self.world.arm_state()
-        self.log().info(f"episode {ep.episode}: {ep.urdf.name} at {np.round(pos, 4).tolist()} (pose error "
-                        f"{np.round(self.offset, 4).tolist()} m), {ep.joint} = {ep.start_position:.4f}, task {ep.task}")
 
     def on_reset(self, _req, resp):
         with self.lock:
-            if self.episode is None:
-                resp.success, resp.message = False, "no episode yet: nothing announced on /twin/task and no --object-urdf"
+            if self.episode is None:  # the arm only: the cabinet comes with the first /twin/task
+                self.home()
+                resp.success, resp.message = True, "arm at READY; no episode yet (nothing on /twin/task, no --object-urdf)"
                 return resp
             self.set_up(self.episode, self.offset)
         resp.success, resp.message = True, f"episode {self.episode.episode} set up again"

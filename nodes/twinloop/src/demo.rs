@@ -269,6 +269,8 @@ pub struct RunConfig {
     /// What the launch's recorder records: the twin starts only once it has subscribed to all
     /// of them (the launch file's `twin_autostart:=false`). Empty: no recorder, no wait.
     pub recorded_topics: Vec<String>,
+    /// The nodes it talks to and who judges an episode.
+    pub names: cell::CellNames,
 }
 
 pub struct RunOutcome {
@@ -288,7 +290,7 @@ pub fn run_session(cfg: &RunConfig, report: &mut dyn FnMut(Event)) -> Result<Run
         log_file: cfg.log_file.clone(),
         verbose: cfg.verbose,
     })?;
-    let mut dds = cell::DdsCell::new(&cell::CellNames::default(), Arc::clone(&session.state))?;
+    let mut dds = cell::DdsCell::new(&cfg.names, Arc::clone(&session.state))?;
     let startup = match cfg.recorded_topics.is_empty() {
         true => Ok(()),
         // The twin waits for its first reset: it comes once the recorder has subscribed to
@@ -509,6 +511,7 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
         },
         startup_timeout_s: 90.0,
         recorded_topics,
+        names: cell::CellNames::default(),
     };
     let out = run_session(&cfg, &mut |e| print_event(e, unit))?;
     println!();

@@ -39,6 +39,18 @@ pub struct EvalArgs {
     camera_px: Option<[u32; 2]>,
     #[arg(long, default_value = "assets/launch/sim.yaml")]
     launch: PathBuf,
+    /// Whose `task_success` / `task_progress` judge an episode: `/twin`, or a real cell's own
+    /// scoring namespace (the twin's progress is then compared with it, per episode).
+    #[arg(long, default_value = "/twin")]
+    judge: String,
+    /// A std_srvs/Trigger service that sets the real cell up before each episode (arm home,
+    /// part closed), called before the twin's reset.
+    #[arg(long = "cell-reset")]
+    cell_reset: Option<String>,
+    /// Launch arguments on top of the episode's, NAME:=VALUE (repeatable; names the launch
+    /// file declares).
+    #[arg(long = "arg", value_parser = parse_launch_arg)]
+    launch_args: Vec<(String, String)>,
     /// Node logs.
     #[arg(long = "log", default_value = "bags/eval.log")]
     log: PathBuf,
@@ -57,6 +69,13 @@ fn parse_px(s: &str) -> Result<[u32; 2], String> {
         Ok(px)
     } else {
         Err(bad())
+    }
+}
+
+fn parse_launch_arg(s: &str) -> Result<(String, String), String> {
+    match s.split_once(":=") {
+        Some((k, v)) if !k.is_empty() => Ok((k.into(), v.into())),
+        _ => Err(format!("expected NAME:=VALUE, got {s:?}")),
     }
 }
 
@@ -151,7 +170,7 @@ pub fn summary_json(s: &SummaryInput) -> String {
                 Outcome::Interrupted => ("interrupted", None),
             };
             format!(
-                "{{\"object\":{},\"object_index\":{},\"family\":{},\"seed\":{},\"outcome\":{},\"time_s\":{},\"max_progress\":{}{}}}",
+                "{{\"object\":{},\"object_index\":{},\"family\":{},\"seed\":{},\"outcome\":{},\"time_s\":{},\"max_progress\":{},\"halts\":[{}],\"state_error\":{}{}}}",
                 json_str(&r.plan.object_id),
                 r.plan.object_index,
                 json_str(&r.plan.family),
@@ -159,6 +178,12 @@ pub fn summary_json(s: &SummaryInput) -> String {
                 json_str(outcome),
                 json_num(r.time_s),
                 json_num(r.max_progress),
+                r.halts.iter().map(|h| json_str(h)).collect::<Vec<_>>().join(","),
+                r.state_error.map_or("null".into(), |(max, last)| format!(
+                    "{{\"max\":{},\"final\":{}}}",
+                    json_num(max),
+                    json_num(last)
+                )),
                 error.map(|e| format!(",\"error\":{}", json_str(e))).unwrap_or_default()
             )
         })
@@ -166,6 +191,22 @@ pub fn summary_json(s: &SummaryInput) -> String {
     out.push_str(&eps.join(","));
     out.push_str("]}");
     out
+}
+
+/// The twin's part state against the judge's, over the episodes that measured it.
+fn state_error_line(results: &[EpisodeResult], unit: &str) -> Option<String> {
+    let (max, last): (Vec<f64>, Vec<f64>) = results.iter().filter_map(|r| r.state_error).unzip();
+    let n = last.len();
+    let p = |v: &[f64], q| core::percentile(v, q).unwrap_or(f64::NAN);
+    (n > 0).then(|| {
+        format!(
+            "twin vs judge, part state error: at the end median {:.4} {unit}, p90 {:.4}; worst during an episode median {:.4}, max {:.4} ({n} episodes)",
+            p(&last, 50.0),
+            p(&last, 90.0),
+            p(&max, 50.0),
+            p(&max, 100.0)
+        )
+    })
 }
 
 fn pct(x: f64) -> String {
@@ -193,6 +234,15 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
     overrides.insert("record".into(), "false".into());
     let declared = crate::launch::spec::declared_args(&launch_file)?;
     overrides.retain(|k, _| declared.contains(k));
+    for (k, v) in &args.launch_args {
+        if !declared.contains(k) {
+            bail!(
+                "--arg {k}: {} declares no such argument",
+                launch_file.display()
+            );
+        }
+        overrides.insert(k.clone(), v.clone());
+    }
     let unit = plan::progress_unit(task);
     println!(
         "twinloop eval: {} x {} on {}, policy {}, seed {}, cameras {}{}{}",
@@ -229,6 +279,11 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         },
         startup_timeout_s: 90.0,
         recorded_topics: vec![],
+        names: crate::demo::cell::CellNames {
+            judge: args.judge.clone(),
+            cell_reset: args.cell_reset.clone(),
+            ..Default::default()
+        },
     };
     let out = demo::run_session(&cfg, &mut |e| demo::print_event(e, unit))?;
     if let Some(e) = &out.startup_error {
@@ -263,6 +318,15 @@ pub fn run(args: EvalArgs, _ros: RosArgs) -> Result<()> {
         "loop latency (sensor stamp -> policy target received): {}",
         demo::latency_line(&out.latency_ms)
     );
+    let halted = out.results.iter().filter(|r| !r.halts.is_empty()).count();
+    println!(
+        "controller halts: {} in {halted} of {} episodes",
+        out.results.iter().map(|r| r.halts.len()).sum::<usize>(),
+        out.results.len()
+    );
+    if let Some(line) = state_error_line(&out.results, unit) {
+        println!("{line}");
+    }
     let json = summary_json(&SummaryInput {
         policy: &policy_dir.display().to_string(),
         task: plan::task_name(task),
@@ -323,12 +387,16 @@ mod tests {
         };
         let results = vec![
             EpisodeResult {
+                state_error: None,
+                halts: vec![],
                 plan: plan("drawer_line"),
                 outcome: Outcome::Success,
                 time_s: 9.5,
                 max_progress: 0.21,
             },
             EpisodeResult {
+                state_error: None,
+                halts: vec![],
                 plan: plan("door_over_drawer"),
                 outcome: Outcome::Error("reset \"failed\"\n".into()),
                 time_s: 0.0,

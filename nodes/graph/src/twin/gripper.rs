@@ -6,27 +6,8 @@
 
 use crate::action::{GoalId, GoalStatus};
 
-/// A goal of one of the gripper's actions.
-#[derive(Clone, Debug, PartialEq)]
-pub enum GripperGoal {
-    Move {
-        width: f64,
-        speed: f64,
-    },
-    Grasp {
-        width: f64,
-        inner: f64,
-        outer: f64,
-        speed: f64,
-        force: f64,
-    },
-    Homing,
-    /// control_msgs/GripperCommand: open (move) to `position` or close (grasp) on it.
-    Command {
-        position: f64,
-        max_effort: f64,
-    },
-}
+/// A goal of one of the gripper's actions: what the controller's client sends.
+pub use crate::cell_client::GripperRequest as GripperGoal;
 
 /// How a gripper goal ended.
 #[derive(Clone, Debug, PartialEq)]

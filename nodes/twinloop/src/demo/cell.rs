@@ -23,6 +23,12 @@ pub struct CellNames {
     pub twin: String,
     pub policy: String,
     pub controller: String,
+    /// Whose `task_success` and `task_progress` judge an episode: the twin's (`/twin`), or a
+    /// real cell's own scoring (then the twin's progress is compared with it).
+    pub judge: String,
+    /// A std_srvs/Trigger service that sets the real cell up for the next episode (arm home,
+    /// the part closed), called before the twin's reset; none in sim.
+    pub cell_reset: Option<String>,
 }
 
 impl Default for CellNames {
@@ -31,6 +37,8 @@ impl Default for CellNames {
             twin: format!("/{}", io::nodes::TWIN),
             policy: format!("/{}", io::nodes::POLICY),
             controller: format!("/{}", io::nodes::CONTROLLER),
+            judge: format!("/{}", io::nodes::TWIN),
+            cell_reset: None,
         }
     }
 }
@@ -49,6 +57,11 @@ pub struct DdsCell {
     controller_absent: bool,
     success: Subscription<Bool>,
     progress: Subscription<Float64>,
+    /// The twin's own progress, when the judge is elsewhere.
+    twin_progress: Option<Subscription<Float64>>,
+    cell_reset: Option<(String, Client<TriggerRequest, TriggerResponse>)>,
+    status: Subscription<ControllerStatus>,
+    halted: bool,
     targets: Subscription<PoseStamped>,
     arm: Subscription<JointTrajectory>,
     launch: LaunchState,
@@ -97,8 +110,21 @@ impl DdsCell {
         let twin_reset = node.client::<Trigger>(&format!("{}/reset", names.twin))?;
         let policy_reset = node.client::<Trigger>(&format!("{}/reset", names.policy))?;
         let controller_enable = node.client::<SetBool>(&format!("{}/enable", names.controller))?;
-        let success = node.subscription::<Bool>(io::TASK_SUCCESS.name, qos::reliable())?;
-        let progress = node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?;
+        let judged = |t: &str| format!("{}/{}", names.judge.trim_end_matches('/'), t);
+        let success = node.subscription::<Bool>(&judged("task_success"), qos::reliable())?;
+        let progress = node.subscription::<Float64>(&judged("task_progress"), qos::reliable())?;
+        let twin_progress = match judged("task_progress") == io::TASK_PROGRESS.name {
+            true => None,
+            false => Some(node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?),
+        };
+        let cell_reset = match &names.cell_reset {
+            Some(name) => Some((name.clone(), node.client::<Trigger>(name)?)),
+            None => None,
+        };
+        let status = node.subscription::<ControllerStatus>(
+            &format!("{}/status", names.controller),
+            qos::latched(),
+        )?;
         let targets = node.subscription::<PoseStamped>(io::TARGET_POSE.name, qos::reliable())?;
         let arm = node.subscription::<JointTrajectory>(io::ARM_COMMAND.name, qos::reliable())?;
         let urdf_path = super::find(std::path::Path::new("assets/panda/panda.urdf"));
@@ -128,6 +154,10 @@ impl DdsCell {
             controller_absent: false,
             success,
             progress,
+            twin_progress,
+            cell_reset,
+            status,
+            halted: false,
             targets,
             arm,
             launch,
@@ -260,6 +290,12 @@ impl Cell for DdsCell {
         // keep stopping along the previous episode's trajectory after the arm jumped home
         // (2-3 rad away), and then steer to the previous episode's last target.
         self.enable_controller(false);
+        if let Some((name, client)) = &self.cell_reset {
+            let r = Self::call(&self.node, client, TriggerRequest::default(), name, t)?;
+            if !r.success {
+                return Err(format!("{name}: {}", r.message));
+            }
+        }
         let resp = Self::call(&self.node, &self.set_params, req, "twin set_parameters", t)?;
         for r in &resp.results {
             if !r.successful {
@@ -295,16 +331,34 @@ impl Cell for DdsCell {
     fn poll_status(&mut self) -> Vec<Status> {
         self.drain_loop_topics();
         let mut out = vec![];
+        while let Ok(Some((m, _))) = self.status.take() {
+            let halted = m.state == "halted";
+            if halted && !self.halted {
+                out.push(Status {
+                    halt: Some(m.reason),
+                    ..Default::default()
+                });
+            }
+            self.halted = halted;
+        }
+        if let Some(sub) = &self.twin_progress {
+            while let Ok(Some((m, _))) = sub.take() {
+                out.push(Status {
+                    twin_progress: Some(m.data),
+                    ..Default::default()
+                });
+            }
+        }
         while let Ok(Some((m, _))) = self.success.take() {
             out.push(Status {
                 success: Some(m.data),
-                progress: None,
+                ..Default::default()
             });
         }
         while let Ok(Some((m, _))) = self.progress.take() {
             out.push(Status {
-                success: None,
                 progress: Some(m.data),
+                ..Default::default()
             });
         }
         out

@@ -20,11 +20,17 @@ pub struct EpisodePlan {
     pub family: String,
 }
 
-/// The twin's task status, as published on `/twin/task_success` and `/twin/task_progress`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The task status, as the judge publishes it on `task_success` and `task_progress` (the twin's
+/// `/twin/...`, or a real cell's own scoring); when the judge is not the twin, the twin's own
+/// progress and the controller's halts too.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Status {
     pub success: Option<bool>,
     pub progress: Option<f64>,
+    /// The twin's progress when the judge is elsewhere (its state against the real one).
+    pub twin_progress: Option<f64>,
+    /// The controller reported a halt, with its reason.
+    pub halt: Option<String>,
 }
 
 /// What the loop needs from the running system.
@@ -60,6 +66,11 @@ pub struct EpisodeResult {
     pub time_s: f64,
     /// Best progress seen (m for drawers, rad for doors).
     pub max_progress: f64,
+    /// Judged elsewhere than in the twin: the largest and the last |judge's progress - twin's
+    /// progress| (the twin's part state against the real one, m or rad).
+    pub state_error: Option<(f64, f64)>,
+    /// The controller's halts during the episode, their reasons in order.
+    pub halts: Vec<String>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,6 +141,8 @@ pub fn run_episodes(
                     outcome: Outcome::Error(e),
                     time_s: 0.0,
                     max_progress: 0.0,
+                    state_error: None,
+                    halts: vec![],
                 };
                 report(Event::Finished {
                     index,
@@ -143,6 +156,7 @@ pub fn run_episodes(
         let mut armed = false;
         let mut progress = 0.0f64;
         let mut max_progress = 0.0f64;
+        let (mut twin, mut state_error, mut halts) = (None, None::<(f64, f64)>, vec![]);
         let mut next_report = t0 + opts.progress_every_s;
         let outcome = loop {
             let mut solved = false;
@@ -150,10 +164,20 @@ pub fn run_episodes(
                 if s.success == Some(false) {
                     armed = true;
                 }
+                if let Some(h) = s.halt {
+                    halts.push(h);
+                }
                 if armed {
+                    if let Some(t) = s.twin_progress.filter(|p| p.is_finite()) {
+                        twin = Some(t);
+                    }
                     if let Some(p) = s.progress.filter(|p| p.is_finite()) {
                         progress = p;
                         max_progress = max_progress.max(p);
+                        if let Some(t) = twin {
+                            let e = (p - t).abs();
+                            state_error = Some((state_error.map_or(e, |(m, _)| m.max(e)), e));
+                        }
                     }
                     if s.success == Some(true) {
                         solved = true;
@@ -185,6 +209,8 @@ pub fn run_episodes(
             outcome,
             time_s: cell.now_s() - t0,
             max_progress,
+            state_error,
+            halts,
         };
         report(Event::Finished {
             index,
@@ -272,6 +298,7 @@ mod tests {
         Status {
             success: Some(success),
             progress: Some(progress),
+            ..Default::default()
         }
     }
 
