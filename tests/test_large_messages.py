@@ -13,21 +13,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import twinloop_bin
 
 ROOT = Path(__file__).resolve().parent.parent
 SECONDS = float(os.environ.get("TWINLOOP_LARGE_SECONDS", "5"))
 RATE_HZ = 30.0
 
 
-def twinloop_bin():
-    env = os.environ.get("TWINLOOP_BIN")
-    if env:
-        return env
-    for sub in ("release", "debug"):
-        p = ROOT / "target" / sub / "twinloop"
-        if p.exists():
-            return str(p)
-    pytest.fail("no twinloop binary: build it (cargo build --release) or set TWINLOOP_BIN")
 
 
 COMBOS = [(p, d, q) for p in ("rgb8", "mono16", "cloud")

@@ -34,8 +34,9 @@ def load(frames_dir):
     return meta["config"], cams
 
 
-def open3d_pipeline(cfg, cams, timings):
-    t0 = time.perf_counter()
+def back_projected(cfg, cams):
+    """Every camera's RGB-D view back-projected into the base frame and cropped to the
+    workspace (Open3D's legacy API)."""
     merged = o3d.geometry.PointCloud()
     for c in cams:
         rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
@@ -48,7 +49,12 @@ def open3d_pipeline(cfg, cams, timings):
         intr = o3d.camera.PinholeCameraIntrinsic(c["width"], c["height"], c["fx"], c["fy"], c["cx"], c["cy"])
         merged += o3d.geometry.PointCloud.create_from_rgbd_image(rgbd, intr, np.linalg.inv(c["T"]))
     box = o3d.geometry.AxisAlignedBoundingBox(cfg["workspace_min_m"], cfg["workspace_max_m"])
-    cropped = merged.crop(box)
+    return merged.crop(box)
+
+
+def open3d_pipeline(cfg, cams, timings):
+    t0 = time.perf_counter()
+    cropped = back_projected(cfg, cams)
     t1 = time.perf_counter()
     down = cropped.voxel_down_sample(cfg["voxel_size_m"])
     t2 = time.perf_counter()

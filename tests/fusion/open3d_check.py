@@ -14,7 +14,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from bench_open3d import load, o3d  # noqa: E402  (o3d import errors exit with a clear message)
+from bench_open3d import back_projected, load, o3d  # noqa: E402  (o3d import errors exit with a clear message)
 
 
 def nearest(tree_pts, query):
@@ -34,19 +34,7 @@ def main():
     n = len(raw) // 15
     ours = raw[: n * 12].view("<f4").reshape(n, 3).astype(np.float64)
     ours_rgb = raw[n * 12 :].reshape(n, 3).astype(np.float64)
-    merged = o3d.geometry.PointCloud()
-    for c in cams:
-        rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
-            o3d.geometry.Image(c["rgb_img"]),
-            o3d.geometry.Image(c["depth_img"]),
-            depth_scale=c["depth_scale"],
-            depth_trunc=cfg["max_depth_m"],
-            convert_rgb_to_intensity=False,
-        )
-        intr = o3d.camera.PinholeCameraIntrinsic(c["width"], c["height"], c["fx"], c["fy"], c["cx"], c["cy"])
-        merged += o3d.geometry.PointCloud.create_from_rgbd_image(rgbd, intr, np.linalg.inv(c["T"]))
-    box = o3d.geometry.AxisAlignedBoundingBox(cfg["workspace_min_m"], cfg["workspace_max_m"])
-    cropped = merged.crop(box)
+    cropped = back_projected(cfg, cams)
     down = cropped.voxel_down_sample(cfg["voxel_size_m"])
     theirs = np.asarray(down.points)
     theirs_rgb = np.asarray(down.colors) * 255.0

@@ -37,6 +37,30 @@ def check(cond, msg):
         fail(msg)
 
 
+def collect_lines(p):
+    """Two lists that fill with `p`'s stdout and stderr lines as they come."""
+    out, err = [], []
+
+    def pump(stream, sink):
+        for line in stream:
+            sink.append(line.rstrip("\n"))
+    for stream, sink in ((p.stdout, out), (p.stderr, err)):
+        threading.Thread(target=pump, args=(stream, sink), daemon=True).start()
+    return out, err
+
+
+def keep_recent(node, msgs, topic, typ, qos, n):
+    """Subscribes `node` to `topic`, keeping its last `n` messages in msgs[topic] as
+    (monotonic arrival time, message)."""
+    msgs[topic] = []
+
+    def cb(m):
+        lst = msgs[topic]
+        lst.append((time.monotonic(), m))
+        del lst[:-n]
+    node.create_subscription(typ, topic, cb, qos)
+
+
 class Proc:
     """A twinloop subprocess whose stdout and stderr lines are collected as they come."""
 
@@ -44,14 +68,7 @@ class Proc:
         self.args = [BIN, *args]
         self.p = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         _procs.append(self.p)
-        self.out, self.err = [], []
-        for stream, sink in ((self.p.stdout, self.out), (self.p.stderr, self.err)):
-            threading.Thread(target=self._pump, args=(stream, sink), daemon=True).start()
-
-    @staticmethod
-    def _pump(stream, sink):
-        for line in stream:
-            sink.append(line.rstrip("\n"))
+        self.out, self.err = collect_lines(self.p)
 
     def wait_for(self, text, timeout=10.0, stream="out"):
         lines = self.out if stream == "out" else self.err
@@ -89,6 +106,23 @@ def spin_until(node, cond, timeout=10.0, what="condition"):
             return time.time() - t0
         rclpy.spin_once(node, timeout_sec=0.05)
     fail(f"timed out after {timeout}s waiting for {what() if callable(what) else what}")
+
+
+def call_service(node, srv_type, name, req, timeout=10):
+    """Calls a service and returns its response. wait_for_service sees only the request path; a
+    reply sent before the reply path has matched is lost (the usual DDS service race), so the
+    request is resent as robust clients do."""
+    import rclpy
+    cli = node.create_client(srv_type, name)
+    check(cli.wait_for_service(timeout_sec=timeout), f"service {name} not available")
+    for _ in range(4):
+        fut = cli.call_async(req)
+        t0 = time.time()
+        while not fut.done() and time.time() - t0 < 2.5:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        if fut.done():
+            return fut.result()
+    fail(f"no reply from {name} after 4 requests")
 
 
 def run_cli(*args, timeout=30):

@@ -51,7 +51,7 @@ from trajectory_msgs.msg import JointTrajectory
 from twinloop_msgs.msg import ControllerStatus
 from visualization_msgs.msg import MarkerArray
 
-from peer import BIN, check, fail, spin_until
+from peer import BIN, check, collect_lines, fail, keep_recent, spin_until
 from robot.panda_fk import PandaFk
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "loop"
@@ -79,14 +79,7 @@ class Child:
         self.name, self.argv = name, [*prefix, *argv]
         self.p = subprocess.Popen(self.argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                   env=env, start_new_session=False)
-        self.out, self.err = [], []
-        for stream, sink in ((self.p.stdout, self.out), (self.p.stderr, self.err)):
-            threading.Thread(target=self._pump, args=(stream, sink), daemon=True).start()
-
-    @staticmethod
-    def _pump(stream, sink):
-        for line in stream:
-            sink.append(line.rstrip("\n"))
+        self.out, self.err = collect_lines(self.p)
 
     def lines(self):
         return self.out + self.err
@@ -229,13 +222,7 @@ class Checker(Node):
         self.msgs = {}
 
         def keep(topic, typ, qos, n=200):
-            self.msgs[topic] = []
-
-            def cb(m):
-                lst = self.msgs[topic]
-                lst.append((time.monotonic(), m))
-                del lst[:-n]
-            self.create_subscription(typ, topic, cb, qos)
+            keep_recent(self, self.msgs, topic, typ, qos, n)
 
         keep("/joint_states", JointState, 10)
         keep("/twin/joint_states", JointState, 10)

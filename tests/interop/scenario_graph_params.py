@@ -16,7 +16,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from peer import Proc, check, spin_until
+from peer import Proc, call_service, check, spin_until
 
 params = tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False)
 params.write("/**:\n  ros__parameters:\n    use_sim_time: true\n"
@@ -41,17 +41,8 @@ spin_until(node, lambda: chatter, what="chatter on /talk")
 check(chatter[-1].startswith("from_cli "), f"-p label:=from_cli not applied: {chatter[-1]}")
 
 
-def call(srv_type, name, req, timeout=10):
-    cli = node.create_client(srv_type, name)
-    check(cli.wait_for_service(timeout_sec=timeout), f"service {name} not available")
-    for attempt in range(4):  # resend on a lost reply (see scenario_services.py)
-        fut = cli.call_async(req)
-        t0 = time.time()
-        while not fut.done() and time.time() - t0 < 2.5:
-            rclpy.spin_once(node, timeout_sec=0.05)
-        if fut.done():
-            return fut.result()
-    check(False, f"no reply from {name} after 4 requests")
+def call(srv_type, name, req):
+    return call_service(node, srv_type, name, req)
 
 
 names = call(ListParameters, "/robot/prb/list_parameters", ListParameters.Request()).result.names

@@ -7,7 +7,7 @@ import rclpy
 from rclpy.node import Node
 from std_srvs.srv import SetBool, Trigger
 
-from peer import Proc, check, spin_until
+from peer import Proc, call_service, check, spin_until
 
 rclpy.init()
 node = Node("service_peer")
@@ -26,19 +26,8 @@ probe = Proc("probe", "--call-trigger", "/py_trigger")
 probe.wait_for("READY")
 
 
-def call(srv, name, req):
-    cli = node.create_client(srv, name)
-    check(cli.wait_for_service(timeout_sec=10), f"{name} not available")
-    # wait_for_service sees only the request path; a reply sent before the reply path has
-    # matched is lost (the usual DDS service race), so resend as robust clients do.
-    for attempt in range(4):
-        fut = cli.call_async(req)
-        t0 = time.time()
-        while not fut.done() and time.time() - t0 < 2.5:
-            rclpy.spin_once(node, timeout_sec=0.05)
-        if fut.done():
-            return fut.result()
-    check(False, f"no reply from {name} after 4 requests")
+def call(srv_type, name, req):
+    return call_service(node, srv_type, name, req)
 
 
 r = call(Trigger, "/probe/trigger", Trigger.Request())

@@ -51,7 +51,7 @@ from rclpy.action import ActionClient
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 import yaml
-from peer import Proc, check, fail, fields, run_cli, spin_until
+from peer import Proc, check, fail, fields, keep_recent, run_cli, spin_until
 from robot.panda_fk import PandaFk
 
 CASE = sys.argv[1] if len(sys.argv) > 1 else "streams"
@@ -113,13 +113,7 @@ class Peer(Node):
         self.msgs = {}
 
         def keep(topic, typ, qos, n=50):
-            self.msgs[topic] = []
-
-            def cb(m):
-                lst = self.msgs[topic]
-                lst.append((time.monotonic(), m))
-                del lst[:-n]
-            self.create_subscription(typ, topic, cb, qos)
+            keep_recent(self, self.msgs, topic, typ, qos, n)
 
         for c in CAMS:
             keep(f"/camera_{c}/color/image_raw", Image, SENSOR, 3)

@@ -146,15 +146,13 @@ impl QueuedWriter {
         publish_time_ns: u64,
         cdr: Vec<u8>,
     ) -> Result<(), QueueError> {
-        self.push(
-            Cmd::Message(Item {
-                channel,
-                log_time_ns,
-                publish_time_ns,
-                cdr,
-            }),
-            true,
-        )
+        let item = Item {
+            channel,
+            log_time_ns,
+            publish_time_ns,
+            cdr,
+        };
+        self.push(Cmd::Message(item), true)
     }
 
     /// Queues a message or returns [`QueueError::Full`] at once (the caller counts the loss).
@@ -165,15 +163,13 @@ impl QueuedWriter {
         publish_time_ns: u64,
         cdr: Vec<u8>,
     ) -> Result<(), QueueError> {
-        self.push(
-            Cmd::Message(Item {
-                channel,
-                log_time_ns,
-                publish_time_ns,
-                cdr,
-            }),
-            false,
-        )
+        let item = Item {
+            channel,
+            log_time_ns,
+            publish_time_ns,
+            cdr,
+        };
+        self.push(Cmd::Message(item), false)
     }
 
     /// Declares a topic (see [`BagWriter::add_topic`]); waits until the writer thread has it,
