@@ -10,5 +10,13 @@ export LD_LIBRARY_PATH="$(cat .venv/typesupport/ldpath)${LD_LIBRARY_PATH:+:$LD_L
 cargo build --release --workspace --bins
 cargo clippy --release --workspace --all-targets -- -D warnings
 cargo test --release --workspace
+# The other distros' GUID layouts build (humble: ros2-client's 24-byte GIDs; jazzy = kilted's wire).
+cargo check --release -p twinloop --no-default-features --features humble
 export TWINLOOP_BIN="$PWD/target/release/twinloop"
 .venv/bin/python -m pytest -q tests/ "$@"
+# The same nodes against ROS 2 Jazzy's rclpy: the message, service, parameter and action
+# scenarios, the controller, the twin and the Bullet cell.
+if [ $# -eq 0 ]; then
+  PYTHONPATH="$(cat .venv-jazzy/typesupport/pythonpath)" LD_LIBRARY_PATH="$(cat .venv-jazzy/typesupport/ldpath)" \
+    .venv-jazzy/bin/python -m pytest -q tests/test_interop.py tests/test_controller.py tests/test_twin.py tests/test_bullet_cell.py
+fi

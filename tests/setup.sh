@@ -26,3 +26,13 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
 fi
 # rclpy typesupport for twinloop_msgs and the real cell's interfaces (not on PyPI).
 bash tests/typesupport.sh .venv
+# ROS 2 Jazzy beside Kilted: a second venv for tests/run.sh's Jazzy pass.
+[ -x .venv-jazzy/bin/python ] || "$py" -m venv .venv-jazzy
+stamp=.venv-jazzy/.requirements.sha
+want=$(cat tests/requirements/jazzy/*.txt | sha256sum | cut -d' ' -f1)
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  .venv-jazzy/bin/pip install -q --upgrade pip >/dev/null
+  .venv-jazzy/bin/pip install -q $(cat tests/requirements/jazzy/*.txt | sed 's/#.*//' | tr '\n' ' ')
+  echo "$want" > "$stamp"
+fi
+bash tests/typesupport.sh .venv-jazzy ros-jazzy-
