@@ -165,9 +165,10 @@ impl DivergenceMonitor {
         }
     }
 
-    /// A command (or hold) went to the arm at `now_s`.
+    /// A command (or hold) went to the arm at `now_s` (kept only while the monitor judges:
+    /// off, nothing would ever prune them).
     pub fn on_command(&mut self, now_s: f64, q: &[f64; DOF]) {
-        if self.linked_since.is_some() {
+        if self.cfg.enabled && self.linked_since.is_some() {
             self.sent.push_back((now_s, *q));
         }
     }
