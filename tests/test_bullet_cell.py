@@ -1,7 +1,13 @@
 """The pybullet Franka cell (tests/cell/bullet_cell.py) through DDS, rclpy clients only, one
 loopback namespace per case (tests/interop/scenario_bullet_cell.py says what each checks); and
 the cell's sans-IO gripper and goal rules on their own."""
+import json
+import os
+import subprocess
+import sys
+
 import pytest
+from conftest import ROOT, twinloop_bin
 
 CASES = ["trajectory", "invalid", "action", "gripper", "cabinet", "cameras"]
 
@@ -10,6 +16,31 @@ CASES = ["trajectory", "invalid", "action", "gripper", "cabinet", "cameras"]
 def test_bullet_cell(scenario, case):
     out = scenario("scenario_bullet_cell.py", case, timeout=120, binary=False)
     assert f"OK bullet_cell {case}" in out, out
+
+
+def test_twin_deployment_in_the_bullet_cell(tmp_path):
+    """assets/launch/twin.yaml against the Bullet cell, as the README's measurement runs it
+    (`twinloop eval --judge /cell`), two expert episodes: the loop runs, the cell's JTC accepts
+    every command, nothing halts, the real drawer moves and the twin's is compared with it.
+    The success rate is the measurement's figure, not asserted here."""
+    summary = tmp_path / "eval.json"
+    env = dict(os.environ, CELL_LOG=str(tmp_path / "cell.log"), TWINLOOP_VENV=sys.prefix)
+    cmd = ["bash", str(ROOT / "tests/netns.sh"), str(ROOT / "tests/cell/with_cell.sh"), "--",
+           twinloop_bin(), "eval", "--policy", "expert", "--split", "heldout_intra", "--episodes", "2",
+           "--launch", "assets/launch/twin.yaml", "--judge", "/cell", "--cell-reset", "/cell/reset",
+           "--episode-timeout-s", "30", "--json", str(summary), "--log", str(tmp_path / "nodes.log")]
+    r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    cell_log = (tmp_path / "cell.log").read_text() if (tmp_path / "cell.log").exists() else ""
+    context = f"{r.stdout[-3000:]}\n{r.stderr[-3000:]}\ncell:\n{cell_log[-3000:]}"
+    assert r.returncode == 0, context
+    eps = json.loads(summary.read_text())["episodes"]
+    assert len(eps) == 2 and all(e["outcome"] in ("success", "timeout") for e in eps), context
+    assert all(not e["halts"] for e in eps), context
+    assert all(e["state_error"] is not None for e in eps), context
+    assert max(e["max_progress"] for e in eps) > 0.05, context
+    rejected = [l for l in cell_log.splitlines() if "Rejected" in l or "trajectory" in l and "[ERROR]" in l]
+    assert not rejected, context
+    assert "Gripper Grasping succeeded" in cell_log, context
 
 
 # The sans-IO rules the cell applies (tests/cell/franka_gripper.py, tests/cell/jtc_goal.py).

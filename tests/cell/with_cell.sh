@@ -13,7 +13,7 @@ cell_args=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do cell_args+=("$1"); shift; done
 [ "${1:-}" = "--" ] && shift || { echo "usage: $0 [CELL OPTIONS...] -- COMMAND..." >&2; exit 2; }
 [ $# -gt 0 ] || { echo "with_cell.sh: no command after --" >&2; exit 2; }
-venv=${TWINLOOP_VENV:-.venv}
+venv=${TWINLOOP_VENV:-.venv}  # the Python (and its typesupport) the cell runs on
 [ -s "$venv/typesupport/pythonpath" ] || { echo "with_cell.sh: no $venv/typesupport: run tests/setup.sh" >&2; exit 2; }
 export PYTHONPATH="$(cat "$venv/typesupport/pythonpath"):$PWD/tests${PYTHONPATH:+:$PYTHONPATH}"
 export LD_LIBRARY_PATH="$(cat "$venv/typesupport/ldpath")${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
