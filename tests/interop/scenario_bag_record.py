@@ -12,7 +12,7 @@ from pathlib import Path
 import rclpy
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from geometry_msgs.msg import Accel, Twist
+from geometry_msgs.msg import Accel, Wrench
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
 
@@ -34,7 +34,7 @@ pubs = {
     "/camera/image_raw": node.create_publisher(Image, "/camera/image_raw", reliable),
     "/latched": node.create_publisher(String, "/latched", latched_qos),
     "/accel": node.create_publisher(Accel, "/accel", reliable),
-    "/twist": node.create_publisher(Twist, "/twist", best_effort),
+    "/wrench": node.create_publisher(Wrench, "/wrench", best_effort),
 }
 threading.Thread(target=lambda: rclpy.spin(node), daemon=True).start()
 
@@ -47,10 +47,10 @@ rec = Proc("bag", "record", "-o", str(out), "--all", "--exclude", "^/(rosout|par
            "--compression", "zstd", "--chunk-size", "200000", "--schema", f"geometry_msgs/msg/Accel={accel_msg}")
 for t in ["/chatter", "/joint_states", "/camera/image_raw", "/latched", "/accel"]:
     rec.wait_for(f"Subscribed to topic '{t}'", timeout=20)
-rec.wait_for("Skipping topic '/twist' [geometry_msgs/msg/Twist]", timeout=10)
+rec.wait_for("Skipping topic '/wrench' [geometry_msgs/msg/Wrench]", timeout=10)
 # Publish only once the recorder's readers are matched on our side, plus a settle for its side.
 t0 = time.time()
-while any(p.get_subscription_count() == 0 for t, p in pubs.items() if t not in ("/twist",)):
+while any(p.get_subscription_count() == 0 for t, p in pubs.items() if t not in ("/wrench",)):
     if time.time() - t0 > 15:
         fail("recorder's subscriptions never matched")
     time.sleep(0.05)
@@ -95,7 +95,7 @@ for i in range(200):  # 100 Hz joint states for 2 s, with strings, images and ac
         a.linear.x, a.angular.z = float(i), -0.5 * i
         pubs["/accel"].publish(a)
         sent["/accel"].append(accel_values(a))
-        pubs["/twist"].publish(Twist())
+        pubs["/wrench"].publish(Wrench())
     if i % 20 == 0:
         m = Image(height=480, width=640, encoding="rgb8", is_bigendian=0, step=640 * 3)
         m.header.frame_id = "camera_color_optical_frame"
@@ -128,10 +128,10 @@ with open(out, "rb") as f:
         conv = {"/chatter": lambda d: {"data": d.data}, "/latched": lambda d: {"data": d.data},
                 "/joint_states": js_values, "/camera/image_raw": img_values, "/accel": accel_values}[ch.topic]
         got_mcap[ch.topic].append(conv(dec))
-check("/twist" not in qos_meta, "/twist (unknown type) was recorded")
+check("/wrench" not in qos_meta, "/wrench (unknown type) was recorded")
 check("durability: 1" in qos_meta.get("/latched", ""), f"/latched QoS metadata: {qos_meta.get('/latched')!r}")
 for t in sent:
-    if t == "/twist":
+    if t == "/wrench":
         continue
     check(got_mcap[t] == sent[t], f"mcap_ros2: {t}: got {len(got_mcap[t])} messages, sent {len(sent[t])}; "
           f"first diff at {next((i for i, (a, b) in enumerate(zip(got_mcap[t], sent[t])) if a != b), None)}")
@@ -150,7 +150,7 @@ with AnyReader([out]) as reader:
         got_rb[conn.topic].append(conv(d))
 check(durability.get("/latched") == [1], f"rosbags sees /latched durability {durability.get('/latched')}")
 for t in sent:
-    if t != "/twist":
+    if t != "/wrench":
         check(got_rb[t] == sent[t], f"rosbags: {t}: got {len(got_rb[t])}, sent {len(sent[t])}")
 
 # --- bag info agrees with both readers ---
