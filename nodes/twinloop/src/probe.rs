@@ -92,7 +92,18 @@ impl<M: RosMessage> Relay for TypedRelay<M> {
     }
 }
 
+struct NoRelay;
+
+impl Relay for NoRelay {
+    fn pump(&self) -> usize {
+        0
+    }
+}
+
 fn relay<M: RosMessage>(node: &mut RosNode<ProbeConfig>) -> Result<Box<dyn Relay>> {
+    if M::TYPE_NAME.contains("/action/") {
+        return Ok(Box::new(NoRelay));
+    }
     let short = M::TYPE_NAME.replace("/msg/", "/").replace("/srv/", "/");
     let sub = node.subscription::<M>(&format!("relay_in/{short}"), qos::reliable())?;
     let publ = node.publisher::<M>(&format!("relay_out/{short}"), qos::reliable())?;
