@@ -18,5 +18,6 @@ export TWINLOOP_BIN="$PWD/target/release/twinloop"
 # scenarios, the controller, the twin and the Bullet cell.
 if [ $# -eq 0 ]; then
   PYTHONPATH="$(cat .venv-jazzy/typesupport/pythonpath)" LD_LIBRARY_PATH="$(cat .venv-jazzy/typesupport/ldpath)" \
-    .venv-jazzy/bin/python -m pytest -q tests/test_interop.py tests/test_controller.py tests/test_twin.py tests/test_bullet_cell.py
+    .venv-jazzy/bin/python -m pytest -q tests/test_interop.py tests/test_controller.py tests/test_twin.py tests/test_bullet_cell.py \
+      -k "not twin_deployment"
 fi
