@@ -12,7 +12,9 @@ cargo clippy --release --workspace --all-targets -- -D warnings
 cargo test --release --workspace
 # Our fixes to RustDDS (nodes/vendor/rustdds/PATCHES.md), by their regression tests.
 cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --lib -- \
-  repaired_fragments_of_received_samples_do_not_stall_reassembly
+  repaired_fragments_of_received_samples_do_not_stall_reassembly \
+  new_reader_of_durable_writer_gets_history_before_new_samples \
+  best_effort_reader_of_durable_writer_takes_pushes
 # The other distros' GUID layouts build (humble: ros2-client's 24-byte GIDs; jazzy = kilted's wire).
 cargo check --release -p twinloop --no-default-features --features humble
 export TWINLOOP_BIN="$PWD/target/release/twinloop"
