@@ -2,7 +2,7 @@
 netns (tests/interop/scenario_deploy.py says what each checks)."""
 import pytest
 
-CASES = ["loop", "halt", "replay", "determinism", "two_hosts"]
+CASES = ["loop", "restart", "halt", "replay", "determinism", "two_hosts"]
 
 
 @pytest.mark.parametrize("case", CASES)

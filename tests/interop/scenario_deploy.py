@@ -3,12 +3,13 @@ behaves like franka_ros2 with its own latency and dynamics). The nodes and their
 remaps come from assets/launch/twin.yaml, as `twinloop launch --print` resolves it; this script
 starts them itself so it can place them (and the robot) where each case needs.
 
-    scenario_deploy.py CASE     CASE: loop | drawer | halt | replay | determinism | two_hosts
+    scenario_deploy.py CASE     CASE: loop | restart | drawer | halt | replay | determinism | two_hosts
 
 loop:      stand-in + twin (twin mode) + fusion + controller, targets from this script: the
            commands reach the stand-in, it gets there by its own dynamics, the twin mirrors it
            (/twin/joint_states, /twin/tracking_error), only the robot publishes /joint_states,
            fusion publishes clouds of the twin's cameras, the controller reports `commanding`.
+restart:   each node killed and started again while the others run: the graph forms again.
 drawer:    the same with the policy node (expert): it opens the twin's drawer through the
            stand-in (the stand-in's fingers stop on the handle, as real ones would).
 halt:      the stand-in freezes, stops publishing, stops following: each time the controller's
@@ -333,33 +334,22 @@ def reach(peer, q_goal, tol_m=0.004, timeout=25.0):
     return err()
 
 
-def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None,
-               attempts=int(os.environ.get("DEPLOY_ATTEMPTS", "3"))):
-    """Starts the stand-in and twin.yaml's nodes. With `peer`, waits until the whole graph talks
-    (the twin's mirror, the cloud, the controller's status, the twin following the robot) and
-    starts everything again if it does not: under CPU load, RustDDS 0.15 and Fast DDS sometimes
-    finish endpoint discovery in one direction only (about once in 8 to 20 starts of this
-    deployment on a loaded 2-core machine; README, known issues). Each retry is printed.
-    DEPLOY_ATTEMPTS and DEPLOY_GRAPH_TIMEOUT_S change the policy (1 attempt: see the failure)."""
+def deployment(overrides, prefix_for=lambda name: (), standin_args=(), peer=None):
+    """Starts the stand-in and twin.yaml's nodes, once. With `peer`, waits until the whole graph
+    talks (the twin's mirror, the cloud, the controller's status, the twin following the robot);
+    DEPLOY_GRAPH_TIMEOUT_S (default 30) bounds the wait (tests/deploy/bench_starts.sh counts the
+    starts that form)."""
     nodes = launch_nodes(TEST_ARGS + overrides)
     check(set(nodes) >= {"twin", "fusion", "controller"}, f"twin.yaml nodes: {sorted(nodes)}")
-    for attempt in range(1, attempts + 1):
-        robot = standin(*standin_args, prefix=prefix_for("standin"))
-        # The controller too: on a robot PC it runs with priority; starved here it can see a fresh
-        # joint state as stale (its tick runs before its DDS thread delivers) and halt.
-        boost = ["nice", "-n", "-10"] if os.geteuid() == 0 else []
-        procs = {name: start(name, [*(boost if name == "controller" else []), *argv], prefix_for(name))
-                 for name, argv in nodes.items()}
-        if peer is None or graph_ready(peer, timeout=float(os.environ.get("DEPLOY_GRAPH_TIMEOUT_S", "30"))):
-            return robot, procs, nodes
-        if attempt == attempts:
-            fail_with_logs(f"the deployment's graph did not form in {attempts} starts: {missing(peer)}")
-        print(f"RETRY deployment (start {attempt} of {attempts}): {missing(peer)}", flush=True)
-        stop_all()
-        CHILDREN.clear()
-        for lst in peer.msgs.values():
-            lst.clear()
-        peer.spin_for(1.0)
+    robot = standin(*standin_args, prefix=prefix_for("standin"))
+    # The controller too: on a robot PC it runs with priority; starved here it can see a fresh
+    # joint state as stale (its tick runs before its DDS thread delivers) and halt.
+    boost = ["nice", "-n", "-10"] if os.geteuid() == 0 else []
+    procs = {name: start(name, [*(boost if name == "controller" else []), *argv], prefix_for(name))
+             for name, argv in nodes.items()}
+    if peer is not None and not graph_ready(peer, timeout=float(os.environ.get("DEPLOY_GRAPH_TIMEOUT_S", "30"))):
+        fail_with_logs(f"the deployment's graph did not form: {missing(peer)}")
+    return robot, procs, nodes
 
 
 def missing(peer):
@@ -424,6 +414,55 @@ def case_loop(peer):
     print(f"loop: 3 targets reached by the stand-in (TCP error <= {max(errs) * 1000:.2f} mm by its own /joint_states), "
           f"{n - n0} commands received, twin tracking error while moving up to {max(lags):.3f} rad, at rest < 0.02; "
           f"{len(peer.msgs['/fusion/points'])} clouds of 4096 points", flush=True)
+
+
+def case_restart(peer):
+    """Each node in turn killed (SIGKILL, no goodbye) and started again while the others run,
+    RESTART_ROUNDS times (default 1): the graph forms again with the new participant (fresh
+    commands reach the robot, the twin mirrors it, fusion publishes clouds); prints the time from
+    the new instance's start to that, per node."""
+    robot, procs, nodes = deployment(["with_policy:=false"], peer=peer)
+    base = np.array(READY)
+
+    def sweep(t):
+        q = base.copy()
+        q[0] += 0.2 * math.sin(0.5 * t)
+        return FK.tcp_pose(q)
+    peer.target = sweep
+    spin_until(peer, lambda: peer.status() == "commanding", 30, f"the controller commanding ({peer.status()})")
+    rounds = int(os.environ.get("RESTART_ROUNDS", "1"))
+    times = {name: [] for name in ("twin", "fusion", "controller", "standin")}
+    for _ in range(rounds):
+        for name in times:
+            old = robot if name == "standin" else procs[name]
+            old.p.kill()
+            old.p.wait()
+            CHILDREN.remove(old)
+            # What the killed node sent before it died is taken first, so "fresh" means its new
+            # instance (the time counts from the start of that).
+            peer.spin_for(0.3)
+            t0 = time.monotonic()
+            if name == "standin":
+                robot = standin()  # from its READY: the robot driver's start is not ours to count
+                t0 = time.monotonic()
+            else:
+                boost = ["nice", "-n", "-10"] if name == "controller" and os.geteuid() == 0 else []
+                procs[name] = start(name, [*boost, *nodes[name]])
+
+            def formed():
+                fresh = all(peer.since(t, t0) for t in ("/joint_states", "/twin/joint_states", "/fusion/points"))
+                return fresh and any(t >= t0 for t, _ in peer.cmds[-5:])
+            # A robot that went silent halts the controller, as it must: the operator re-enables.
+            deadline = time.monotonic() + 30
+            while not formed() and time.monotonic() < deadline:
+                if name == "standin" and peer.since("/joint_states", t0) and peer.status().startswith("halted"):
+                    peer.enable(True)
+                rclpy.spin_once(peer, timeout_sec=0.02)
+            check(formed(), f"the graph did not form again after {name} restarted: {missing(peer)}\n{logs()}")
+            times[name].append(time.monotonic() - t0)
+    peer.target = None
+    summary = ", ".join(f"{n} median {np.median(v):.2f} s max {max(v):.2f} s" for n, v in times.items())
+    print(f"restart: each node killed and started again {rounds} time(s), graph formed again after: {summary}", flush=True)
 
 
 def case_halt(peer):
@@ -894,7 +933,7 @@ def main():
     rclpy.init()
     peer = Checker()
     try:
-        {"loop": case_loop, "halt": case_halt, "replay": case_replay, "two_hosts": case_two_hosts, "drawer": case_drawer,
+        {"loop": case_loop, "restart": case_restart, "halt": case_halt, "replay": case_replay, "two_hosts": case_two_hosts, "drawer": case_drawer,
          "determinism": case_determinism}[CASE](peer)
     except BaseException:  # a failed check, or a bug in this script: never leave children behind
         print(logs(), flush=True)

@@ -297,12 +297,6 @@ def main():
     fusion = Proc(*args)
     fusion.wait_for("fusing 3 camera(s)", stream="err", timeout=20)
 
-    def heard_nothing():
-        # No cloud and not one image handled (no pair dropped, no extrinsics found): endpoint
-        # discovery between RustDDS and Fast DDS finished in one direction only, the known
-        # issue (README) the deployment tests also restart for.
-        return not sink.clouds and not any("dropped" in l or "extrinsics" in l for l in fusion.err)
-
     class Spinner(Node):
         pass
 
@@ -318,18 +312,7 @@ def main():
     def log_lines(text):
         return [line for line in fusion.err if text in line]
 
-    for attempt in (1, 2, 3):
-        t0 = time.time()
-        while time.time() - t0 < 30 and len(sink.clouds) < 5:
-            rclpy.spin_once(cams, timeout_sec=0.005)
-            rclpy.spin_once(sink, timeout_sec=0.005)
-        if len(sink.clouds) >= 5 or attempt == 3 or not heard_nothing():
-            break
-        print(f"RETRY fusion (start {attempt} of 3): it received no camera message in 30 s", flush=True)
-        fusion.stop()
-        fusion = Proc(*args)
-        fusion.wait_for("fusing 3 camera(s)", stream="err", timeout=20)
-    spin(lambda: len(sink.clouds) >= 5, 1, "5 clouds")
+    spin(lambda: len(sink.clouds) >= 5, 30, "5 clouds")
     for _, m in sink.clouds:
         check_cloud(m, cams.stamps)
     worst = max(check_cloud(m, cams.stamps)[1] for _, m in sink.clouds)
