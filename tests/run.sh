@@ -20,7 +20,9 @@ cargo check --release -p twinloop --no-default-features --features humble
 export TWINLOOP_BIN="$PWD/target/release/twinloop"
 .venv/bin/python -m pytest -q tests/ "$@"
 # The same nodes against ROS 2 Jazzy's rclpy: the message, service, parameter and action
-# scenarios, the controller, the twin and the Bullet cell.
+# scenarios, the controller, the twin and the Bullet cell (not its deployment episodes: over
+# Jazzy's rclpy the expert's first episode halted, panda_joint5 0.302 rad behind its commands,
+# the pacing problem of issue 23).
 if [ $# -eq 0 ]; then
   PYTHONPATH="$(cat .venv-jazzy/typesupport/pythonpath)" LD_LIBRARY_PATH="$(cat .venv-jazzy/typesupport/ldpath)" \
     .venv-jazzy/bin/python -m pytest -q tests/test_interop.py tests/test_controller.py tests/test_twin.py tests/test_bullet_cell.py \

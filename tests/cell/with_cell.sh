@@ -20,7 +20,11 @@ export LD_LIBRARY_PATH="$(cat "$venv/typesupport/ldpath")${LD_LIBRARY_PATH:+:$LD
 export FASTDDS_DEFAULT_PROFILES_FILE=${FASTDDS_DEFAULT_PROFILES_FILE:-$PWD/tests/fastdds_profile.xml}
 log=${CELL_LOG:-bags/cell.log}
 mkdir -p "$(dirname "$log")"
-"$venv/bin/python" tests/cell/bullet_cell.py "${cell_args[@]}" >"$log" 2>&1 &
+# The cell stands for the robot and its controller, which run real-time on the robot's side: run
+# as root it goes first, so its 1 kHz loop and /joint_states do not wait behind the nodes' CPU.
+prio=()
+[ "$(id -u)" = 0 ] && prio=(nice -n -10)
+"${prio[@]}" "$venv/bin/python" tests/cell/bullet_cell.py "${cell_args[@]}" >"$log" 2>&1 &
 cell=$!
 trap 'kill -INT $cell 2>/dev/null; wait $cell 2>/dev/null || true' EXIT
 for _ in $(seq 300); do

@@ -5,9 +5,14 @@
 # checker waits for, and the twin hearing the robot) and prints time-to-formed p50 / p99 / max.
 #
 #   bash tests/deploy/bench_starts.sh [N=100] [BUSY=2]
+# `restart` instead kills each node in turn (SIGKILL) and starts it again, ROUNDS times each, in
+# one deployment (scenario_deploy.py restart), and prints how long the graph took to form again:
+#   bash tests/deploy/bench_starts.sh restart [ROUNDS=20] [BUSY=2]
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-N=${1:-100}
+mode=starts
+[ "${1:-}" = restart ] && { mode=restart; shift; }
+N=${1:-$([ $mode = restart ] && echo 20 || echo 100)}
 BUSY=${2:-2}
 export PYTHONPATH="$(cat .venv/typesupport/pythonpath):$PWD/tests/interop:$PWD/tests"
 export LD_LIBRARY_PATH="$(cat .venv/typesupport/ldpath)"
@@ -17,6 +22,11 @@ log=$(mktemp -d)
 busy=()
 for _ in $(seq "$BUSY"); do (while :; do :; done) & busy+=($!); done
 trap 'kill "${busy[@]}" 2>/dev/null' EXIT
+if [ $mode = restart ]; then
+  RESTART_ROUNDS=$N ROS_DOMAIN_ID=19 bash tests/netns.sh .venv/bin/python tests/interop/scenario_deploy.py restart \
+    | grep -E '^(restart:|FAIL)'
+  exit "${PIPESTATUS[0]}"
+fi
 formed=()
 failed=0
 for i in $(seq "$N"); do
