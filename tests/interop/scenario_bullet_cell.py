@@ -546,8 +546,14 @@ def case_cabinet():
         q = nxt
     c.traj_pub.publish(trajectory(seg, dt=0.2))
     c.spin_for(3.5)
+    # The drawer's state and the score are two topics: their latest samples are of the same
+    # instant only once the drawer is at rest (a loaded cell may still be finishing the pull).
+    same = lambda: abs(c.progress[-1] - c.obj[-1].position[target]) < 1e-6  # noqa: E731
+    t0 = time.time()
+    while not same() and time.time() - t0 < 10:
+        rclpy.spin_once(c, timeout_sec=0.01)
     opened, progress = c.obj[-1].position[target], c.progress[-1]
-    check(opened > 0.1 and abs(progress - opened) < 1e-6, f"pulled {pull} m: drawer at {opened:.4f}, progress {progress:.4f}")
+    check(opened > 0.1 and same(), f"pulled {pull} m: drawer at {opened:.6f}, progress {progress:.6f}")
     others = np.delete(np.array(c.obj[-1].position), target)
     check(np.abs(others).max() < 2e-3, f"the other drawers moved: {c.obj[-1].position}")
     check(0.009 < c.width() < 0.019, f"the handle slipped: width {c.width():.4f}")
