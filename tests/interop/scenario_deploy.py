@@ -315,6 +315,15 @@ class Checker(Node):
         fail_with_logs("no reply from /controller/enable")
 
 
+def sweep(amplitude_rad, rate):
+    """A moving target (a function of time): READY with joint 1 swinging, so commands keep coming."""
+    def at(t):
+        q = np.array(READY)
+        q[0] += amplitude_rad * math.sin(rate * t)
+        return FK.tcp_pose(q)
+    return at
+
+
 def near_ready(seed, spread=0.4):
     rng = np.random.default_rng(seed)
     return np.array(READY) + rng.uniform(-spread, spread, 7) * np.array([1, 0.5, 1, 0.5, 1, 0.5, 1])
@@ -422,13 +431,7 @@ def case_restart(peer):
     commands reach the robot, the twin mirrors it, fusion publishes clouds); prints the time from
     the new instance's start to that, per node."""
     robot, procs, nodes = deployment(["with_policy:=false"], peer=peer)
-    base = np.array(READY)
-
-    def sweep(t):
-        q = base.copy()
-        q[0] += 0.2 * math.sin(0.5 * t)
-        return FK.tcp_pose(q)
-    peer.target = sweep
+    peer.target = sweep(0.2, 0.5)
     spin_until(peer, lambda: peer.status() == "commanding", 30, f"the controller commanding ({peer.status()})")
     rounds = int(os.environ.get("RESTART_ROUNDS", "1"))
     times = {name: [] for name in ("twin", "fusion", "controller", "standin")}
@@ -910,13 +913,7 @@ def two_hosts_compute(send_targets):
     peer.create_subscription(Image, "/camera_top/color/image_raw",
                              lambda m: imgs.append((m.width, m.height, len(m.data))), SENSOR)
     if send_targets:
-        base = np.array(READY)
-
-        def sweep(t):
-            q = base.copy()
-            q[0] += 0.3 * math.sin(0.8 * t)
-            return FK.tcp_pose(q)
-        peer.target = sweep
+        peer.target = sweep(0.3, 0.8)
     stop = []
     signal.signal(signal.SIGINT, lambda *_: stop.append(1))
     while not stop:
