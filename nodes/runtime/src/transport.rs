@@ -24,14 +24,18 @@
 //!   overflows. That is a receiver-side setting: the rclpy side needs the Fast DDS profile in
 //!   tests/fastdds_profile.xml (4 MiB socket buffers) and the kernel must allow it
 //!   (`net.core.rmem_max`). Our own sockets ask for [`SOCKET_BUFFER_BYTES`].
-//! * **Rust -> Rust, reliable, 140 MB/s of images (`bag record`), reception stalls for good.**
-//!   The kernel clamps SO_RCVBUF to `net.core.rmem_max` (often 208 KiB, 4 MiB here), about one
-//!   camera burst. Once datagrams overflow it, reliable repair starts, and RustDDS's assembler
-//!   turns a repaired fragment that arrives after its sample completed into a stale buffer
-//!   (same flaw as above); past 128 of them no fragmented sample of that writer completes.
-//!   So the receive buffers must not overflow: a process allowed to (CAP_NET_ADMIN, e.g. root
-//!   or a test's netns) sets [`FORCED_RECEIVE_BUFFER_BYTES`] with SO_RCVBUFFORCE, above
-//!   `rmem_max`; others need `rmem_max` raised (see [`MIN_USEFUL_RMEM_MAX_BYTES`]).
+//! * **Rust -> Rust, 140 MB/s of images (`bag record`) with the OS default socket buffers.**
+//!   Linux gives a UDP socket 208 KiB by default (raising it past `net.core.rmem_max` needs
+//!   CAP_NET_ADMIN); a set of six camera images is 4.6 MB of back-to-back 64 KB datagrams.
+//!   Before the fixes in `nodes/vendor/rustdds/PATCHES.md`, 85 % of the images were lost,
+//!   reliable: the burst overflowed the receiver's socket while its event loop was busy, and
+//!   the repairs came in bursts too. Every participant here now reads its sockets on receive
+//!   threads that queue up to [`FORCED_RECEIVE_BUFFER_BYTES`] for the event loop and repairs
+//!   fragments in runs. A process that may (CAP_NET_ADMIN) also raises its kernel buffers
+//!   (SO_RCVBUFFORCE), which covers a receive thread the host does not schedule; one that
+//!   may not paces each destination to [`SEND_RATE_LIMIT_BYTES_PER_S`] after a 128 KiB burst.
+//!   `TWINLOOP_DDS_OS_SOCKET_BUFFERS=1` leaves the socket buffers at the OS default, as a
+//!   process without the capability gets them.
 
 use rustdds::{DomainParticipant, DomainParticipantBuilder};
 use std::net::UdpSocket;
@@ -41,10 +45,10 @@ use std::time::{Duration, Instant};
 /// Linux clamps it to net.core.rmem_max / wmem_max.
 pub const SOCKET_BUFFER_BYTES: usize = 8 * 1024 * 1024;
 
-/// SO_RCVBUFFORCE asked for on the participant's UDP sockets when the process may exceed
-/// `net.core.rmem_max`: 32 MiB is about 230 ms of the twin's 140 MB/s camera load, so a
-/// receiving process descheduled for that long loses nothing. Memory is only used while
-/// datagrams wait.
+/// The receive threads' queue, and SO_RCVBUFFORCE asked for on the participant's UDP sockets
+/// when the process may exceed `net.core.rmem_max`: 32 MiB is about 230 ms of the twin's
+/// 140 MB/s camera load, so a receiving process descheduled for that long loses nothing.
+/// Memory is only used while datagrams wait.
 pub const FORCED_RECEIVE_BUFFER_BYTES: usize = 32 * 1024 * 1024;
 
 /// What participants built after [`set_forced_receive_buffer_bytes`] ask for instead of
@@ -52,7 +56,7 @@ pub const FORCED_RECEIVE_BUFFER_BYTES: usize = 32 * 1024 * 1024;
 static FORCED_RECEIVE_BUFFER_OVERRIDE: std::sync::atomic::AtomicUsize =
     std::sync::atomic::AtomicUsize::new(0);
 
-/// Sets the SO_RCVBUFFORCE size of participants created from now on, for a process that must
+/// Sets the receive queue and SO_RCVBUFFORCE size of participants created from now on, for a process that must
 /// ride out long stalls at a high data rate (`bag record` on a loaded machine). The memory is
 /// only taken while datagrams wait, but a stalled process can then hold that much per socket.
 pub fn set_forced_receive_buffer_bytes(bytes: usize) {
@@ -66,8 +70,19 @@ fn forced_receive_buffer_bytes() -> usize {
     }
 }
 
+/// Bytes per second one destination gets from this process after a 128 KiB burst (RustDDS's
+/// send pacing), when this process cannot raise its receive buffers (nor, then, can the
+/// twinloop peers it sends to): a burst of camera images then no longer overflows a receiver's
+/// 208 KiB socket while it waits to be scheduled. The pacing sleeps, which on a host loaded
+/// past its cores last milliseconds each, so processes that can force their buffers do not pace.
+pub const SEND_RATE_LIMIT_BYTES_PER_S: usize = 1 << 30;
+
 /// Below this kernel ceiling, a burst of one or two images overflows our receive sockets.
 pub const MIN_USEFUL_RMEM_MAX_BYTES: usize = 4 * 1024 * 1024;
+
+/// Set to `1` to leave every socket buffer at the OS default (no SO_RCVBUF/SO_SNDBUF request,
+/// no SO_RCVBUFFORCE): how a process without CAP_NET_ADMIN on a stock kernel runs.
+pub const OS_SOCKET_BUFFERS_ENV: &str = "TWINLOOP_DDS_OS_SOCKET_BUFFERS";
 
 /// Set to `1` to keep RustDDS's user-traffic multicast listener (its default).
 pub const USER_MULTICAST_ENV: &str = "TWINLOOP_DDS_USER_MULTICAST";
@@ -143,19 +158,31 @@ pub fn participant(
             }
         }
     };
+    let os_buffers = std::env::var(OS_SOCKET_BUFFERS_ENV).is_ok_and(|v| v.trim() == "1");
+    // Pacing protects receivers with small buffers; twinloop peers on this host have what this
+    // process has, and paced sleeps cost a loaded host dearly (see SEND_RATE_LIMIT_BYTES_PER_S).
+    let force = !os_buffers && udp_sockets::can_force_receive_buffers();
     let sockets_before = udp_sockets::open_fds();
+    let request = if os_buffers { 0 } else { SOCKET_BUFFER_BYTES };
     let dp = DomainParticipantBuilder::new(domain_id)
-        .socket_receive_buffer_size(SOCKET_BUFFER_BYTES)
-        .socket_send_buffer_size(SOCKET_BUFFER_BYTES)
+        .socket_receive_buffer_size(request)
+        .socket_send_buffer_size(request)
+        .receive_thread_queue_bytes(forced_receive_buffer_bytes())
+        .send_rate_limit(if force {
+            0
+        } else {
+            SEND_RATE_LIMIT_BYTES_PER_S
+        })
         .build()?;
     drop(guard);
     // The participant's sockets are the UDP sockets that appeared during build().
-    let forced = udp_sockets::force_receive_buffers(&sockets_before, forced_receive_buffer_bytes());
+    let forced =
+        force && udp_sockets::force_receive_buffers(&sockets_before, forced_receive_buffer_bytes());
     if let Some(max) = sysctl_bytes("/proc/sys/net/core/rmem_max") {
-        if max < MIN_USEFUL_RMEM_MAX_BYTES && !forced {
+        if max < MIN_USEFUL_RMEM_MAX_BYTES && !forced && !os_buffers {
             report.warnings.push(format!(
-                "net.core.rmem_max is {max} bytes: UDP receive buffers are clamped to it and \
-                 large messages (images) will be lost; raise it with \
+                "net.core.rmem_max is {max} bytes: UDP receive buffers are clamped to it, and \
+                 on a loaded host large messages (images) will be lost; raise it with \
                  `sudo sysctl -w net.core.rmem_max={MIN_USEFUL_RMEM_MAX_BYTES}`"
             ));
         }
@@ -190,6 +217,26 @@ mod udp_sockets {
             len: *mut u32,
         ) -> c_int;
         fn setsockopt(fd: c_int, level: c_int, name: c_int, val: *const c_void, len: u32) -> c_int;
+    }
+
+    /// Whether this process may set SO_RCVBUFFORCE (CAP_NET_ADMIN), tried on a socket of its own.
+    pub fn can_force_receive_buffers() -> bool {
+        use std::os::fd::AsRawFd;
+        let Ok(probe) = std::net::UdpSocket::bind(("127.0.0.1", 0)) else {
+            return false;
+        };
+        let v: c_int = 1 << 20;
+        // SAFETY: v outlives the call and its size is passed.
+        let rc = unsafe {
+            setsockopt(
+                probe.as_raw_fd(),
+                SOL_SOCKET,
+                SO_RCVBUFFORCE,
+                (&v as *const c_int).cast(),
+                std::mem::size_of::<c_int>() as u32,
+            )
+        };
+        rc == 0
     }
 
     /// The process's open file descriptors.
@@ -258,6 +305,9 @@ mod udp_sockets {
         Default::default()
     }
     pub fn force_receive_buffers(_: &std::collections::BTreeSet<i32>, _: usize) -> bool {
+        false
+    }
+    pub fn can_force_receive_buffers() -> bool {
         false
     }
 }

@@ -60,9 +60,10 @@ pub struct RecordArgs {
     /// Include hidden topics with --all / --regex.
     #[arg(long)]
     include_hidden_topics: bool,
-    /// UDP receive buffer per DDS socket in MiB, set past `net.core.rmem_max` where the process
-    /// may (CAP_NET_ADMIN): at 140 MB/s of images, 128 MiB (the kernel doubles it) rides out a
-    /// 1.8 s stall of this process; an overflow costs repairs, and RustDDS can then stall.
+    /// Datagrams each DDS socket's receive thread may queue, in MiB, and its kernel buffer
+    /// where the process may raise it (CAP_NET_ADMIN): at 140 MB/s of images, 128 MiB rides
+    /// out a 0.9 s stall of the recording (the kernel's share covers the receive thread's
+    /// own); an overflow costs repairs.
     #[arg(long = "receive-buffer-mib", default_value_t = 128)]
     receive_buffer_mib: usize,
 }
