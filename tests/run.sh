@@ -14,7 +14,11 @@ cargo test --release --workspace
 cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --lib -- \
   repaired_fragments_of_received_samples_do_not_stall_reassembly \
   new_reader_of_durable_writer_gets_history_before_new_samples \
-  best_effort_reader_of_durable_writer_takes_pushes
+  best_effort_reader_of_durable_writer_takes_pushes \
+  receive_thread_keeps_a_burst_larger_than_the_socket_buffer \
+  rate_limit_paces_each_destination \
+  requested_fragments_come_out_as_runs
+cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --test interrupted_poll_test
 # The other distros' GUID layouts build (humble: ros2-client's 24-byte GIDs; jazzy = kilted's wire).
 cargo check --release -p twinloop --no-default-features --features humble
 export TWINLOOP_BIN="$PWD/target/release/twinloop"

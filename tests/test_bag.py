@@ -36,3 +36,19 @@ def test_bag_record_twin_camera_load_loses_nothing(scenario):
 def test_bag_recover_after_sigkill(scenario):
     out = scenario("scenario_bag_load.py", "6", "1", "none", "--kill", timeout=180)
     assert "OK SIGKILLed recorder" in out, out
+
+
+def test_bag_record_camera_load_with_os_socket_buffers(scenario):
+    # The same load with every twinloop socket at the OS default receive buffer (208 KiB, as a
+    # process without CAP_NET_ADMIN has it): RustDDS's receive threads, send pacing and
+    # fragment repair by runs carry it with nothing lost.
+    out = scenario("scenario_bag_load.py", "10", "3", "none", timeout=240,
+                   env={"TWINLOOP_DDS_OS_SOCKET_BUFFERS": "1"})
+    assert "OK recorded all" in out, out
+
+
+@pytest.mark.parametrize("qos", ["reliable", "best-effort"])
+def test_stalled_reader_catches_up_or_resumes(scenario, qos):
+    out = scenario("scenario_stalled_reader.py", "14", "3", *(["--best-effort"] if qos == "best-effort" else []),
+                   timeout=240)
+    assert "OK stalled" in out, out
