@@ -52,3 +52,11 @@ def test_stalled_reader_catches_up_or_resumes(scenario, qos):
     out = scenario("scenario_stalled_reader.py", "14", "3", *(["--best-effort"] if qos == "best-effort" else []),
                    timeout=240)
     assert "OK stalled" in out, out
+
+
+def test_camera_load_reaches_rclpy_with_default_buffers(scenario):
+    # The same camera load into an rclpy subscriber, twinloop's sockets at the OS default (so it
+    # paces) and Fast DDS at its defaults (no profile): nothing lost, reliable.
+    out = scenario("scenario_camera_load_rclpy.py", "10", timeout=180,
+                   env={"TWINLOOP_DDS_OS_SOCKET_BUFFERS": "1"})
+    assert "OK rclpy received all" in out, out
