@@ -29,11 +29,10 @@
 //!   CAP_NET_ADMIN); a set of six camera images is 4.6 MB of back-to-back 64 KB datagrams.
 //!   Before the fixes in `nodes/vendor/rustdds/PATCHES.md`, 85 % of the images were lost,
 //!   reliable: the burst overflowed the receiver's socket while its event loop was busy, and
-//!   the repairs came in bursts too. Every participant here now reads its sockets on receive
-//!   threads that queue up to [`FORCED_RECEIVE_BUFFER_BYTES`] for the event loop and repairs
-//!   fragments in runs. A process that may (CAP_NET_ADMIN) also raises its kernel buffers
-//!   (SO_RCVBUFFORCE), which covers a receive thread the host does not schedule; one that
-//!   may not paces each destination to [`SEND_RATE_LIMIT_BYTES_PER_S`] after a 128 KiB burst.
+//!   the repairs came in bursts too. RustDDS now repairs fragments in runs. A process that may
+//!   (CAP_NET_ADMIN) raises its kernel buffers (SO_RCVBUFFORCE); one that may not reads its
+//!   sockets on receive threads that queue up to [`FORCED_RECEIVE_BUFFER_BYTES`] for the event
+//!   loop, and paces each destination to [`SEND_RATE_LIMIT_BYTES_PER_S`] after a 128 KiB burst.
 //!   `TWINLOOP_DDS_OS_SOCKET_BUFFERS=1` leaves the socket buffers at the OS default, as a
 //!   process without the capability gets them.
 
@@ -159,15 +158,17 @@ pub fn participant(
         }
     };
     let os_buffers = std::env::var(OS_SOCKET_BUFFERS_ENV).is_ok_and(|v| v.trim() == "1");
-    // Pacing protects receivers with small buffers; twinloop peers on this host have what this
-    // process has, and paced sleeps cost a loaded host dearly (see SEND_RATE_LIMIT_BYTES_PER_S).
+    // Receive threads and pacing are for small buffers: with raised ones the kernel covers the
+    // event loop's work, the threads' extra wake-ups cost a 2-core host CPU its real-time peers
+    // need, and paced sleeps cost a loaded host dearly (see SEND_RATE_LIMIT_BYTES_PER_S).
+    // twinloop peers on this host have what this process has.
     let force = !os_buffers && udp_sockets::can_force_receive_buffers();
     let sockets_before = udp_sockets::open_fds();
     let request = if os_buffers { 0 } else { SOCKET_BUFFER_BYTES };
     let dp = DomainParticipantBuilder::new(domain_id)
         .socket_receive_buffer_size(request)
         .socket_send_buffer_size(request)
-        .receive_thread_queue_bytes(forced_receive_buffer_bytes())
+        .receive_thread_queue_bytes(if force { 0 } else { forced_receive_buffer_bytes() })
         .send_rate_limit(if force {
             0
         } else {
