@@ -168,7 +168,11 @@ pub fn participant(
     let dp = DomainParticipantBuilder::new(domain_id)
         .socket_receive_buffer_size(request)
         .socket_send_buffer_size(request)
-        .receive_thread_queue_bytes(if force { 0 } else { forced_receive_buffer_bytes() })
+        .receive_thread_queue_bytes(if force {
+            0
+        } else {
+            forced_receive_buffer_bytes()
+        })
         .send_rate_limit(if force {
             0
         } else {
