@@ -227,14 +227,17 @@ mod udp_sockets {
     /// Whether this process may set SO_RCVBUFFORCE (CAP_NET_ADMIN), tried on a socket of its own.
     pub fn can_force_receive_buffers() -> bool {
         use std::os::fd::AsRawFd;
-        let Ok(probe) = std::net::UdpSocket::bind(("127.0.0.1", 0)) else {
-            return false;
-        };
-        let v: c_int = 1 << 20;
+        std::net::UdpSocket::bind(("127.0.0.1", 0))
+            .is_ok_and(|probe| set_receive_buffer_force(probe.as_raw_fd(), 1 << 20))
+    }
+
+    /// SO_RCVBUFFORCE to `bytes` on `fd`; false where the process may not (no CAP_NET_ADMIN).
+    fn set_receive_buffer_force(fd: c_int, bytes: usize) -> bool {
+        let v = c_int::try_from(bytes).unwrap_or(c_int::MAX);
         // SAFETY: v outlives the call and its size is passed.
         let rc = unsafe {
             setsockopt(
-                probe.as_raw_fd(),
+                fd,
                 SOL_SOCKET,
                 SO_RCVBUFFORCE,
                 (&v as *const c_int).cast(),
@@ -274,7 +277,6 @@ mod udp_sockets {
     /// SO_RCVBUFFORCE on every UDP socket opened since `before`; true if it took on all of
     /// them (false without CAP_NET_ADMIN, or with no new socket).
     pub fn force_receive_buffers(before: &BTreeSet<c_int>, bytes: usize) -> bool {
-        let v = c_int::try_from(bytes).unwrap_or(c_int::MAX);
         let mut any = false;
         for fd in open_fds().difference(before).copied() {
             if int_option(fd, SO_TYPE) != Some(SOCK_DGRAM)
@@ -282,17 +284,7 @@ mod udp_sockets {
             {
                 continue;
             }
-            // SAFETY: v outlives the call and its size is passed.
-            let rc = unsafe {
-                setsockopt(
-                    fd,
-                    SOL_SOCKET,
-                    SO_RCVBUFFORCE,
-                    (&v as *const c_int).cast(),
-                    std::mem::size_of::<c_int>() as u32,
-                )
-            };
-            if rc != 0 {
+            if !set_receive_buffer_force(fd, bytes) {
                 return false;
             }
             any = true;
