@@ -3,8 +3,10 @@ scenario (an rclpy peer script that starts the Rust nodes it needs) in its own l
 network namespace with its own ROS_DOMAIN_ID."""
 import itertools
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -35,8 +37,18 @@ def _kill_leftovers(bin_path):
 
 def run_scenario(script, *args, timeout=120, env=None, binary=True):
     """Runs tests/interop/<script> in a fresh netns; fails the test with its output on error.
-    binary=False: a scenario of Python peers only, which needs no twinloop binary."""
-    e = dict(os.environ)
+    binary=False: a scenario of Python peers only, which needs no twinloop binary.
+    The scenario's temporary files (recordings of up to a few GB) go in a TMPDIR of its own,
+    removed when it ends however it ends: a killed scenario cannot clean up after itself."""
+    tmp = tempfile.mkdtemp(prefix=f"{Path(script).stem}_")
+    try:
+        return _run_scenario(script, args, timeout, env, binary, tmp)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _run_scenario(script, args, timeout, env, binary, tmp):
+    e = dict(os.environ, TMPDIR=tmp)
     if binary:
         e["TWINLOOP_BIN"] = twinloop_bin()
     e.update({

@@ -4,8 +4,10 @@ topic, counted in the file with PyPI mcap.
 
 usage: scenario_bag_load.py SECONDS CAMERAS COMPRESSION [OUT_DIR] [--kill] [--best-effort]
 With --kill the recorder is SIGKILLed halfway and `bag recover` must give back a complete file."""
+import atexit
 import json
 import os
+import shutil
 import subprocess
 import signal
 import sys
@@ -18,7 +20,11 @@ from peer import Proc, check, fail, run_cli
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 kill = "--kill" in sys.argv
 seconds, cameras, compression = float(args[0]), int(args[1]), args[2]
-out_dir = Path(args[3]) if len(args) > 3 else Path(tempfile.mkdtemp(prefix="bag_load_"))
+if len(args) > 3:
+    out_dir = Path(args[3])
+else:  # a recording of ~1.3 GB per 10 s of 3 cameras: not left behind
+    out_dir = Path(tempfile.mkdtemp(prefix="bag_load_"))
+    atexit.register(shutil.rmtree, out_dir, ignore_errors=True)
 out_dir.mkdir(parents=True, exist_ok=True)
 out = out_dir / "load.mcap"
 if out.exists():
