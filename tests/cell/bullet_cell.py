@@ -17,7 +17,8 @@ own dynamics), as one rclpy process.
   plinth when lifted; a new episode resets cabinet, arm (READY) and gripper (open), as an
   operator sets the cell up. `/cell/reset` (std_srvs/Trigger) does the same for the current
   episode. Scoring, which the stack never reads: `/cell/object_joint_states`,
-  `/cell/task_progress` (motion in the task's direction), `/cell/task_success`.
+  `/cell/task_progress` (motion in the task's direction), `/cell/task_success`, and
+  `/cell/task` (latched: the /twin/task episode set up and scored).
 - `--cameras`: the twin's three RGB-D cameras rendered in this world (tests/cell/bullet_cameras.py).
 
     bullet_cell.py [--controller panda_arm_controller] [--latency-ms 0] [--noise-rad 0] ...
@@ -340,6 +341,7 @@ class Cell:
         self.js_pub = self.node.create_publisher(JointState, "/joint_states", 10)
         self.gripper = GripperActions(self.grip, self.hand, self.lock, lambda: self.t_sim, self.finger_names, g)
         self.node.create_subscription(TaskInfo, "/twin/task", self.on_task, latched, callback_group=g)
+        self.task_pub = self.node.create_publisher(TaskInfo, "/cell/task", latched)
         self.node.create_service(Trigger, "/cell/reset", self.on_reset, callback_group=g)
         self.obj_pub = self.node.create_publisher(JointState, "/cell/object_joint_states", 10)
         self.progress_pub = self.node.create_publisher(Float64, "/cell/task_progress", 10)
@@ -380,6 +382,8 @@ class Cell:
                 self.set_episode(task_episode(m, self.a))
             except ValueError as e:
                 self.log().error(f"/twin/task episode {m.episode}: {e}")
+                return
+            self.task_pub.publish(m)  # the episode this judge now scores (`twinloop eval` waits for it)
 
     def set_episode(self, ep):
         """A new episode: a fresh pose error, then the cell set up for it."""

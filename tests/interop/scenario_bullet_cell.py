@@ -130,6 +130,8 @@ class Client(Node):
         self.traj_pub = self.create_publisher(JointTrajectory, "/panda_arm_controller/joint_trajectory", 10)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.task_pub = self.create_publisher(TaskInfo, "/twin/task", latched)
+        self.judged = []  # /cell/task: the episodes the cell has set up
+        self.create_subscription(TaskInfo, "/cell/task", lambda m: self.judged.append(m.episode), latched)
         self.fjt = ActionClient(self, FollowJointTrajectory, "/panda_arm_controller/follow_joint_trajectory")
         self.grip = {n: ActionClient(self, t, f"/panda_gripper/{n}") for n, t in
                      (("homing", Homing), ("move", Move), ("grasp", Grasp), ("gripper_action", GripperCommand))}
@@ -565,6 +567,7 @@ def case_cabinet():
     check(np.abs(c.q() - READY).max() < 2e-3 and abs(c.width() - 0.08) < 1e-3, f"not set up: arm {c.q() - READY}, width {c.width()}")
     want = [0.05 if j == target else 0.0 for j in range(3)]
     check(np.abs(np.subtract(c.obj[-1].position, want)).max() < 1e-3 and abs(c.progress[-1]) < 1e-3, f"drawers {c.obj[-1].position} ({want} wanted)")
+    check(c.judged[-1:] == [2], f"/cell/task shows episodes {c.judged}, not the one set up (2)")
     resp = c.call(c.reset_srv)
     check(resp.success, f"/cell/reset: {resp}")
     spin_until(c, lambda: cell.count("episode 2:") == 2, timeout=5, what="/cell/reset to set the episode up again")

@@ -2,7 +2,8 @@
 //! (rcl_interfaces/SetParameters), calls `/twin/reset` and the policy's `~/reset`
 //! (std_srvs/Trigger) with the controller disabled around them (`~/enable`, std_srvs/SetBool:
 //! the arm jumps home at a reset, so the controller starts again from there), reads
-//! `/twin/task_success` + `/twin/task_progress`, and measures the loop latency from the policy's
+//! `/twin/task_success` + `/twin/task_progress` (or a judge's, after waiting until that judge
+//! has taken the twin's new episode: its `NS/task`), and measures the loop latency from the policy's
 //! target stamps (the stamp of the sensor data it acted on).
 //! It also publishes the Panda's URDF on `/robot_description` (latched, like
 //! robot_state_publisher), so the bag shows the robot in Foxglove (driven by `/tf`).
@@ -59,6 +60,11 @@ pub struct DdsCell {
     progress: Subscription<Float64>,
     /// The twin's own progress, when the judge is elsewhere.
     twin_progress: Option<Subscription<Float64>>,
+    /// When the judge is elsewhere: the twin's `/twin/task` and the judge's `NS/task` (the
+    /// episode it has set up and scores), and the newest episode number seen on each.
+    tasks: Option<(Subscription<TaskInfo>, Subscription<TaskInfo>)>,
+    twin_episode: Option<u64>,
+    judge_episode: Option<u64>,
     cell_reset: Option<(String, Client<TriggerRequest, TriggerResponse>)>,
     status: Subscription<ControllerStatus>,
     halted: bool,
@@ -113,9 +119,17 @@ impl DdsCell {
         let judged = |t: &str| format!("{}/{}", names.judge.trim_end_matches('/'), t);
         let success = node.subscription::<Bool>(&judged("task_success"), qos::reliable())?;
         let progress = node.subscription::<Float64>(&judged("task_progress"), qos::reliable())?;
-        let twin_progress = match judged("task_progress") == io::TASK_PROGRESS.name {
+        let judge_is_twin = judged("task_progress") == io::TASK_PROGRESS.name;
+        let twin_progress = match judge_is_twin {
             true => None,
             false => Some(node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?),
+        };
+        let tasks = match judge_is_twin {
+            true => None,
+            false => Some((
+                node.subscription::<TaskInfo>(io::TASK.name, qos::latched())?,
+                node.subscription::<TaskInfo>(&judged("task"), qos::latched())?,
+            )),
         };
         let cell_reset = match &names.cell_reset {
             Some(name) => Some((name.clone(), node.client::<Trigger>(name)?)),
@@ -155,6 +169,9 @@ impl DdsCell {
             success,
             progress,
             twin_progress,
+            tasks,
+            twin_episode: None,
+            judge_episode: None,
             cell_reset,
             status,
             halted: false,
@@ -259,6 +276,46 @@ impl DdsCell {
         Err(format!("{what}: no answer within {timeout_s:.0} s"))
     }
 
+    fn drain_tasks(&mut self) {
+        if let Some((twin, judge)) = &self.tasks {
+            while let Ok(Some((m, _))) = twin.take() {
+                self.twin_episode = Some(m.episode);
+            }
+            while let Ok(Some((m, _))) = judge.take() {
+                self.judge_episode = Some(m.episode);
+            }
+        }
+    }
+
+    /// After the twin's reset, with a judge elsewhere that says what it scores (`NS/task`):
+    /// waits until it has set up the twin's new episode. The judge hears of it on `/twin/task`
+    /// (a world that follows the twin's episodes), possibly after this process does: a twin
+    /// that has just started is still being discovered there. A judge without `NS/task` (a
+    /// person at the cell) is not waited for.
+    fn await_judge(&mut self, before: Option<u64>, timeout_s: f64) -> Result<(), String> {
+        let Some((_, judge)) = &self.tasks else {
+            return Ok(());
+        };
+        if judge.get_publisher_count(self.node.ros_node()) == 0 {
+            return Ok(());
+        }
+        let until = Instant::now() + Duration::from_secs_f64(timeout_s);
+        loop {
+            self.drain_tasks();
+            if let Some(e) = self.twin_episode.filter(|e| Some(*e) != before) {
+                if self.judge_episode == Some(e) {
+                    return Ok(());
+                }
+            }
+            if Instant::now() >= until || !self.wait(0.01) {
+                return Err(format!(
+                    "the judge did not take the twin's new episode within {timeout_s:.0} s: twin episode {:?} (before the reset {before:?}), judge episode {:?}",
+                    self.twin_episode, self.judge_episode
+                ));
+            }
+        }
+    }
+
     fn enable_controller(&mut self, on: bool) {
         if self.controller_absent {
             return;
@@ -305,6 +362,8 @@ impl Cell for DdsCell {
                 ));
             }
         }
+        self.drain_tasks();
+        let before = self.twin_episode;
         let r = Self::call(
             &self.node,
             &self.twin_reset,
@@ -315,6 +374,7 @@ impl Cell for DdsCell {
         if !r.success {
             return Err(r.message);
         }
+        self.await_judge(before, t)?;
         // The policy also resets on the twin's new point indicator; the call makes it
         // certain. A policy without the service only costs this short wait.
         let _ = Self::call(
