@@ -327,10 +327,19 @@ mod tests {
             .unwrap();
         let mut saw_full = false;
         let mut failure = None;
-        for i in 0..100_000u64 {
+        // The write fails once the file's 1 MiB buffer goes to /dev/full: some 256 messages must
+        // pass the 1-byte queue first, each only once the writer thread has taken the last one,
+        // so the loop runs until then (a fixed count of tries ran out on a loaded machine).
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        let mut i = 0u64;
+        while std::time::Instant::now() < deadline {
+            i += 1;
             match q.try_write(a, i, i, vec![0; 4096]) {
                 Ok(()) => {}
-                Err(QueueError::Full { .. }) => saw_full = true,
+                Err(QueueError::Full { .. }) => {
+                    saw_full = true;
+                    std::thread::yield_now();
+                }
                 Err(e) => {
                     failure = Some(e);
                     break;
