@@ -16,6 +16,11 @@ def test_bag_play_python_written_files(scenario):
     assert "OK bag play" in out, out
 
 
+def test_bag_directories_as_rosbag2_writes_them(scenario):
+    out = scenario("scenario_bag_directory.py", timeout=180)
+    assert "OK bag directory" in out, out
+
+
 def test_bag_record_twin_camera_load_loses_nothing(scenario):
     # The twin's three 640x480 color + depth cameras at 30 Hz and 1 kHz joint states, with the
     # twin's QoS (reliable keep-last-10), for 10 s: the CI version of the 60 s README figure.

@@ -180,6 +180,32 @@ ROSBAG2_V8_KEYS = {
 ROSBAG2_TOPIC_KEYS = ("name", "type", "serialization_format", "offered_qos_profiles", "type_description_hash")
 
 
+def metadata_problems(meta):
+    """What rosbag2's version 8 decoder would miss in a bag metadata mapping."""
+    problems = [k for k, ty in ROSBAG2_V8_KEYS.items() if not isinstance(meta.get(k), ty)]
+    for t in meta.get("topics_with_message_count", []):
+        tm = t.get("topic_metadata", {})
+        problems += [f"topic {tm.get('name')}: {k}" for k in ROSBAG2_TOPIC_KEYS if not isinstance(tm.get(k), str)]
+        if not isinstance(t.get("message_count"), int):
+            problems.append(f"topic {tm.get('name')}: message_count")
+    for fi in meta.get("files", []):
+        problems += [f"files: {k}" for k in ("path", "starting_time", "duration", "message_count") if k not in fi]
+    return problems
+
+
+def cmd_rosbag2_dir(path):
+    """A bag directory: its metadata.yaml checked against rosbag2's decoder, then the bag read
+    by rosbags' rosbag2 reader (which follows metadata.yaml): topics, counts, messages in order."""
+    import yaml
+    from rosbags.rosbag2 import Reader
+
+    meta = yaml.safe_load((Path(path) / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    with Reader(path) as r:
+        listed = {c.topic: c.msgcount for c in r.connections}
+        messages = [[c.topic, t, digest(raw)] for c, t, raw in r.messages()]
+    return {"meta": meta, "problems": metadata_problems(meta), "rosbags_listed": listed, "messages": messages}
+
+
 def cmd_rosbag2_metadata(path):
     """The `rosbag2` metadata record's serialized_metadata: checked against what rosbag2's
     decoder requires, then used as metadata.yaml of a rosbag2 directory that rosbags opens."""
@@ -194,14 +220,7 @@ def cmd_rosbag2_metadata(path):
         records = [m.metadata for m in make_reader(f).iter_metadata() if m.name == "rosbag2"]
     assert len(records) == 1, records
     meta = yaml.safe_load(records[0]["serialized_metadata"])
-    problems = [k for k, ty in ROSBAG2_V8_KEYS.items() if not isinstance(meta.get(k), ty)]
-    for t in meta.get("topics_with_message_count", []):
-        tm = t.get("topic_metadata", {})
-        problems += [f"topic {tm.get('name')}: {k}" for k in ROSBAG2_TOPIC_KEYS if not isinstance(tm.get(k), str)]
-        if not isinstance(t.get("message_count"), int):
-            problems.append(f"topic {tm.get('name')}: message_count")
-    for fi in meta.get("files", []):
-        problems += [f"files: {k}" for k in ("path", "starting_time", "duration", "message_count") if k not in fi]
+    problems = metadata_problems(meta)
     with tempfile.TemporaryDirectory() as d:
         shutil.copy(path, Path(d) / Path(path).name)
         (Path(d) / "metadata.yaml").write_text(yaml.safe_dump({"rosbag2_bagfile_information": meta}))

@@ -1,7 +1,7 @@
-"""Bags written by mcap_ros2.writer and by rosbags -> `twinloop bag play` -> an rclpy subscriber
-receives every message, in order per topic, with the recorded spacing (p95 error under 15 ms);
-/clock when asked; start paused and resume through the `~/resume` service; `bag info` counts
-agree with the Python readers."""
+"""Bags written by mcap_ros2.writer (a file) and by rosbags (a bag directory) -> `twinloop bag play`
+-> an rclpy subscriber receives every message, in order per topic, with the recorded spacing (p95
+error under 15 ms); /clock when asked; start paused and resume through the `~/resume` service;
+`bag info` counts agree with the Python readers."""
 import tempfile
 import threading
 import time
@@ -73,7 +73,7 @@ def write_rosbags(outdir):
         m = String(data=v["data"]) if topic == "/chatter" else JointState(name=v["name"], position=v["position"])
         w.write(conns[topic], lt, serialize_message(m))
     w.close()
-    return sorted(Path(outdir).glob("*.mcap"))[0]
+    return Path(outdir)  # played as the bag directory rosbag2 would take
 
 
 rclpy.init()
@@ -141,9 +141,10 @@ def bag_info_counts(path):
         rb = {c.topic: c.msgcount for c in r.connections}
     from mcap.reader import make_reader
     mc = {}
-    with open(path, "rb") as f:
-        for _, ch, _ in make_reader(f).iter_messages():
-            mc[ch.topic] = mc.get(ch.topic, 0) + 1
+    for file in sorted(Path(path).glob("*.mcap")) if Path(path).is_dir() else [path]:
+        with open(file, "rb") as f:
+            for _, ch, _ in make_reader(f).iter_messages():
+                mc[ch.topic] = mc.get(ch.topic, 0) + 1
     check(counts == rb == mc, f"bag info {counts} vs rosbags {rb} vs mcap {mc}")
 
 
@@ -168,7 +169,7 @@ def play_mcap_ros2():
 
 p95_a, max_a, tried_a = best_of("mcap_ros2 file", 3, play_mcap_ros2)
 
-# 2) rosbags' file, rate 2, started paused and resumed by the service.
+# 2) rosbags' bag directory, rate 2, started paused and resumed by the service.
 f2 = write_rosbags(tmp / "rosbags_bag")
 bag_info_counts(f2)
 
@@ -187,9 +188,9 @@ def play_rosbags_paused():
     print(p.wait_for("Played ", timeout=30))
     time.sleep(0.5)
     check(p.stop() == 0, f"player failed:\n{p.output()}")
-    return check_playback("rosbags file (rate 2, resumed)", 2.0)
+    return check_playback("rosbags directory (rate 2, resumed)", 2.0)
 
 
-p95_b, max_b, tried_b = best_of("rosbags file", 3, play_rosbags_paused)
+p95_b, max_b, tried_b = best_of("rosbags directory", 3, play_rosbags_paused)
 print(f"OK bag play: every message in order on every attempt; spacing error p95 {p95_a:.2f} ms / {p95_b:.2f} ms "
       f"(max {max_a:.2f} / {max_b:.2f}; attempts {tried_a} / {tried_b}); /clock; resume by service")

@@ -9,7 +9,7 @@ mod record;
 use anyhow::{Context as _, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use std::path::PathBuf;
-use twinloop_bag::{BagInfo, BagReader, Compression, WriterOptions};
+use twinloop_bag::{Bag, BagInfo, Compression, WriterOptions};
 use twinloop_runtime::RosArgs;
 
 #[derive(Args)]
@@ -20,19 +20,21 @@ pub struct BagArgs {
 
 #[derive(Subcommand)]
 enum BagCommand {
-    /// Record topics from the DDS graph into an MCAP file (like `ros2 bag record -s mcap`).
+    /// Record topics from the DDS graph into a bag directory or MCAP file (like `ros2 bag record -s mcap`).
     Record(record::RecordArgs),
-    /// Publish an MCAP bag's messages with their recorded timing (like `ros2 bag play`).
+    /// Publish a bag's messages (directory or MCAP file) with their recorded timing (like `ros2 bag play`).
     Play(play::PlayArgs),
     /// Print what `ros2 bag info` prints: duration, start/end, size, counts per topic.
     Info {
-        /// One file, or every file of a split bag.
+        /// A bag directory or file; several for the files of a split bag.
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
     /// Rewrite a damaged or unfinished bag (e.g. a SIGKILLed recorder's) as a complete file.
     Recover {
+        /// A bag directory or MCAP file.
         input: PathBuf,
+        /// `*.mcap`: one file; else a new bag directory.
         output: PathBuf,
         #[arg(long, value_enum, default_value_t = CompressionArg::None)]
         compression: CompressionArg,
@@ -72,11 +74,11 @@ pub fn run(args: BagArgs, ros: RosArgs) -> Result<()> {
         BagCommand::Info { files } => {
             let mut parts = Vec::new();
             for f in &files {
-                let bag = BagReader::open(f)?;
-                if let Some(scan) = bag.scan_report() {
+                let bag = Bag::open(f)?;
+                for (path, scan) in bag.scan_reports() {
                     eprintln!(
                         "note: {} has no usable summary; counted by a scan ({} of {} bytes readable{})",
-                        f.display(),
+                        path.display(),
                         scan.valid_bytes,
                         scan.file_bytes,
                         scan.stopped_because

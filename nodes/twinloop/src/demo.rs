@@ -574,7 +574,7 @@ pub fn run(args: DemoArgs, _ros: RosArgs) -> Result<()> {
         None => println!("  the launch did not report an exit code"),
     }
     if !args.no_bag {
-        match twinloop_bag::BagReader::open(&bag) {
+        match twinloop_bag::Bag::open(&bag) {
             Ok(reader) => {
                 let info = reader.info();
                 println!(

@@ -28,6 +28,8 @@ pub enum BagError {
         path: PathBuf,
         source: mcap::McapError,
     },
+    #[error("bag directory {path}: {why}")]
+    BagDirectory { path: PathBuf, why: String },
     #[error("{path} is not an MCAP file (bad magic or header)")]
     NotMcap { path: PathBuf },
     #[error("the writer already failed ({0}); finish() or drop it and start a new bag")]

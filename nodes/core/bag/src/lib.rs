@@ -1,9 +1,11 @@
 //! twinloop-bag: the MCAP bag core behind `twinloop bag record | play | info`.
 //!
 //! Plain library code with no DDS: [`BagWriter`] stores raw CDR payloads in rosbag2-compatible
-//! MCAP, [`BagReader`] reads any ROS 2 MCAP (falling back to a linear scan for crashed files),
+//! MCAP files or rosbag2 bag directories, [`BagReader`] reads any ROS 2 MCAP (falling back to a
+//! linear scan for crashed files), [`Bag`] a file or a bag directory (split files as one),
 //! [`recover()`] rewrites such a file complete, and [`Scheduler`]/[`ClockTicker`] time playback.
 
+pub mod bag;
 mod error;
 pub mod info;
 pub mod playback;
@@ -13,6 +15,7 @@ pub mod reader;
 pub mod recover;
 pub mod writer;
 
+pub use bag::{bag_files, Bag, BagMessages};
 pub use error::BagError;
 pub use info::{BagInfo, TopicCount};
 pub use playback::{ClockTicker, PlaybackClock, PlaybackSettings, Scheduler, Step};
@@ -35,6 +38,7 @@ mod tests {
         fn send<T: Send>() {}
         send::<crate::BagWriter>();
         send::<crate::BagReader>();
+        send::<crate::Bag>();
         send::<crate::Messages<'static>>();
         send::<crate::Scheduler>();
         send::<crate::QueuedWriter>();

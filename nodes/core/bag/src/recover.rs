@@ -1,22 +1,26 @@
-//! Rewrites a damaged or unindexed bag (e.g. from a SIGKILLed recorder) as a complete MCAP.
+//! Rewrites a damaged or unindexed bag (e.g. from a SIGKILLed recorder) as a complete MCAP file
+//! or bag directory.
 
 use std::path::Path;
 
-use crate::reader::{BagReader, ReadFilter, ScanReport};
+use crate::bag::Bag;
+use crate::reader::{ReadFilter, ScanReport};
 use crate::writer::{BagWriter, WriterOptions};
 use crate::BagError;
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct RecoverReport {
     pub messages: u64,
-    /// Present when the input had no usable summary (the usual case for a crashed writer).
+    /// Present when the input (its first such file) had no usable summary (the usual case
+    /// for a crashed writer).
     pub scan: Option<ScanReport>,
     /// Topics dropped because the input lacks what a ROS 2 bag needs (`topic: reason`).
     pub skipped_topics: Vec<String>,
 }
 
-/// Copies every readable message of `input` into a new, fully indexed `output`, in log-time
-/// order, keeping schemas and `offered_qos_profiles` verbatim. `output` must not split.
+/// Copies every readable message of `input` (a file or bag directory) into a new, fully indexed
+/// `output` (`*.mcap`: a file, else a bag directory), file by file in log-time order, keeping
+/// schemas and `offered_qos_profiles` verbatim. `output` must not split.
 pub fn recover(
     input: impl AsRef<Path>,
     output: impl AsRef<Path>,
@@ -27,8 +31,8 @@ pub fn recover(
             "recover writes one file: remove the split options".into(),
         ));
     }
-    let bag = BagReader::open(&input)?;
-    let mut writer = BagWriter::create(&output, options)?;
+    let bag = Bag::open(&input)?;
+    let mut writer = BagWriter::create_bag(output, options)?;
     let mut handles = std::collections::HashMap::new();
     let mut skipped_topics = Vec::new();
     for t in bag.topics() {
@@ -56,9 +60,10 @@ pub fn recover(
         }
     }
     writer.finish()?;
+    let scan = bag.scan_reports().next().map(|(_, s)| s.clone());
     Ok(RecoverReport {
         messages,
-        scan: bag.scan_report().cloned(),
+        scan,
         skipped_topics,
     })
 }

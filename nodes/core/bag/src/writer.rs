@@ -159,6 +159,10 @@ pub struct WrittenBag {
 /// finishes on a best-effort basis and ignores errors.
 pub struct BagWriter {
     base: PathBuf,
+    /// A rosbag2 bag directory: files `NAME_<i>.mcap` in it and its `metadata.yaml`.
+    directory: Option<PathBuf>,
+    /// The files finished so far, for the directory's `metadata.yaml`.
+    finished: Vec<FileSummary>,
     options: WriterOptions,
     topics: Vec<TopicDef>,
     current: Option<OpenFile>,
@@ -181,6 +185,8 @@ impl BagWriter {
         options.validate()?;
         let mut w = BagWriter {
             base: path.as_ref().to_path_buf(),
+            directory: None,
+            finished: Vec::new(),
             options,
             topics: Vec::new(),
             current: None,
@@ -192,8 +198,78 @@ impl BagWriter {
         Ok(w)
     }
 
+    /// What `ros2 bag record -o PATH` makes of PATH: a bag directory ([`BagWriter::create_dir`]),
+    /// or, for a name ending in `.mcap`, a single file ([`BagWriter::create`]).
+    pub fn create_bag(path: impl AsRef<Path>, options: WriterOptions) -> Result<Self, BagError> {
+        let path = path.as_ref();
+        if path.extension().is_some_and(|e| e == "mcap") {
+            Self::create(path, options)
+        } else {
+            Self::create_dir(path, options)
+        }
+    }
+
+    /// Creates the rosbag2 bag directory `dir` (which must not exist, as with `ros2 bag record
+    /// -o`) with its first file `NAME_0.mcap` (NAME: the directory's name); `metadata.yaml` is
+    /// written after each file is finished, so a split bag's completed files are listed even if
+    /// the recorder dies.
+    pub fn create_dir(dir: impl AsRef<Path>, options: WriterOptions) -> Result<Self, BagError> {
+        options.validate()?;
+        let dir = dir.as_ref().to_path_buf();
+        let name = dir
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .filter(|n| !n.is_empty() && n != "." && n != "..")
+            .ok_or_else(|| BagError::BagDirectory {
+                path: dir.clone(),
+                why: "needs a name".into(),
+            })?;
+        if dir.exists() {
+            return Err(BagError::BagDirectory {
+                path: dir.clone(),
+                why: "already exists (rosbag2 does not write into an existing bag either)".into(),
+            });
+        }
+        std::fs::create_dir_all(&dir).map_err(|source| BagError::Create {
+            path: dir.clone(),
+            source,
+        })?;
+        let mut w = BagWriter {
+            base: dir.join(format!("{name}.mcap")),
+            directory: Some(dir),
+            finished: Vec::new(),
+            options,
+            topics: Vec::new(),
+            current: None,
+            files: Vec::new(),
+            message_count: 0,
+            failure: None,
+        };
+        w.open_next()?;
+        Ok(w)
+    }
+
+    /// Finishes the open file and, for a bag directory, rewrites its `metadata.yaml`.
+    fn finish_current(&mut self) -> Result<(), BagError> {
+        let Some(cur) = self.current.take() else {
+            return Ok(());
+        };
+        let distro = self.options.ros_distro.as_deref();
+        self.finished.push(finish_file(cur, &self.topics, distro)?);
+        if let Some(dir) = &self.directory {
+            let yaml = bag_metadata(&self.finished, &self.topics, distro.unwrap_or(""));
+            let text = format!("rosbag2_bagfile_information:\n{}", indent(&yaml));
+            let path = dir.join("metadata.yaml");
+            let tmp = dir.join(".metadata.yaml.tmp");
+            std::fs::write(&tmp, text)
+                .and_then(|_| std::fs::rename(&tmp, &path))
+                .map_err(|e| BagError::write_io(&path, e))?;
+        }
+        Ok(())
+    }
+
     fn open_next(&mut self) -> Result<(), BagError> {
-        let path = if self.options.splits() {
+        let path = if self.options.splits() || self.directory.is_some() {
             split_path(&self.base, self.files.len())
         } else {
             self.base.clone()
@@ -388,9 +464,7 @@ impl BagWriter {
     }
 
     fn rotate(&mut self) -> Result<(), BagError> {
-        if let Some(cur) = self.current.take() {
-            finish_file(cur, &self.topics, self.options.ros_distro.as_deref())?;
-        }
+        self.finish_current()?;
         self.open_next()
     }
 
@@ -415,9 +489,7 @@ impl BagWriter {
     /// Closes the last chunk and writes the summary section and footer.
     pub fn finish(mut self) -> Result<WrittenBag, BagError> {
         self.check_usable()?;
-        if let Some(cur) = self.current.take() {
-            finish_file(cur, &self.topics, self.options.ros_distro.as_deref())?;
-        }
+        self.finish_current()?;
         Ok(WrittenBag {
             files: std::mem::take(&mut self.files),
             message_count: self.message_count,
@@ -427,10 +499,8 @@ impl BagWriter {
 
 impl Drop for BagWriter {
     fn drop(&mut self) {
-        if let Some(cur) = self.current.take() {
-            if self.failure.is_none() {
-                let _ = finish_file(cur, &self.topics, self.options.ros_distro.as_deref());
-            }
+        if self.failure.is_none() {
+            let _ = self.finish_current();
         }
     }
 }
@@ -494,29 +564,62 @@ struct Rosbag2FileInfo {
     message_count: u64,
 }
 
-/// The `serialized_metadata` YAML describing one finished file.
-fn serialized_metadata(f: &OpenFile, topics: &[TopicDef], ros_distro: &str) -> String {
-    let (start, end) = f.log_time_range_ns.unwrap_or((0, 0));
-    let name = f
-        .path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let duration = end - start;
+/// What the bag metadata says of one finished file.
+struct FileSummary {
+    name: String,
+    /// Smallest and largest log time.
+    range_ns: Option<(u64, u64)>,
+    message_count: u64,
+    /// Indexed like `BagWriter::topics` (topics added later have none in earlier files).
+    topic_counts: Vec<u64>,
+}
+
+impl FileSummary {
+    fn of(f: &OpenFile) -> FileSummary {
+        FileSummary {
+            name: f
+                .path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            range_ns: f.log_time_range_ns,
+            message_count: f.message_count,
+            topic_counts: f.topic_counts.clone(),
+        }
+    }
+}
+
+fn indent(yaml: &str) -> String {
+    yaml.lines().map(|l| format!("  {l}\n")).collect()
+}
+
+/// rosbag2's bag metadata (version 8) of these files: one file's `serialized_metadata`, or a
+/// bag directory's `metadata.yaml` (under its top-level key).
+fn bag_metadata(files: &[FileSummary], topics: &[TopicDef], ros_distro: &str) -> String {
+    let ranges: Vec<(u64, u64)> = files.iter().filter_map(|f| f.range_ns).collect();
+    let start = ranges.iter().map(|r| r.0).min().unwrap_or(0);
+    let end = ranges.iter().map(|r| r.1).max().unwrap_or(0);
+    let count = |i: usize| {
+        files
+            .iter()
+            .map(|f| f.topic_counts.get(i).copied().unwrap_or(0))
+            .sum()
+    };
     let meta = Rosbag2Metadata {
         version: 8,
         storage_identifier: "mcap",
         duration: Nanoseconds {
-            nanoseconds: duration,
+            nanoseconds: end - start,
         },
         starting_time: SinceEpoch {
             nanoseconds_since_epoch: start,
         },
-        message_count: f.message_count,
+        message_count: files.iter().map(|f| f.message_count).sum(),
         topics_with_message_count: topics
             .iter()
-            .zip(&f.topic_counts)
-            .map(|(t, &n)| Rosbag2TopicInfo {
+            .enumerate()
+            .map(|(i, t)| (t, count(i)))
+            .map(|(t, n)| Rosbag2TopicInfo {
                 topic_metadata: Rosbag2Topic {
                     name: &t.topic,
                     type_name: &t.type_name,
@@ -530,17 +633,21 @@ fn serialized_metadata(f: &OpenFile, topics: &[TopicDef], ros_distro: &str) -> S
         // rosbag2's own (file or message) compression; MCAP chunk compression is not it.
         compression_format: "",
         compression_mode: "",
-        relative_file_paths: vec![name.clone()],
-        files: vec![Rosbag2FileInfo {
-            path: name,
-            starting_time: SinceEpoch {
-                nanoseconds_since_epoch: start,
-            },
-            duration: Nanoseconds {
-                nanoseconds: duration,
-            },
-            message_count: f.message_count,
-        }],
+        relative_file_paths: files.iter().map(|f| f.name.clone()).collect(),
+        files: files
+            .iter()
+            .map(|f| {
+                let (s, e) = f.range_ns.unwrap_or((0, 0));
+                Rosbag2FileInfo {
+                    path: f.name.clone(),
+                    starting_time: SinceEpoch {
+                        nanoseconds_since_epoch: s,
+                    },
+                    duration: Nanoseconds { nanoseconds: e - s },
+                    message_count: f.message_count,
+                }
+            })
+            .collect(),
         custom_data: BTreeMap::new(),
         ros_distro,
     };
@@ -553,8 +660,9 @@ fn finish_file(
     mut f: OpenFile,
     topics: &[TopicDef],
     ros_distro: Option<&str>,
-) -> Result<(), BagError> {
+) -> Result<FileSummary, BagError> {
     let path = f.path.clone();
+    let summary = FileSummary::of(&f);
     if let Some(distro) = ros_distro {
         let metadata = mcap::records::Metadata {
             name: "rosbag2".into(),
@@ -562,7 +670,7 @@ fn finish_file(
                 ("ROS_DISTRO".to_string(), distro.to_string()),
                 (
                     "serialized_metadata".to_string(),
-                    serialized_metadata(&f, topics, distro),
+                    bag_metadata(std::slice::from_ref(&summary), topics, distro),
                 ),
             ]),
         };
@@ -581,5 +689,5 @@ fn finish_file(
         .get_ref()
         .sync_all()
         .map_err(|e| BagError::write_io(&path, e))?;
-    Ok(())
+    Ok(summary)
 }

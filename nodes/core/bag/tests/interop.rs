@@ -331,3 +331,144 @@ fn serialized_metadata_is_complete_for_rosbag2_and_read_by_rosbags() {
     assert_eq!(out["rosbags_start"].as_u64(), Some(info.start_ns));
     assert_eq!(out["rosbags_end"].as_u64(), Some(info.end_ns + 1));
 }
+
+fn sha256_hex(data: &[u8]) -> String {
+    let out = std::process::Command::new("sha256sum")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .and_then(|mut c| {
+            use std::io::Write;
+            c.stdin.take().unwrap().write_all(data)?;
+            c.wait_with_output()
+        })
+        .unwrap();
+    String::from_utf8_lossy(&out.stdout)[..64].to_string()
+}
+
+#[test]
+fn bag_directories_both_ways_with_rosbags() {
+    use common::{joint_state_topic, payload, T0};
+    use twinloop_bag::{Bag, BagError};
+    let dir = scratch("bag-directory");
+    let bag_dir = dir.join("run_bag");
+    let options = WriterOptions {
+        split_max_bytes: Some(100_000),
+        chunk_size_bytes: 16_384,
+        ros_distro: Some("kilted".into()),
+        ..Default::default()
+    };
+    let mut w = BagWriter::create_bag(&bag_dir, options.clone()).unwrap();
+    let a = joint_state_topic(&mut w, "/a", &[]);
+    let b = joint_state_topic(&mut w, "/b", &[QosProfile::latched()]);
+    for i in 0..100u64 {
+        let ch = if i % 10 == 0 { b } else { a };
+        w.write(ch, T0 + i * 1_000_000, T0, &payload(i, 10_000))
+            .unwrap();
+    }
+    let written = w.finish().unwrap();
+    let names: Vec<String> = written
+        .files
+        .iter()
+        .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.len() >= 9, "{names:?}");
+    assert_eq!(names[0], "run_bag_0.mcap");
+    assert!(written.files.iter().all(|f| f.parent() == Some(&*bag_dir)));
+
+    // rosbags' rosbag2 reader follows our metadata.yaml through every split file.
+    let out = peer(&["rosbag2-dir", bag_dir.to_str().unwrap()]);
+    assert_eq!(out["problems"], serde_json::json!([]), "{}", out["meta"]);
+    assert_eq!(out["meta"]["relative_file_paths"], serde_json::json!(names));
+    assert_eq!(out["meta"]["message_count"], 100);
+    assert_eq!(out["meta"]["ros_distro"], "kilted");
+    assert_eq!(
+        out["rosbags_listed"],
+        serde_json::json!({"/a": 90, "/b": 10})
+    );
+    let theirs = out["messages"].as_array().unwrap();
+    assert_eq!(theirs.len(), 100);
+    for (i, m) in theirs.iter().enumerate() {
+        assert_eq!(m[1].as_u64(), Some(T0 + i as u64 * 1_000_000));
+        assert_eq!(
+            m[2].as_str().unwrap(),
+            sha256_hex(&payload(i as u64, 10_000))
+        );
+    }
+
+    // Ours reads the directory as one bag: topics merged, messages in order across files.
+    let check_ours = |path: &std::path::Path| {
+        let bag = Bag::open(path).unwrap();
+        assert_eq!(bag.message_count(), 100);
+        assert_eq!(bag.topics().count(), 2);
+        assert_eq!(bag.time_bounds_ns(), (T0, T0 + 99_000_000));
+        let got: Vec<_> = bag
+            .messages(&ReadFilter::default())
+            .unwrap()
+            .map(|m| m.unwrap())
+            .collect();
+        assert_eq!(got.len(), 100);
+        for (i, m) in got.iter().enumerate() {
+            assert_eq!(m.data, payload(i as u64, 10_000));
+            assert_eq!(bag.topic(m.channel_id).unwrap().topic, &*m.topic);
+        }
+        let late = bag
+            .messages(&ReadFilter {
+                topics: Some(vec!["/b".into()]),
+                start_offset_ns: 45_000_000,
+            })
+            .unwrap()
+            .count();
+        assert_eq!(late, 5, "/b from 45 ms on: messages 50, 60, 70, 80, 90");
+        let info = bag.info();
+        assert_eq!((info.message_count, info.files.len()), (100, names.len()));
+    };
+    check_ours(&bag_dir);
+    // Without metadata.yaml, the files in split-index order (run_bag_10 after run_bag_9).
+    let bare = dir.join("bare");
+    std::fs::create_dir(&bare).unwrap();
+    for n in &names {
+        std::fs::copy(bag_dir.join(n), bare.join(n)).unwrap();
+    }
+    check_ours(&bare);
+
+    // rosbags' directory opens as a bag too.
+    let theirs = peer(&[
+        "write-rosbags",
+        dir.join("rosbags").to_str().unwrap(),
+        "none",
+    ]);
+    let bag = Bag::open(dir.join("rosbags")).unwrap();
+    let ours: Vec<_> = bag
+        .messages(&ReadFilter::default())
+        .unwrap()
+        .map(|m| m.unwrap())
+        .collect();
+    assert_same_messages(&ours, theirs["messages"].as_array().unwrap(), "rosbags dir");
+
+    // What rosbag2 refuses, refused with the reason.
+    let e = BagWriter::create_bag(&bag_dir, options).err().unwrap();
+    assert!(
+        matches!(e, BagError::BagDirectory { .. }) && e.to_string().contains("already exists"),
+        "{e}"
+    );
+    let sqlite = dir.join("sqlite");
+    std::fs::create_dir(&sqlite).unwrap();
+    std::fs::write(
+        sqlite.join("metadata.yaml"),
+        "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n  relative_file_paths: [sqlite_0.db3]\n",
+    )
+    .unwrap();
+    let e = Bag::open(&sqlite).err().unwrap();
+    assert!(
+        e.to_string().contains("sqlite3") && e.to_string().contains("-s mcap"),
+        "{e}"
+    );
+    let empty = dir.join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    assert!(Bag::open(&empty)
+        .err()
+        .unwrap()
+        .to_string()
+        .contains("no metadata.yaml"));
+}

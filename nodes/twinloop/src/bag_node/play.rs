@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 use twinloop_bag::{
-    BagMessage, BagReader, ClockTicker, Durability, PlaybackSettings, QosProfile, ReadFilter,
+    Bag, BagMessage, ClockTicker, Durability, PlaybackSettings, QosProfile, ReadFilter,
     Reliability, Scheduler, Step,
 };
 use twinloop_common::stats::percentile_sorted;
@@ -19,6 +19,7 @@ use twinloop_runtime::{qos, RosArgs, RosNode};
 
 #[derive(Args)]
 pub struct PlayArgs {
+    /// The bag: a rosbag2 bag directory or an MCAP file.
     file: PathBuf,
     /// Playback speed (2.0 = twice as fast as recorded).
     #[arg(short = 'r', long, default_value_t = 1.0)]
@@ -183,11 +184,11 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     if !(args.start_offset_s.is_finite() && args.start_offset_s >= 0.0) {
         bail!("--start-offset must be a non-negative number of seconds");
     }
-    let bag = BagReader::open(&args.file)?;
-    if let Some(scan) = bag.scan_report() {
+    let bag = Bag::open(&args.file)?;
+    for (path, scan) in bag.scan_reports() {
         eprintln!(
             "note: {} has no usable summary; playing what a scan recovered ({} of {} bytes)",
-            args.file.display(),
+            path.display(),
             scan.valid_bytes,
             scan.file_bytes
         );

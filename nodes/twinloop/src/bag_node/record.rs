@@ -17,11 +17,19 @@ use twinloop_runtime::{RosArgs, RosNode};
 
 #[derive(Args)]
 pub struct RecordArgs {
-    /// Output file (`NAME.mcap`; split files become `NAME_0.mcap`, `NAME_1.mcap`, ...).
+    /// The bag directory to create (rosbag2's: `metadata.yaml` and `NAME_0.mcap`, `NAME_1.mcap`,
+    /// ... when split; default `rosbag2_YYYY_MM_DD-HH_MM_SS`), or, named `*.mcap`, a single file
+    /// (split files then become `NAME_0.mcap`, `NAME_1.mcap`, ... beside it).
     #[arg(short = 'o', long = "output")]
-    output: PathBuf,
+    output: Option<PathBuf>,
+    /// Storage plugin: `mcap`, the only one twinloop writes.
+    #[arg(short = 's', long = "storage", default_value = "mcap")]
+    storage: String,
     /// Topics to record (relative names resolve in the node's namespace).
     topics: Vec<String>,
+    /// Topics to record, as rosbag2 Jazzy and later spell it.
+    #[arg(long = "topics", num_args = 1.., value_name = "TOPIC")]
+    topic_list: Vec<String>,
     /// Record every topic (except hidden ones, whose names have a part starting with `_`).
     #[arg(short = 'a', long)]
     all: bool,
@@ -29,10 +37,15 @@ pub struct RecordArgs {
     #[arg(short = 'e', long)]
     regex: Option<String>,
     /// Leave out topics whose name matches this regular expression.
-    #[arg(short = 'x', long)]
+    #[arg(short = 'x', long, visible_alias = "exclude-regex")]
     exclude: Option<String>,
+    /// MCAP chunk compression.
     #[arg(long, value_enum, default_value_t = CompressionArg::None)]
     compression: CompressionArg,
+    /// rosbag2_storage_mcap's presets, as chunk compression: `zstd_fast` and `zstd_small` are
+    /// zstd, `fastwrite` and `none` none (overrides --compression).
+    #[arg(long = "storage-preset-profile")]
+    storage_preset_profile: Option<String>,
     /// Chunk size in bytes (rosbag2's default is 768 KiB).
     #[arg(long = "chunk-size", default_value_t = twinloop_bag::DEFAULT_CHUNK_SIZE_BYTES)]
     chunk_size_bytes: u64,
@@ -175,23 +188,43 @@ impl Recorded {
 }
 
 pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
-    if args.topics.is_empty() && !args.all && args.regex.is_none() {
+    if args.topics.is_empty() && args.topic_list.is_empty() && !args.all && args.regex.is_none() {
         bail!("say what to record: topic names, --all or --regex RE");
     }
+    if args.storage != "mcap" {
+        bail!(
+            "storage `{}`: twinloop writes MCAP only (`-s mcap`, what rosbag2 records by default since Iron)",
+            args.storage
+        );
+    }
+    let compression = match args.storage_preset_profile.as_deref() {
+        None => args.compression.into(),
+        Some("zstd_fast" | "zstd_small") => twinloop_bag::Compression::Zstd,
+        Some("fastwrite" | "none") => twinloop_bag::Compression::None,
+        Some(p) => {
+            bail!("--storage-preset-profile {p}: one of zstd_fast, zstd_small, fastwrite, none")
+        }
+    };
+    let output = args.output.clone().unwrap_or_else(default_bag_name);
     let user_defs = user_definitions(&args.schemas)?;
     twinloop_runtime::transport::set_forced_receive_buffer_bytes(
         args.receive_buffer_mib.clamp(1, 1024) << 20,
     );
     let node: RosNode<()> = RosNode::new("twinloop_bag_recorder", ros, ())?;
     let selection = TopicSelection {
-        names: args.topics.iter().map(|t| node.resolve(t)).collect(),
+        names: args
+            .topics
+            .iter()
+            .chain(&args.topic_list)
+            .map(|t| node.resolve(t))
+            .collect(),
         all: args.all,
         regex: args.regex.as_deref().map(Regex::new).transpose()?,
         exclude: args.exclude.as_deref().map(Regex::new).transpose()?,
         include_hidden: args.include_hidden_topics,
     };
     let options = WriterOptions {
-        compression: args.compression.into(),
+        compression,
         chunk_size_bytes: args.chunk_size_bytes,
         split_max_bytes: args.max_bag_size_bytes,
         split_max_duration_ns: args
@@ -212,10 +245,10 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 .into(),
         ),
     };
-    let writer = BagWriter::create(&args.output, options)?;
+    let writer = BagWriter::create_bag(&output, options)?;
     let queue = QueuedWriter::spawn(writer, args.queue_mib.max(1) << 20)?;
     let ctx = twinloop_runtime::shared_context()?;
-    println!("Recording to {}", args.output.display());
+    println!("Recording to {}", output.display());
 
     let mut recorded: BTreeMap<String, Recorded> = BTreeMap::new();
     let mut skipped: BTreeSet<String> = BTreeSet::new();
@@ -374,9 +407,46 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
     Ok(())
 }
 
+/// rosbag2's default bag name: `rosbag2_` and the start time (UTC here; rosbag2 uses local time).
+fn default_bag_name() -> PathBuf {
+    bag_name_at((wall_ns() / 1_000_000_000) as i64)
+}
+
+fn bag_name_at(secs: i64) -> PathBuf {
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Civil date from days since 1970-01-01 (Howard Hinnant's algorithm).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    PathBuf::from(format!(
+        "rosbag2_{y:04}_{m:02}_{d:02}-{:02}_{:02}_{:02}",
+        rem / 3600,
+        rem / 60 % 60,
+        rem % 60
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn default_bag_name_is_rosbag2s() {
+        assert_eq!(
+            bag_name_at(1_798_156_100),
+            PathBuf::from("rosbag2_2026_12_24-23_48_20")
+        );
+        assert_eq!(
+            bag_name_at(951_782_400),
+            PathBuf::from("rosbag2_2000_02_29-00_00_00")
+        );
+    }
 
     #[test]
     fn selection_by_name_regex_exclude_hidden() {

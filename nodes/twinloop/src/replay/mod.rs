@@ -29,7 +29,7 @@ use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::PathBuf;
-use twinloop_bag::{BagReader, BagWriter, ReadFilter, WriterOptions};
+use twinloop_bag::{Bag, BagWriter, ReadFilter, WriterOptions};
 use twinloop_graph::controller::{ControllerNode, ControllerNodeConfig};
 use twinloop_graph::fusion::{FusionNode, FusionNodeConfig};
 use twinloop_graph::interfaces as io;
@@ -45,7 +45,7 @@ const DEFAULT_POLICY: &str = "policies/expert";
 
 #[derive(Args)]
 pub struct ReplayArgs {
-    /// The recorded bag (MCAP): cameras (color, aligned depth, camera_info), /tf_static (/tf),
+    /// The recorded bag (a bag directory or MCAP file): cameras (color, aligned depth, camera_info), /tf_static (/tf),
     /// /joint_states, and for the expert /twin/task, /twin/gaparts, /twin/object_joint_states.
     pub bag: PathBuf,
     /// Write the input messages and the produced ones to this bag.
@@ -77,7 +77,7 @@ pub struct ReplayArgs {
 }
 
 /// Whether the bag has `topic` with type `T` (a record of an older twinloop is not used).
-fn has_topic<T: RosMessage>(reader: &BagReader, topic: &str) -> bool {
+fn has_topic<T: RosMessage>(reader: &Bag, topic: &str) -> bool {
     match reader.topics().find(|t| t.topic == topic) {
         Some(t) if t.type_name == T::TYPE_NAME => true,
         Some(t) => {
@@ -93,8 +93,7 @@ fn has_topic<T: RosMessage>(reader: &BagReader, topic: &str) -> bool {
 }
 
 pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
-    let reader =
-        BagReader::open(&args.bag).with_context(|| format!("opening {}", args.bag.display()))?;
+    let reader = Bag::open(&args.bag).with_context(|| format!("opening {}", args.bag.display()))?;
     let ccfg: twinloop_robot::ControllerConfig = serde_json::from_str(&args.controller)
         .context("--controller: controller parameters as JSON")?;
     let controller = ControllerNode::new(&ControllerNodeConfig {
@@ -182,7 +181,7 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         produced: BTreeMap::new(),
     };
     if let Some(p) = &args.output {
-        let mut w = BagWriter::create(p, WriterOptions::default())
+        let mut w = BagWriter::create_bag(p, WriterOptions::default())
             .with_context(|| format!("creating {}", p.display()))?;
         for t in reader
             .topics()
@@ -295,7 +294,7 @@ mod tests {
             .unwrap();
         w.write(h, 1, 1, &to_cdr(&student).unwrap()).unwrap();
         w.finish().unwrap();
-        let recorded = report::recorded_policy(&BagReader::open(&path).unwrap()).unwrap();
+        let recorded = report::recorded_policy(&Bag::open(&path).unwrap()).unwrap();
         std::fs::remove_file(&path).unwrap();
         assert_eq!(recorded.as_ref(), Some(&student));
         assert!(report::policy_line(&student, recorded.as_ref())

@@ -2,12 +2,12 @@
 //! names, and how the produced messages compare with the recorded ones.
 
 use std::collections::HashMap;
-use twinloop_bag::{BagReader, ReadFilter};
+use twinloop_bag::{Bag, ReadFilter};
 use twinloop_common::Fnv;
 use twinloop_msgs::*;
 
 /// The live policy's `/policy/info` in the bag; `None` when it has none.
-pub fn recorded_policy(reader: &BagReader) -> anyhow::Result<Option<PolicyInfo>> {
+pub fn recorded_policy(reader: &Bag) -> anyhow::Result<Option<PolicyInfo>> {
     let topic = twinloop_graph::interfaces::POLICY_INFO.absolute();
     if let Some(t) = reader.topics().find(|t| t.topic == topic) {
         if t.type_name != PolicyInfo::TYPE_NAME {
