@@ -9,6 +9,7 @@ pub mod cdr;
 pub mod cell;
 pub mod convert;
 pub mod dynamic;
+pub mod rosbag2;
 pub mod schema;
 pub mod twinloop;
 mod types;

@@ -122,6 +122,7 @@ fn all_definitions() -> impl Iterator<Item = &'static (&'static str, &'static st
         .iter()
         .chain(crate::twinloop::DEFINITIONS)
         .chain(crate::cell::DEFINITIONS)
+        .chain(crate::rosbag2::DEFINITIONS)
 }
 
 /// A parsed field (constants are skipped).

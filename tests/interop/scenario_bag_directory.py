@@ -2,7 +2,8 @@
 `twinloop bag record -o DIR -s mcap --topics ... -b BYTES --storage-preset-profile zstd_fast`
 -> a split bag directory that rosbags' rosbag2 reader opens through its metadata.yaml;
 `bag info DIR` agrees; `bag play DIR` gives an rclpy subscriber every message in order across
-the split files; `bag recover DIR OUT` writes a bag directory again; `-s sqlite3` and an
+the split files; rosbag2's player services (is_paused, play_next, burst, get/set_rate, seek,
+resume) from rclpy; `bag recover DIR OUT` writes a bag directory again; `-s sqlite3` and an
 existing directory are refused with the reason."""
 import signal
 import subprocess
@@ -80,6 +81,53 @@ check(got == [i * 1e-3 for i in range(N)], f"bag play DIR: {len(got)} of {N} joi
       f"{got == sorted(got)}")
 check("set before the recorder started" in late, f"/latched not played: {late}")
 
+# rosbag2's player services (rosbag2_interfaces, /rosbag2_player/...), from rclpy: started
+# paused, play_next plays message 0, burst 9 messages 1-9, a rate of 0 is refused, seek jumps
+# to message 200's log time, resume plays from there to the end.
+from rosbag2_interfaces.srv import Burst, GetRate, IsPaused, PlayNext, Resume, Seek, SetRate  # noqa: E402
+from builtin_interfaces.msg import Time  # noqa: E402
+
+with AnyReader([bag]) as r:
+    stamps = [t for c, t, _ in r.messages() if c.topic == "/joint_states"]
+clients = {n: node.create_client(t, f"/rosbag2_player/{n}") for n, t in
+           (("is_paused", IsPaused), ("play_next", PlayNext), ("burst", Burst), ("get_rate", GetRate),
+            ("set_rate", SetRate), ("seek", Seek), ("resume", Resume))}
+types = {"is_paused": IsPaused, "play_next": PlayNext, "burst": Burst, "get_rate": GetRate,
+         "set_rate": SetRate, "seek": Seek, "resume": Resume}
+
+
+def call(name, **fields):
+    """One request (play_next and burst must not be sent twice), answered within 10 s."""
+    fut = clients[name].call_async(types[name].Request(**fields))
+    t0 = time.time()
+    while not fut.done():
+        check(time.time() - t0 < 10, f"/rosbag2_player/{name}: no answer")
+        time.sleep(0.02)
+    return fut.result()
+
+
+got.clear()
+player = Proc("bag", "play", str(bag), "--start-paused", "--topics", "/joint_states")
+player.wait_for("PLAYING", timeout=30)
+for n, c in clients.items():
+    check(c.wait_for_service(timeout_sec=10), f"/rosbag2_player/{n} not found")
+time.sleep(1.5)  # the reply paths match after the request paths
+check(call("is_paused").paused, "is_paused: not paused after --start-paused")
+check(call("play_next").success, "play_next refused while paused")
+check(call("burst", num_messages=9).actually_burst == 9, "burst 9")
+check(call("get_rate").rate == 1.0, "get_rate")
+check(not call("set_rate", rate=0.0).success and call("set_rate", rate=8.0).success, "set_rate 0 / 8")
+t = stamps[200]
+check(call("seek", time=Time(sec=t // 10**9, nanosec=t % 10**9)).success, "seek to message 200")
+check(not call("seek", time=Time(sec=1)).success, "seek before the bag accepted")
+call("resume")
+player.wait_for("Played ", timeout=30)
+time.sleep(1.0)
+check(player.stop() == 0, f"player failed:\n{player.output()}")
+want = [i * 1e-3 for i in list(range(10)) + list(range(200, N))]
+check(got == want, f"player services: got {len(got)} joint states, want {len(want)}: first {got[:12]}, "
+      f"at 10: {got[10:12]}")
+
 # Recover the directory into a new one; rosbags reads it.
 fixed = tmp / "fixed"
 out = run_cli("bag", "recover", str(bag), str(fixed))
@@ -92,4 +140,4 @@ for args, want in ((["-o", str(bag)], "already exists"), (["-o", str(tmp / "x"),
     r = subprocess.run([BIN, "bag", "record", *args, "/joint_states"], capture_output=True, text=True, timeout=30)
     check(r.returncode != 0 and want in r.stderr, f"bag record {args}: exit {r.returncode}, stderr {r.stderr[-500:]}")
 print(f"OK bag directory: {len(files)} split files in metadata.yaml; rosbags, bag info, bag play ({N} in order) and "
-      f"bag recover agree; existing directory and sqlite3 refused")
+      f"bag recover agree; player services; existing directory and sqlite3 refused")

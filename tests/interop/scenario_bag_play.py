@@ -1,7 +1,7 @@
-"""Bags written by mcap_ros2.writer (a file) and by rosbags (a bag directory) -> `twinloop bag play`
--> an rclpy subscriber receives every message, in order per topic, with the recorded spacing (p95
-error under 15 ms); /clock when asked; start paused and resume through the `~/resume` service;
-`bag info` counts agree with the Python readers."""
+"""Bags written by mcap_ros2.writer (a file) and by rosbags (a bag directory) -> `twinloop bag
+play` -> an rclpy subscriber receives every message, in order per topic, with the recorded
+spacing (p95 error under 15 ms); /clock when asked; started paused and resumed through
+rosbag2_interfaces' `/rosbag2_player/resume`; `bag info` counts agree with the Python readers."""
 import tempfile
 import threading
 import time
@@ -13,7 +13,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
-from std_srvs.srv import Trigger
+from rosbag2_interfaces.srv import Resume
 
 from peer import Proc, check, fail, run_cli
 
@@ -94,7 +94,7 @@ node.create_subscription(String, "/chatter", on("/chatter"), qos)
 node.create_subscription(JointState, "/joint_states", on("/joint_states"), qos)
 node.create_subscription(Clock, "/clock", lambda m: clock.append(m.clock.sec * 10**9 + m.clock.nanosec),
                          QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT))  # rclcpp's ClockQoS
-resume = node.create_client(Trigger, "/twinloop_bag_player/resume")
+resume = node.create_client(Resume, "/rosbag2_player/resume")
 threading.Thread(target=lambda: rclpy.spin(node), daemon=True).start()
 
 
@@ -180,11 +180,11 @@ def play_rosbags_paused():
     time.sleep(1.0)
     check(not got, f"messages arrived while paused: {[(k, len(v)) for k, v in got.items()]}")
     check(resume.wait_for_service(timeout_sec=10), "player's ~/resume service not found")
-    fut = resume.call_async(Trigger.Request())
+    fut = resume.call_async(Resume.Request())
     t0 = time.time()
     while not fut.done() and time.time() - t0 < 10:
         time.sleep(0.05)
-    check(fut.done() and fut.result().success, "resume call failed")
+    check(fut.done(), "resume call failed")
     print(p.wait_for("Played ", timeout=30))
     time.sleep(0.5)
     check(p.stop() == 0, f"player failed:\n{p.output()}")

@@ -214,6 +214,46 @@ impl Scheduler {
     }
 }
 
+impl Scheduler {
+    /// rosbag2's play_next: while paused, the next message now (and bag time moves to it);
+    /// `None` when not paused or at the end.
+    pub fn play_next(&mut self, now_ns: u64) -> Option<usize> {
+        if !self.clock.is_paused() {
+            return None;
+        }
+        let &t = self.log_times_ns.get(self.cursor)?;
+        self.clock.jump(t, now_ns);
+        self.cursor += 1;
+        Some(self.cursor - 1)
+    }
+
+    /// rosbag2's burst: while paused, up to `n` next messages now (0: the rest of the bag).
+    pub fn burst(&mut self, n: u64, now_ns: u64) -> std::ops::Range<usize> {
+        let start = self.cursor;
+        while n == 0 || ((self.cursor - start) as u64) < n {
+            if self.play_next(now_ns).is_none() {
+                break;
+            }
+        }
+        start..self.cursor
+    }
+
+    /// rosbag2's seek: playback goes on from bag time `bag_ns` (the first message at or after
+    /// it is next), paused or not; false, and nothing changes, outside the bag's time range.
+    pub fn seek(&mut self, bag_ns: u64, now_ns: u64) -> bool {
+        let (Some(&first), Some(&last)) = (self.log_times_ns.first(), self.log_times_ns.last())
+        else {
+            return false;
+        };
+        if bag_ns < first || bag_ns > last {
+            return false;
+        }
+        self.cursor = self.log_times_ns.partition_point(|&t| t < bag_ns);
+        self.clock.jump(bag_ns, now_ns);
+        true
+    }
+}
+
 /// `/clock` ticks at a fixed wall-clock rate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ClockTicker {
@@ -309,6 +349,40 @@ mod tests {
         s.clock_mut().resume(1_000 * MS);
         assert_eq!(s.next(1_000 * MS), Step::Wait { ns: 60 * MS });
         assert_eq!(s.next(1_060 * MS), publish(1, 1_060 * MS));
+    }
+
+    #[test]
+    fn play_next_burst_and_seek_as_rosbag2s_player() {
+        let times: Vec<u64> = (0..10).map(|i| 1_000 * MS + i * 100 * MS).collect();
+        let settings = PlaybackSettings {
+            rate: 1.0,
+            start_offset_ns: 0,
+            loop_playback: false,
+        };
+        let mut s = Scheduler::new(times.clone(), &settings, 0).unwrap();
+        assert_eq!(s.play_next(0), None, "only while paused");
+        assert_eq!(s.next(0), publish(0, 0));
+        s.clock_mut().pause(10 * MS);
+        assert_eq!(s.play_next(10 * MS), Some(1));
+        assert_eq!(
+            s.clock().bag_time_ns(50 * MS),
+            times[1],
+            "bag time at the played message"
+        );
+        assert_eq!(s.next(20 * MS), Step::Paused);
+        assert_eq!(s.burst(3, 30 * MS), 2..5);
+        assert!(!s.seek(0, 40 * MS), "before the bag");
+        assert!(!s.seek(times[9] + 1, 40 * MS), "after the bag");
+        assert!(s.seek(times[7] - 50 * MS, 40 * MS));
+        s.clock_mut().resume(100 * MS);
+        // Message 7 is 50 ms of bag time after the seek point.
+        assert_eq!(s.next(100 * MS), Step::Wait { ns: 50 * MS });
+        assert_eq!(s.next(150 * MS), publish(7, 150 * MS));
+        assert!(s.seek(times[2], 160 * MS), "back, while playing");
+        assert_eq!(s.next(160 * MS), publish(2, 160 * MS));
+        s.clock_mut().pause(170 * MS);
+        assert_eq!(s.burst(0, 170 * MS), 3..10, "0: the rest");
+        assert_eq!(s.play_next(180 * MS), None, "at the end");
     }
 
     #[test]

@@ -3,6 +3,7 @@
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use ros2_client::qos::{Durability as DdsDurability, History, Reliability as DdsReliability};
+use ros2_client::Server;
 use std::collections::HashMap;
 use std::io::{IsTerminal, Read, Write};
 use std::path::PathBuf;
@@ -13,7 +14,8 @@ use twinloop_bag::{
     Reliability, Scheduler, Step,
 };
 use twinloop_common::stats::percentile_sorted;
-use twinloop_msgs::{Clock, Time, Trigger, TriggerResponse};
+use twinloop_msgs::rosbag2::*;
+use twinloop_msgs::{Clock, Time};
 use twinloop_runtime::raw::RawPublisher;
 use twinloop_runtime::{qos, RosArgs, RosNode};
 
@@ -194,7 +196,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         );
     }
     let remaps = parse_remaps(&args.remap)?;
-    let mut node: RosNode<()> = RosNode::new("twinloop_bag_player", ros, ())?;
+    let mut node: RosNode<()> = RosNode::new("rosbag2_player", ros, ())?;
     let ctx = twinloop_runtime::shared_context()?;
 
     let mut publishers: HashMap<u16, (RawPublisher, String)> = HashMap::new();
@@ -245,11 +247,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         Some(_) => Some(node.publisher::<Clock>("/clock", qos::clock())?),
         None => None,
     };
-    let servers = [
-        node.server::<Trigger>("~/pause")?,
-        node.server::<Trigger>("~/resume")?,
-        node.server::<Trigger>("~/toggle_paused")?,
-    ];
+    let controls = Controls::new(&mut node)?;
 
     let filter = ReadFilter {
         topics: Some(
@@ -330,44 +328,70 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     let mut lateness: Vec<u64> = Vec::with_capacity(total.min(1 << 20));
     let mut next_progress = Instant::now();
     let mut slowest_publish = Duration::ZERO;
+    // Publishes message `index` of the playback order (streamed: read on up to it).
+    let mut emit = |index: usize| -> Result<()> {
+        let msg = match &mut stream {
+            None => preloaded.get(index).cloned(),
+            Some(s) => {
+                if index < next_index {
+                    // Looped or sought back: read from the start again.
+                    *s = bag.messages(&filter)?;
+                    next_index = 0;
+                }
+                let mut found = None;
+                while next_index <= index {
+                    found = s.next().transpose()?;
+                    next_index += 1;
+                }
+                found
+            }
+        };
+        let Some(mut m) = msg else {
+            return Ok(());
+        };
+        let Some((p, name)) = publishers.get(&m.channel_id) else {
+            return Ok(());
+        };
+        if stamped.contains(&m.channel_id) {
+            let now_ns = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_nanos() as i64);
+            let shift = now_ns - m.log_time_ns as i64;
+            if !restamp(&mut m.data, shift) {
+                *errors.entry(name.clone()).or_insert(0) += 1;
+                return Ok(());
+            }
+        }
+        let started = Instant::now();
+        let result = p.publish(&m.data);
+        slowest_publish = slowest_publish.max(started.elapsed());
+        match result {
+            Ok(()) => published += 1,
+            Err(e) => {
+                let n = errors.entry(name.clone()).or_insert(0);
+                if *n == 0 {
+                    eprintln!("cannot publish on {name}: {e}");
+                }
+                *n += 1;
+            }
+        }
+        Ok(())
+    };
     println!("PLAYING {total} messages");
     while node.ok() {
         let t = now();
-        // Pause controls: keys, then services.
+        // Pause and rate: keys, then rosbag2's player services; played now: play_next, burst.
         let mut toggle = false;
-        let mut set: Option<bool> = None;
         if let Some(k) = &keys {
             while let Ok(c) = k.try_recv() {
                 toggle ^= c == b' ';
             }
         }
-        for (i, srv) in servers.iter().enumerate() {
-            while let Ok(Some((id, _))) = srv.receive_request() {
-                match i {
-                    0 => set = Some(true),
-                    1 => set = Some(false),
-                    _ => toggle ^= true,
-                }
-                let _ = srv.send_response(
-                    id,
-                    TriggerResponse {
-                        success: true,
-                        message: String::new(),
-                    },
-                );
-            }
+        if toggle {
+            controls.toggle(&mut sched, t);
         }
-        let paused = sched.clock().is_paused();
-        let want_paused = match set {
-            Some(p) => p ^ toggle,
-            None => paused ^ toggle,
-        };
-        if want_paused != paused {
-            if want_paused {
-                sched.clock_mut().pause(t);
-            } else {
-                sched.clock_mut().resume(t);
-            }
+        for index in controls.serve(&mut sched, t) {
+            emit(index)?;
         }
 
         let mut wait_ns = 20_000_000u64;
@@ -383,49 +407,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         }
         match sched.next(t) {
             Step::Publish { index, due_wall_ns } => {
-                let msg = match &mut stream {
-                    None => preloaded.get(index).cloned(),
-                    Some(s) => {
-                        if index < next_index {
-                            // Looped: read from the start again.
-                            *s = bag.messages(&filter)?;
-                            next_index = 0;
-                        }
-                        let mut found = None;
-                        while next_index <= index {
-                            found = s.next().transpose()?;
-                            next_index += 1;
-                        }
-                        found
-                    }
-                };
-                if let Some(mut m) = msg {
-                    if let Some((p, name)) = publishers.get(&m.channel_id) {
-                        if stamped.contains(&m.channel_id) {
-                            let now_ns = std::time::SystemTime::now()
-                                .duration_since(std::time::UNIX_EPOCH)
-                                .map_or(0, |d| d.as_nanos() as i64);
-                            let shift = now_ns - m.log_time_ns as i64;
-                            if !restamp(&mut m.data, shift) {
-                                *errors.entry(name.clone()).or_insert(0) += 1;
-                                continue;
-                            }
-                        }
-                        let started = Instant::now();
-                        let result = p.publish(&m.data);
-                        slowest_publish = slowest_publish.max(started.elapsed());
-                        match result {
-                            Ok(()) => published += 1,
-                            Err(e) => {
-                                let n = errors.entry(name.clone()).or_insert(0);
-                                if *n == 0 {
-                                    eprintln!("cannot publish on {name}: {e}");
-                                }
-                                *n += 1;
-                            }
-                        }
-                    }
-                }
+                emit(index)?;
                 lateness.push(now().saturating_sub(due_wall_ns));
                 continue;
             }
@@ -478,6 +460,103 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         eprintln!("{n} messages on {topic} could not be published");
     }
     Ok(())
+}
+
+/// rosbag2's player services (rosbag2_interfaces, under the node `rosbag2_player`).
+struct Controls {
+    pause: Server<PauseRequest, PauseResponse>,
+    resume: Server<ResumeRequest, ResumeResponse>,
+    toggle_paused: Server<TogglePausedRequest, TogglePausedResponse>,
+    is_paused: Server<IsPausedRequest, IsPausedResponse>,
+    get_rate: Server<GetRateRequest, GetRateResponse>,
+    set_rate: Server<SetRateRequest, SetRateResponse>,
+    play_next: Server<PlayNextRequest, PlayNextResponse>,
+    burst: Server<BurstRequest, BurstResponse>,
+    seek: Server<SeekRequest, SeekResponse>,
+}
+
+impl Controls {
+    fn new(node: &mut RosNode<()>) -> Result<Controls> {
+        Ok(Controls {
+            pause: node.server::<Pause>("~/pause")?,
+            resume: node.server::<Resume>("~/resume")?,
+            toggle_paused: node.server::<TogglePaused>("~/toggle_paused")?,
+            is_paused: node.server::<IsPaused>("~/is_paused")?,
+            get_rate: node.server::<GetRate>("~/get_rate")?,
+            set_rate: node.server::<SetRate>("~/set_rate")?,
+            play_next: node.server::<PlayNext>("~/play_next")?,
+            burst: node.server::<Burst>("~/burst")?,
+            seek: node.server::<Seek>("~/seek")?,
+        })
+    }
+
+    fn toggle(&self, sched: &mut Scheduler, now_ns: u64) {
+        if sched.clock().is_paused() {
+            sched.clock_mut().resume(now_ns);
+        } else {
+            sched.clock_mut().pause(now_ns);
+        }
+    }
+
+    /// Answers every pending request; returns the messages to publish now (play_next, burst),
+    /// in order. Seek takes a bag time (a log time within the bag).
+    fn serve(&self, sched: &mut Scheduler, now_ns: u64) -> Vec<usize> {
+        let mut play = Vec::new();
+        while let Ok(Some((id, _))) = self.pause.receive_request() {
+            sched.clock_mut().pause(now_ns);
+            let _ = self.pause.send_response(id, PauseResponse::default());
+        }
+        while let Ok(Some((id, _))) = self.resume.receive_request() {
+            sched.clock_mut().resume(now_ns);
+            let _ = self.resume.send_response(id, ResumeResponse::default());
+        }
+        while let Ok(Some((id, _))) = self.toggle_paused.receive_request() {
+            self.toggle(sched, now_ns);
+            let _ = self
+                .toggle_paused
+                .send_response(id, TogglePausedResponse::default());
+        }
+        while let Ok(Some((id, _))) = self.is_paused.receive_request() {
+            let paused = sched.clock().is_paused();
+            let _ = self
+                .is_paused
+                .send_response(id, IsPausedResponse { paused });
+        }
+        while let Ok(Some((id, _))) = self.get_rate.receive_request() {
+            let rate = sched.clock().rate();
+            let _ = self.get_rate.send_response(id, GetRateResponse { rate });
+        }
+        while let Ok(Some((id, req))) = self.set_rate.receive_request() {
+            let success = sched.clock_mut().set_rate(req.rate, now_ns).is_ok();
+            let _ = self.set_rate.send_response(id, SetRateResponse { success });
+        }
+        while let Ok(Some((id, _))) = self.play_next.receive_request() {
+            let next = sched.play_next(now_ns);
+            play.extend(next);
+            let success = next.is_some();
+            let _ = self
+                .play_next
+                .send_response(id, PlayNextResponse { success });
+        }
+        while let Ok(Some((id, req))) = self.burst.receive_request() {
+            let burst = if sched.clock().is_paused() {
+                sched.burst(req.num_messages, now_ns)
+            } else {
+                0..0
+            };
+            let actually_burst = burst.len() as u64;
+            play.extend(burst);
+            let _ = self
+                .burst
+                .send_response(id, BurstResponse { actually_burst });
+        }
+        while let Ok(Some((id, req))) = self.seek.receive_request() {
+            let to = req.time.as_nanos();
+            let success = to >= 0 && sched.seek(to as u64, now_ns);
+            let _ = self.seek.send_response(id, SeekResponse { success });
+        }
+        play
+    }
 }
 
 #[cfg(test)]
