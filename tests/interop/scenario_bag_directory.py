@@ -73,7 +73,7 @@ late = []
 node.create_subscription(String, "/latched", lambda m: late.append(m.data), latched)
 time.sleep(0.5)
 got.clear()
-player = Proc("bag", "play", str(bag), "--wait-for-subscribers", "--rate", "4")
+player = Proc("bag", "play", str(bag), "--wait-for-subscribers", "-r", "4", "-d", "0.2")
 player.wait_for("Played ", timeout=30)
 time.sleep(1.0)
 check(player.stop() == 0, f"player failed:\n{player.output()}")
@@ -107,7 +107,7 @@ def call(name, **fields):
 
 
 got.clear()
-player = Proc("bag", "play", str(bag), "--start-paused", "--topics", "/joint_states")
+player = Proc("bag", "play", str(bag), "-p", "-x", "^/latched$", "-s", "mcap")  # rosbag2's short flags
 player.wait_for("PLAYING", timeout=30)
 for n, c in clients.items():
     check(c.wait_for_service(timeout_sec=10), f"/rosbag2_player/{n} not found")

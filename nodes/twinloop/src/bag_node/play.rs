@@ -32,6 +32,15 @@ pub struct PlayArgs {
     /// Play only these topics (names as recorded).
     #[arg(long, num_args = 1..)]
     topics: Vec<String>,
+    /// Play only topics whose name matches this regular expression (with --topics: either).
+    #[arg(short = 'e', long)]
+    regex: Option<String>,
+    /// Leave out topics whose name matches this regular expression.
+    #[arg(short = 'x', long = "exclude-regex")]
+    exclude_regex: Option<String>,
+    /// Storage plugin: `mcap` (the only one twinloop reads).
+    #[arg(short = 's', long = "storage", default_value = "mcap")]
+    storage: String,
     /// Start this many seconds into the bag.
     #[arg(long = "start-offset", default_value_t = 0.0)]
     start_offset_s: f64,
@@ -39,7 +48,7 @@ pub struct PlayArgs {
     #[arg(long, num_args = 0..=1, default_missing_value = "40")]
     clock: Option<f64>,
     /// Publish topic `a` as `b` (repeatable).
-    #[arg(long, num_args = 1..)]
+    #[arg(short = 'm', long, num_args = 1..)]
     remap: Vec<String>,
     /// Load every message into memory before starting (steadier timing for small bags).
     #[arg(long = "read-ahead")]
@@ -48,10 +57,10 @@ pub struct PlayArgs {
     #[arg(long = "wait-for-subscribers")]
     wait_for_subscribers: bool,
     /// Seconds to wait after setting up publishers (and subscribers) before the first message.
-    #[arg(long = "delay", default_value_t = 0.0)]
+    #[arg(short = 'd', long = "delay", default_value_t = 0.0)]
     delay_s: f64,
     /// Start paused (resume with space, `~/resume` or `~/toggle_paused`).
-    #[arg(long = "start-paused")]
+    #[arg(short = 'p', long = "start-paused")]
     start_paused: bool,
     /// Shift every std_msgs/Header stamp by the time between recording and playing, so a
     /// replayed trajectory starts now rather than in the past, where a stock
@@ -186,6 +195,18 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     if !(args.start_offset_s.is_finite() && args.start_offset_s >= 0.0) {
         bail!("--start-offset must be a non-negative number of seconds");
     }
+    if args.storage != "mcap" {
+        bail!(
+            "storage `{}`: twinloop reads MCAP bags only (`-s mcap`)",
+            args.storage
+        );
+    }
+    let regex = args.regex.as_deref().map(regex::Regex::new).transpose()?;
+    let exclude = args
+        .exclude_regex
+        .as_deref()
+        .map(regex::Regex::new)
+        .transpose()?;
     let bag = Bag::open(&args.file)?;
     for (path, scan) in bag.scan_reports() {
         eprintln!(
@@ -202,7 +223,10 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
     let mut publishers: HashMap<u16, (RawPublisher, String)> = HashMap::new();
     let mut stamped: std::collections::HashSet<u16> = std::collections::HashSet::new();
     for t in bag.topics() {
-        if !args.topics.is_empty() && !args.topics.contains(&t.topic) {
+        let named =
+            args.topics.contains(&t.topic) || regex.as_ref().is_some_and(|r| r.is_match(&t.topic));
+        let chosen = (args.topics.is_empty() && regex.is_none()) || named;
+        if !chosen || exclude.as_ref().is_some_and(|x| x.is_match(&t.topic)) {
             continue;
         }
         if t.message_encoding != "cdr" {
