@@ -183,9 +183,18 @@ impl BagWriter {
     /// Creates `path` (or `NAME_0.mcap` beside it when splitting) and writes the MCAP header.
     pub fn create(path: impl AsRef<Path>, options: WriterOptions) -> Result<Self, BagError> {
         options.validate()?;
+        Self::start(path.as_ref().to_path_buf(), None, options)
+    }
+
+    /// The writer with its first file open.
+    fn start(
+        base: PathBuf,
+        directory: Option<PathBuf>,
+        options: WriterOptions,
+    ) -> Result<Self, BagError> {
         let mut w = BagWriter {
-            base: path.as_ref().to_path_buf(),
-            directory: None,
+            base,
+            directory,
             finished: Vec::new(),
             options,
             topics: Vec::new(),
@@ -234,19 +243,7 @@ impl BagWriter {
             path: dir.clone(),
             source,
         })?;
-        let mut w = BagWriter {
-            base: dir.join(format!("{name}.mcap")),
-            directory: Some(dir),
-            finished: Vec::new(),
-            options,
-            topics: Vec::new(),
-            current: None,
-            files: Vec::new(),
-            message_count: 0,
-            failure: None,
-        };
-        w.open_next()?;
-        Ok(w)
+        Self::start(dir.join(format!("{name}.mcap")), Some(dir), options)
     }
 
     /// Finishes the open file and, for a bag directory, rewrites its `metadata.yaml`.

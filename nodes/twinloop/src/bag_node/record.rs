@@ -413,22 +413,9 @@ fn default_bag_name() -> PathBuf {
 }
 
 fn bag_name_at(secs: i64) -> PathBuf {
-    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
-    // Civil date from days since 1970-01-01 (Howard Hinnant's algorithm).
-    let z = days + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z - era * 146_097;
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = doy - (153 * mp + 2) / 5 + 1;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 };
-    let y = yoe + era * 400 + i64::from(m <= 2);
+    let [y, m, d, hh, mm, ss] = crate::demo::utc_fields(secs);
     PathBuf::from(format!(
-        "rosbag2_{y:04}_{m:02}_{d:02}-{:02}_{:02}_{:02}",
-        rem / 3600,
-        rem / 60 % 60,
-        rem % 60
+        "rosbag2_{y:04}_{m:02}_{d:02}-{hh:02}_{mm:02}_{ss:02}"
     ))
 }
 
