@@ -187,9 +187,7 @@ impl Bag {
     /// What `ros2 bag info` reports, for all the files.
     pub fn info(&self) -> BagInfo {
         let parts: Vec<BagInfo> = self.parts.iter().map(|p| p.info()).collect();
-        let mut info = BagInfo::combine(&parts);
-        info.files = self.parts.iter().map(|p| p.path().to_path_buf()).collect();
-        info
+        BagInfo::combine(&parts)
     }
 }
 
