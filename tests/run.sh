@@ -14,6 +14,7 @@ cargo test --release --workspace
 cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --lib -- \
   repaired_fragments_of_received_samples_do_not_stall_reassembly \
   new_reader_of_durable_writer_gets_history_before_new_samples \
+  a_write_brings_the_periodic_heartbeat_within_the_fast_period \
   best_effort_reader_of_durable_writer_takes_pushes \
   receive_thread_keeps_a_burst_larger_than_the_socket_buffer \
   rate_limit_paces_each_destination \
