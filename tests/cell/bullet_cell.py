@@ -311,6 +311,7 @@ class Cell:
         self.hand = fg.FrankaHand(move_stall_timeout_s=a.move_stall_timeout_s)
         self.first_sample = False
         self.pending = deque()  # (apply at monotonic s, JointTrajectory) from the topic
+        self.homed_at = 0.0  # monotonic s of the last controller restart
         self.arm_goals = {}  # goal id -> [threading.Event, (state, Result) or None]
         self.rng = random.Random(a.seed)
         self.episode = None
@@ -412,6 +413,7 @@ class Cell:
             self.finish_arm_goal(old, "aborted", INVALID_GOAL, DEACTIVATED)
         self.jtc = Jtc(self.arm_names, READY)
         self.pending.clear()
+        self.homed_at = time.monotonic()
         self.hand.reset()
         self.q, self.v = self.world.arm_state()
 
@@ -426,9 +428,19 @@ class Cell:
         return resp
 
     # ------------------------------------------------------------------ arm
-    def on_trajectory(self, m):
+    def on_trajectory(self, m, info):
+        # A real JTC takes a message when it arrives. Here the callback may run late (pybullet
+        # holds the GIL while it loads a cabinet; the lock is held while an episode is set up),
+        # so the arrival is the middleware's reception time. A message that arrived before the
+        # controller restarted (home()) went to the old instance and is gone.
+        rx_ns = info.get("received_timestamp") or 0  # 0 where the RMW does not give one
+        arrived = rx_ns * 1e-9 - self.wall_offset if rx_ns else time.monotonic()
+        lag = time.monotonic() - arrived
+        if lag > 0.2:
+            self.log(self.arm).info(f"trajectory callback ran {lag:.2f} s after the message arrived")
         with self.lock:
-            self.pending.append((time.monotonic() + self.a.latency_ms * 1e-3, m))
+            if arrived >= self.homed_at:
+                self.pending.append((arrived + self.a.latency_ms * 1e-3, m))
 
     def take(self, m, now_ns, node=None):
         """The controller takes a trajectory (or logs why not and drops it)."""
