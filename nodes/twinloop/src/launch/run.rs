@@ -235,6 +235,11 @@ pub fn run(spec: &LaunchSpec, opts: &RunOptions, stop: &AtomicBool) -> i32 {
         .map(|n| (n.name.clone(), n.restart, n.required))
         .collect();
     let mut sup = Supervisor::new(&nodes, spec.shutdown_grace_s, Backoff::default());
+    for (i, n) in spec.nodes.iter().enumerate() {
+        if n.is_recorder() {
+            sup.stop_last(i);
+        }
+    }
     let mut units: Vec<Option<Box<dyn Unit>>> = spec.nodes.iter().map(|_| None).collect();
     let t0 = Instant::now();
     let now = || t0.elapsed().as_secs_f64();
@@ -242,7 +247,11 @@ pub fn run(spec: &LaunchSpec, opts: &RunOptions, stop: &AtomicBool) -> i32 {
     loop {
         if stop.swap(false, Ordering::SeqCst) {
             if !sup.is_stopping() {
-                say("stopping all nodes (SIGINT)");
+                say(if spec.nodes.iter().any(NodeSpec::is_recorder) {
+                    "stopping all nodes (SIGINT; recorders once the rest have ended)"
+                } else {
+                    "stopping all nodes (SIGINT)"
+                });
             }
             pending.extend(sup.stop(now()));
         }

@@ -137,6 +137,17 @@ pub struct NodeSpec {
     pub required: bool,
 }
 
+impl NodeSpec {
+    /// `twinloop bag record` or `ros2 bag record`: stopped after the rest, so the bag holds
+    /// everything they sent.
+    pub fn is_recorder(&self) -> bool {
+        let words = match &self.program {
+            Program::Twinloop(w) | Program::Exec(w) => w,
+        };
+        words.iter().chain(&self.args).collect::<Vec<_>>().windows(2).any(|w| w[0] == "bag" && w[1] == "record")
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct LaunchSpec {
     pub path: PathBuf,
@@ -719,6 +730,8 @@ nodes:
             .iter()
             .find(|n| n.program == Program::Twinloop(vec!["bag".into(), "record".into()]))
             .expect("sim.yaml has a recorder");
+        assert!(rec.is_recorder());
+        assert_eq!(spec.nodes.iter().filter(|n| n.is_recorder()).count(), 1);
         let listed: Vec<&str> = rec
             .args
             .iter()

@@ -76,6 +76,9 @@ struct Unit {
     state: State,
     delay_s: f64,
     restarts: u32,
+    /// Interrupted only once the others have ended (a recorder: it keeps what they sent
+    /// while they stop).
+    stops_last: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,6 +91,8 @@ enum Phase {
 struct Stopping {
     phase: Phase,
     since_s: f64,
+    /// The `stops_last` units are not interrupted yet.
+    holding_last: bool,
 }
 
 pub struct Supervisor {
@@ -113,6 +118,7 @@ impl Supervisor {
                     state: State::Waiting { start_at_s: 0.0 },
                     delay_s: backoff.first_s,
                     restarts: 0,
+                    stops_last: false,
                 })
                 .collect(),
             backoff,
@@ -120,6 +126,13 @@ impl Supervisor {
             stopping: None,
             code: None,
             had_to_kill: false,
+        }
+    }
+
+    /// Unit `i` gets SIGINT only after every other unit has ended (or when the stop escalates).
+    pub fn stop_last(&mut self, i: usize) {
+        if let Some(u) = self.units.get_mut(i) {
+            u.stops_last = true;
         }
     }
 
@@ -155,7 +168,7 @@ impl Supervisor {
         };
         if stopping {
             u.state = State::Done(exit);
-            return out;
+            return self.release_last(now_s);
         }
         let again = match u.restart {
             Restart::Never => false,
@@ -207,13 +220,41 @@ impl Supervisor {
         self.stopping = Some(Stopping {
             phase,
             since_s: now_s,
+            holding_last: phase == Phase::Interrupted,
         });
         for u in &mut self.units {
             if let State::Waiting { .. } = u.state {
                 u.state = State::Done(Exit::Code(0));
             }
         }
+        if phase == Phase::Interrupted {
+            let others: Vec<Action> = (0..self.units.len())
+                .filter(|&i| self.is_running(i) && !self.units[i].stops_last)
+                .map(|i| Action::Signal(i, Sig::Int))
+                .collect();
+            if !others.is_empty() {
+                return others;
+            }
+            if let Some(s) = &mut self.stopping {
+                s.holding_last = false;
+            }
+        }
         self.signal_running(phase)
+    }
+
+    /// While interrupting: once only `stops_last` units run, they get their SIGINT, and a
+    /// full grace from then.
+    fn release_last(&mut self, now_s: f64) -> Vec<Action> {
+        let others_running =
+            (0..self.units.len()).any(|i| self.is_running(i) && !self.units[i].stops_last);
+        match &mut self.stopping {
+            Some(s) if s.holding_last && !others_running => {
+                s.holding_last = false;
+                s.since_s = now_s;
+            }
+            _ => return vec![],
+        }
+        self.signal_running(Phase::Interrupted)
     }
 
     fn signal_running(&mut self, phase: Phase) -> Vec<Action> {
@@ -397,6 +438,32 @@ mod tests {
         clean.stop(1.0);
         clean.exited(0, Exit::Signal(2), 1.1);
         assert_eq!(clean.finished(), Some(0));
+    }
+
+    #[test]
+    fn a_recorder_is_interrupted_after_the_others_have_ended() {
+        let mut s = sup(&[("rec", Restart::Never, false), ("a", Restart::Never, false), ("b", Restart::Always, false)]);
+        s.stop_last(0);
+        start_all(&mut s, 0.0);
+        assert_eq!(signals(&s.stop(1.0)), vec![(1, Sig::Int), (2, Sig::Int)]);
+        assert!(signals(&s.exited(1, Exit::Code(0), 1.5)).is_empty());
+        assert!(signals(&s.tick(5.9)).is_empty());
+        assert_eq!(signals(&s.exited(2, Exit::Code(0), 5.9)), vec![(0, Sig::Int)]);
+        assert!(signals(&s.tick(10.8)).is_empty(), "the recorder's grace runs from its SIGINT");
+        assert_eq!(signals(&s.tick(10.9)), vec![(0, Sig::Term)]);
+        s.exited(0, Exit::Code(0), 11.0);
+        assert_eq!(s.finished(), Some(0));
+
+        // Alone, or when the stop escalates, it is signalled with the rest.
+        let mut alone = sup(&[("rec", Restart::Never, false)]);
+        alone.stop_last(0);
+        start_all(&mut alone, 0.0);
+        assert_eq!(signals(&alone.stop(1.0)), vec![(0, Sig::Int)]);
+        let mut stuck = sup(&[("rec", Restart::Never, false), ("a", Restart::Never, false)]);
+        stuck.stop_last(0);
+        start_all(&mut stuck, 0.0);
+        assert_eq!(signals(&stuck.stop(1.0)), vec![(1, Sig::Int)]);
+        assert_eq!(signals(&stuck.tick(6.0)), vec![(0, Sig::Term), (1, Sig::Term)]);
     }
 
     #[test]
