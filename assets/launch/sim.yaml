@@ -64,7 +64,7 @@ nodes:
   - name: recorder
     command: bag record
     enabled: "${record}"
-    # The robot (URDF on /robot_description from the demo, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
+    # The robot (the twin's URDF on /robot_description, /tf, joint states), the cameras (colour, depth, intrinsics), the fused cloud, the GAPart boxes,
     # the part indicator, task status and the commands: enough for Foxglove and for replay
     # (/policy/inputs and /controller/inputs: what each policy step read and each controller tick
     # took, so a replay repeats their targets and commands exactly; /policy/info: which policy ran,

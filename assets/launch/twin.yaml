@@ -6,8 +6,9 @@
 # The twin runs in twin mode: its arm mirrors the robot's /joint_states (read through the
 # remap of its `real_joint_states_topic`), the cabinet stays simulated and is moved by the
 # mirrored arm, and its three cameras render that scene. The twin's own joint states go to
-# /twin/joint_states and its link transforms to /twin/tf, so that the robot's /joint_states and
-# robot_state_publisher's /tf have one source each. Fusion fuses the twin's cameras, the policy
+# /twin/joint_states, its link transforms to /twin/tf and its URDF to /twin/robot_description,
+# so that the robot's /joint_states and robot_state_publisher's /tf and /robot_description
+# have one source each. Fusion fuses the twin's cameras, the policy
 # acts on the cloud, and the controller sends JointTrajectory to the robot's
 # /panda_arm_controller/joint_trajectory (the twin reads the same commands for its tracking
 # error on /twin/tracking_error).
@@ -80,6 +81,7 @@ nodes:
       /robot/joint_states: /joint_states
       /joint_states: /twin/joint_states
       /tf: /twin/tf
+      /robot_description: /twin/robot_description
     restart: on-failure
     required: true
   - name: fusion

@@ -29,6 +29,7 @@ twin_push: mode twin on close_drawer (the drawer starts open): an rclpy stand-in
 import math
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import rclpy
@@ -38,7 +39,7 @@ from rcl_interfaces.srv import SetParameters
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import CameraInfo, Image, JointState
-from std_msgs.msg import Bool, Float64
+from std_msgs.msg import Bool, Float64, String
 from twinloop_msgs.msg import TaskInfo
 from trajectory_msgs.msg import JointTrajectory
 from std_srvs.srv import Trigger
@@ -129,6 +130,7 @@ class Peer(Node):
         keep("/twin/tracking_error", JointState, 10)
         keep("/twin/real_state_stale", Bool, 10)
         keep("/twin/task", TaskInfo, LATCHED)
+        keep("/robot_description", String, LATCHED)
 
     def last(self, topic):
         lst = self.msgs[topic]
@@ -264,6 +266,12 @@ def case_streams(peer, twin):
     for link in ("panda_link7", "panda_hand", "panda_hand_tcp"):
         check(link in tf, f"/tf has no {link}: {sorted(tf)}")
     check(any(k.startswith("object_") for k in tf), f"/tf has no object links: {sorted(tf)}")
+    # /robot_description, latched as robot_state_publisher's: a URDF whose links are the
+    # robot's frames on /tf, so RViz and Foxglove draw the arm where it is.
+    urdf = ET.fromstring(peer.wait("/robot_description").data)
+    links = {l.get("name") for l in urdf.iter("link")}
+    robot_frames = {k for k in tf if not k.startswith("object_")}
+    check(urdf.tag == "robot" and robot_frames <= links, f"/tf frames {sorted(robot_frames - links)} not in /robot_description")
     # The hand's TCP on /tf agrees with FK of the published joint states.
     xyz, _ = peer.tcp()
     t = tf["panda_hand_tcp"]["transform"]["translation"]

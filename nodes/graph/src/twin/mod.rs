@@ -66,6 +66,10 @@ pub struct TwinNodeConfig {
     /// Start simulating and streaming at once; false: publish only the episode's latched
     /// messages and wait for the first `~/reset` (so a recorder can match every stream first).
     pub autostart: bool,
+    /// Publish the robot's URDF on `/robot_description` (latched), as robot_state_publisher
+    /// does, so RViz and Foxglove draw the arm; false where the real cell's
+    /// robot_state_publisher already does.
+    pub robot_description: bool,
     pub world: WorldConfig,
 }
 
@@ -96,6 +100,7 @@ impl Default for TwinNodeConfig {
             real_joint_states_topic: interfaces::REAL_JOINT_STATES.name.into(),
             stale_after_s: 0.2,
             autostart: true,
+            robot_description: true,
             // The grasp assist on, as the expert and the student are evaluated (doors slip
             // out of a friction-only grasp partway through the arc).
             world: WorldConfig {
@@ -292,6 +297,8 @@ pub enum TwinOut {
     GaParts(MarkerArray),
     PointIndicator(PointStamped),
     Task(TaskInfo),
+    /// The robot's URDF, once at start (when `robot_description` is on).
+    RobotDescription(StringMsg),
     TaskSuccess(Bool),
     TaskProgress(Float64),
     /// The arm's controller's answer to a goal.
@@ -427,6 +434,8 @@ pub struct TwinNode {
     running: bool,
     gripper: GripperServer,
     arm_goal: Option<ArmGoal>,
+    /// The robot's URDF text, as the world was built from it.
+    urdf: String,
 }
 
 /// The FollowJointTrajectory goal the arm's controller executes.
@@ -475,7 +484,10 @@ impl TwinNode {
     /// The world with its first episode; `wall_ns` (a monotonic clock) starts the pacing.
     /// The first call to [`TwinNode::poll`] publishes the episode's latched messages.
     pub fn new(cfg: TwinNodeConfig, wall_ns: i64) -> Result<(TwinNode, String), String> {
-        let mut world = World::with_default_robot(cfg.world_config()).map_err(|e| e.to_string())?;
+        let urdf_path = twinloop_twin::world::default_robot_urdf();
+        let urdf = std::fs::read_to_string(&urdf_path)
+            .map_err(|e| format!("{}: {e}", urdf_path.display()))?;
+        let mut world = World::new(cfg.world_config(), &urdf).map_err(|e| e.to_string())?;
         let info = world
             .reset(cfg.episode())
             .map_err(|e| format!("first episode: {e}"))?;
@@ -526,6 +538,7 @@ impl TwinNode {
             running: cfg.autostart,
             gripper: GripperServer::new(GripperLimits::default()),
             arm_goal: None,
+            urdf,
             cfg,
         };
         Ok((node, hello))
@@ -815,6 +828,11 @@ impl TwinNode {
     /// Steps the world to keep up with wall time and emits what is due.
     pub fn poll(&mut self, wall_ns: i64, ros_ns: i64, out: &mut Vec<TwinOut>) {
         if self.episode == 0 {
+            if self.cfg.robot_description {
+                out.push(TwinOut::RobotDescription(StringMsg {
+                    data: self.urdf.clone(),
+                }));
+            }
             let (cfg, stamp) = (self.cfg.clone(), self.stamp(ros_ns));
             self.latch_episode(&cfg, stamp, out);
         }

@@ -115,6 +115,10 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
     } else {
         None
     };
+    let description_pub = match cfg.robot_description {
+        true => Some(advertise(&mut node, &io::ROBOT_DESCRIPTION, io::ROBOT_DESCRIPTION.name)?),
+        false => None,
+    };
     let reset_srv = node.server::<Trigger>(io::TWIN_RESET.name)?;
 
     let (job_tx, job_rx) = mpsc::sync_channel::<RenderJob>(1);
@@ -181,6 +185,11 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
                 TwinOut::GaParts(m) => send(&gaparts_pub, m),
                 TwinOut::PointIndicator(m) => send(&indicator_pub, m),
                 TwinOut::Task(m) => send(&task_pub, m),
+                TwinOut::RobotDescription(m) => {
+                    if let Some(p) = &description_pub {
+                        send(p, m);
+                    }
+                }
                 TwinOut::TaskSuccess(m) => send(&success_pub, m),
                 TwinOut::TaskProgress(m) => send(&progress_pub, m),
                 TwinOut::TrackingError(m) => send(&tracking_pub, m),

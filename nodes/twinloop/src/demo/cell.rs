@@ -5,8 +5,6 @@
 //! `/twin/task_success` + `/twin/task_progress` (or a judge's, after waiting until that judge
 //! has taken the twin's new episode: its `NS/task`), and measures the loop latency from the policy's
 //! target stamps (the stamp of the sensor data it acted on).
-//! It also publishes the Panda's URDF on `/robot_description` (latched, like
-//! robot_state_publisher), so the bag shows the robot in Foxglove (driven by `/tf`).
 
 use super::core::{Cell, EpisodePlan, Status};
 use ros2_client::parameters::raw;
@@ -16,7 +14,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use twinloop_graph::interfaces as io;
 use twinloop_msgs::*;
-use twinloop_runtime::{qos, Publisher, RosArgs, RosNode, Subscription};
+use twinloop_runtime::{qos, RosArgs, RosNode, Subscription};
 
 /// Node names the cell talks to.
 #[derive(Clone, Debug)]
@@ -72,7 +70,6 @@ pub struct DdsCell {
     arm: Subscription<JointTrajectory>,
     launch: LaunchState,
     /// Kept alive so late subscribers (the recorder) get the latched URDF.
-    _robot_description: Option<Publisher<StringMsg>>,
     /// Loop latency samples (ms): sensor stamp -> policy target received, since the loop ran.
     pub latency_ms: Vec<f64>,
     pub targets_seen: usize,
@@ -141,25 +138,8 @@ impl DdsCell {
         )?;
         let targets = node.subscription::<PoseStamped>(io::TARGET_POSE.name, qos::reliable())?;
         let arm = node.subscription::<JointTrajectory>(io::ARM_COMMAND.name, qos::reliable())?;
-        let urdf_path = super::find(std::path::Path::new("assets/panda/panda.urdf"));
-        let robot_description = match std::fs::read_to_string(&urdf_path) {
-            Ok(data) => {
-                let p = node.publisher::<StringMsg>(io::ROBOT_DESCRIPTION.name, qos::latched())?;
-                p.publish(StringMsg { data })
-                    .map_err(|e| anyhow::anyhow!("publishing /robot_description: {e:?}"))?;
-                Some(p)
-            }
-            Err(e) => {
-                eprintln!(
-                    "note: no /robot_description ({}: {e}); Foxglove shows the robot's TF frames only",
-                    urdf_path.display()
-                );
-                None
-            }
-        };
         Ok(DdsCell {
             node,
-            _robot_description: robot_description,
             t0: Instant::now(),
             set_params,
             twin_reset,
