@@ -24,6 +24,7 @@ own dynamics), as one rclpy process.
     bullet_cell.py [--controller panda_arm_controller] [--latency-ms 0] [--noise-rad 0] ...
 Prints `bullet cell ready` once it serves."""
 import argparse
+import bisect
 import faulthandler
 import json
 import math
@@ -310,7 +311,9 @@ class Cell:
         self.sup = GoalSupervisor(default_tolerances(7, a.goal_time, a.stopped_velocity_tolerance))
         self.hand = fg.FrankaHand(move_stall_timeout_s=a.move_stall_timeout_s)
         self.first_sample = False
-        self.pending = deque()  # (apply at monotonic s, JointTrajectory) from the topic
+        self.pending = deque()  # (arrival + latency in monotonic s, arrival number, JointTrajectory)
+        self.arrivals = 0
+        self.late, self.late_said = [], 0.0  # trajectories taken late, for the log
         self.homed_at = 0.0  # monotonic s of the last controller restart
         self.arm_goals = {}  # goal id -> [threading.Event, (state, Result) or None]
         self.rng = random.Random(a.seed)
@@ -429,18 +432,25 @@ class Cell:
 
     # ------------------------------------------------------------------ arm
     def on_trajectory(self, m, info):
-        # A real JTC takes a message when it arrives. Here the callback may run late (pybullet
-        # holds the GIL while it loads a cabinet; the lock is held while an episode is set up),
-        # so the arrival is the middleware's reception time. A message that arrived before the
-        # controller restarted (home()) went to the old instance and is gone.
+        # A real JTC validates a message in its subscription callback, when it arrives, and its
+        # 1 kHz loop never falls behind. Here the callback waits for the lock while the loop
+        # catches up on physics (or an episode is set up), so the message is validated and
+        # applied at the middleware's reception time (+ the modelled latency), in that order.
+        # A message that arrived before the controller restarted (home()) went to the old
+        # instance and is gone.
         rx_ns = info.get("received_timestamp") or 0  # 0 where the RMW does not give one
         arrived = rx_ns * 1e-9 - self.wall_offset if rx_ns else time.monotonic()
-        lag = time.monotonic() - arrived
-        if lag > 0.2:
-            self.log(self.arm).info(f"trajectory callback ran {lag:.2f} s after the message arrived")
         with self.lock:
+            now = time.monotonic()
+            if now - arrived > 0.2:
+                self.late.append(now - arrived)
+                if now - self.late_said > 5.0:  # a summary every 5 s at most
+                    self.log(self.arm).info(f"{len(self.late)} trajectories taken up to {max(self.late):.2f} s after they "
+                                            "arrived (the cell's loop was behind; each applied at its arrival)")
+                    self.late, self.late_said = [], now
             if arrived >= self.homed_at:
-                self.pending.append((arrived + self.a.latency_ms * 1e-3, m))
+                self.arrivals += 1
+                bisect.insort(self.pending, (arrived + self.a.latency_ms * 1e-3, self.arrivals, m))
 
     def take(self, m, now_ns, node=None):
         """The controller takes a trajectory (or logs why not and drops it)."""
@@ -530,7 +540,8 @@ class Cell:
         """One 1 kHz cycle: the controller's update, the robot's torque, the hand, physics."""
         now_ns = self.wall_ns(t)
         while self.pending and self.pending[0][0] <= t:
-            self.take(self.pending.popleft()[1], now_ns)
+            due, _, m = self.pending.popleft()
+            self.take(m, self.wall_ns(due))
         q, v = self.q[:7], self.v[:7]
         des = self.jtc.sample(now_ns, list(q), list(v))
         self.desired = des
