@@ -116,7 +116,11 @@ pub fn run(_args: TwinArgs, ros_args: RosArgs) -> Result<()> {
         None
     };
     let description_pub = match cfg.robot_description {
-        true => Some(advertise(&mut node, &io::ROBOT_DESCRIPTION, io::ROBOT_DESCRIPTION.name)?),
+        true => Some(advertise(
+            &mut node,
+            &io::ROBOT_DESCRIPTION,
+            io::ROBOT_DESCRIPTION.name,
+        )?),
         false => None,
     };
     let reset_srv = node.server::<Trigger>(io::TWIN_RESET.name)?;

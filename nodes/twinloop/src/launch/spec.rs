@@ -144,7 +144,12 @@ impl NodeSpec {
         let words = match &self.program {
             Program::Twinloop(w) | Program::Exec(w) => w,
         };
-        words.iter().chain(&self.args).collect::<Vec<_>>().windows(2).any(|w| w[0] == "bag" && w[1] == "record")
+        words
+            .iter()
+            .chain(&self.args)
+            .collect::<Vec<_>>()
+            .windows(2)
+            .any(|w| w[0] == "bag" && w[1] == "record")
     }
 }
 

@@ -442,14 +442,24 @@ mod tests {
 
     #[test]
     fn a_recorder_is_interrupted_after_the_others_have_ended() {
-        let mut s = sup(&[("rec", Restart::Never, false), ("a", Restart::Never, false), ("b", Restart::Always, false)]);
+        let mut s = sup(&[
+            ("rec", Restart::Never, false),
+            ("a", Restart::Never, false),
+            ("b", Restart::Always, false),
+        ]);
         s.stop_last(0);
         start_all(&mut s, 0.0);
         assert_eq!(signals(&s.stop(1.0)), vec![(1, Sig::Int), (2, Sig::Int)]);
         assert!(signals(&s.exited(1, Exit::Code(0), 1.5)).is_empty());
         assert!(signals(&s.tick(5.9)).is_empty());
-        assert_eq!(signals(&s.exited(2, Exit::Code(0), 5.9)), vec![(0, Sig::Int)]);
-        assert!(signals(&s.tick(10.8)).is_empty(), "the recorder's grace runs from its SIGINT");
+        assert_eq!(
+            signals(&s.exited(2, Exit::Code(0), 5.9)),
+            vec![(0, Sig::Int)]
+        );
+        assert!(
+            signals(&s.tick(10.8)).is_empty(),
+            "the recorder's grace runs from its SIGINT"
+        );
         assert_eq!(signals(&s.tick(10.9)), vec![(0, Sig::Term)]);
         s.exited(0, Exit::Code(0), 11.0);
         assert_eq!(s.finished(), Some(0));
@@ -463,7 +473,10 @@ mod tests {
         stuck.stop_last(0);
         start_all(&mut stuck, 0.0);
         assert_eq!(signals(&stuck.stop(1.0)), vec![(1, Sig::Int)]);
-        assert_eq!(signals(&stuck.tick(6.0)), vec![(0, Sig::Term), (1, Sig::Term)]);
+        assert_eq!(
+            signals(&stuck.tick(6.0)),
+            vec![(0, Sig::Term), (1, Sig::Term)]
+        );
     }
 
     #[test]
