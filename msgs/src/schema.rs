@@ -132,6 +132,8 @@ pub struct FieldDef {
     /// Base type: a primitive name or a full `pkg/msg/Name`.
     pub base_type: String,
     pub array: ArrayKind,
+    /// The default value the definition gives (`float64 w 1`), as written.
+    pub default: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -193,10 +195,12 @@ pub fn parse_fields(type_name: &str, text: &str) -> Result<Vec<FieldDef>, Schema
         } else {
             format!("{pkg}/msg/{base}")
         };
+        let rest = line[ty.len()..].trim_start()[name_tok.len()..].trim();
         fields.push(FieldDef {
             name: name_tok.to_string(),
             base_type,
             array,
+            default: (!rest.is_empty()).then(|| rest.to_string()),
         });
     }
     Ok(fields)
