@@ -189,12 +189,12 @@ pub struct NodeEndpoints {
 }
 
 /// Reads `ros_discovery_info` (which every ROS 2 participant publishes, latched, listing its
-/// nodes with their readers and writers) for `wait`, and returns the nodes seen, by name.
-pub fn nodes(
+/// nodes with their readers and writers) for `wait`: every node seen.
+fn discovery_info(
     ctx: &ros2_client::Context,
     wait: std::time::Duration,
     keep_going: impl Fn() -> bool,
-) -> Result<Vec<NodeEndpoints>, crate::RuntimeError> {
+) -> Result<Vec<ros2_client::entities_info::NodeEntitiesInfo>, crate::RuntimeError> {
     use ros2_client::entities_info::ParticipantEntitiesInfo;
     use ros2_client::ros2::policy as p;
     use rustdds::CDRDeserializerAdapter;
@@ -229,14 +229,34 @@ pub fn nodes(
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    // The entities' GIDs are the DDS GUIDs' bytes; their fields are private, so read them
-    // through the type's own serde form (the .msg's field names).
-    let gids = |node: &ros2_client::entities_info::NodeEntitiesInfo, field: &str| -> Vec<Vec<u8>> {
-        serde_json::to_value(node)
-            .ok()
-            .and_then(|v| serde_json::from_value::<Vec<Vec<u8>>>(v.get(field)?.clone()).ok())
-            .unwrap_or_default()
-    };
+    Ok(by_participant.into_values().flatten().collect())
+}
+
+/// The GUIDs of a node's readers (`reader_gid_seq`) or writers (`writer_gid_seq`). The GIDs
+/// are the DDS GUIDs' bytes; their fields are private, so they are read through the type's own
+/// serde form (the .msg's field names).
+fn node_gids(
+    node: &ros2_client::entities_info::NodeEntitiesInfo,
+    field: &str,
+) -> Vec<rustdds::GUID> {
+    serde_json::to_value(node)
+        .ok()
+        .and_then(|v| serde_json::from_value::<Vec<Vec<u8>>>(v.get(field)?.clone()).ok())
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|b| <[u8; 16]>::try_from(&b[..16.min(b.len())]).ok())
+        .map(rustdds::GUID::from_bytes)
+        .collect()
+}
+
+/// The nodes [`discovery_info`] sees, by name, with their topics.
+pub fn nodes(
+    ctx: &ros2_client::Context,
+    wait: std::time::Duration,
+    keep_going: impl Fn() -> bool,
+) -> Result<Vec<NodeEndpoints>, crate::RuntimeError> {
+    let dp = ctx.domain_participant();
+    let infos = discovery_info(ctx, wait, keep_going)?;
     let topic_of = |guid: rustdds::GUID, endpoints: &[(rustdds::GUID, String)]| {
         endpoints
             .iter()
@@ -259,23 +279,22 @@ pub fn nodes(
             Some((w.writer_proxy.remote_writer_guid, t))
         })
         .collect();
-    let resolve = |list: Vec<Vec<u8>>, endpoints: &[(rustdds::GUID, String)]| -> Vec<String> {
-        let mut topics: Vec<String> = list
-            .into_iter()
-            .filter_map(|b| <[u8; 16]>::try_from(&b[..16.min(b.len())]).ok())
-            .filter_map(|b| topic_of(rustdds::GUID::from_bytes(b), endpoints))
-            .collect();
-        topics.sort();
-        topics.dedup();
-        topics
-    };
-    let mut all: Vec<NodeEndpoints> = by_participant
-        .into_values()
-        .flatten()
+    let resolve =
+        |list: Vec<rustdds::GUID>, endpoints: &[(rustdds::GUID, String)]| -> Vec<String> {
+            let mut topics: Vec<String> = list
+                .into_iter()
+                .filter_map(|g| topic_of(g, endpoints))
+                .collect();
+            topics.sort();
+            topics.dedup();
+            topics
+        };
+    let mut all: Vec<NodeEndpoints> = infos
+        .into_iter()
         .map(|n| NodeEndpoints {
             name: n.fully_qualified_name(),
-            subscriptions: resolve(gids(&n, "reader_gid_seq"), &readers),
-            publishers: resolve(gids(&n, "writer_gid_seq"), &writers),
+            subscriptions: resolve(node_gids(&n, "reader_gid_seq"), &readers),
+            publishers: resolve(node_gids(&n, "writer_gid_seq"), &writers),
         })
         .collect();
     all.sort_by(|a, b| a.name.cmp(&b.name));
@@ -293,4 +312,112 @@ pub fn node_names(
         .into_iter()
         .map(|n| n.name)
         .collect())
+}
+
+/// One publisher or subscription of a topic, as `ros2 topic info -v` prints it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Endpoint {
+    /// The node that owns it (from `ros_discovery_info`; `_NODE_NAME_UNKNOWN_` when no node
+    /// lists it, as rmw says).
+    pub node_name: String,
+    pub node_namespace: String,
+    pub type_name: String,
+    pub publisher: bool,
+    pub gid: [u8; 16],
+    pub qos: EndpointQos,
+}
+
+/// The QoS an endpoint announces in discovery (DDS does not announce the history).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EndpointQos {
+    /// `None`: not announced.
+    pub reliable: Option<bool>,
+    pub transient_local: bool,
+    /// `None`: infinite.
+    pub lifespan_ns: Option<i64>,
+    pub deadline_ns: Option<i64>,
+    /// `AUTOMATIC`, `MANUAL_BY_PARTICIPANT` or `MANUAL_BY_TOPIC`.
+    pub liveliness: &'static str,
+    pub liveliness_lease_ns: Option<i64>,
+}
+
+impl EndpointQos {
+    fn of(q: &rustdds::QosPolicies) -> Self {
+        let finite =
+            |d: rustdds::Duration| (d != rustdds::Duration::INFINITE).then(|| d.to_nanoseconds());
+        let (liveliness, lease) = match q.liveliness() {
+            Some(policy::Liveliness::Automatic { lease_duration }) => {
+                ("AUTOMATIC", finite(lease_duration))
+            }
+            Some(policy::Liveliness::ManualByParticipant { lease_duration }) => {
+                ("MANUAL_BY_PARTICIPANT", finite(lease_duration))
+            }
+            Some(policy::Liveliness::ManualByTopic { lease_duration }) => {
+                ("MANUAL_BY_TOPIC", finite(lease_duration))
+            }
+            None => ("AUTOMATIC", None),
+        };
+        EndpointQos {
+            reliable: q
+                .reliability()
+                .map(|r| matches!(r, policy::Reliability::Reliable { .. })),
+            transient_local: !matches!(q.durability(), Some(policy::Durability::Volatile) | None),
+            lifespan_ns: q.lifespan().and_then(|l| finite(l.duration)),
+            deadline_ns: q.deadline().and_then(|d| finite(d.0)),
+            liveliness,
+            liveliness_lease_ns: lease,
+        }
+    }
+}
+
+/// The publishers and subscriptions of `topic` (a ROS name) other participants announce, and
+/// this one's own, with the node of each, reading `ros_discovery_info` for `wait`.
+pub fn endpoints(
+    ctx: &ros2_client::Context,
+    topic: &str,
+    wait: std::time::Duration,
+    keep_going: impl Fn() -> bool,
+) -> Result<Vec<Endpoint>, crate::RuntimeError> {
+    let dp = ctx.domain_participant();
+    let mut owner: BTreeMap<rustdds::GUID, (String, String)> = BTreeMap::new();
+    for n in discovery_info(ctx, wait, keep_going)? {
+        for g in node_gids(&n, "reader_gid_seq")
+            .into_iter()
+            .chain(node_gids(&n, "writer_gid_seq"))
+        {
+            owner.insert(g, (n.name().to_string(), n.namespace().to_string()));
+        }
+    }
+    let dds_topic = crate::raw::dds_topic_name(topic);
+    let ros_type = |t: &str| ros_type_name(t).unwrap_or_else(|| t.to_string());
+    let endpoint = |guid: rustdds::GUID, type_name: &str, publisher: bool, qos| {
+        let (node_name, node_namespace) = owner.get(&guid).cloned().unwrap_or_else(|| {
+            (
+                "_NODE_NAME_UNKNOWN_".into(),
+                "_NODE_NAMESPACE_UNKNOWN_".into(),
+            )
+        });
+        Endpoint {
+            node_name,
+            node_namespace,
+            type_name: ros_type(type_name),
+            publisher,
+            gid: guid.to_bytes(),
+            qos: EndpointQos::of(&qos),
+        }
+    };
+    let mut out = vec![];
+    for w in dp.discovered_writers() {
+        let d = &w.publication_topic_data;
+        if d.topic_name == dds_topic {
+            out.push(endpoint(d.key, &d.type_name, true, d.qos()));
+        }
+    }
+    for r in dp.discovered_readers() {
+        let d = &r.subscription_topic_data;
+        if *d.topic_name() == dds_topic {
+            out.push(endpoint(d.key(), d.type_name(), false, d.qos()));
+        }
+    }
+    Ok(out)
 }

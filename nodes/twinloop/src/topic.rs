@@ -1,5 +1,5 @@
-//! `twinloop topic list|echo|hz` and `twinloop node list`: what `ros2 topic` and `ros2 node`
-//! give a user, since the ros2 CLI is not installable from PyPI.
+//! `twinloop topic list|echo|hz|bw|info|type|find|pub` and `twinloop node list`: what
+//! `ros2 topic` and `ros2 node` give a user, since the ros2 CLI is not installable from PyPI.
 
 use anyhow::{bail, Context as _, Result};
 use clap::{Args, Subcommand};
@@ -33,9 +33,56 @@ pub enum TopicCommand {
         /// Print arrays in full.
         #[arg(long)]
         full_length: bool,
+        /// Print only this field (`pose.position`; `.` separates sub-fields).
+        #[arg(long)]
+        field: Option<String>,
+        /// Leave array fields out (print their type and length).
+        #[arg(long)]
+        no_arr: bool,
+        /// Leave string fields out (print their length).
+        #[arg(long)]
+        no_str: bool,
         #[command(flatten)]
         discovery: Discovery,
     },
+    /// Print the bandwidth a topic uses.
+    Bw {
+        topic: String,
+        /// Bandwidth over the last N messages.
+        #[arg(short = 'w', long, default_value_t = 100)]
+        window: usize,
+        /// Exit after this many seconds (default: until Ctrl-C).
+        #[arg(long)]
+        duration: Option<f64>,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// Print a topic's type and how many publish and subscribe (`-v`: each endpoint's node,
+    /// GID and QoS).
+    Info {
+        topic: String,
+        #[arg(short = 'v', long)]
+        verbose: bool,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// Print a topic's type.
+    Type {
+        topic: String,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// List the topics of a message type.
+    Find {
+        topic_type: String,
+        /// Print how many instead.
+        #[arg(short = 'c', long = "count-topics")]
+        count_topics: bool,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// Publish a message whose fields are given in YAML (`'{data: hello}'`), as ros2 topic pub.
+    Pub(PubArgs),
     /// Print the publishing rate.
     Hz {
         topic: String,
@@ -57,6 +104,105 @@ pub enum NodeCommand {
         #[command(flatten)]
         discovery: Discovery,
     },
+}
+
+#[derive(Args)]
+pub struct PubArgs {
+    topic: String,
+    /// The message type (`std_msgs/msg/String`, or `std_msgs/String`).
+    message_type: String,
+    /// The fields in YAML; the rest keep their defaults. A `std_msgs/Header` given as `auto`
+    /// and a `builtin_interfaces/Time` given as `now` are stamped at each publish.
+    #[arg(default_value = "{}", conflicts_with = "stdin")]
+    values: String,
+    /// Read the values from standard input.
+    #[arg(long)]
+    stdin: bool,
+    /// Publishing rate in Hz.
+    #[arg(short = 'r', long, default_value_t = 1.0)]
+    rate: f64,
+    /// Print only every N-th message (0: none).
+    #[arg(short = 'p', long = "print", default_value_t = 1)]
+    print_nth: u64,
+    /// Publish one message and exit.
+    #[arg(short = '1', long, conflicts_with = "times")]
+    once: bool,
+    /// Publish this many messages and exit (0: until Ctrl-C).
+    #[arg(short = 't', long, default_value_t = 0)]
+    times: u64,
+    /// Wait for this many matching subscriptions first (default 1 with --once/--times, else 0).
+    #[arg(short = 'w', long)]
+    wait_matching_subscriptions: Option<usize>,
+    /// Give up waiting for subscriptions after this long.
+    #[arg(long)]
+    max_wait_time_secs: Option<f64>,
+    /// Stay up this long after the last message (so it is delivered).
+    #[arg(long, default_value_t = 0.1)]
+    keep_alive: f64,
+    /// The publishing node's name.
+    #[arg(short = 'n', long)]
+    node_name: Option<String>,
+    #[command(flatten)]
+    qos: QosArgs,
+}
+
+/// ros2cli's QoS flags: a preset, then the policies given on top of it.
+#[derive(Args)]
+pub struct QosArgs {
+    /// default | system_default | sensor_data | services_default | parameters | parameter_events
+    /// | action_status_default
+    #[arg(long, default_value = "default")]
+    qos_profile: String,
+    /// system_default | reliable | best_effort
+    #[arg(long)]
+    qos_reliability: Option<String>,
+    /// system_default | volatile | transient_local
+    #[arg(long)]
+    qos_durability: Option<String>,
+    /// Queue size (keep_last).
+    #[arg(long)]
+    qos_depth: Option<usize>,
+    /// system_default | keep_last | keep_all
+    #[arg(long)]
+    qos_history: Option<String>,
+}
+
+impl QosArgs {
+    fn profile(&self) -> Result<ros2_client::QosProfile> {
+        use ros2_client::qos::{Durability, History, Reliability};
+        use twinloop_runtime::qos;
+        let mut q = match self.qos_profile.as_str() {
+            "default" | "system_default" | "services_default" => qos::reliable(),
+            "sensor_data" => qos::sensor(),
+            "parameters" => qos::reliable().history(History::KeepLast { depth: 1000 }),
+            "parameter_events" => qos::reliable().history(History::KeepLast { depth: 1000 }),
+            "action_status_default" => qos::action_status(),
+            other => bail!("unknown --qos-profile {other}"),
+        };
+        match self.qos_reliability.as_deref() {
+            None | Some("system_default") => {}
+            Some("reliable") => q = q.reliability(qos::reliable().reliability),
+            Some("best_effort") => q = q.reliability(Reliability::BestEffort),
+            Some(other) => bail!("unknown --qos-reliability {other}"),
+        }
+        match self.qos_durability.as_deref() {
+            None | Some("system_default") => {}
+            Some("volatile") => q = q.durability(Durability::Volatile),
+            Some("transient_local") => q = q.durability(Durability::TransientLocal),
+            Some(other) => bail!("unknown --qos-durability {other}"),
+        }
+        match self.qos_history.as_deref() {
+            None | Some("system_default") | Some("keep_last") => {}
+            Some("keep_all") => q = q.history(History::KeepAll),
+            Some(other) => bail!("unknown --qos-history {other}"),
+        }
+        if let Some(depth) = self.qos_depth {
+            if self.qos_history.as_deref() != Some("keep_all") {
+                q = q.history(History::KeepLast { depth });
+            }
+        }
+        Ok(q)
+    }
 }
 
 #[derive(Args, Clone, Copy)]
@@ -89,7 +235,13 @@ fn discover(
 }
 
 pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
-    let node = cli_node(args)?;
+    let node = match &cmd {
+        TopicCommand::Pub(PubArgs {
+            node_name: Some(name),
+            ..
+        }) => RosNode::new(name, args, ())?,
+        _ => cli_node(args)?,
+    };
     match cmd {
         TopicCommand::List {
             show_types,
@@ -110,6 +262,9 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             count,
             truncate_length,
             full_length,
+            field,
+            no_arr,
+            no_str,
             discovery,
         } => {
             let topic = node.resolve(&topic);
@@ -117,6 +272,12 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             let defs = Definitions::builtin();
             if !defs.contains(&ty) {
                 bail!("topic {topic} has type {ty}, which twinloop has no definition for; cannot echo it");
+            }
+            let path: Option<Vec<&str>> = field
+                .as_deref()
+                .map(|f| f.split('.').filter(|p| !p.is_empty()).collect());
+            if path.as_ref().is_some_and(|p| p.is_empty()) {
+                bail!("Invalid field value '{}'", field.unwrap_or_default());
             }
             let limit = if once { Some(1) } else { count };
             let truncate = (!full_length).then_some(truncate_length);
@@ -126,7 +287,30 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
                     Some(msg) => {
                         match dynamic::decode(&defs, &ty, &msg.payload) {
                             Ok(v) => {
-                                println!("{}---", twinloop_msgs::yaml::to_echo_yaml(&v, truncate))
+                                let v = if no_arr || no_str {
+                                    elide(&defs, &ty, v, no_arr, no_str)
+                                } else {
+                                    v
+                                };
+                                match &path {
+                                    None => println!(
+                                        "{}---",
+                                        twinloop_msgs::yaml::to_echo_yaml(&v, truncate)
+                                    ),
+                                    Some(p) => match select(&v, p) {
+                                        Some(sub @ dynamic::Value::Struct(_)) => {
+                                            println!(
+                                                "{}---",
+                                                twinloop_msgs::yaml::to_echo_yaml(sub, truncate)
+                                            )
+                                        }
+                                        Some(other) => println!("{}\n---", py_str(other)),
+                                        None => bail!(
+                                            "Invalid field '{}': {ty} has no such field",
+                                            p.join(".")
+                                        ),
+                                    },
+                                }
                             }
                             Err(e) => eprintln!(
                                 "cannot decode a {ty} message ({} bytes): {e}",
@@ -140,6 +324,109 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             }
             Ok(())
         }
+        TopicCommand::Bw {
+            topic,
+            window,
+            duration,
+            discovery,
+        } => {
+            let topic = node.resolve(&topic);
+            let (_, sub) = subscribe(&node, &topic, discovery)?;
+            println!("Subscribed to [{topic}]");
+            let start = Instant::now();
+            let mut seen: std::collections::VecDeque<(Instant, usize)> = Default::default();
+            let mut last_print = Instant::now();
+            while node.ok() && duration.is_none_or(|d| start.elapsed().as_secs_f64() < d) {
+                while let Some(m) = sub.take()? {
+                    seen.push_back((Instant::now(), m.payload.len()));
+                    if seen.len() > window {
+                        seen.pop_front();
+                    }
+                }
+                if last_print.elapsed() >= Duration::from_secs(1) {
+                    last_print = Instant::now();
+                    if let Some(line) = bandwidth(&seen, Instant::now()) {
+                        println!("{line}");
+                    }
+                }
+                std::thread::sleep(Duration::from_millis(1));
+            }
+            Ok(())
+        }
+        TopicCommand::Info {
+            topic,
+            verbose,
+            discovery,
+        } => {
+            let topic = node.resolve(&topic);
+            let found = discover(&node, discovery, |ts| ts.iter().any(|t| t.name == topic));
+            let Some(info) = found.into_iter().find(|t| t.name == topic) else {
+                bail!("Unknown topic '{topic}'");
+            };
+            let end = if verbose { "\n\n" } else { "\n" };
+            let ty = match info.types.as_slice() {
+                [one] => one.clone(),
+                many => format!("{many:?}"),
+            };
+            print!("Type: {ty}{end}");
+            let ctx = twinloop_runtime::shared_context()?;
+            let me = node.fully_qualified_name();
+            let endpoints = match verbose {
+                // ros_discovery_info says which node owns each endpoint.
+                true => graph::endpoints(&ctx, &topic, Duration::from_secs(1), || node.ok())?,
+                false => vec![],
+            };
+            let own = |e: &&graph::Endpoint| {
+                format!("{}/{}", e.node_namespace.trim_end_matches('/'), e.node_name) == me
+            };
+            print!("Publisher count: {}{end}", info.publishers.len());
+            for e in endpoints.iter().filter(|e| e.publisher && !own(e)) {
+                print!("{}{end}", endpoint_text(e));
+            }
+            print!("Subscription count: {}{end}", info.subscriptions);
+            for e in endpoints.iter().filter(|e| !e.publisher && !own(e)) {
+                print!("{}{end}", endpoint_text(e));
+            }
+            Ok(())
+        }
+        TopicCommand::Type { topic, discovery } => {
+            let topic = node.resolve(&topic);
+            let found = discover(&node, discovery, |ts| ts.iter().any(|t| t.name == topic));
+            match found.into_iter().find(|t| t.name == topic) {
+                Some(t) => {
+                    for ty in t.types {
+                        println!("{ty}");
+                    }
+                    Ok(())
+                }
+                None => bail!("Unknown topic '{topic}'"),
+            }
+        }
+        TopicCommand::Find {
+            topic_type,
+            count_topics,
+            discovery,
+        } => {
+            let want = twinloop_msgs::schema::normalize_type_name(&topic_type);
+            let found: Vec<String> = discover(&node, discovery, |_| false)
+                .into_iter()
+                .filter(|t| {
+                    t.types
+                        .iter()
+                        .any(|ty| twinloop_msgs::schema::normalize_type_name(ty) == want)
+                })
+                .map(|t| t.name)
+                .collect();
+            if count_topics {
+                println!("{}", found.len());
+            } else {
+                for t in found {
+                    println!("{t}");
+                }
+            }
+            Ok(())
+        }
+        TopicCommand::Pub(a) => publish(&node, a),
         TopicCommand::Hz {
             topic,
             window,
@@ -167,6 +454,326 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// `topic pub`: waits for the subscriptions asked for, then publishes at the rate, printing
+/// each message as ros2 does (its Python repr).
+fn publish(node: &RosNode<()>, a: PubArgs) -> Result<()> {
+    let ty = twinloop_msgs::schema::normalize_type_name(&a.message_type);
+    let defs = Definitions::builtin();
+    if !defs.contains(&ty) {
+        bail!("The passed message type is invalid: twinloop has no definition of {ty}");
+    }
+    let text = if a.stdin {
+        std::io::read_to_string(std::io::stdin()).context("reading the values from stdin")?
+    } else {
+        a.values.clone()
+    };
+    let yaml: serde_yaml::Value = serde_yaml::from_str(&text).context("the values are not YAML")?;
+    if !matches!(
+        yaml,
+        serde_yaml::Value::Mapping(_) | serde_yaml::Value::Null
+    ) {
+        bail!("The passed value needs to be a dictionary in YAML format");
+    }
+    let wall_ns = || {
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as i64)
+    };
+    // Checked before waiting for anyone: a typo fails at once.
+    let build = |now_ns| -> Result<(dynamic::Value, Vec<u8>)> {
+        let v =
+            dynamic::from_yaml(&defs, &ty, &yaml, now_ns).context("Failed to populate field")?;
+        let bytes = dynamic::encode(&defs, &ty, &v).context("Failed to populate field")?;
+        Ok((v, bytes))
+    };
+    build(wall_ns())?;
+    if a.rate.is_nan() || a.rate <= 0.0 {
+        bail!("--rate must be positive");
+    }
+    let times = if a.once { 1 } else { a.times };
+    let wait_for = a
+        .wait_matching_subscriptions
+        .unwrap_or(usize::from(times != 0));
+    if wait_for == 0 && a.max_wait_time_secs.is_some() {
+        bail!("--max-wait-time-secs option is only effective with --wait-matching-subscriptions, --once or --times");
+    }
+    let topic = node.resolve(&a.topic);
+    let publisher = twinloop_runtime::raw::RawPublisher::new(
+        &twinloop_runtime::shared_context()?,
+        &topic,
+        &ty,
+        &a.qos.profile()?,
+    )?;
+    let waited = Instant::now();
+    let mut said = false;
+    while publisher.matched_subscriptions() < wait_for {
+        if !said {
+            println!("Waiting for at least {wait_for} matching subscription(s)...");
+            said = true;
+        }
+        if a.max_wait_time_secs
+            .is_some_and(|m| waited.elapsed().as_secs_f64() >= m)
+        {
+            bail!(
+                "Timed out waiting for subscribers: Expected {wait_for} subcribers but only got {} subscribers",
+                publisher.matched_subscriptions()
+            );
+        }
+        if !node.ok() {
+            return Ok(());
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    println!("publisher: beginning loop");
+    let period = Duration::from_secs_f64(1.0 / a.rate);
+    let mut next = Instant::now();
+    let mut count = 0u64;
+    while node.ok() && (times == 0 || count < times) {
+        let (v, bytes) = build(wall_ns())?;
+        count += 1;
+        if a.print_nth > 0 && count.is_multiple_of(a.print_nth) {
+            println!("publishing #{count}: {}\n", py_repr(&defs, &ty, &v));
+        }
+        publisher.publish(&bytes)?;
+        if times != 0 && count >= times {
+            break;
+        }
+        next += period;
+        while node.ok() && Instant::now() < next {
+            std::thread::sleep((next - Instant::now()).min(Duration::from_millis(50)));
+        }
+    }
+    std::thread::sleep(Duration::from_secs_f64(a.keep_alive.max(0.0)));
+    publisher.wait_for_acknowledgments(Duration::from_secs(1));
+    Ok(())
+}
+
+/// A message as Python prints it (`std_msgs.msg.String(data='hi')`), which ros2 topic pub shows.
+fn py_repr(defs: &Definitions, ty: &str, v: &dynamic::Value) -> String {
+    use dynamic::Value as V;
+    let fields = defs
+        .get(ty)
+        .and_then(|text| twinloop_msgs::schema::parse_fields(ty, text).ok())
+        .unwrap_or_default();
+    let V::Struct(given) = v else {
+        return py_str(v);
+    };
+    let item = |base: &str, x: &V| match x {
+        V::Struct(_) => py_repr(defs, base, x),
+        V::Str(s) => py_quote(s),
+        other => py_str(other),
+    };
+    let parts: Vec<String> = given
+        .iter()
+        .map(|(name, x)| {
+            let base = fields
+                .iter()
+                .find(|f| f.name == *name)
+                .map_or("", |f| f.base_type.as_str());
+            let text = match x {
+                V::Array(items) => format!(
+                    "[{}]",
+                    items
+                        .iter()
+                        .map(|i| item(base, i))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                other => item(base, other),
+            };
+            format!("{name}={text}")
+        })
+        .collect();
+    format!("{}({})", ty.replace('/', "."), parts.join(", "))
+}
+
+fn py_quote(s: &str) -> String {
+    format!(
+        "'{}'",
+        s.replace('\\', "\\\\")
+            .replace('\'', "\\'")
+            .replace('\n', "\\n")
+    )
+}
+
+/// A value as Python's str() prints it (what `echo --field` prints for a non-message field).
+fn py_str(v: &dynamic::Value) -> String {
+    use dynamic::Value as V;
+    match v {
+        V::Bool(b) => if *b { "True" } else { "False" }.into(),
+        V::Int(i) => i.to_string(),
+        V::UInt(u) => u.to_string(),
+        V::Float(f) if f.is_nan() => "nan".into(),
+        V::Float(f) if f.is_infinite() => if *f > 0.0 { "inf" } else { "-inf" }.into(),
+        V::Float(f) => {
+            // Rust's shortest round-trip form is Python's, but for the exponent's width.
+            let t = format!("{f:?}");
+            match t.split_once('e') {
+                Some((m, e)) => {
+                    let (sign, digits) = e.strip_prefix('-').map_or(("+", e), |d| ("-", d));
+                    format!("{m}e{sign}{digits:0>2}")
+                }
+                None => t,
+            }
+        }
+        V::Str(s) => s.clone(),
+        V::Array(items) => format!(
+            "[{}]",
+            items
+                .iter()
+                .map(|i| match i {
+                    V::Str(s) => py_quote(s),
+                    other => py_str(other),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        V::Struct(_) => twinloop_msgs::yaml::to_echo_yaml(v, None),
+    }
+}
+
+/// The field at `path` of a decoded message.
+fn select<'a>(v: &'a dynamic::Value, path: &[&str]) -> Option<&'a dynamic::Value> {
+    path.iter().try_fold(v, |at, name| match at {
+        dynamic::Value::Struct(fields) => fields.iter().find(|(n, _)| n == name).map(|(_, x)| x),
+        _ => None,
+    })
+}
+
+/// `--no-arr` / `--no-str`: array and string fields replaced by what rosidl_runtime_py prints
+/// for them (`'<sequence type: double, length: 7>'`, `'<array type: double[36]>'`,
+/// `'<string length: 4>'`).
+fn elide(
+    defs: &Definitions,
+    ty: &str,
+    v: dynamic::Value,
+    no_arr: bool,
+    no_str: bool,
+) -> dynamic::Value {
+    use dynamic::Value as V;
+    use twinloop_msgs::schema::ArrayKind;
+    let V::Struct(given) = v else { return v };
+    let fields = defs
+        .get(ty)
+        .and_then(|text| twinloop_msgs::schema::parse_fields(ty, text).ok())
+        .unwrap_or_default();
+    let idl = |t: &str| -> String {
+        match t {
+            "float64" => "double".into(),
+            "float32" => "float".into(),
+            "bool" => "boolean".into(),
+            "byte" => "octet".into(),
+            other => other.replace("/msg/", "/"),
+        }
+    };
+    V::Struct(
+        given
+            .into_iter()
+            .map(|(name, x)| {
+                let Some(f) = fields.iter().find(|f| f.name == name) else {
+                    return (name, x);
+                };
+                let x = match (f.array, x) {
+                    (ArrayKind::Fixed(n), V::Array(_)) if no_arr => {
+                        V::Str(format!("<array type: {}[{n}]>", idl(&f.base_type)))
+                    }
+                    (ArrayKind::Sequence, V::Array(items)) if no_arr => V::Str(format!(
+                        "<sequence type: {}, length: {}>",
+                        idl(&f.base_type),
+                        items.len()
+                    )),
+                    (ArrayKind::Scalar, V::Str(s)) if no_str => {
+                        V::Str(format!("<string length: {}>", s.len()))
+                    }
+                    (ArrayKind::Scalar, inner @ V::Struct(_)) => {
+                        elide(defs, &f.base_type, inner, no_arr, no_str)
+                    }
+                    (_, other) => other,
+                };
+                (name, x)
+            })
+            .collect(),
+    )
+}
+
+/// ros2 topic bw's line for the messages seen (arrival, size), or None below two.
+fn bandwidth(seen: &std::collections::VecDeque<(Instant, usize)>, now: Instant) -> Option<String> {
+    let (first, _) = *seen.front()?;
+    if seen.len() < 2 || now <= first {
+        return None;
+    }
+    let sizes: Vec<f64> = seen.iter().map(|(_, s)| *s as f64).collect();
+    let total: f64 = sizes.iter().sum();
+    let per_s = total / (now - first).as_secs_f64();
+    let mean = total / sizes.len() as f64;
+    let (min, max) = sizes.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| {
+        (lo.min(s), hi.max(s))
+    });
+    let unit = |b: f64| match per_s {
+        x if x < 1000.0 => format!("{b:.0} B"),
+        x if x < 1_000_000.0 => format!("{:.2} KB", b / 1000.0),
+        _ => format!("{:.2} MB", b / 1e6),
+    };
+    Some(format!(
+        "{}/s from {} messages\n\tMessage size mean: {} min: {} max: {}",
+        unit(per_s),
+        sizes.len(),
+        unit(mean),
+        unit(min),
+        unit(max)
+    ))
+}
+
+/// One endpoint as rclpy's TopicEndpointInfo prints it (`ros2 topic info -v`). DDS discovery
+/// does not carry the history, so a remote endpoint's is UNKNOWN, as rmw reports it.
+fn endpoint_text(e: &graph::Endpoint) -> String {
+    let q = &e.qos;
+    let duration = |d: Option<i64>| d.map_or("Infinite".into(), |ns| format!("{ns} nanoseconds"));
+    let reliability = match q.reliable {
+        Some(true) => "RELIABLE",
+        Some(false) => "BEST_EFFORT",
+        None => "UNKNOWN",
+    };
+    let durability = if q.transient_local {
+        "TRANSIENT_LOCAL"
+    } else {
+        "VOLATILE"
+    };
+    let gid = e
+        .gid
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect::<Vec<_>>()
+        .join(".");
+    [
+        format!("Node name: {}", e.node_name),
+        format!("Node namespace: {}", e.node_namespace),
+        format!("Topic type: {}", e.type_name),
+        "Topic type hash: UNKNOWN".into(),
+        format!(
+            "Endpoint type: {}",
+            if e.publisher {
+                "PUBLISHER"
+            } else {
+                "SUBSCRIPTION"
+            }
+        ),
+        format!("GID: {gid}"),
+        "QoS profile:".into(),
+        format!("  Reliability: {reliability}"),
+        "  History (Depth): UNKNOWN".into(),
+        format!("  Durability: {durability}"),
+        format!("  Lifespan: {}", duration(q.lifespan_ns)),
+        format!("  Deadline: {}", duration(q.deadline_ns)),
+        format!("  Liveliness: {}", q.liveliness),
+        format!(
+            "  Liveliness lease duration: {}",
+            duration(q.liveliness_lease_ns)
+        ),
+    ]
+    .join("\n")
 }
 
 fn print_rate(stamps: &std::collections::VecDeque<Instant>) {
