@@ -26,6 +26,7 @@ It is a separate rclpy process, a peer like a user's robot PC:
     standin_robot.py [--latency-ms 20] [--bandwidth-hz 5] [--noise-rad 1e-4] ...
 """
 import argparse
+import bisect
 import json
 import math
 import os
@@ -95,7 +96,8 @@ class StandinRobot(Node):
         self.hand = fg.FrankaHand(width=a.initial_width_m)
         self.width = a.initial_width_m
         self.jtc = Jtc(self.arm, self.q)
-        self.pending = deque()  # (apply time, kind, payload)
+        self.pending = deque()  # (apply time, arrival number, kind, payload)
+        self.arrivals = 0
         # The controller's clock is the system clock (command stamps); the dynamics run on the
         # monotonic one.
         self.wall_offset = time.time() - time.monotonic()
@@ -109,7 +111,7 @@ class StandinRobot(Node):
         deep = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.js_pub = self.create_publisher(JointState, a.joint_states_topic, 10)
         self.status_pub = self.create_publisher(String, "/standin/status", 10)
-        self.create_subscription(JointTrajectory, a.command_topic, lambda m: self.on_traj(m, "arm"), deep)
+        self.create_subscription(JointTrajectory, a.command_topic, lambda m, info: self.on_traj(m, info, "arm"), deep)
         self.create_subscription(String, "/standin/fault", lambda m: self.set_fault(m.data.strip()), 10)
         self.create_timer(0.005, self.advance)
         self.create_timer(1.0 / a.rate_hz, self.publish_state)
@@ -141,11 +143,16 @@ class StandinRobot(Node):
     def wall_ns(self, t_mono):
         return int((t_mono + self.wall_offset) * 1e9)
 
-    def on_traj(self, m, kind):
-        now = time.monotonic()
+    def on_traj(self, m, info, kind):
+        # A real JTC takes a message when it arrives; this callback can run late (the executor
+        # busy with the 200 Hz loop), so the arrival is the middleware's reception time, and
+        # pending messages stay in arrival order.
+        rx_ns = info.get("received_timestamp") or 0
+        now = rx_ns * 1e-9 - self.wall_offset if rx_ns else time.monotonic()
         self.n_cmds += 1
         self.last_cmd_t = now
-        self.pending.append((now + self.a.latency_ms * 1e-3, kind, m))
+        self.arrivals += 1
+        bisect.insort(self.pending, (now + self.a.latency_ms * 1e-3, self.arrivals, kind, m))
 
     def apply(self, t, kind, payload):
         if self.fault in ("stop_following", "freeze"):
@@ -173,8 +180,8 @@ class StandinRobot(Node):
             self.t_sim += DT
             steps += 1
             while self.pending and self.pending[0][0] <= self.t_sim:
-                _, kind, pts = self.pending.popleft()
-                self.apply(self.t_sim, kind, pts)
+                due, _, kind, pts = self.pending.popleft()
+                self.apply(due, kind, pts)  # checked when it arrived (+ latency), as a JTC does
             r = self.jtc.sample(self.wall_ns(self.t_sim), self.q, self.qd)[0]
             for i in range(7):
                 acc = w * w * (r[i] - self.q[i]) - 2 * z * w * self.qd[i]

@@ -92,8 +92,10 @@ class Robot(Node):
         if m.early:
             self.early.add(m.stamp.sec * 1_000_000_000 + m.stamp.nanosec)
 
-    def on_cmd(self, m):
-        now = time.time_ns()
+    def on_cmd(self, m, info):
+        # Checked at the middleware's reception time, as a JTC checks it on arrival: this script
+        # stops spinning while it checks the limits, and takes what queued meanwhile late.
+        now = info.get("received_timestamp") or time.time_ns()
         self.step()
         if list(m.joint_names) != FK.joint_names:
             fail(f"command has joints {list(m.joint_names)}")
