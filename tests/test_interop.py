@@ -2,7 +2,7 @@
 loopback-only network namespace; see tests/interop/scenario_*.py for what each checks."""
 import pytest
 
-SCENARIOS = ["messages", "graph_params", "services", "qos_mismatch", "shutdown", "topic_tools"]
+SCENARIOS = ["messages", "graph_params", "services", "qos_mismatch", "shutdown", "topic_tools", "param_service"]
 
 
 @pytest.mark.parametrize("name", SCENARIOS)

@@ -15,7 +15,8 @@
 #
 # The controller's divergence monitor is on: when the robot's state is stale or frozen, or the
 # robot stops following, it stops commanding, logs why at ERROR and on /controller/status, and
-# stays stopped until `ros2 service call /controller/enable std_srvs/srv/SetBool "{data: true}"`.
+# stays stopped until `twinloop service call /controller/enable std_srvs/srv/SetBool "{data: true}"`
+# (`ros2 service call` takes the same words).
 # The controller has no restart: a controller that died must not come back by itself.
 #
 # Two machines (the policy's GPU box beside the robot PC): on the robot host

@@ -79,6 +79,13 @@ impl Definitions {
     pub fn contains(&self, type_name: &str) -> bool {
         self.get(type_name).is_some()
     }
+
+    /// These definitions and one more (`text` in .msg syntax).
+    pub fn with(mut self, type_name: &str, text: &str) -> Self {
+        self.map
+            .insert(schema::normalize_type_name(type_name), text.to_string());
+        self
+    }
 }
 
 /// Decodes a full CDR payload (with encapsulation header) of `type_name`.

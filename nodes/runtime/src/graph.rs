@@ -421,3 +421,179 @@ pub fn endpoints(
     }
     Ok(out)
 }
+
+/// A service or action name and type from a DDS request topic and type
+/// (`rq/a/bRequest`, `pkg::srv::dds_::T_Request_` -> `/a/b`, `pkg/srv/T`).
+fn service_of(dds_topic: &str, dds_type: &str) -> Option<(String, String)> {
+    let name = dds_topic.strip_prefix("rq")?.strip_suffix("Request")?;
+    let ty = ros_type_name(dds_type)?;
+    Some((name.to_string(), ty.strip_suffix("_Request")?.to_string()))
+}
+
+/// Every service the graph offers or calls: `(name, type)`, sorted.
+pub fn services(ctx: &ros2_client::Context) -> Vec<(String, String)> {
+    let dp = ctx.domain_participant();
+    let mut out: Vec<(String, String)> = dp
+        .discovered_readers()
+        .iter()
+        .filter_map(|r| {
+            service_of(
+                r.subscription_topic_data.topic_name(),
+                r.subscription_topic_data.type_name(),
+            )
+        })
+        .chain(dp.discovered_writers().iter().filter_map(|w| {
+            service_of(
+                &w.publication_topic_data.topic_name,
+                &w.publication_topic_data.type_name,
+            )
+        }))
+        .filter(|(n, _)| !n.contains("/_action/"))
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// What `ros2 node info` lists for a node: `(name, type)` pairs in each section, sorted.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NodeInfo {
+    pub name: String,
+    pub subscribers: Vec<(String, String)>,
+    pub publishers: Vec<(String, String)>,
+    pub service_servers: Vec<(String, String)>,
+    pub service_clients: Vec<(String, String)>,
+    pub action_servers: Vec<(String, String)>,
+    pub action_clients: Vec<(String, String)>,
+}
+
+/// The [`NodeInfo`] of every node `ros_discovery_info` lists within `wait`.
+pub fn node_infos(
+    ctx: &ros2_client::Context,
+    wait: std::time::Duration,
+    keep_going: impl Fn() -> bool,
+) -> Result<Vec<NodeInfo>, crate::RuntimeError> {
+    let dp = ctx.domain_participant();
+    let infos = discovery_info(ctx, wait, keep_going)?;
+    let readers: BTreeMap<rustdds::GUID, (String, String)> = dp
+        .discovered_readers()
+        .into_iter()
+        .map(|r| {
+            let d = &r.subscription_topic_data;
+            (
+                r.reader_proxy.remote_reader_guid,
+                (d.topic_name().clone(), d.type_name().clone()),
+            )
+        })
+        .collect();
+    let writers: BTreeMap<rustdds::GUID, (String, String)> = dp
+        .discovered_writers()
+        .into_iter()
+        .map(|w| {
+            let d = &w.publication_topic_data;
+            (
+                w.writer_proxy.remote_writer_guid,
+                (d.topic_name.clone(), d.type_name.clone()),
+            )
+        })
+        .collect();
+    let mut out = vec![];
+    for n in infos {
+        let mut info = NodeInfo {
+            name: n.fully_qualified_name(),
+            ..Default::default()
+        };
+        for (reading, gids) in [
+            (true, node_gids(&n, "reader_gid_seq")),
+            (false, node_gids(&n, "writer_gid_seq")),
+        ] {
+            let known = if reading { &readers } else { &writers };
+            for (topic, ty) in gids.iter().filter_map(|g| known.get(g)) {
+                if let Some(t) = ros_topic_name(topic) {
+                    if !t.contains("/_action/") {
+                        let entry = (
+                            t.to_string(),
+                            ros_type_name(ty).unwrap_or_else(|| ty.clone()),
+                        );
+                        if reading {
+                            &mut info.subscribers
+                        } else {
+                            &mut info.publishers
+                        }
+                        .push(entry);
+                    }
+                } else if let Some((name, ty)) = service_of(topic, ty) {
+                    // A server reads requests, a client writes them; an action is its send_goal service.
+                    match name.strip_suffix("/_action/send_goal") {
+                        Some(action) => {
+                            let ty = ty.strip_suffix("_SendGoal").unwrap_or(&ty).to_string();
+                            if reading {
+                                &mut info.action_servers
+                            } else {
+                                &mut info.action_clients
+                            }
+                            .push((action.to_string(), ty));
+                        }
+                        None if !name.contains("/_action/") => {
+                            if reading {
+                                &mut info.service_servers
+                            } else {
+                                &mut info.service_clients
+                            }
+                            .push((name, ty));
+                        }
+                        None => {}
+                    }
+                }
+            }
+        }
+        for list in [
+            &mut info.subscribers,
+            &mut info.publishers,
+            &mut info.service_servers,
+            &mut info.service_clients,
+            &mut info.action_servers,
+            &mut info.action_clients,
+        ] {
+            list.sort();
+            list.dedup();
+        }
+        out.push(info);
+    }
+    out.sort_by(|a, b| a.name.cmp(&b.name));
+    out.dedup_by(|a, b| a.name == b.name);
+    Ok(out)
+}
+
+/// Every action the graph serves or calls (`(name, type)`, sorted), from the DDS endpoints of
+/// its `send_goal` service.
+pub fn actions(ctx: &ros2_client::Context) -> Vec<(String, String)> {
+    let dp = ctx.domain_participant();
+    let goal_service = |topic: &str, ty: &str| {
+        let (name, ty) = service_of(topic, ty)?;
+        let action = name.strip_suffix("/_action/send_goal")?;
+        Some((
+            action.to_string(),
+            ty.strip_suffix("_SendGoal")?.to_string(),
+        ))
+    };
+    let mut out: Vec<(String, String)> = dp
+        .discovered_readers()
+        .iter()
+        .filter_map(|r| {
+            goal_service(
+                r.subscription_topic_data.topic_name(),
+                r.subscription_topic_data.type_name(),
+            )
+        })
+        .chain(dp.discovered_writers().iter().filter_map(|w| {
+            goal_service(
+                &w.publication_topic_data.topic_name,
+                &w.publication_topic_data.type_name,
+            )
+        }))
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}

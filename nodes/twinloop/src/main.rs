@@ -1,6 +1,7 @@
 //! `twinloop`: one binary, one subcommand per node or tool. ROS arguments (`--ros-args ...`)
 //! are split off before the subcommand's own flags are parsed, as ros2 run does.
 
+mod action_cli;
 mod bag_node;
 mod collect;
 mod dds;
@@ -9,6 +10,7 @@ mod demo;
 mod dump_observation;
 mod eval;
 mod launch;
+mod param;
 mod probe;
 mod replay;
 mod tfpub;
@@ -47,6 +49,15 @@ enum Command {
     /// Inspect nodes in the ROS 2 graph (like `ros2 node`).
     #[command(subcommand)]
     Node(topic::NodeCommand),
+    /// List, get, set, dump and load nodes' parameters (like `ros2 param`).
+    #[command(subcommand)]
+    Param(param::ParamCommand),
+    /// List services and their types, call one (like `ros2 service`).
+    #[command(subcommand)]
+    Service(topic::ServiceCommand),
+    /// List actions, send a goal (like `ros2 action`).
+    #[command(subcommand)]
+    Action(action_cli::ActionCommand),
     /// A diagnostic node: relays every twinloop message type, serves and calls std_srvs
     /// services, and exposes typed parameters (the interop tests drive it from rclpy).
     Probe(probe::ProbeArgs),
@@ -91,6 +102,9 @@ fn run_command(command: Command, ros_args: RosArgs) -> anyhow::Result<()> {
     match command {
         Command::Topic(cmd) => topic::run_topic(cmd, ros_args),
         Command::Node(cmd) => topic::run_node(cmd, ros_args),
+        Command::Param(cmd) => param::run(cmd, ros_args),
+        Command::Service(cmd) => topic::run_service(cmd, ros_args),
+        Command::Action(cmd) => action_cli::run(cmd, ros_args),
         Command::Controller => dds::controller::run(ros_args),
         Command::Fusion(args) => dds::fusion::run(args, ros_args),
         Command::Twin(args) => dds::twin::run(args, ros_args),

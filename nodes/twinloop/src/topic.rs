@@ -104,6 +104,52 @@ pub enum NodeCommand {
         #[command(flatten)]
         discovery: Discovery,
     },
+    /// Print a node's subscribers, publishers, service servers and clients, action servers
+    /// and clients, with their types.
+    Info {
+        node_name: String,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+}
+
+#[derive(Subcommand)]
+pub enum ServiceCommand {
+    /// List services (`-t`: with types).
+    List {
+        #[arg(short = 't', long = "show-types")]
+        show_types: bool,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// Print a service's type.
+    Type {
+        service_name: String,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
+    /// Call a service with a request whose fields are given in YAML (its type's definition
+    /// must be one twinloop knows: std_srvs, rosbag2_interfaces).
+    Call {
+        service_name: String,
+        service_type: String,
+        #[arg(default_value = "{}")]
+        values: String,
+        /// Call at this rate in Hz (default: once).
+        #[arg(short = 'r', long)]
+        rate: Option<f64>,
+        /// Seconds to wait for each response.
+        #[arg(long, default_value_t = 10.0)]
+        timeout: f64,
+    },
+    /// List the services of a type.
+    Find {
+        service_type: String,
+        #[arg(short = 'c', long = "count-services")]
+        count_services: bool,
+        #[command(flatten)]
+        discovery: Discovery,
+    },
 }
 
 #[derive(Args)]
@@ -567,6 +613,8 @@ fn py_repr(defs: &Definitions, ty: &str, v: &dynamic::Value) -> String {
     };
     let parts: Vec<String> = given
         .iter()
+        // rosidl's placeholder member of an empty message, which Python hides.
+        .filter(|(name, _)| name != "structure_needs_at_least_one_member")
         .map(|(name, x)| {
             let base = fields
                 .iter()
@@ -838,13 +886,286 @@ fn wait_for_publisher(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<T
 }
 
 pub fn run_node(cmd: NodeCommand, args: RosArgs) -> Result<()> {
-    let NodeCommand::List { discovery } = cmd;
     let node = cli_node(args)?;
     let me = node.fully_qualified_name();
-    let wait = Duration::from_secs_f64(discovery.spin_time_s.max(0.0));
-    let names = graph::node_names(&twinloop_runtime::shared_context()?, wait, || node.ok())?;
-    for n in names.into_iter().filter(|n| *n != me) {
-        println!("{n}");
+    let ctx = twinloop_runtime::shared_context()?;
+    match cmd {
+        NodeCommand::List { discovery } => {
+            let wait = Duration::from_secs_f64(discovery.spin_time_s.max(0.0));
+            for n in graph::node_names(&ctx, wait, || node.ok())?
+                .into_iter()
+                .filter(|n| *n != me)
+            {
+                println!("{n}");
+            }
+        }
+        NodeCommand::Info {
+            node_name,
+            discovery,
+        } => {
+            let want = if node_name.starts_with('/') {
+                node_name.clone()
+            } else {
+                format!("/{node_name}")
+            };
+            // Looks until the node appears (discovery of a busy peer can take seconds) or
+            // spin-time runs out, at least 10 s.
+            let until = Instant::now() + Duration::from_secs_f64(discovery.spin_time_s.max(10.0));
+            let info = loop {
+                let infos = graph::node_infos(&ctx, Duration::from_secs(1), || node.ok())?;
+                if let Some(info) = infos.into_iter().find(|i| i.name == want) {
+                    break info;
+                }
+                if Instant::now() >= until || !node.ok() {
+                    bail!("Unable to find node '{want}'");
+                }
+            };
+            println!("{}", info.name);
+            for (title, list) in [
+                ("Subscribers", &info.subscribers),
+                ("Publishers", &info.publishers),
+                ("Service Servers", &info.service_servers),
+                ("Service Clients", &info.service_clients),
+                ("Action Servers", &info.action_servers),
+                ("Action Clients", &info.action_clients),
+            ] {
+                println!("  {title}:");
+                for (name, ty) in list {
+                    println!("    {name}: {ty}");
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A request or response body already in CDR (dynamic::encode's bytes after the 4-byte
+/// header), passed through ros2-client's service wrappers byte for byte: serialized as a
+/// tuple of bytes (no length prefix), read back as every byte there is.
+#[derive(Clone, Debug)]
+pub(crate) struct RawBody(pub Vec<u8>);
+
+impl ros2_client::Message for RawBody {}
+
+impl serde::Serialize for RawBody {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeTuple;
+        let mut t = s.serialize_tuple(self.0.len())?;
+        for b in &self.0 {
+            t.serialize_element(b)?;
+        }
+        t.end()
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for RawBody {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Bytes;
+        impl<'de> serde::de::Visitor<'de> for Bytes {
+            type Value = RawBody;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("CDR bytes")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<RawBody, A::Error> {
+                let mut out = vec![];
+                // The end of the input ends the body.
+                while let Ok(Some(b)) = seq.next_element::<u8>() {
+                    out.push(b);
+                }
+                Ok(RawBody(out))
+            }
+        }
+        d.deserialize_tuple(usize::MAX, Bytes)
+    }
+}
+
+/// `service call`: ros2's output (`requester: making request: ...`, `response:` and the
+/// response's Python repr).
+fn call_service(
+    node: &mut RosNode<()>,
+    name: &str,
+    ty: &str,
+    values: &str,
+    rate: Option<f64>,
+    timeout_s: f64,
+) -> Result<()> {
+    let parts: Vec<&str> = ty.split('/').collect();
+    let (pkg, short) = match parts.as_slice() {
+        [pkg, "srv", t] | [pkg, t] => (*pkg, *t),
+        _ => bail!("The passed service type is invalid: {ty} (want pkg/srv/Type)"),
+    };
+    let (req_ty, resp_ty) = (
+        format!("{pkg}/srv/{short}_Request"),
+        format!("{pkg}/srv/{short}_Response"),
+    );
+    let defs = Definitions::builtin();
+    if !defs.contains(&req_ty) || !defs.contains(&resp_ty) {
+        bail!("twinloop has no definition of {pkg}/srv/{short}; it calls std_srvs and rosbag2_interfaces services");
+    }
+    let yaml: serde_yaml::Value =
+        serde_yaml::from_str(values).context("the values are not YAML")?;
+    let request =
+        dynamic::from_yaml(&defs, &req_ty, &yaml, 0).context("Failed to populate field")?;
+    let body = dynamic::encode(&defs, &req_ty, &request).context("Failed to populate field")?;
+    let service = node.resolve(name);
+    let n = ros2_client::Name::parse(&service)
+        .map_err(|e| anyhow::anyhow!("bad service name {service}: {e:?}"))?;
+    let q = twinloop_runtime::qos::services();
+    let client = node
+        .ros_node()
+        .create_client::<RawBody, RawBody>(
+            ros2_client::ServiceMapping::Enhanced,
+            &n,
+            &ros2_client::ServiceTypeName::new(pkg, short),
+            q.clone(),
+            q,
+        )
+        .map_err(|e| anyhow::anyhow!("client for {service}: {e:?}"))?;
+    let ctx = twinloop_runtime::shared_context()?;
+    let mut said = false;
+    while !graph::services(&ctx).iter().any(|(s, _)| *s == service) {
+        if !said {
+            println!("waiting for service to become available...");
+            said = true;
+        }
+        if !node.ok() {
+            return Ok(());
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    loop {
+        println!(
+            "requester: making request: {}\n",
+            py_repr(&defs, &req_ty, &request)
+        );
+        let until = Instant::now() + Duration::from_secs_f64(timeout_s.max(0.0));
+        let (mut ids, mut next_send) = (vec![], Instant::now());
+        let reply = loop {
+            if !node.ok() {
+                return Ok(());
+            }
+            if Instant::now() >= until {
+                bail!("no response from {service} within {timeout_s} s");
+            }
+            // Sent again each second: a request written before the server matched this client is lost.
+            if Instant::now() >= next_send {
+                if let Ok(id) = client.send_request(RawBody(body[4..].to_vec())) {
+                    ids.push(id);
+                }
+                next_send = Instant::now() + Duration::from_secs(1);
+            }
+            if let Ok(Some((id, RawBody(bytes)))) = client.receive_response() {
+                if ids.contains(&id) {
+                    break bytes;
+                }
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        };
+        let mut payload = twinloop_msgs::cdr::CDR_LE_HEADER.to_vec();
+        payload.extend_from_slice(&reply);
+        let response =
+            dynamic::decode(&defs, &resp_ty, &payload).context("the response does not decode")?;
+        println!("response:\n{}\n", py_repr(&defs, &resp_ty, &response));
+        match rate {
+            Some(hz) if hz > 0.0 => std::thread::sleep(Duration::from_secs_f64(1.0 / hz)),
+            _ => return Ok(()),
+        }
+    }
+}
+
+pub fn run_service(cmd: ServiceCommand, args: RosArgs) -> Result<()> {
+    let mut node = cli_node(args)?;
+    if let ServiceCommand::Call {
+        service_name,
+        service_type,
+        values,
+        rate,
+        timeout,
+    } = &cmd
+    {
+        return call_service(
+            &mut node,
+            service_name,
+            service_type,
+            values,
+            *rate,
+            *timeout,
+        );
+    }
+    let ctx = twinloop_runtime::shared_context()?;
+    type Found<'a> = &'a dyn Fn(&[(String, String)]) -> bool;
+    let listed = |d: Discovery, done: Found| {
+        let deadline = Instant::now() + Duration::from_secs_f64(d.spin_time_s.max(0.0));
+        loop {
+            let found = graph::services(&ctx);
+            if done(&found) || Instant::now() >= deadline || !node.ok() {
+                return found;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    };
+    match cmd {
+        ServiceCommand::List {
+            show_types,
+            discovery,
+        } => {
+            for (name, ty) in listed(discovery, &|_| false) {
+                if show_types {
+                    println!("{name} [{ty}]");
+                } else {
+                    println!("{name}");
+                }
+            }
+        }
+        ServiceCommand::Type {
+            service_name,
+            discovery,
+        } => {
+            let name = node.resolve(&service_name);
+            let found = listed(discovery, &|s| s.iter().any(|(n, _)| *n == name));
+            let types: Vec<&String> = found
+                .iter()
+                .filter(|(n, _)| *n == name)
+                .map(|(_, t)| t)
+                .collect();
+            if types.is_empty() {
+                bail!("Unknown service '{name}'");
+            }
+            for t in types {
+                println!("{t}");
+            }
+        }
+        ServiceCommand::Call { .. } => {} // called above: it needs the node mutably
+        ServiceCommand::Find {
+            service_type,
+            count_services,
+            discovery,
+        } => {
+            // `std_srvs/srv/Trigger` or `std_srvs/Trigger`: package and name.
+            let short = |t: &str| {
+                let parts: Vec<&str> = t.split('/').collect();
+                (
+                    parts.first().map(|p| p.to_string()),
+                    parts.last().map(|p| p.to_string()),
+                )
+            };
+            let want = short(&service_type);
+            let names: Vec<String> = listed(discovery, &|_| false)
+                .into_iter()
+                .filter(|(_, t)| short(t) == want)
+                .map(|(n, _)| n)
+                .collect();
+            if count_services {
+                println!("{}", names.len());
+            } else {
+                for n in names {
+                    println!("{n}");
+                }
+            }
+        }
     }
     Ok(())
 }
