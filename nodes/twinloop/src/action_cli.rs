@@ -54,10 +54,7 @@ type ActionNodes = (String, String, Vec<String>, Vec<String>);
 type Typed = Vec<(String, String)>;
 
 /// Every action the graph's nodes serve or call.
-fn actions(
-    node: &RosNode<()>,
-    wait_s: f64,
-) -> Result<Vec<ActionNodes>> {
+fn actions(node: &RosNode<()>, wait_s: f64) -> Result<Vec<ActionNodes>> {
     let ctx = twinloop_runtime::shared_context()?;
     let me = node.fully_qualified_name();
     let infos = graph::node_infos(&ctx, Duration::from_secs_f64(wait_s.max(0.0)), || node.ok())?;
