@@ -21,6 +21,11 @@ def test_bag_directories_as_rosbag2_writes_them(scenario):
     assert "OK bag directory" in out, out
 
 
+def test_recorder_services_pause_resume_split_snapshot(scenario):
+    out = scenario("scenario_bag_recorder_services.py", timeout=180)
+    assert "OK recorder services" in out, out
+
+
 def test_bag_record_twin_camera_load_loses_nothing(scenario):
     # The twin's three 640x480 color + depth cameras at 30 Hz and 1 kHz joint states, with the
     # twin's QoS (reliable keep-last-10), for 10 s: the CI version of the 60 s README figure.

@@ -1,6 +1,7 @@
-//! rosbag2_interfaces' player services, mirrored from their .srv files field for field: what
-//! `ros2 bag play` serves as `/rosbag2_player/pause`, `~/set_rate`, `~/seek`, ... and what a
-//! user's tools call. A request or response without fields carries rosidl's placeholder byte.
+//! rosbag2_interfaces' player and recorder services and the recorder's split event, mirrored
+//! from their .srv/.msg files field for field: what `ros2 bag play` serves as
+//! `/rosbag2_player/pause`, `~/set_rate`, `~/seek`, ..., what `ros2 bag record` serves as
+//! `/rosbag2_recorder/pause`, `~/split_bagfile`, `~/snapshot`, and what a user's tools call. A request or response without fields carries rosidl's placeholder byte.
 
 use crate::{RosMessage, RosService, Time};
 use serde::{Deserialize, Serialize};
@@ -69,6 +70,32 @@ half!(SeekRequest, "rosbag2_interfaces/srv/Seek_Request", time: Time);
 half!(SeekResponse, "rosbag2_interfaces/srv/Seek_Response", success: bool);
 service!(Seek, SeekRequest, SeekResponse);
 
+half!(
+    SplitBagfileRequest,
+    "rosbag2_interfaces/srv/SplitBagfile_Request"
+);
+half!(
+    SplitBagfileResponse,
+    "rosbag2_interfaces/srv/SplitBagfile_Response"
+);
+service!(SplitBagfile, SplitBagfileRequest, SplitBagfileResponse);
+half!(SnapshotRequest, "rosbag2_interfaces/srv/Snapshot_Request");
+half!(SnapshotResponse, "rosbag2_interfaces/srv/Snapshot_Response", success: bool);
+service!(Snapshot, SnapshotRequest, SnapshotResponse);
+
+/// What the recorder publishes on `events/write_split` after each split.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct WriteSplitEvent {
+    pub closed_file: String,
+    pub opened_file: String,
+    /// The recorder's fully qualified node name.
+    pub node_name: String,
+}
+impl RosMessage for WriteSplitEvent {
+    const TYPE_NAME: &'static str = "rosbag2_interfaces/msg/WriteSplitEvent";
+}
+impl ros2_client::Message for WriteSplitEvent {}
+
 const EMPTY: &str = "uint8 structure_needs_at_least_one_member\n";
 
 /// Field lists of the .srv halves, by full type name.
@@ -100,6 +127,14 @@ pub(crate) const DEFINITIONS: &[(&str, &str)] = &[
         "builtin_interfaces/Time time\n",
     ),
     ("rosbag2_interfaces/srv/Seek_Response", "bool success\n"),
+    ("rosbag2_interfaces/srv/SplitBagfile_Request", EMPTY),
+    ("rosbag2_interfaces/srv/SplitBagfile_Response", EMPTY),
+    ("rosbag2_interfaces/srv/Snapshot_Request", EMPTY),
+    ("rosbag2_interfaces/srv/Snapshot_Response", "bool success\n"),
+    (
+        "rosbag2_interfaces/msg/WriteSplitEvent",
+        "string closed_file\nstring opened_file\nstring node_name\n",
+    ),
 ];
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use std::sync::{mpsc, Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 
 use crate::qos::QosProfile;
-use crate::writer::{BagWriter, ChannelHandle, WrittenBag};
+use crate::writer::{BagWriter, ChannelHandle, Split, WrittenBag};
 use crate::BagError;
 
 struct Item {
@@ -27,13 +27,15 @@ struct NewTopic {
 enum Cmd {
     Message(Item),
     Topic(NewTopic),
+    /// Split after what was queued before it; the reply says whether it could.
+    Split(mpsc::Sender<Result<(), BagError>>),
 }
 
 impl Cmd {
     fn bytes(&self) -> usize {
         match self {
             Cmd::Message(m) => m.cdr.len(),
-            Cmd::Topic(_) => 0,
+            Cmd::Topic(_) | Cmd::Split(_) => 0,
         }
     }
 }
@@ -47,6 +49,8 @@ struct State {
     failed: Option<String>,
     written: u64,
     peak_bytes: usize,
+    /// Splits the writer made (by size, duration or request) not yet taken.
+    splits: Vec<Split>,
 }
 
 struct Shared {
@@ -196,6 +200,21 @@ impl QueuedWriter {
             .unwrap_or_else(|_| Err(BagError::WriterFailed("writer thread stopped".into())))
     }
 
+    /// Splits the bag once everything queued before is written (see [`BagWriter::split`]).
+    pub fn split(&self) -> Result<(), BagError> {
+        let (reply, answer) = mpsc::channel();
+        self.push(Cmd::Split(reply), true)
+            .map_err(|e| BagError::WriterFailed(e.to_string()))?;
+        answer
+            .recv()
+            .unwrap_or_else(|_| Err(BagError::WriterFailed("writer thread stopped".into())))
+    }
+
+    /// The splits made since the last call, oldest first.
+    pub fn take_splits(&self) -> Vec<Split> {
+        std::mem::take(&mut self.shared.lock().splits)
+    }
+
     pub fn stats(&self) -> QueueStats {
         let s = self.shared.lock();
         QueueStats {
@@ -258,6 +277,12 @@ fn run(mut writer: BagWriter, shared: &Shared) -> Result<WrittenBag, BagError> {
                         .send(writer.add_topic(&t.topic, &t.type_name, &t.schema_text, &t.qos));
                 continue;
             }
+            Cmd::Split(reply) => {
+                let r = writer.split();
+                shared.lock().splits.extend(writer.take_splits());
+                let _ = reply.send(r);
+                continue;
+            }
         };
         let result = writer.write(
             item.channel,
@@ -265,7 +290,9 @@ fn run(mut writer: BagWriter, shared: &Shared) -> Result<WrittenBag, BagError> {
             item.publish_time_ns,
             &item.cdr,
         );
+        let splits = writer.take_splits();
         let mut s = shared.lock();
+        s.splits.extend(splits);
         s.queued_bytes -= item.cdr.len();
         shared.room.notify_all();
         match result {
@@ -313,6 +340,64 @@ mod tests {
             .collect();
         assert_eq!(got, (0..2000).collect::<Vec<_>>());
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_requested_split_comes_after_what_was_queued_and_is_reported() {
+        let dir = std::env::temp_dir().join(format!("twinloop-bag-split-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let bag = dir.join("b");
+        let q = QueuedWriter::spawn(
+            BagWriter::create_dir(&bag, WriterOptions::default()).unwrap(),
+            1 << 20,
+        )
+        .unwrap();
+        let a = q
+            .add_topic("/a", "std_msgs/msg/String", "string data\n", &[])
+            .unwrap();
+        for i in 0..10u64 {
+            q.write(a, i, i, vec![0, 1, 0, 0, 1, 0, 0, 0, b'x', 0])
+                .unwrap();
+        }
+        q.split().unwrap();
+        q.write(a, 10, 10, vec![0, 1, 0, 0, 1, 0, 0, 0, b'y', 0])
+            .unwrap();
+        let splits = q.take_splits();
+        assert_eq!(
+            splits,
+            vec![Split {
+                closed: bag.join("b_0.mcap"),
+                opened: bag.join("b_1.mcap")
+            }]
+        );
+        assert!(q.take_splits().is_empty());
+        let written = q.finish().unwrap();
+        assert_eq!(written.files.len(), 2);
+        let count = |f: &str| {
+            BagReader::open(bag.join(f))
+                .unwrap()
+                .messages(&ReadFilter::default())
+                .unwrap()
+                .count()
+        };
+        assert_eq!((count("b_0.mcap"), count("b_1.mcap")), (10, 1));
+        let meta = std::fs::read_to_string(bag.join("metadata.yaml")).unwrap();
+        assert!(
+            meta.contains("b_0.mcap") && meta.contains("b_1.mcap"),
+            "{meta}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+
+        // A single file has no name for a second part.
+        let file = dir.with_extension("mcap");
+        let q = QueuedWriter::spawn(
+            BagWriter::create(&file, WriterOptions::default()).unwrap(),
+            1 << 20,
+        )
+        .unwrap();
+        assert!(q.split().is_err());
+        assert_eq!(q.finish().unwrap().files, vec![file.clone()]);
+        let _ = std::fs::remove_file(&file);
     }
 
     #[test]

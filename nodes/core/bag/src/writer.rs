@@ -169,6 +169,15 @@ pub struct BagWriter {
     files: Vec<PathBuf>,
     message_count: u64,
     failure: Option<String>,
+    /// Splits since [`BagWriter::take_splits`] last ran.
+    splits: Vec<Split>,
+}
+
+/// One split: the file finished and the one opened after it (rosbag2's `WriteSplitEvent`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Split {
+    pub closed: PathBuf,
+    pub opened: PathBuf,
 }
 
 fn split_path(base: &Path, index: usize) -> PathBuf {
@@ -202,6 +211,7 @@ impl BagWriter {
             files: Vec::new(),
             message_count: 0,
             failure: None,
+            splits: Vec::new(),
         };
         w.open_next()?;
         Ok(w)
@@ -461,8 +471,33 @@ impl BagWriter {
     }
 
     fn rotate(&mut self) -> Result<(), BagError> {
+        let closed = self.files.last().cloned();
         self.finish_current()?;
-        self.open_next()
+        self.open_next()?;
+        if let (Some(closed), Some(opened)) = (closed, self.files.last().cloned()) {
+            self.splits.push(Split { closed, opened });
+        }
+        Ok(())
+    }
+
+    /// Finishes the open file and continues in the next one now (`ros2 bag record`'s
+    /// `~/split_bagfile`). Needs a file name per split: a bag directory, or a file bag created
+    /// with a split size or duration.
+    pub fn split(&mut self) -> Result<(), BagError> {
+        self.check_usable()?;
+        if self.directory.is_none() && !self.options.splits() {
+            return Err(BagError::WriterFailed(
+                "a single-file bag cannot split: record into a bag directory (`-o DIR`) or give \
+                 --max-bag-size / --max-bag-duration"
+                    .into(),
+            ));
+        }
+        self.rotate().map_err(|e| self.fail(e))
+    }
+
+    /// The splits made since the last call, oldest first.
+    pub fn take_splits(&mut self) -> Vec<Split> {
+        std::mem::take(&mut self.splits)
     }
 
     /// Files written so far (the last one still open).

@@ -1,19 +1,23 @@
-//! `twinloop bag record`: subscribe raw to discovered topics, hand payloads to a QueuedWriter.
+//! `twinloop bag record`: subscribe raw to discovered topics, hand payloads to a QueuedWriter;
+//! rosbag2's recorder services (`~/pause`, `~/resume`, `~/is_paused`, `~/split_bagfile`,
+//! `~/snapshot` in snapshot mode) and its `events/write_split`.
 
 use super::{wall_ns, CompressionArg};
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use regex::Regex;
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use ros2_client::Server;
+use std::collections::{BTreeMap, BTreeSet, HashMap, VecDeque};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use twinloop_bag::{
     BagWriter, ChannelHandle, Durability, QosProfile, QueueError, QueuedWriter, Reliability,
     WriterOptions,
 };
+use twinloop_msgs::rosbag2::*;
 use twinloop_runtime::graph::{self, OfferedQos, TopicInfo};
 use twinloop_runtime::raw::{RawMessage, RawSubscription};
-use twinloop_runtime::{RosArgs, RosNode};
+use twinloop_runtime::{qos, Publisher, RosArgs, RosNode};
 
 #[derive(Args)]
 pub struct RecordArgs {
@@ -79,7 +83,24 @@ pub struct RecordArgs {
     /// own); an overflow costs repairs.
     #[arg(long = "receive-buffer-mib", default_value_t = 128)]
     receive_buffer_mib: usize,
+    /// The recorder's node name (its services are `/NAME/pause`, `/NAME/split_bagfile`, ...).
+    #[arg(long = "node-name", default_value = "rosbag2_recorder")]
+    node_name: String,
+    /// Subscribe but write nothing until `~/resume` is called.
+    #[arg(long = "start-paused")]
+    start_paused: bool,
+    /// Keep the newest messages in memory (up to --max-cache-size) and write them only when
+    /// `~/snapshot` is called.
+    #[arg(long = "snapshot-mode")]
+    snapshot_mode: bool,
+    /// Bytes of messages held in memory: the snapshot buffer in --snapshot-mode, else the write
+    /// queue (overrides --queue-mib).
+    #[arg(long = "max-cache-size")]
+    max_cache_size_bytes: Option<usize>,
 }
+
+/// rosbag2's default `--max-cache-size` (100 MiB), the snapshot buffer when none is given.
+const DEFAULT_MAX_CACHE_SIZE_BYTES: usize = 100 << 20;
 
 /// Types whose messages are large (images, clouds): their readers get `--large-reader-depth`.
 const LARGE_TYPES: [&str; 5] = [
@@ -172,17 +193,154 @@ struct Recorded {
     count: u64,
 }
 
-impl Recorded {
-    /// Queues a received message: log time now, publish time the sender's source timestamp
+struct Held {
+    topic: String,
+    handle: ChannelHandle,
+    log_ns: u64,
+    pub_ns: u64,
+    payload: Vec<u8>,
+}
+
+/// Where received messages go: the write queue, nowhere while paused, or the snapshot buffer.
+struct Sink {
+    queue: QueuedWriter,
+    paused: bool,
+    /// Snapshot mode: the newest messages, at most `snapshot_max_bytes` of payload.
+    snapshot: Option<VecDeque<Held>>,
+    snapshot_bytes: usize,
+    snapshot_max_bytes: usize,
+}
+
+impl Sink {
+    /// Takes a received message: log time now, publish time the sender's source timestamp
     /// (else the log time).
-    fn write(&mut self, queue: &QueuedWriter, msg: RawMessage) -> Result<(), QueueError> {
+    fn take(&mut self, r: &mut Recorded, topic: &str, msg: RawMessage) -> Result<(), QueueError> {
+        if self.paused {
+            return Ok(());
+        }
         let log_ns = wall_ns();
         let pub_ns = msg
             .source_time_ns
             .and_then(|t| u64::try_from(t).ok())
             .unwrap_or(log_ns);
-        queue.write(self.handle, log_ns, pub_ns, msg.payload)?;
-        self.count += 1;
+        if let Some(buf) = &mut self.snapshot {
+            self.snapshot_bytes += msg.payload.len();
+            buf.push_back(Held {
+                topic: topic.to_string(),
+                handle: r.handle,
+                log_ns,
+                pub_ns,
+                payload: msg.payload,
+            });
+            while self.snapshot_bytes > self.snapshot_max_bytes {
+                let Some(old) = buf.pop_front() else { break };
+                self.snapshot_bytes -= old.payload.len();
+            }
+            return Ok(());
+        }
+        self.queue.write(r.handle, log_ns, pub_ns, msg.payload)?;
+        r.count += 1;
+        Ok(())
+    }
+
+    /// Writes the snapshot buffer; false outside snapshot mode.
+    fn write_snapshot(
+        &mut self,
+        recorded: &mut BTreeMap<String, Recorded>,
+    ) -> Result<bool, QueueError> {
+        let Some(buf) = &mut self.snapshot else {
+            return Ok(false);
+        };
+        for h in buf.drain(..) {
+            self.queue.write(h.handle, h.log_ns, h.pub_ns, h.payload)?;
+            if let Some(r) = recorded.get_mut(&h.topic) {
+                r.count += 1;
+            }
+        }
+        self.snapshot_bytes = 0;
+        Ok(true)
+    }
+}
+
+/// rosbag2's recorder services and split event, under the recorder's node.
+struct Services {
+    pause: Server<PauseRequest, PauseResponse>,
+    resume: Server<ResumeRequest, ResumeResponse>,
+    is_paused: Server<IsPausedRequest, IsPausedResponse>,
+    split_bagfile: Server<SplitBagfileRequest, SplitBagfileResponse>,
+    snapshot: Option<Server<SnapshotRequest, SnapshotResponse>>,
+    split_events: Publisher<WriteSplitEvent>,
+    node_name: String,
+}
+
+impl Services {
+    fn new(node: &mut RosNode<()>, snapshot_mode: bool) -> Result<Services> {
+        Ok(Services {
+            pause: node.server::<Pause>("~/pause")?,
+            resume: node.server::<Resume>("~/resume")?,
+            is_paused: node.server::<IsPaused>("~/is_paused")?,
+            split_bagfile: node.server::<SplitBagfile>("~/split_bagfile")?,
+            snapshot: if snapshot_mode {
+                Some(node.server::<Snapshot>("~/snapshot")?)
+            } else {
+                None
+            },
+            split_events: node.publisher::<WriteSplitEvent>(
+                "events/write_split",
+                qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 1 }),
+            )?,
+            node_name: node.fully_qualified_name(),
+        })
+    }
+
+    /// Answers what was asked since the last pass and announces the splits made meanwhile.
+    fn serve(
+        &self,
+        sink: &mut Sink,
+        recorded: &mut BTreeMap<String, Recorded>,
+    ) -> Result<(), QueueError> {
+        while let Ok(Some((id, _))) = self.pause.receive_request() {
+            if !sink.paused {
+                println!("Pausing recording.");
+            }
+            sink.paused = true;
+            let _ = self.pause.send_response(id, PauseResponse::default());
+        }
+        while let Ok(Some((id, _))) = self.resume.receive_request() {
+            if sink.paused {
+                println!("Resuming recording.");
+            }
+            sink.paused = false;
+            let _ = self.resume.send_response(id, ResumeResponse::default());
+        }
+        while let Ok(Some((id, _))) = self.is_paused.receive_request() {
+            let paused = sink.paused;
+            let _ = self
+                .is_paused
+                .send_response(id, IsPausedResponse { paused });
+        }
+        while let Ok(Some((id, _))) = self.split_bagfile.receive_request() {
+            if let Err(e) = sink.queue.split() {
+                eprintln!("warning: split_bagfile: {e}");
+            }
+            let _ = self
+                .split_bagfile
+                .send_response(id, SplitBagfileResponse::default());
+        }
+        if let Some(srv) = &self.snapshot {
+            while let Ok(Some((id, _))) = srv.receive_request() {
+                let success = sink.write_snapshot(recorded)?;
+                let _ = srv.send_response(id, SnapshotResponse { success });
+            }
+        }
+        for s in sink.queue.take_splits() {
+            let event = WriteSplitEvent {
+                closed_file: s.closed.display().to_string(),
+                opened_file: s.opened.display().to_string(),
+                node_name: self.node_name.clone(),
+            };
+            let _ = self.split_events.publish(event);
+        }
         Ok(())
     }
 }
@@ -210,7 +368,10 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
     twinloop_runtime::transport::set_forced_receive_buffer_bytes(
         args.receive_buffer_mib.clamp(1, 1024) << 20,
     );
-    let node: RosNode<()> = RosNode::new("twinloop_bag_recorder", ros, ())?;
+    if args.snapshot_mode && args.max_cache_size_bytes == Some(0) {
+        bail!("--snapshot-mode needs a --max-cache-size above 0");
+    }
+    let mut node: RosNode<()> = RosNode::new(&args.node_name, ros, ())?;
     let selection = TopicSelection {
         names: args
             .topics
@@ -246,9 +407,25 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         ),
     };
     let writer = BagWriter::create_bag(&output, options)?;
-    let queue = QueuedWriter::spawn(writer, args.queue_mib.max(1) << 20)?;
+    let queue_bytes = match args.max_cache_size_bytes {
+        Some(b) if !args.snapshot_mode => b.max(1),
+        _ => args.queue_mib.max(1) << 20,
+    };
+    let mut sink = Sink {
+        queue: QueuedWriter::spawn(writer, queue_bytes)?,
+        paused: args.start_paused,
+        snapshot: args.snapshot_mode.then(VecDeque::new),
+        snapshot_bytes: 0,
+        snapshot_max_bytes: args
+            .max_cache_size_bytes
+            .unwrap_or(DEFAULT_MAX_CACHE_SIZE_BYTES),
+    };
+    let services = Services::new(&mut node, args.snapshot_mode)?;
     let ctx = twinloop_runtime::shared_context()?;
     println!("Recording to {}", output.display());
+    if args.start_paused {
+        println!("Paused: call {}/resume to start.", services.node_name);
+    }
 
     let mut recorded: BTreeMap<String, Recorded> = BTreeMap::new();
     let mut skipped: BTreeSet<String> = BTreeSet::new();
@@ -294,7 +471,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                     }
                 };
                 let offered: Vec<QosProfile> = t.publishers.iter().map(offered_profile).collect();
-                let handle = queue.add_topic(&t.name, &ty, &schema, &offered)?;
+                let handle = sink.queue.add_topic(&t.name, &ty, &schema, &offered)?;
                 // A deep reader history rides out stalls of this process (a loaded machine
                 // can pause it for 100 ms: 100 joint states) without dropping reliable samples;
                 // a shallower one for large messages bounds the memory RustDDS holds.
@@ -324,8 +501,12 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 );
             }
         }
+        if let Err(e) = services.serve(&mut sink, &mut recorded) {
+            failure = Some(e);
+            break 'outer;
+        }
         let mut got = 0usize;
-        for r in recorded.values_mut() {
+        for (topic, r) in recorded.iter_mut() {
             // Bounded per topic and pass by bytes, so a backlog of images cannot starve the
             // others, while a small-message topic (1 kHz joint states) is drained each pass: a
             // count bound let a few slow passes leave it seconds behind, past its reader depth.
@@ -336,7 +517,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 }
                 let Some(msg) = r.sub.take()? else { break };
                 bytes += msg.payload.len();
-                if let Err(e) = r.write(&queue, msg) {
+                if let Err(e) = sink.take(r, topic, msg) {
                     failure = Some(e);
                     break 'outer;
                 }
@@ -345,7 +526,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         }
         if Instant::now() >= next_stats {
             next_stats = Instant::now() + Duration::from_secs(5);
-            let s = queue.stats();
+            let s = sink.queue.stats();
             eprintln!(
                 "recording: {} messages written, {} queued ({:.1} MB, peak {:.1} MB)",
                 s.written,
@@ -365,9 +546,9 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
         let mut quiet_since = Instant::now();
         'drain: while Instant::now() < drain_end {
             let mut got = 0usize;
-            for r in recorded.values_mut() {
+            for (topic, r) in recorded.iter_mut() {
                 while let Some(msg) = r.sub.take()? {
-                    if let Err(e) = r.write(&queue, msg) {
+                    if let Err(e) = sink.take(r, topic, msg) {
                         failure = Some(e);
                         break 'drain;
                     }
@@ -383,8 +564,8 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
             }
         }
     }
-    let peak = queue.stats().peak_queued_bytes;
-    let written = queue.finish();
+    let peak = sink.queue.stats().peak_queued_bytes;
+    let written = sink.queue.finish();
     for (name, r) in &recorded {
         println!("RECORDED {name} {}", r.count);
     }
