@@ -155,6 +155,54 @@ fn keep_freed_memory() {
     }
 }
 
+/// A `--qos-profile-overrides-path` file: topic -> profile (empty without a file).
+fn qos_overrides(
+    path: Option<&std::path::Path>,
+) -> Result<std::collections::BTreeMap<String, twinloop_bag::QosProfile>> {
+    let Some(path) = path else {
+        return Ok(Default::default());
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading the QoS override file {}", path.display()))?;
+    twinloop_bag::qos_overrides_from_yaml(&text)
+        .with_context(|| format!("in the QoS override file {}", path.display()))
+}
+
+/// A bag's QoS profile as a DDS one. Zero or "infinite" durations are no limit; reliable
+/// writers wait as `reliable` ones do when the window is full.
+fn dds_qos(p: &twinloop_bag::QosProfile) -> ros2_client::QosProfile {
+    use ros2_client::qos::{Durability as D, History as H, Liveliness as L, Reliability as R};
+    use twinloop_bag::{Durability, History, Liveliness, QosDuration, Reliability};
+    let limit = |d: QosDuration| {
+        (d != QosDuration::INFINITE && d != QosDuration::UNSPECIFIED)
+            .then(|| std::time::Duration::new(d.sec, d.nsec.min(999_999_999) as u32))
+    };
+    let reliable = twinloop_runtime::qos::reliable().reliability;
+    ros2_client::QosProfile {
+        reliability: match p.reliability {
+            Reliability::BestEffort => R::BestEffort,
+            _ => reliable,
+        },
+        durability: match p.durability {
+            Durability::TransientLocal => D::TransientLocal,
+            _ => D::Volatile,
+        },
+        history: match p.history {
+            History::KeepAll => H::KeepAll,
+            _ => H::KeepLast {
+                depth: (p.depth as usize).max(1),
+            },
+        },
+        deadline: limit(p.deadline),
+        lifespan: limit(p.lifespan),
+        liveliness: match p.liveliness {
+            Liveliness::ManualByTopic => L::ManualByTopic,
+            _ => L::Automatic,
+        },
+        liveliness_lease: limit(p.liveliness_lease_duration),
+    }
+}
+
 /// Wall-clock time in ns since the epoch (bag log times are wall time, as rosbag2's).
 fn wall_ns() -> u64 {
     std::time::SystemTime::now()

@@ -20,8 +20,8 @@ pub use error::BagError;
 pub use info::{BagInfo, TopicCount};
 pub use playback::{ClockTicker, PlaybackClock, PlaybackSettings, Scheduler, Step};
 pub use qos::{
-    qos_profiles_from_yaml, qos_profiles_to_yaml, Durability, History, Liveliness, QosDuration,
-    QosProfile, Reliability,
+    qos_overrides_from_yaml, qos_profiles_from_yaml, qos_profiles_to_yaml, Durability, History,
+    Liveliness, QosDuration, QosProfile, Reliability,
 };
 pub use queued::{QueueError, QueueStats, QueuedWriter};
 pub use reader::{BagMessage, BagReader, Messages, ReadFilter, ScanReport, TopicInfo};

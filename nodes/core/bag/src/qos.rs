@@ -229,30 +229,6 @@ pub fn qos_profiles_from_yaml(text: &str) -> Result<Vec<QosProfile>, BagError> {
     let Value::Sequence(items) = value else {
         return Err(bad("offered_qos_profiles is not a YAML list".into()));
     };
-    use {Durability as D, History as H, Liveliness as L, Reliability as R};
-    let history = [
-        (0, "system_default", H::SystemDefault),
-        (1, "keep_last", H::KeepLast),
-        (2, "keep_all", H::KeepAll),
-    ];
-    let reliability = [
-        (0, "system_default", R::SystemDefault),
-        (1, "reliable", R::Reliable),
-        (2, "best_effort", R::BestEffort),
-        (4, "best_available", R::BestAvailable),
-    ];
-    let durability = [
-        (0, "system_default", D::SystemDefault),
-        (1, "transient_local", D::TransientLocal),
-        (2, "volatile", D::Volatile),
-        (4, "best_available", D::BestAvailable),
-    ];
-    let liveliness = [
-        (0, "system_default", L::SystemDefault),
-        (1, "automatic", L::Automatic),
-        (3, "manual_by_topic", L::ManualByTopic),
-        (5, "best_available", L::BestAvailable),
-    ];
     items
         .iter()
         .map(|item| {
@@ -261,14 +237,14 @@ pub fn qos_profiles_from_yaml(text: &str) -> Result<Vec<QosProfile>, BagError> {
             };
             let depth = uint_field(m, "depth")?;
             Ok(QosProfile {
-                history: enum_field(m, "history", &history, H::Unknown)?,
+                history: enum_field(m, "history", HISTORY, History::Unknown)?,
                 depth: u32::try_from(depth)
                     .map_err(|_| bad(format!("depth {depth} does not fit u32")))?,
-                reliability: enum_field(m, "reliability", &reliability, R::Unknown)?,
-                durability: enum_field(m, "durability", &durability, D::Unknown)?,
+                reliability: enum_field(m, "reliability", RELIABILITY, Reliability::Unknown)?,
+                durability: enum_field(m, "durability", DURABILITY, Durability::Unknown)?,
                 deadline: duration_field(m, "deadline")?,
                 lifespan: duration_field(m, "lifespan")?,
-                liveliness: enum_field(m, "liveliness", &liveliness, L::Unknown)?,
+                liveliness: enum_field(m, "liveliness", LIVELINESS, Liveliness::Unknown)?,
                 liveliness_lease_duration: duration_field(m, "liveliness_lease_duration")?,
                 avoid_ros_namespace_conventions: matches!(
                     m.get("avoid_ros_namespace_conventions"),
@@ -279,9 +255,191 @@ pub fn qos_profiles_from_yaml(text: &str) -> Result<Vec<QosProfile>, BagError> {
         .collect()
 }
 
+/// The enums' rmw numbers and names, as rosbag2 writes and reads them.
+const HISTORY: &[(u64, &str, History)] = &[
+    (0, "system_default", History::SystemDefault),
+    (1, "keep_last", History::KeepLast),
+    (2, "keep_all", History::KeepAll),
+];
+const RELIABILITY: &[(u64, &str, Reliability)] = &[
+    (0, "system_default", Reliability::SystemDefault),
+    (1, "reliable", Reliability::Reliable),
+    (2, "best_effort", Reliability::BestEffort),
+    (4, "best_available", Reliability::BestAvailable),
+];
+const DURABILITY: &[(u64, &str, Durability)] = &[
+    (0, "system_default", Durability::SystemDefault),
+    (1, "transient_local", Durability::TransientLocal),
+    (2, "volatile", Durability::Volatile),
+    (4, "best_available", Durability::BestAvailable),
+];
+const LIVELINESS: &[(u64, &str, Liveliness)] = &[
+    (0, "system_default", Liveliness::SystemDefault),
+    (1, "automatic", Liveliness::Automatic),
+    (3, "manual_by_topic", Liveliness::ManualByTopic),
+    (5, "best_available", Liveliness::BestAvailable),
+];
+
+/// The keys of a profile in a QoS override file (rclpy's `QoSProfile` arguments).
+const PROFILE_KEYS: &[&str] = &[
+    "history",
+    "depth",
+    "reliability",
+    "durability",
+    "deadline",
+    "lifespan",
+    "liveliness",
+    "liveliness_lease_duration",
+    "avoid_ros_namespace_conventions",
+];
+
+/// Reads an enum of an override file: by name or number, absent as `default`, anything else
+/// an error naming the choices.
+fn override_enum<T: Copy>(
+    m: &Mapping,
+    key: &str,
+    table: &[(u64, &str, T)],
+    default: T,
+) -> Result<T, String> {
+    let Some(v) = m.get(key) else {
+        return Ok(default);
+    };
+    let found = match v {
+        Value::Number(n) => n.as_u64().and_then(|n| table.iter().find(|e| e.0 == n)),
+        Value::String(s) => {
+            let s = s.to_ascii_lowercase();
+            table.iter().find(|e| e.1 == s)
+        }
+        _ => None,
+    };
+    found.map(|e| e.2).ok_or_else(|| {
+        let names: Vec<&str> = table.iter().map(|e| e.1).collect();
+        format!(
+            "`{key}: {}` is not one of {}",
+            yaml_scalar(v),
+            names.join(", ")
+        )
+    })
+}
+
+fn yaml_scalar(v: &Value) -> String {
+    serde_yaml::to_string(v)
+        .map(|s| s.trim().to_string())
+        .unwrap_or_default()
+}
+
+/// Parses a QoS override file (`ros2 bag record|play --qos-profile-overrides-path`): a mapping
+/// of topic names to profiles whose keys are all optional (absent: rmw's default profile,
+/// reliable, volatile, keep-last 10, infinite durations); enums by name (`reliable`,
+/// `transient_local`, ...) or number. An unknown key or value is an error naming the topic.
+pub fn qos_overrides_from_yaml(
+    text: &str,
+) -> Result<std::collections::BTreeMap<String, QosProfile>, BagError> {
+    let value: Value = serde_yaml::from_str(text).map_err(|e| bad(format!("not YAML: {e}")))?;
+    let topics = match value {
+        Value::Mapping(m) => m,
+        Value::Null => Mapping::new(),
+        _ => {
+            return Err(bad(
+                "a QoS override file maps topic names to profiles".into()
+            ))
+        }
+    };
+    let mut out = std::collections::BTreeMap::new();
+    for (topic, profile) in &topics {
+        let Value::String(topic) = topic else {
+            return Err(bad(format!(
+                "topic name {} is not a string",
+                yaml_scalar(topic)
+            )));
+        };
+        let at = |why: String| bad(format!("QoS override for {topic}: {why}"));
+        let Value::Mapping(m) = profile else {
+            return Err(at("not a mapping of QoS settings".into()));
+        };
+        if let Some(k) = m
+            .keys()
+            .find(|k| !k.as_str().is_some_and(|k| PROFILE_KEYS.contains(&k)))
+        {
+            return Err(at(format!(
+                "unknown key `{}` (known: {})",
+                yaml_scalar(k),
+                PROFILE_KEYS.join(", ")
+            )));
+        }
+        let d = QosProfile::default();
+        let duration = |key: &str, default: QosDuration| match m.get(key) {
+            None => Ok(default),
+            Some(_) => duration_field(m, key).map_err(|e| at(e.to_string())),
+        };
+        let depth = match m.get("depth") {
+            None => d.depth,
+            Some(_) => u32::try_from(uint_field(m, "depth").map_err(|e| at(e.to_string()))?)
+                .map_err(|_| at("depth does not fit 32 bits".into()))?,
+        };
+        out.insert(
+            topic.clone(),
+            QosProfile {
+                history: override_enum(m, "history", HISTORY, d.history).map_err(at)?,
+                depth,
+                reliability: override_enum(m, "reliability", RELIABILITY, d.reliability)
+                    .map_err(at)?,
+                durability: override_enum(m, "durability", DURABILITY, d.durability).map_err(at)?,
+                deadline: duration("deadline", d.deadline)?,
+                lifespan: duration("lifespan", d.lifespan)?,
+                liveliness: override_enum(m, "liveliness", LIVELINESS, d.liveliness).map_err(at)?,
+                liveliness_lease_duration: duration(
+                    "liveliness_lease_duration",
+                    d.liveliness_lease_duration,
+                )?,
+                avoid_ros_namespace_conventions: match m.get("avoid_ros_namespace_conventions") {
+                    None => false,
+                    Some(Value::Bool(b)) => *b,
+                    Some(v) => {
+                        return Err(at(format!(
+                            "avoid_ros_namespace_conventions is {}, not true or false",
+                            yaml_scalar(v)
+                        )))
+                    }
+                },
+            },
+        );
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn overrides_take_names_or_numbers_and_default_the_rest() {
+        let o = qos_overrides_from_yaml(
+            "/tf_static:\n  durability: transient_local\n  depth: 1\n/cam:\n  reliability: 2\n  history: keep_last\n  deadline: {sec: 0, nsec: 500000000}\n",
+        )
+        .unwrap();
+        let tf = o["/tf_static"];
+        assert_eq!(
+            (tf.durability, tf.depth, tf.reliability),
+            (Durability::TransientLocal, 1, Reliability::Reliable)
+        );
+        let cam = o["/cam"];
+        assert_eq!((cam.reliability, cam.depth), (Reliability::BestEffort, 10));
+        assert_eq!(cam.deadline, QosDuration::from_ns(500_000_000));
+        assert_eq!(cam.lifespan, QosDuration::INFINITE);
+        assert!(qos_overrides_from_yaml("").unwrap().is_empty());
+        let typo = qos_overrides_from_yaml("/a:\n  reliability: reliabel\n").unwrap_err();
+        assert!(
+            typo.to_string().contains("/a") && typo.to_string().contains("best_effort"),
+            "{typo}"
+        );
+        let key = qos_overrides_from_yaml("/a:\n  relability: reliable\n").unwrap_err();
+        assert!(
+            key.to_string().contains("unknown key `relability`"),
+            "{key}"
+        );
+        assert!(qos_overrides_from_yaml("- /a\n").is_err());
+    }
 
     #[test]
     fn writes_rosbag2_humble_layout() {

@@ -67,6 +67,10 @@ pub struct PlayArgs {
     /// joint_trajectory_controller rejects it (a twinloop extension; zero stamps stay zero).
     #[arg(long)]
     restamp: bool,
+    /// A YAML file of QoS profiles by topic (rosbag2's format) to publish with instead of the
+    /// recorded ones; the recorded topic name or the remapped one.
+    #[arg(long = "qos-profile-overrides-path")]
+    qos_profile_overrides_path: Option<PathBuf>,
 }
 
 /// Whether a message definition begins with a std_msgs/Header (its stamp then sits at CDR
@@ -217,6 +221,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         );
     }
     let remaps = parse_remaps(&args.remap)?;
+    let overrides = super::qos_overrides(args.qos_profile_overrides_path.as_deref())?;
     let mut node: RosNode<()> = RosNode::new("rosbag2_player", ros, ())?;
     let ctx = twinloop_runtime::shared_context()?;
 
@@ -246,7 +251,10 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
             .get(&t.topic)
             .cloned()
             .unwrap_or_else(|| t.topic.clone());
-        let q = playback_qos(&out, &t.qos);
+        let q = match overrides.get(&t.topic).or_else(|| overrides.get(&out)) {
+            Some(o) => super::dds_qos(o),
+            None => playback_qos(&out, &t.qos),
+        };
         match RawPublisher::new(&ctx, &out, &t.type_name, &q) {
             Ok(p) => {
                 println!(

@@ -97,6 +97,10 @@ pub struct RecordArgs {
     /// queue (overrides --queue-mib).
     #[arg(long = "max-cache-size")]
     max_cache_size_bytes: Option<usize>,
+    /// A YAML file of QoS profiles by topic (rosbag2's format) to subscribe with instead of
+    /// one compatible with every publisher.
+    #[arg(long = "qos-profile-overrides-path")]
+    qos_profile_overrides_path: Option<PathBuf>,
 }
 
 /// rosbag2's default `--max-cache-size` (100 MiB), the snapshot buffer when none is given.
@@ -159,7 +163,18 @@ fn offered_profile(o: &OfferedQos) -> QosProfile {
     }
 }
 
-fn describe_qos(t: &TopicInfo) -> String {
+fn describe_qos(t: &TopicInfo, over: Option<&QosProfile>) -> String {
+    if let Some(o) = over {
+        let rel = match o.reliability {
+            Reliability::BestEffort => "best_effort",
+            _ => "reliable",
+        };
+        let dur = match o.durability {
+            Durability::TransientLocal => "transient_local",
+            _ => "volatile",
+        };
+        return format!("{rel}, {dur}, from the QoS override file");
+    }
     let rel = if !t.publishers.is_empty() && t.publishers.iter().all(|p| p.reliable) {
         "reliable"
     } else {
@@ -365,6 +380,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
     };
     let output = args.output.clone().unwrap_or_else(default_bag_name);
     let user_defs = user_definitions(&args.schemas)?;
+    let overrides = super::qos_overrides(args.qos_profile_overrides_path.as_deref())?;
     twinloop_runtime::transport::set_forced_receive_buffer_bytes(
         args.receive_buffer_mib.clamp(1, 1024) << 20,
     );
@@ -480,16 +496,19 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 } else {
                     args.reader_depth
                 };
-                let qos = t
-                    .compatible_qos()
-                    .history(ros2_client::qos::History::KeepLast {
-                        depth: depth.max(1),
-                    });
+                let qos = match overrides.get(&t.name) {
+                    Some(o) => super::dds_qos(o),
+                    None => t
+                        .compatible_qos()
+                        .history(ros2_client::qos::History::KeepLast {
+                            depth: depth.max(1),
+                        }),
+                };
                 let sub = RawSubscription::new(&ctx, &t.name, &ty, &qos)?;
                 println!(
                     "Subscribed to topic '{}' [{ty}] ({})",
                     t.name,
-                    describe_qos(&t)
+                    describe_qos(&t, overrides.get(&t.name))
                 );
                 recorded.insert(
                     t.name.clone(),
