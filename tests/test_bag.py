@@ -31,6 +31,11 @@ def test_qos_override_files_for_record_and_play(scenario):
     assert "OK qos overrides" in out, out
 
 
+def test_rosbag2_zstd_compression_both_ways(scenario):
+    out = scenario("scenario_bag_compression.py", timeout=180)
+    assert "OK bag compression" in out, out
+
+
 def test_bag_record_twin_camera_load_loses_nothing(scenario):
     # The twin's three 640x480 color + depth cameras at 30 Hz and 1 kHz joint states, with the
     # twin's QoS (reliable keep-last-10), for 10 s: the CI version of the 60 s README figure.

@@ -11,8 +11,14 @@ use crate::{BagError, BagInfo};
 
 /// The files of the bag at `path`: the file itself, or a bag directory's files.
 pub fn bag_files(path: &Path) -> Result<Vec<PathBuf>, BagError> {
+    Ok(layout(path)?.0)
+}
+
+/// The files, and whether each message is zstd-compressed (rosbag2's `--compression-mode
+/// message`; `file` mode shows in the files' `.zstd` names).
+fn layout(path: &Path) -> Result<(Vec<PathBuf>, bool), BagError> {
     if !path.is_dir() {
-        return Ok(vec![path.to_path_buf()]);
+        return Ok((vec![path.to_path_buf()], false));
     }
     let bad = |why: String| BagError::BagDirectory {
         path: path.to_path_buf(),
@@ -49,7 +55,24 @@ pub fn bag_files(path: &Path) -> Result<Vec<PathBuf>, BagError> {
         if files.is_empty() {
             return Err(bad("metadata.yaml lists no relative_file_paths".into()));
         }
-        return Ok(files);
+        let field = |k: &str| {
+            info.get(k)
+                .and_then(|s| s.as_str())
+                .unwrap_or("")
+                .to_ascii_lowercase()
+        };
+        let (mode, format) = (field("compression_mode"), field("compression_format"));
+        let per_message = match mode.as_str() {
+            "" | "none" => false,
+            "file" | "message" if format == "zstd" => mode == "message",
+            "file" | "message" => {
+                return Err(bad(format!(
+                    "compression format `{format}`: twinloop reads rosbag2's zstd compression"
+                )))
+            }
+            _ => return Err(bad(format!("unknown compression_mode `{mode}`"))),
+        };
+        return Ok((files, per_message));
     }
     let mut files: Vec<PathBuf> = std::fs::read_dir(path)
         .map_err(|e| bad(e.to_string()))?
@@ -60,7 +83,45 @@ pub fn bag_files(path: &Path) -> Result<Vec<PathBuf>, BagError> {
     if files.is_empty() {
         return Err(bad("no metadata.yaml and no .mcap file in it".into()));
     }
-    Ok(files)
+    Ok((files, false))
+}
+
+/// Where a bag's `.zstd` files are decompressed to be read, removed with the bag.
+struct Unpacked(PathBuf);
+
+impl Drop for Unpacked {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// `file.zstd` decompressed into `dir` (created on first use).
+fn unpack(file: &Path, dir: &mut Option<Unpacked>) -> Result<PathBuf, BagError> {
+    let err = |why: String| BagError::Decompress {
+        path: file.to_path_buf(),
+        why,
+    };
+    let d = match dir {
+        Some(u) => u.0.clone(),
+        None => {
+            static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+            let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let d =
+                std::env::temp_dir().join(format!("twinloop-unzstd-{}-{n}", std::process::id()));
+            std::fs::create_dir_all(&d)
+                .map_err(|e| err(format!("cannot create {}: {e}", d.display())))?;
+            *dir = Some(Unpacked(d.clone()));
+            d
+        }
+    };
+    let out = d.join(file.file_stem().unwrap_or_default());
+    let src = std::fs::File::open(file).map_err(|source| BagError::Open {
+        path: file.to_path_buf(),
+        source,
+    })?;
+    let mut dst = std::fs::File::create(&out).map_err(|e| err(e.to_string()))?;
+    zstd::stream::copy_decode(src, &mut dst).map_err(|e| err(e.to_string()))?;
+    Ok(out)
 }
 
 /// `NAME_7.mcap` -> 7 (files without an index first).
@@ -79,14 +140,22 @@ pub struct Bag {
     ids: Vec<HashMap<u16, u16>>,
     start_ns: u64,
     end_ns: u64,
+    /// rosbag2 message compression: each payload is a zstd frame.
+    per_message_zstd: bool,
+    _unpacked: Option<Unpacked>,
 }
 
 impl Bag {
     pub fn open(path: impl AsRef<Path>) -> Result<Bag, BagError> {
         let path = path.as_ref().to_path_buf();
-        let parts = bag_files(&path)?
+        let (files, per_message_zstd) = layout(&path)?;
+        let mut unpacked = None;
+        let parts = files
             .into_iter()
-            .map(BagReader::open)
+            .map(|f| match f.extension().is_some_and(|e| e == "zstd") {
+                true => BagReader::open(unpack(&f, &mut unpacked)?),
+                false => BagReader::open(f),
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let mut topics: BTreeMap<u16, TopicInfo> = BTreeMap::new();
         let mut by_name: HashMap<String, u16> = HashMap::new();
@@ -141,6 +210,8 @@ impl Bag {
             ids,
             start_ns,
             end_ns,
+            per_message_zstd,
+            _unpacked: unpacked,
         })
     }
 
@@ -229,6 +300,22 @@ impl Iterator for BagMessages<'_> {
                         continue;
                     };
                     m.channel_id = id; // the topic name is the same in every file
+                    if self.bag.per_message_zstd {
+                        match zstd::decode_all(&m.data[..]) {
+                            Ok(d) => m.data = d,
+                            Err(e) => {
+                                self.part = usize::MAX;
+                                self.current = None;
+                                return Some(Err(BagError::Decompress {
+                                    path: self.bag.path.clone(),
+                                    why: format!(
+                                        "a message on {} does not decompress: {e}",
+                                        m.topic
+                                    ),
+                                }));
+                            }
+                        }
+                    }
                     return Some(Ok(m));
                 }
                 Some(Err(e)) => {
@@ -242,5 +329,64 @@ impl Iterator for BagMessages<'_> {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{BagWriter, Rosbag2Compression, WriterOptions};
+
+    fn round_trip(mode: Rosbag2Compression) -> (Vec<String>, Vec<Vec<u8>>) {
+        let dir = std::env::temp_dir().join(format!(
+            "twinloop-bag-rosbag2-zstd-{mode:?}-{}",
+            std::process::id()
+        ));
+        let _ = std::fs::remove_dir_all(&dir);
+        let bag = dir.join("b");
+        let options = WriterOptions {
+            rosbag2_compression: mode,
+            split_max_bytes: Some(4096),
+            ..WriterOptions::default()
+        };
+        let mut w = BagWriter::create_dir(&bag, options).unwrap();
+        let a = w
+            .add_topic("/a", "std_msgs/msg/String", "string data\n", &[])
+            .unwrap();
+        let payloads: Vec<Vec<u8>> = (0..100u8).map(|i| vec![i; 300]).collect();
+        for (i, p) in payloads.iter().enumerate() {
+            w.write(a, i as u64, i as u64, p).unwrap();
+        }
+        w.finish().unwrap();
+        let mut names: Vec<String> = std::fs::read_dir(&bag)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        let read: Vec<Vec<u8>> = Bag::open(&bag)
+            .unwrap()
+            .messages(&ReadFilter::default())
+            .unwrap()
+            .map(|m| m.unwrap().data)
+            .collect();
+        assert_eq!(read, payloads, "{mode:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+        (names, read)
+    }
+
+    #[test]
+    fn rosbag2_file_and_message_compression_read_back() {
+        let (names, _) = round_trip(Rosbag2Compression::File);
+        assert!(names.len() > 2, "split into several files: {names:?}");
+        assert!(
+            names
+                .iter()
+                .all(|n| n == "metadata.yaml" || n.ends_with(".mcap.zstd")),
+            "{names:?}"
+        );
+        let (names, _) = round_trip(Rosbag2Compression::Message);
+        assert!(names
+            .iter()
+            .all(|n| n == "metadata.yaml" || n.ends_with(".mcap")));
     }
 }

@@ -30,6 +30,8 @@ pub enum BagError {
     },
     #[error("bag directory {path}: {why}")]
     BagDirectory { path: PathBuf, why: String },
+    #[error("{path}: {why} (rosbag2's zstd compression)")]
+    Decompress { path: PathBuf, why: String },
     #[error("{path} is not an MCAP file (bad magic or header)")]
     NotMcap { path: PathBuf },
     #[error("the writer already failed ({0}); finish() or drop it and start a new bag")]

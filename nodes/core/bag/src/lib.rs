@@ -27,7 +27,7 @@ pub use queued::{QueueError, QueueStats, QueuedWriter};
 pub use reader::{BagMessage, BagReader, Messages, ReadFilter, ScanReport, TopicInfo};
 pub use recover::{recover, RecoverReport};
 pub use writer::{
-    BagWriter, ChannelHandle, Compression, Split, WriterOptions, WrittenBag,
+    BagWriter, ChannelHandle, Compression, Rosbag2Compression, Split, WriterOptions, WrittenBag,
     DEFAULT_CHUNK_SIZE_BYTES,
 };
 

@@ -25,6 +25,32 @@ pub enum Compression {
     Lz4,
 }
 
+/// rosbag2's own compression (`ros2 bag record --compression-mode M --compression-format zstd`),
+/// apart from MCAP's chunk compression: each finished file zstd-compressed to `NAME.mcap.zstd`,
+/// or each message's CDR compressed inside a plain MCAP file. Either needs a rosbag2-aware reader.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Rosbag2Compression {
+    #[default]
+    None,
+    File,
+    Message,
+}
+
+impl Rosbag2Compression {
+    /// `metadata.yaml`'s `compression_mode` and `compression_format`, as rosbag2 writes them.
+    fn metadata(self) -> (&'static str, &'static str) {
+        match self {
+            Rosbag2Compression::None => ("", ""),
+            Rosbag2Compression::File => ("FILE", "zstd"),
+            Rosbag2Compression::Message => ("MESSAGE", "zstd"),
+        }
+    }
+}
+
+/// rosbag2_compression_zstd's level.
+const ROSBAG2_ZSTD_LEVEL: i32 = 1;
+
 impl Compression {
     fn to_mcap(self) -> Option<mcap::Compression> {
         match self {
@@ -52,11 +78,14 @@ pub struct WriterOptions {
     /// parses; version 9 would need string enums, which Humble cannot read), with empty type
     /// description hashes (we do not compute RIHS01 hashes; rosbag2 reads them as optional).
     pub ros_distro: Option<String>,
+    /// rosbag2's file or message compression (zstd), on top of or instead of `compression`.
+    pub rosbag2_compression: Rosbag2Compression,
 }
 
 impl Default for WriterOptions {
     fn default() -> Self {
         WriterOptions {
+            rosbag2_compression: Rosbag2Compression::None,
             compression: Compression::None,
             chunk_size_bytes: DEFAULT_CHUNK_SIZE_BYTES,
             split_max_bytes: None,
@@ -262,9 +291,22 @@ impl BagWriter {
             return Ok(());
         };
         let distro = self.options.ros_distro.as_deref();
-        self.finished.push(finish_file(cur, &self.topics, distro)?);
+        let compression = self.options.rosbag2_compression;
+        let mut summary = finish_file(cur, &self.topics, distro, compression)?;
+        if compression == Rosbag2Compression::File {
+            if let Some(last) = self.files.last_mut() {
+                *last = compress_file(last)?;
+                summary.name = file_name(last);
+            }
+        }
+        self.finished.push(summary);
         if let Some(dir) = &self.directory {
-            let yaml = bag_metadata(&self.finished, &self.topics, distro.unwrap_or(""));
+            let yaml = bag_metadata(
+                &self.finished,
+                &self.topics,
+                distro.unwrap_or(""),
+                compression,
+            );
             let text = format!("rosbag2_bagfile_information:\n{}", indent(&yaml));
             let path = dir.join("metadata.yaml");
             let tmp = dir.join(".metadata.yaml.tmp");
@@ -435,7 +477,20 @@ impl BagWriter {
             log_time: log_time_ns,
             publish_time: publish_time_ns,
         };
-        if let Err(e) = cur.mcap.write_to_known_channel(&header, cdr) {
+        let compressed;
+        let data = if self.options.rosbag2_compression == Rosbag2Compression::Message {
+            compressed = match zstd::bulk::compress(cdr, ROSBAG2_ZSTD_LEVEL) {
+                Ok(c) => c,
+                Err(e) => {
+                    let e = BagError::write_io(&cur.path, e);
+                    return Err(self.fail(e));
+                }
+            };
+            &compressed[..]
+        } else {
+            cdr
+        };
+        if let Err(e) = cur.mcap.write_to_known_channel(&header, data) {
             let e = BagError::write_mcap(&cur.path, e);
             return Err(self.fail(e));
         }
@@ -471,8 +526,8 @@ impl BagWriter {
     }
 
     fn rotate(&mut self) -> Result<(), BagError> {
-        let closed = self.files.last().cloned();
         self.finish_current()?;
+        let closed = self.files.last().cloned();
         self.open_next()?;
         if let (Some(closed), Some(opened)) = (closed, self.files.last().cloned()) {
             self.splits.push(Split { closed, opened });
@@ -627,7 +682,13 @@ fn indent(yaml: &str) -> String {
 
 /// rosbag2's bag metadata (version 8) of these files: one file's `serialized_metadata`, or a
 /// bag directory's `metadata.yaml` (under its top-level key).
-fn bag_metadata(files: &[FileSummary], topics: &[TopicDef], ros_distro: &str) -> String {
+fn bag_metadata(
+    files: &[FileSummary],
+    topics: &[TopicDef],
+    ros_distro: &str,
+    compression: Rosbag2Compression,
+) -> String {
+    let (compression_mode, compression_format) = compression.metadata();
     let ranges: Vec<(u64, u64)> = files.iter().filter_map(|f| f.range_ns).collect();
     let start = ranges.iter().map(|r| r.0).min().unwrap_or(0);
     let end = ranges.iter().map(|r| r.1).max().unwrap_or(0);
@@ -663,8 +724,8 @@ fn bag_metadata(files: &[FileSummary], topics: &[TopicDef], ros_distro: &str) ->
             })
             .collect(),
         // rosbag2's own (file or message) compression; MCAP chunk compression is not it.
-        compression_format: "",
-        compression_mode: "",
+        compression_format,
+        compression_mode,
         relative_file_paths: files.iter().map(|f| f.name.clone()).collect(),
         files: files
             .iter()
@@ -688,10 +749,34 @@ fn bag_metadata(files: &[FileSummary], topics: &[TopicDef], ros_distro: &str) ->
     serde_yaml::to_string(&meta).unwrap_or_default()
 }
 
+/// `path` zstd-compressed to `path.zstd` (rosbag2's file compression); the original removed.
+fn compress_file(path: &Path) -> Result<PathBuf, BagError> {
+    let mut out = path.as_os_str().to_owned();
+    out.push(".zstd");
+    let out = PathBuf::from(out);
+    let io = |e| BagError::write_io(&out, e);
+    let src = File::open(path).map_err(|e| BagError::write_io(path, e))?;
+    let dst = File::create(&out).map_err(io)?;
+    let mut enc = zstd::Encoder::new(BufWriter::new(dst), ROSBAG2_ZSTD_LEVEL).map_err(io)?;
+    std::io::copy(&mut std::io::BufReader::new(src), &mut enc).map_err(io)?;
+    let mut w = enc.finish().map_err(io)?;
+    std::io::Write::flush(&mut w).map_err(io)?;
+    w.get_ref().sync_all().map_err(io)?;
+    std::fs::remove_file(path).map_err(|e| BagError::write_io(path, e))?;
+    Ok(out)
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
 fn finish_file(
     mut f: OpenFile,
     topics: &[TopicDef],
     ros_distro: Option<&str>,
+    compression: Rosbag2Compression,
 ) -> Result<FileSummary, BagError> {
     let path = f.path.clone();
     let summary = FileSummary::of(&f);
@@ -702,7 +787,7 @@ fn finish_file(
                 ("ROS_DISTRO".to_string(), distro.to_string()),
                 (
                     "serialized_metadata".to_string(),
-                    bag_metadata(std::slice::from_ref(&summary), topics, distro),
+                    bag_metadata(std::slice::from_ref(&summary), topics, distro, compression),
                 ),
             ]),
         };

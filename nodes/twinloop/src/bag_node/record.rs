@@ -46,6 +46,13 @@ pub struct RecordArgs {
     /// MCAP chunk compression.
     #[arg(long, value_enum, default_value_t = CompressionArg::None)]
     compression: CompressionArg,
+    /// rosbag2's own compression (needs --compression-format): `file` compresses each finished
+    /// file to NAME.mcap.zstd, `message` each message inside a plain MCAP file.
+    #[arg(long = "compression-mode", value_parser = ["none", "file", "message"], default_value = "none")]
+    compression_mode: String,
+    /// The format for --compression-mode: `zstd`.
+    #[arg(long = "compression-format", value_parser = ["zstd"])]
+    compression_format: Option<String>,
     /// rosbag2_storage_mcap's presets, as chunk compression: `zstd_fast` and `zstd_small` are
     /// zstd, `fastwrite` and `none` none (overrides --compression).
     #[arg(long = "storage-preset-profile")]
@@ -378,6 +385,18 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
             bail!("--storage-preset-profile {p}: one of zstd_fast, zstd_small, fastwrite, none")
         }
     };
+    let rosbag2_compression = match (args.compression_mode.as_str(), &args.compression_format) {
+        ("none", None) => twinloop_bag::Rosbag2Compression::None,
+        ("none", Some(_)) => {
+            bail!("--compression-format needs a --compression-mode (file or message)")
+        }
+        (_, None) => bail!(
+            "--compression-mode {} needs --compression-format zstd",
+            args.compression_mode
+        ),
+        ("file", Some(_)) => twinloop_bag::Rosbag2Compression::File,
+        (_, Some(_)) => twinloop_bag::Rosbag2Compression::Message,
+    };
     let output = args.output.clone().unwrap_or_else(default_bag_name);
     let user_defs = user_definitions(&args.schemas)?;
     let overrides = super::qos_overrides(args.qos_profile_overrides_path.as_deref())?;
@@ -416,6 +435,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 }
             })
             .transpose()?,
+        rosbag2_compression,
         ros_distro: Some(
             ros2_client::distributions::COMPILED_ROS_DISTRO
                 .as_str()
