@@ -1,7 +1,8 @@
 """rosbag2's QoS override files (`--qos-profile-overrides-path`), seen from rclpy's graph:
 `bag record` subscribes to a reliable publisher best-effort when the file says so (and still
 records it); `bag play` publishes one topic transient-local and another best-effort as the file
-says, the rest as recorded; a misspelt value is refused with the topic and the choices."""
+says, the rest as recorded; a misspelt value is refused with the topic and the choices. The
+endpoints are found under the nodes rosbag2 uses, rosbag2_recorder and rosbag2_player."""
 import signal
 import subprocess
 import tempfile
@@ -23,18 +24,17 @@ pubs = {t: node.create_publisher(String, t, QoSProfile(depth=100)) for t in ("/c
 threading.Thread(target=lambda: rclpy.spin(node), daemon=True).start()
 
 
-def endpoint(topic, kind, timeout=15):
-    """The QoS of twinloop's publisher or subscription on TOPIC, as rclpy's graph reports it.
-    (The bag tools' raw endpoints are not listed under their node: ros2-client registers only
-    the endpoints it creates itself, so rclpy names their node _NODE_NAME_UNKNOWN_.)"""
+def endpoint(topic, kind, node_name, timeout=15):
+    """The QoS of NODE's publisher or subscription on TOPIC, as rclpy's graph reports it (the
+    bag tools' raw endpoints are listed under their node, as rosbag2's are)."""
     get = node.get_subscriptions_info_by_topic if kind == "sub" else node.get_publishers_info_by_topic
     t0 = time.time()
     while time.time() - t0 < timeout:
         for e in get(topic):
-            if e.node_name != node.get_name():
+            if e.node_name == node_name:
                 return e.qos_profile
         time.sleep(0.1)
-    check(False, f"no {kind} of twinloop on {topic}: {[e.node_name for e in get(topic)]}")
+    check(False, f"no {kind} of {node_name} on {topic}: {[e.node_name for e in get(topic)]}")
 
 
 rec_file = tmp / "record_qos.yaml"
@@ -42,9 +42,9 @@ rec_file.write_text("/chatter:\n  reliability: best_effort\n  history: keep_last
 bag = tmp / "bag"
 rec = Proc("bag", "record", "-o", str(bag), "--qos-profile-overrides-path", str(rec_file), "/chatter", "/other")
 rec.wait_for("from the QoS override file", timeout=20)
-q = endpoint("/chatter", "sub")
+q = endpoint("/chatter", "sub", "rosbag2_recorder")
 check(q.reliability == ReliabilityPolicy.BEST_EFFORT, f"recorder subscribes /chatter {q.reliability}")
-q = endpoint("/other", "sub")
+q = endpoint("/other", "sub", "rosbag2_recorder")
 check(q.reliability == ReliabilityPolicy.RELIABLE, f"recorder subscribes /other {q.reliability}")
 time.sleep(1.0)
 for i in range(20):
@@ -60,10 +60,10 @@ play_file = tmp / "play_qos.yaml"
 play_file.write_text("/chatter:\n  durability: transient_local\n  depth: 50\n/other:\n  reliability: 2\n")
 player = Proc("bag", "play", str(bag), "-p", "--qos-profile-overrides-path", str(play_file))
 player.wait_for("PLAYING", timeout=30)
-q = endpoint("/chatter", "pub")
+q = endpoint("/chatter", "pub", "rosbag2_player")
 check(q.durability == DurabilityPolicy.TRANSIENT_LOCAL and q.reliability == ReliabilityPolicy.RELIABLE,
       f"player publishes /chatter {q.durability}, {q.reliability}")
-q = endpoint("/other", "pub")
+q = endpoint("/other", "pub", "rosbag2_player")
 check(q.reliability == ReliabilityPolicy.BEST_EFFORT and q.durability == DurabilityPolicy.VOLATILE,
       f"player publishes /other {q.reliability}, {q.durability}")
 player.stop()

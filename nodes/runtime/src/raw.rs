@@ -149,6 +149,11 @@ impl RawSubscription {
         })
     }
 
+    /// The reader's ROS GID, to list it under a node (`ros2_client::Node::register_reader`).
+    pub fn gid(&self) -> ros2_client::Gid {
+        self.reader.guid().into()
+    }
+
     /// The next message, if one has arrived.
     pub fn take(&self) -> Result<Option<RawMessage>, RuntimeError> {
         match self.reader.try_take_one() {
@@ -193,6 +198,11 @@ impl RawPublisher {
             _publisher: publisher,
             matched: Default::default(),
         })
+    }
+
+    /// The writer's ROS GID, to list it under a node (`ros2_client::Node::register_writer`).
+    pub fn gid(&self) -> ros2_client::Gid {
+        rustdds::RTPSEntity::guid(&self.writer).into()
     }
 
     /// Publishes a payload with its encapsulation header (little-endian CDR only).

@@ -281,7 +281,7 @@ fn discover(
 }
 
 pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
-    let node = match &cmd {
+    let mut node = match &cmd {
         TopicCommand::Pub(PubArgs {
             node_name: Some(name),
             ..
@@ -314,7 +314,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             discovery,
         } => {
             let topic = node.resolve(&topic);
-            let (ty, sub) = subscribe(&node, &topic, discovery)?;
+            let (ty, sub) = subscribe(&mut node, &topic, discovery)?;
             let defs = Definitions::builtin();
             if !defs.contains(&ty) {
                 bail!("topic {topic} has type {ty}, which twinloop has no definition for; cannot echo it");
@@ -377,7 +377,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             discovery,
         } => {
             let topic = node.resolve(&topic);
-            let (_, sub) = subscribe(&node, &topic, discovery)?;
+            let (_, sub) = subscribe(&mut node, &topic, discovery)?;
             println!("Subscribed to [{topic}]");
             let start = Instant::now();
             let mut seen: std::collections::VecDeque<(Instant, usize)> = Default::default();
@@ -472,7 +472,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             }
             Ok(())
         }
-        TopicCommand::Pub(a) => publish(&node, a),
+        TopicCommand::Pub(a) => publish(&mut node, a),
         TopicCommand::Hz {
             topic,
             window,
@@ -480,7 +480,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
             discovery,
         } => {
             let topic = node.resolve(&topic);
-            let (_, sub) = subscribe(&node, &topic, discovery)?;
+            let (_, sub) = subscribe(&mut node, &topic, discovery)?;
             let start = Instant::now();
             let mut stamps: std::collections::VecDeque<Instant> = Default::default();
             let mut last_print = Instant::now();
@@ -504,7 +504,7 @@ pub fn run_topic(cmd: TopicCommand, args: RosArgs) -> Result<()> {
 
 /// `topic pub`: waits for the subscriptions asked for, then publishes at the rate, printing
 /// each message as ros2 does (its Python repr).
-fn publish(node: &RosNode<()>, a: PubArgs) -> Result<()> {
+fn publish(node: &mut RosNode<()>, a: PubArgs) -> Result<()> {
     let ty = twinloop_msgs::schema::normalize_type_name(&a.message_type);
     let defs = Definitions::builtin();
     if !defs.contains(&ty) {
@@ -552,6 +552,7 @@ fn publish(node: &RosNode<()>, a: PubArgs) -> Result<()> {
         &ty,
         &a.qos.profile()?,
     )?;
+    node.ros_node().register_writer(publisher.gid());
     let waited = Instant::now();
     let mut said = false;
     while publisher.matched_subscriptions() < wait_for {
@@ -848,7 +849,11 @@ fn print_rate(stamps: &std::collections::VecDeque<Instant>) {
 
 /// Waits for a publisher of `topic`, then subscribes to it raw with a QoS its publishers are
 /// compatible with: the topic's type and the subscription.
-fn subscribe(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<(String, RawSubscription)> {
+fn subscribe(
+    node: &mut RosNode<()>,
+    topic: &str,
+    d: Discovery,
+) -> Result<(String, RawSubscription)> {
     let info = wait_for_publisher(node, topic, d)?;
     let ty = info.types.first().cloned().context("topic has no type")?;
     let sub = RawSubscription::new(
@@ -857,6 +862,7 @@ fn subscribe(node: &RosNode<()>, topic: &str, d: Discovery) -> Result<(String, R
         &ty,
         &info.compatible_qos(),
     )?;
+    node.ros_node().register_reader(sub.gid());
     Ok((ty, sub))
 }
 

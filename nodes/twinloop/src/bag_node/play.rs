@@ -257,6 +257,7 @@ pub fn run(args: PlayArgs, ros: RosArgs) -> Result<()> {
         };
         match RawPublisher::new(&ctx, &out, &t.type_name, &q) {
             Ok(p) => {
+                node.ros_node().register_writer(p.gid());
                 println!(
                     "Publishing '{out}' [{}] ({} messages)",
                     t.type_name, t.message_count

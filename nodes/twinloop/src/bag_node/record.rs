@@ -457,6 +457,8 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
             .unwrap_or(DEFAULT_MAX_CACHE_SIZE_BYTES),
     };
     let services = Services::new(&mut node, args.snapshot_mode)?;
+    // The recorder's own split events are recorded only when asked for by name.
+    let own_events = node.resolve("events/write_split");
     let ctx = twinloop_runtime::shared_context()?;
     println!("Recording to {}", output.display());
     if args.start_paused {
@@ -476,6 +478,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                     || recorded.contains_key(&t.name)
                     || skipped.contains(&t.name)
                     || !selection.wants(&t.name)
+                    || (t.name == own_events && !selection.names.contains(&t.name))
                 {
                     continue;
                 }
@@ -525,6 +528,7 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                         }),
                 };
                 let sub = RawSubscription::new(&ctx, &t.name, &ty, &qos)?;
+                node.ros_node().register_reader(sub.gid());
                 println!(
                     "Subscribed to topic '{}' [{ty}] ({})",
                     t.name,
