@@ -21,9 +21,7 @@
 mod report;
 mod schedule;
 
-#[cfg(test)]
-use schedule::GRIP_CMD;
-use schedule::{Out, Replay, ARM_CMD, CLOUD, PRODUCED, TARGET};
+use schedule::{Out, Replay, ARM_CMD, CLOUD, GRIP_CMD, GRIP_TARGET, PRODUCED, TARGET};
 
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgAction, Args};
@@ -164,6 +162,8 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         tick_records,
         pending_steps: VecDeque::new(),
         pending_ticks: VecDeque::new(),
+        last_step_record_ns: None,
+        last_tick_record_ns: None,
         targets: BTreeMap::new(),
         period_ns: ((1e9 / ccfg.rate_hz).round() as i64).max(1),
         next_tick_ns: None,
@@ -247,7 +247,12 @@ pub fn run(args: ReplayArgs, _ros: RosArgs) -> Result<()> {
         .filter_map(|topic| {
             let produced = out.produced.get(topic).unwrap_or(&empty);
             let by_stamp = [CLOUD, TARGET, ARM_CMD].contains(topic);
-            report::compare(topic, produced, recorded.get(*topic), by_stamp).err()
+            let last_record = match *topic {
+                ARM_CMD | GRIP_CMD => st.last_tick_record_ns,
+                TARGET | GRIP_TARGET => st.last_step_record_ns,
+                _ => None,
+            };
+            report::compare(topic, produced, recorded.get(*topic), by_stamp, last_record).err()
         })
         .collect();
     if args.expect_recorded && !mismatch.is_empty() {

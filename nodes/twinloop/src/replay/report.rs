@@ -129,11 +129,15 @@ pub fn nearest_command_diff(produced: &Stream, recorded: &Stream) -> Option<f64>
 }
 
 /// Prints how a produced topic compares with the recorded one; `Err` describes a difference.
+/// `last_record_ns` is the log time of the producer's last record in the bag, where it has
+/// them: the recorder stops between one topic and another, so a recorded output logged after
+/// it may come from a tick whose record was never recorded, and cannot be reproduced.
 pub fn compare(
     topic: &str,
     produced: &Stream,
     recorded: Option<&Stream>,
     by_stamp: bool,
+    last_record_ns: Option<u64>,
 ) -> Result<(), String> {
     println!(
         "produced {topic}: {} messages, digest {:016x}",
@@ -151,6 +155,18 @@ pub fn compare(
         .zip(produced)
         .position(|((_, a), (_, b))| a != b)
         .or((rec.len() > produced.len()).then_some(produced.len()));
+    let unrecorded_cause = |i: usize| {
+        i == produced.len() && last_record_ns.is_some_and(|l| rec[i..].iter().all(|(t, _)| *t > l))
+    };
+    if let Some(i) = first_diff.filter(|&i| unrecorded_cause(i)) {
+        println!(
+            "recorded {topic}: {} messages: the first {i} identical to the produced ones, byte for byte; \
+             {} logged after the bag's last record of its producer, whose inputs the bag lacks",
+            rec.len(),
+            rec.len() - i
+        );
+        return Ok(());
+    }
     let Some(i) = first_diff else {
         let more = produced.len() - rec.len();
         let tail = if more > 0 {
@@ -234,5 +250,20 @@ mod tests {
         let d = nearest_command_diff(&produced, &recorded).unwrap();
         assert!((d - 0.5).abs() < 1e-12, "{d}");
         assert!(nearest_command_diff(&produced, &vec![]).is_none());
+    }
+
+    #[test]
+    fn outputs_whose_producer_record_the_bag_lacks_are_not_a_difference() {
+        let m = |log: u64, b: u8| (log, vec![b]);
+        let produced = vec![m(10, 1), m(20, 2)];
+        let recorded = vec![m(11, 1), m(21, 2), m(31, 3)];
+        // The producer's last record was logged at 25: the third output's record is missing.
+        assert!(compare("/t", &produced, Some(&recorded), false, Some(25)).is_ok());
+        // Its record is in the bag (logged at 35): replay should have produced it.
+        assert!(compare("/t", &produced, Some(&recorded), false, Some(35)).is_err());
+        assert!(compare("/t", &produced, Some(&recorded), false, None).is_err());
+        // A differing output is a difference whatever the records say.
+        let changed = vec![m(11, 1), m(21, 9), m(31, 3)];
+        assert!(compare("/t", &produced, Some(&changed), false, Some(25)).is_err());
     }
 }

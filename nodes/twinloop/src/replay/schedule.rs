@@ -68,6 +68,9 @@ pub(super) struct Replay {
     pub(super) tick_records: bool,
     pub(super) pending_steps: VecDeque<(i64, PolicyStepInputs)>,
     pub(super) pending_ticks: VecDeque<(i64, ControllerTickInputs)>,
+    /// Log times of the last policy step and controller tick records in the bag.
+    pub(super) last_step_record_ns: Option<u64>,
+    pub(super) last_tick_record_ns: Option<u64>,
     /// The produced targets by stamp, for recorded ticks.
     pub(super) targets: BTreeMap<i64, PoseStamped>,
     pub(super) period_ns: i64,
@@ -118,9 +121,11 @@ impl Replay {
             }
             t if self.step_records && t == io::POLICY_INPUTS.absolute() => {
                 self.pending_steps.push_back((now, from_cdr(&m.data)?));
+                self.last_step_record_ns = Some(m.log_time_ns);
             }
             t if self.tick_records && t == io::CONTROLLER_INPUTS.absolute() => {
                 self.pending_ticks.push_back((now, from_cdr(&m.data)?));
+                self.last_tick_record_ns = Some(m.log_time_ns);
             }
             t if t == io::POINT_INDICATOR.name || t == io::CLICKED_POINT.name => {
                 self.policy.on(
