@@ -348,8 +348,9 @@ class Cell:
         self.task_pub = self.node.create_publisher(TaskInfo, "/cell/task", latched)
         self.node.create_service(Trigger, "/cell/reset", self.on_reset, callback_group=g)
         self.obj_pub = self.node.create_publisher(JointState, "/cell/object_joint_states", 10)
-        self.progress_pub = self.node.create_publisher(Float64, "/cell/task_progress", 10)
-        self.success_pub = self.node.create_publisher(Bool, "/cell/task_success", 10)
+        # The verdicts: a reader starved for a while must still get every one (keep seconds).
+        self.progress_pub = self.node.create_publisher(Float64, "/cell/task_progress", 500)
+        self.success_pub = self.node.create_publisher(Bool, "/cell/task_success", 500)
         self.cameras = None
         if a.cameras:
             from cell.bullet_cameras import BulletCameras

@@ -114,12 +114,16 @@ impl DdsCell {
         let policy_reset = node.client::<Trigger>(&format!("{}/reset", names.policy))?;
         let controller_enable = node.client::<SetBool>(&format!("{}/enable", names.controller))?;
         let judged = |t: &str| format!("{}/{}", names.judge.trim_end_matches('/'), t);
-        let success = node.subscription::<Bool>(&judged("task_success"), qos::reliable())?;
-        let progress = node.subscription::<Float64>(&judged("task_progress"), qos::reliable())?;
+        // Every verdict counts (one `true` may be the episode's only one), and this loop polls
+        // at 20 Hz on a machine the cell may be starving: a history that holds seconds of the
+        // judge's 50 Hz, not ten samples.
+        let verdicts = qos::reliable().history(ros2_client::qos::History::KeepLast { depth: 500 });
+        let success = node.subscription::<Bool>(&judged("task_success"), verdicts.clone())?;
+        let progress = node.subscription::<Float64>(&judged("task_progress"), verdicts.clone())?;
         let judge_is_twin = judged("task_progress") == io::TASK_PROGRESS.name;
         let twin_progress = match judge_is_twin {
             true => None,
-            false => Some(node.subscription::<Float64>(io::TASK_PROGRESS.name, qos::reliable())?),
+            false => Some(node.subscription::<Float64>(io::TASK_PROGRESS.name, verdicts)?),
         };
         let tasks = match judge_is_twin {
             true => None,
