@@ -20,9 +20,8 @@ cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --lib -- \
   rate_limit_paces_each_destination \
   requested_fragments_come_out_as_runs
 cargo test --release --manifest-path nodes/vendor/rustdds/Cargo.toml --test interrupted_poll_test
-# Our fix to ros2-client (nodes/vendor/ros2-client/PATCHES.md), by its regression test.
-cargo test --release --manifest-path nodes/vendor/ros2-client/Cargo.toml --lib -- \
-  registered_endpoints_are_listed_as_the_nodes
+# Our fix to ros2-client (nodes/vendor/ros2-client/PATCHES.md) is tested in the workspace
+# (nodes/runtime's raw::tests), so that crate is built once.
 # The other distros' GUID layouts build (humble: ros2-client's 24-byte GIDs; jazzy = kilted's wire).
 cargo check --release -p twinloop --no-default-features --features humble
 export TWINLOOP_BIN="$PWD/target/release/twinloop"

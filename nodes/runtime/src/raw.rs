@@ -259,4 +259,27 @@ mod tests {
         assert_eq!(ros_topic_name("rt/a/b"), Some("/a/b"));
         assert_eq!(ros_topic_name("rq/a/bRequest"), None);
     }
+
+    // The patched ros2-client (nodes/vendor/ros2-client/PATCHES.md): a raw endpoint registered
+    // with a node is listed as that node's, so ROS 2 tools name its owner.
+    #[test]
+    fn raw_endpoints_registered_with_a_node_are_listed_as_its() {
+        let ctx = ros2_client::Context::new().unwrap();
+        let mut node = ctx
+            .new_node(
+                ros2_client::NodeName::new("/", "raw_owner").unwrap(),
+                ros2_client::NodeOptions::new().start_parameter_services(false),
+            )
+            .unwrap();
+        let qos = crate::qos::reliable();
+        let sub = RawSubscription::new(&ctx, "/raw_owner_in", "std_msgs/msg/String", &qos).unwrap();
+        let publ = RawPublisher::new(&ctx, "/raw_owner_out", "std_msgs/msg/String", &qos).unwrap();
+        let info = node.entities_info();
+        assert!(!info.readers().contains(&sub.gid()));
+        node.register_reader(sub.gid());
+        node.register_writer(publ.gid());
+        let info = node.entities_info();
+        assert!(info.readers().contains(&sub.gid()), "{:?}", info.readers());
+        assert!(info.writers().contains(&publ.gid()), "{:?}", info.writers());
+    }
 }
