@@ -142,6 +142,8 @@ pub struct Bag {
     end_ns: u64,
     /// rosbag2 message compression: each payload is a zstd frame.
     per_message_zstd: bool,
+    /// The files as the bag names them (`parts` may read decompressed copies of them).
+    sources: Vec<PathBuf>,
     _unpacked: Option<Unpacked>,
 }
 
@@ -151,10 +153,10 @@ impl Bag {
         let (files, per_message_zstd) = layout(&path)?;
         let mut unpacked = None;
         let parts = files
-            .into_iter()
+            .iter()
             .map(|f| match f.extension().is_some_and(|e| e == "zstd") {
-                true => BagReader::open(unpack(&f, &mut unpacked)?),
-                false => BagReader::open(f),
+                true => BagReader::open(unpack(f, &mut unpacked)?),
+                false => BagReader::open(f.clone()),
             })
             .collect::<Result<Vec<_>, _>>()?;
         let mut topics: BTreeMap<u16, TopicInfo> = BTreeMap::new();
@@ -211,6 +213,7 @@ impl Bag {
             start_ns,
             end_ns,
             per_message_zstd,
+            sources: files,
             _unpacked: unpacked,
         })
     }
@@ -257,7 +260,16 @@ impl Bag {
 
     /// What `ros2 bag info` reports, for all the files.
     pub fn info(&self) -> BagInfo {
-        let parts: Vec<BagInfo> = self.parts.iter().map(|p| p.info()).collect();
+        let parts: Vec<BagInfo> = (self.parts.iter().zip(&self.sources))
+            .map(|(p, source)| {
+                let info = p.info();
+                BagInfo {
+                    files: vec![source.clone()],
+                    size_bytes: std::fs::metadata(source).map_or(info.size_bytes, |m| m.len()),
+                    ..info
+                }
+            })
+            .collect();
         BagInfo::combine(&parts)
     }
 }
@@ -363,8 +375,24 @@ mod tests {
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
         names.sort();
-        let read: Vec<Vec<u8>> = Bag::open(&bag)
-            .unwrap()
+        let opened = Bag::open(&bag).unwrap();
+        // `bag info` names the bag's own files and sizes, not the decompressed copies.
+        let info = opened.info();
+        let mut listed: Vec<String> = (info.files.iter())
+            .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        listed.sort();
+        let on_disk: Vec<&String> = names.iter().filter(|n| *n != "metadata.yaml").collect();
+        assert_eq!(listed.iter().collect::<Vec<_>>(), on_disk, "{mode:?}");
+        let disk_bytes: u64 = (info.files.iter())
+            .map(|f| {
+                std::fs::metadata(bag.join(f.file_name().unwrap()))
+                    .unwrap()
+                    .len()
+            })
+            .sum();
+        assert_eq!(info.size_bytes, disk_bytes, "{mode:?}");
+        let read: Vec<Vec<u8>> = opened
             .messages(&ReadFilter::default())
             .unwrap()
             .map(|m| m.unwrap().data)
