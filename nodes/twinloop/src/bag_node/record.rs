@@ -469,6 +469,9 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
     let mut skipped: BTreeSet<String> = BTreeSet::new();
     let mut next_discovery = Instant::now();
     let mut next_stats = Instant::now() + Duration::from_secs(5);
+    // Service requests are answered every 10 ms, well inside a caller's timeout, rather than
+    // polling five servers on every pass of the loop (up to 2000 a second).
+    let mut next_serve = Instant::now();
     let mut failure = None;
     'outer: while node.ok() {
         if Instant::now() >= next_discovery {
@@ -544,9 +547,12 @@ pub fn run(args: RecordArgs, ros: RosArgs) -> Result<()> {
                 );
             }
         }
-        if let Err(e) = services.serve(&mut sink, &mut recorded) {
-            failure = Some(e);
-            break 'outer;
+        if Instant::now() >= next_serve {
+            next_serve = Instant::now() + Duration::from_millis(10);
+            if let Err(e) = services.serve(&mut sink, &mut recorded) {
+                failure = Some(e);
+                break 'outer;
+            }
         }
         let mut got = 0usize;
         for (topic, r) in recorded.iter_mut() {
