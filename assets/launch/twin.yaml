@@ -1,4 +1,4 @@
-# Twin deployment on a real Panda (PartManip section 5.4):
+# Twin deployment on a real Panda (PartManip section 5.4), in launch_ros's YAML format:
 #   twinloop launch assets/launch/twin.yaml [policy:=policies/student] [object_index:=3] ...
 # Run it beside franka_ros2 (same ROS_DOMAIN_ID): the robot's bringup publishes /joint_states
 # and runs a joint_trajectory_controller named panda_arm_controller.
@@ -29,78 +29,96 @@
 # width read from /panda_gripper/joint_states. franka_bringup's own arm controller is named
 # joint_trajectory_controller: run with arm_controller:=/joint_trajectory_controller there
 # (docs/deployment.md lists the controller's cell.* parameters).
-description: "twin deployment: twin (mirroring the real robot) + fusion + policy + controller -> real arm"
-args:
-  policy: policies/expert
+launch:
+  - arg: {name: policy, default: policies/expert}
   # The cabinet in front of the real robot, as the twin's episode (split, index, seed, task).
-  split: heldout_intra
-  object_index: 0
-  seed: 0
-  task: open_drawer
-  camera_hz: 15
+  - arg: {name: split, default: heldout_intra}
+  - arg: {name: object_index, default: "0"}
+  - arg: {name: seed, default: "0"}
+  - arg: {name: task, default: open_drawer}
+  - arg: {name: camera_hz, default: "15"}
   # The cameras' resolution; demo and eval set it from the policy's manifest (`camera_px` on
   # its points input: the resolution its training clouds were rendered at).
-  camera_width_px: 640
-  camera_height_px: 480
+  - arg: {name: camera_width_px, default: "640"}
+  - arg: {name: camera_height_px, default: "480"}
   # The fusion's self-filter (drop the robot's own points); demo and eval set it from the
   # policy's manifest (`robot = "kept"` or `"removed"` on its points input).
-  self_filter: true
+  - arg: {name: self_filter, default: "true"}
   # false: leave the policy out and publish /policy/target_pose yourself (teleoperation, tests).
-  with_policy: true
+  - arg: {name: with_policy, default: "true"}
   # The divergence monitor's window: the arm may trail the commands by this long (s).
-  divergence_lag_s: 0.25
+  - arg: {name: divergence_lag_s, default: "0.25"}
   # The real cell's interfaces (docs/deployment.md): the arm's joint_trajectory_controller
   # (franka_bringup's own is /joint_trajectory_controller), `topic` or `action`, and
   # franka_gripper's node and grasp force (N, at most 70).
-  arm_controller: /panda_arm_controller
-  arm_interface: topic
-  gripper: /panda_gripper
-  grasp_force_n: 60
+  - arg: {name: arm_controller, default: /panda_arm_controller}
+  - arg: {name: arm_interface, default: topic}
+  - arg: {name: gripper, default: /panda_gripper}
+  - arg: {name: grasp_force_n, default: "60"}
   # Which half runs here: twin + controller (robot host), fusion + policy (compute host).
-  robot_host: true
-  compute_host: true
-nodes:
-  - name: twin
-    command: twin
-    enabled: "${robot_host}"
-    parameters:
-      mode: twin
-      split: "${split}"
-      object_index: "${object_index}"
-      seed: "${seed}"
-      task: "${task}"
-      camera_hz: "${camera_hz}"
-      camera_width_px: "${camera_width_px}"
-      camera_height_px: "${camera_height_px}"
-      real_joint_states_topic: /robot/joint_states
-      arm_controller: "${arm_controller}"
-      gripper: "${gripper}"
-      # The mirrored fingers only touch the handle (the real fingers stop on it): hold the part
-      # while both touch it and the command squeezes.
-      world: {grasp_assist: true}
-    remap:
-      /robot/joint_states: /joint_states
-      /joint_states: /twin/joint_states
-      /tf: /twin/tf
-      /robot_description: /twin/robot_description
-    restart: on-failure
-    required: true
-  - name: fusion
-    command: fusion
-    enabled: "${compute_host}"
-    parameters: {self_filter: "${self_filter}"}
-    restart: on-failure
-  - name: policy
-    command: policy
-    enabled: "${with_policy}"
-    parameters: {policy: "${policy}"}
-    restart: on-failure
-  - name: controller
-    command: controller
-    enabled: "${robot_host}"
-    parameters:
-      divergence: {enabled: true, stale_s: 0.5, max_error_rad: 0.1, for_s: 0.3, lag_s: "${divergence_lag_s}"}
-      # arm_listeners 2: the robot's controller and the twin, which reads the commands too.
-      cell: {arm_controller: "${arm_controller}", arm_interface: "${arm_interface}", gripper: "${gripper}", grasp_force_n: "${grasp_force_n}", arm_listeners: 2}
-    restart: never
-    required: true
+  - arg: {name: robot_host, default: "true"}
+  - arg: {name: compute_host, default: "true"}
+  - node:
+      pkg: twinloop
+      exec: twin
+      name: twin
+      if: $(var robot_host)
+      param:
+        - {name: mode, value: twin}
+        - {name: split, value: $(var split)}
+        - {name: object_index, value: $(var object_index)}
+        - {name: seed, value: $(var seed)}
+        - {name: task, value: $(var task)}
+        - {name: camera_hz, value: $(var camera_hz)}
+        - {name: camera_width_px, value: $(var camera_width_px)}
+        - {name: camera_height_px, value: $(var camera_height_px)}
+        - {name: real_joint_states_topic, value: /robot/joint_states}
+        - {name: arm_controller, value: $(var arm_controller)}
+        - {name: gripper, value: $(var gripper)}
+        # The mirrored fingers only touch the handle (the real fingers stop on it): hold the
+        # part while both touch it and the command squeezes.
+        - name: world
+          param: [{name: grasp_assist, value: true}]
+      remap:
+        - {from: /robot/joint_states, to: /joint_states}
+        - {from: /joint_states, to: /twin/joint_states}
+        - {from: /tf, to: /twin/tf}
+        - {from: /robot_description, to: /twin/robot_description}
+      respawn: on-failure
+      on_exit: shutdown
+  - node:
+      pkg: twinloop
+      exec: fusion
+      name: fusion
+      if: $(var compute_host)
+      param: [{name: self_filter, value: $(var self_filter)}]
+      respawn: on-failure
+  - node:
+      pkg: twinloop
+      exec: policy
+      name: policy
+      if: $(var with_policy)
+      param: [{name: policy, value: $(var policy)}]
+      respawn: on-failure
+  - node:
+      pkg: twinloop
+      exec: controller
+      name: controller
+      if: $(var robot_host)
+      param:
+        - name: divergence
+          param:
+            - {name: enabled, value: true}
+            - {name: stale_s, value: 0.5}
+            - {name: max_error_rad, value: 0.1}
+            - {name: for_s, value: 0.3}
+            - {name: lag_s, value: $(var divergence_lag_s)}
+        # arm_listeners 2: the robot's controller and the twin, which reads the commands too.
+        - name: cell
+          param:
+            - {name: arm_controller, value: $(var arm_controller)}
+            - {name: arm_interface, value: $(var arm_interface)}
+            - {name: gripper, value: $(var gripper)}
+            - {name: grasp_force_n, value: $(var grasp_force_n)}
+            - {name: arm_listeners, value: 2}
+      on_exit: shutdown

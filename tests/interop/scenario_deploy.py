@@ -41,7 +41,6 @@ from pathlib import Path
 
 import numpy as np
 import rclpy
-import yaml
 from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -153,51 +152,17 @@ def fail_with_logs(msg):
 
 def launch_nodes(overrides):
     """{node: argv} for twin.yaml with `overrides` (NAME:=VALUE): the launcher's own resolution
-    (`twinloop launch --print`); without the launch subcommand, the same rules here."""
+    (`twinloop launch --print`)."""
     r = subprocess.run([BIN, "launch", str(TWIN_YAML), "--print", *overrides], capture_output=True, text=True, timeout=30)
-    if r.returncode == 0:
-        nodes = {}
-        for line in r.stdout.splitlines():
-            if " (" not in line or "): " not in line:
-                continue
-            name, rest = line.split(" (", 1)
-            nodes[name.strip()] = shlex.split(rest.split("): ", 1)[1])
-        check(nodes, f"`twinloop launch --print` listed no nodes:\n{r.stdout}\n{r.stderr}")
-        return nodes
-    if "unrecognized subcommand" not in r.stderr:
+    if r.returncode != 0:
         fail(f"twinloop launch {TWIN_YAML} --print failed:\n{r.stderr}")
-    return resolve_here(overrides)
-
-
-def resolve_here(overrides):
-    spec = yaml.safe_load(TWIN_YAML.read_text())
-    args = {k: str(v).lower() if isinstance(v, bool) else str(v) for k, v in spec.get("args", {}).items()}
-    args.update(o.split(":=", 1) for o in overrides)
-
-    def sub(s):
-        s = str(s).lower() if isinstance(s, bool) else str(s)
-        for k, v in args.items():
-            s = s.replace("${" + k + "}", v)
-        return s
-
-    def flat(prefix, v, out):
-        if isinstance(v, dict):
-            for k, x in v.items():
-                flat(f"{prefix}.{k}" if prefix else k, x, out)
-        else:
-            out.append((prefix, sub(v)))
-        return out
-
     nodes = {}
-    for n in spec["nodes"]:
-        if sub(n.get("enabled", True)) in ("false", "0", "no", ""):
+    for line in r.stdout.splitlines():
+        if " (" not in line or "): " not in line:
             continue
-        ros = ["-r", f"__node:={n['name']}"]
-        for k, v in flat("", n.get("parameters", {}), []):
-            ros += ["-p", f"{k}:={v}"]
-        for a, b in sorted(n.get("remap", {}).items()):
-            ros += ["-r", f"{sub(a)}:={sub(b)}"]
-        nodes[n["name"]] = [BIN, *sub(n["command"]).split(), *map(sub, n.get("arguments", [])), "--ros-args", *ros]
+        name, rest = line.split(" (", 1)
+        nodes[name.strip()] = shlex.split(rest.split("): ", 1)[1])
+    check(nodes, f"`twinloop launch --print` listed no nodes:\n{r.stdout}\n{r.stderr}")
     return nodes
 
 

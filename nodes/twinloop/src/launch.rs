@@ -1,9 +1,11 @@
-//! `twinloop launch FILE [NAME:=VALUE ...]`: starts the nodes a YAML launch description lists,
+//! `twinloop launch FILE [NAME:=VALUE ...]`: starts the nodes a launch description lists (launch_ros's
+//! YAML format, `launch:` at the top, or twinloop's own `nodes:` layout),
 //! each as a child process of this same binary (or a foreign program), with its name,
 //! namespace, parameters and remaps as `--ros-args`; prefixes their output with the node's
 //! name, restarts them by policy and stops them all on Ctrl-C / SIGTERM (SIGINT to each, then
 //! SIGTERM and SIGKILL after the grace). `--single-process` runs twinloop nodes as threads.
 
+mod ros_yaml;
 pub mod run;
 pub mod spec;
 pub mod supervise;
@@ -17,9 +19,10 @@ pub use spec::{ProcessMode, Program};
 
 #[derive(Args)]
 pub struct LaunchArgs {
-    /// The launch description (YAML), e.g. assets/launch/sim.yaml.
+    /// The launch description: launch_ros YAML (e.g. assets/launch/sim.yaml) or twinloop's
+    /// `nodes:` layout.
     file: PathBuf,
-    /// Launch arguments `NAME:=VALUE`, replacing the file's `args` defaults (`${NAME}`).
+    /// Launch arguments `NAME:=VALUE`, replacing the defaults of the file's `arg`s.
     #[arg(value_name = "NAME:=VALUE")]
     overrides: Vec<String>,
     /// Run twinloop nodes as threads of this process (foreign programs and nodes with their

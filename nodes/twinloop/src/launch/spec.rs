@@ -1,5 +1,6 @@
-//! Launch descriptions: the YAML format, `${arg}` substitution, validation, and the command
-//! line each node gets (the same `--ros-args` a user would type).
+//! Launch descriptions: twinloop's `nodes:` layout with `${arg}` substitution (launch_ros YAML
+//! is translated to it by `ros_yaml`), validation, and the command line each node gets (the
+//! same `--ros-args` a user would type).
 
 use serde::Deserialize;
 use serde_yaml::Value;
@@ -198,10 +199,15 @@ pub fn declared_args(path: &Path) -> Result<std::collections::BTreeSet<String>, 
         path: path.display().to_string(),
         reason: e.to_string(),
     })?;
-    let a: ArgsOnly = serde_yaml::from_str(&text).map_err(|e| LaunchError::Format {
+    let format = |e: serde_yaml::Error| LaunchError::Format {
         path: path.display().to_string(),
         reason: e.to_string(),
-    })?;
+    };
+    let doc: Value = serde_yaml::from_str(&text).map_err(format)?;
+    if super::ros_yaml::is_ros_launch(&doc) {
+        return Ok(super::ros_yaml::declared_args(&doc).into_iter().collect());
+    }
+    let a: ArgsOnly = serde_yaml::from_str(&text).map_err(format)?;
     Ok(a.args.into_keys().collect())
 }
 
@@ -224,7 +230,20 @@ pub fn parse(
         path: shown.clone(),
         reason,
     };
-    let raw: RawFile = serde_yaml::from_str(text).map_err(|e| format(e.to_string()))?;
+    let doc: Value = serde_yaml::from_str(text).map_err(|e| format(e.to_string()))?;
+    let no_overrides = BTreeMap::new();
+    let (raw, overrides): (RawFile, _) = match super::ros_yaml::is_ros_launch(&doc) {
+        // launch_ros's YAML: its own frontend resolves args, conditions, includes and groups.
+        true => {
+            let t = super::ros_yaml::translate(&doc, path, overrides).map_err(&format)?;
+            let raw = serde_yaml::from_value(t).map_err(|e| format(e.to_string()))?;
+            (raw, &no_overrides)
+        }
+        false => (
+            serde_yaml::from_str(text).map_err(|e| format(e.to_string()))?,
+            overrides,
+        ),
+    };
     let base_dir = path
         .parent()
         .map(Path::to_path_buf)
@@ -709,21 +728,6 @@ nodes:
         assert!(substitute("${a", &args).is_err());
     }
 
-    #[test]
-    fn shipped_launch_files_parse() {
-        let dir = twinloop_common::repo_root().join("assets/launch");
-        for name in ["sim.yaml", "replay.yaml"] {
-            let path = dir.join(name);
-            let over = if name == "replay.yaml" {
-                vec!["bag:=x.mcap".to_string()]
-            } else {
-                vec![]
-            };
-            let spec = load(&path, &parse_overrides(&over).unwrap());
-            assert!(spec.is_ok(), "{name}: {}", spec.unwrap_err());
-        }
-    }
-
     /// The closed-loop recording holds what the registry says it needs, cameras included, so
     /// a demo bag replays (`twinloop replay`) and opens in Foxglove.
     #[test]
@@ -733,9 +737,8 @@ nodes:
         let rec = spec
             .nodes
             .iter()
-            .find(|n| n.program == Program::Twinloop(vec!["bag".into(), "record".into()]))
+            .find(|n| n.is_recorder())
             .expect("sim.yaml has a recorder");
-        assert!(rec.is_recorder());
         assert_eq!(spec.nodes.iter().filter(|n| n.is_recorder()).count(), 1);
         let listed: Vec<&str> = rec
             .args
@@ -756,5 +759,40 @@ nodes:
         for t in twinloop_graph::interfaces::camera_topics() {
             assert!(re.is_match(&t.name), "{} not recorded by {regex}", t.name);
         }
+    }
+
+    #[test]
+    fn shipped_launch_files_are_launch_ros_yaml_and_load() {
+        let dir = twinloop_common::repo_root().join("assets/launch");
+        for (file, over) in [
+            ("sim.yaml", vec![]),
+            ("twin.yaml", vec![]),
+            ("replay.yaml", vec!["bag:=b.mcap"]),
+        ] {
+            let path = dir.join(file);
+            let text = std::fs::read_to_string(&path).unwrap();
+            let doc: Value = serde_yaml::from_str(&text).unwrap();
+            assert!(super::super::ros_yaml::is_ros_launch(&doc), "{file}");
+            let over: Vec<String> = over.iter().map(|s| s.to_string()).collect();
+            let spec = load(&path, &parse_overrides(&over).unwrap()).unwrap();
+            assert!(spec.nodes.len() >= 4, "{file}: {:?}", spec.nodes);
+            assert!(declared_args(&path).unwrap().len() >= 4, "{file}");
+        }
+        // A launch argument reaches a node's parameter with its YAML type, and a condition.
+        let twin = load(
+            &dir.join("twin.yaml"),
+            &parse_overrides(&["grasp_force_n:=40".into(), "with_policy:=false".into()]).unwrap(),
+        )
+        .unwrap();
+        assert!(twin.nodes.iter().all(|n| n.name != "policy"));
+        let controller = twin.nodes.iter().find(|n| n.name == "controller").unwrap();
+        assert!(
+            controller
+                .args
+                .contains(&"cell.grasp_force_n:=40".to_string()),
+            "{:?}",
+            controller.args
+        );
+        assert!(controller.required && controller.restart == Restart::Never);
     }
 }
