@@ -38,7 +38,15 @@ def udp_rcvbuf_errors():
     return int(dict(zip(lines[0][1:], lines[1][1:]))["RcvbufErrors"])
 
 
+def cpu_seconds():
+    """(busy, steal) CPU seconds of the whole machine: steal is time the hypervisor took."""
+    f = [int(x) for x in open("/proc/stat").readline().split()[1:]]
+    hz = os.sysconf("SC_CLK_TCK")
+    return (f[0] + f[1] + f[2] + f[5] + f[6]) / hz, f[7] / hz
+
+
 drops_before = udp_rcvbuf_errors()
+cpu_before = cpu_seconds()
 topics = [f"/cam{i}/{k}/image_raw" for i in range(cameras) for k in ("color", "depth")] + ["/joint_states"]
 rec = Proc("bag", "record", "-o", str(out), "--compression", compression, *topics)
 # The twin's QoS (reliable keep-last-10) unless --best-effort (a sensor_data camera driver).
@@ -89,6 +97,7 @@ with open(out, "rb") as f:
         recorded[ch.topic] = recorded.get(ch.topic, 0) + 1
 size = os.path.getsize(out)
 udp_drops = udp_rcvbuf_errors() - drops_before
+cpu_busy, cpu_steal = (a - b for a, b in zip(cpu_seconds(), cpu_before))
 print(f"UDP datagrams dropped for a full receive buffer: {udp_drops}")
 print("topic, published, recorded, lost")
 lost_total = 0
@@ -116,6 +125,6 @@ if recorded.get("/joint_states", 0) < sent.get("/joint_states", 0):
         missing.append(f"{i}-{j}" if j > i else str(i))
         i = j + 1
     print(f"joint states missing (by index, of {n}): {', '.join(missing[:40])}{' ...' if len(missing) > 40 else ''}")
-print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size, 'recorder_peak_rss_mb': round(rec_peak_mb)})}")
+print(f"RESULT {json.dumps({'seconds': seconds, 'cameras': cameras, 'compression': compression, 'published': sum(sent.values()), 'recorded': sum(recorded.values()), 'lost': lost_total, 'udp_rcvbuf_drops': udp_drops, 'file_bytes': size, 'recorder_peak_rss_mb': round(rec_peak_mb), 'cpu_busy_s': round(cpu_busy, 1), 'cpu_steal_s': round(cpu_steal, 1)})}")
 check(lost_total == 0, f"{lost_total} messages lost")
 print(f"OK recorded all {sum(recorded.values())} messages")
